@@ -1,0 +1,38 @@
+// voltra: command-line entry. Every error ends here as one line on stderr and exit 1.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "bench_command.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "render_command.hpp"
+
+int main(int argc, char** argv) {
+  using namespace voltra;
+  CLI::App app{"voltra: volume rendering on Vulkan compute"};
+  app.require_subcommand(1);
+  app.fallthrough();  // -v works after the subcommand too
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "print progress")->configurable(false);
+  app::GpuOptions gpu;
+  app::RenderOptions render;
+  app::addRenderCommand(app, render, gpu);
+  app::BenchOptions bench;
+  app::addBenchCommand(app, bench, gpu);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  }
+  if (verbose) log::setLevel(log::Level::kInfo);
+  try {
+    if (app.got_subcommand("render")) return app::runRender(render, gpu);
+    if (app.got_subcommand("bench")) return app::runBench(bench, gpu);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "voltra: error: %s\n", error.what());
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,99 @@
+#include "render_command.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/stopwatch.hpp"
+#include "gpu/context.hpp"
+#include "io/image_writer.hpp"
+#include "render/renderer.hpp"
+#include "report.hpp"
+#include "scene/scene_json.hpp"
+#include "scene/view_frame.hpp"
+#include "scene_setup.hpp"
+
+namespace voltra::app {
+namespace {
+
+bool finiteImage(const std::vector<float>& rgba) {
+  return std::all_of(rgba.begin(), rgba.end(), [](float v) { return std::isfinite(v); });
+}
+
+}  // namespace
+
+void addGpuOptions(CLI::App& command, GpuOptions& options) {
+  command.add_option("--device", options.device, "Vulkan device name (substring); default $VOLTRA_DEVICE, else the first");
+  command.add_flag("--validation", options.validation, "enable Vulkan validation layers; any message fails the command");
+}
+
+void addRenderCommand(CLI::App& app, RenderOptions& options, GpuOptions& gpu) {
+  CLI::App* render = app.add_subcommand("render", "render a scene (default: the built-in demo) to an image");
+  render->add_option("scene", options.scene, "scene file (JSON); none: the built-in demo");
+  render->add_option("--set", options.overrides, "override a scene key, e.g. --set step=0.25 --set camera.eye=[0,0,300]")
+      ->take_all();
+  render->add_option("-o,--output", options.output, "output image: .png, .exr (linear float) or .tiff")->required();
+  render->add_option("--report", options.report, "write a JSON report (timings, samples, bricks, settings)");
+  render->add_option("--frames", options.frames, "render N frames, orbiting the camera")->check(CLI::Range(1, 100000));
+  render->add_option("--orbit-deg", options.orbitDeg, "azimuth step per frame in degrees")->check(CLI::Range(-360.0, 360.0));
+  addGpuOptions(*render, gpu);
+}
+
+int runRender(const RenderOptions& options, const GpuOptions& gpu) {
+  Stopwatch total;
+  io::checkImagePath(options.output);
+  PreparedScene prepared = prepareScene(options.scene, options.overrides);
+  const Scene& scene = prepared.scene;
+  const Volume& volume = prepared.volume.volume;
+
+  gpu::Context context({.validation = gpu.validation, .deviceName = gpu.device});
+  render::Renderer renderer(context, scene, volume);
+  std::vector<double> frameMs;
+  std::vector<render::Frame> first;
+  uint64_t firstSamples = 0;
+  double firstFrameMs = 0.0;
+  for (int i = 0; i < options.frames; ++i) {
+    Stopwatch frameTime;
+    render::Frame frame = renderer.render(orbitCamera(scene.camera, options.orbitDeg * i));
+    frameMs.push_back(frame.gpuMs);
+    if (i == 0) {
+      firstFrameMs = frameTime.elapsedMs();
+      firstSamples = frame.samples;
+      if (!finiteImage(frame.rgba)) fail("the rendered image has non-finite pixels (a renderer bug; please report it)");
+      first.push_back(std::move(frame));
+    }
+  }
+  if (context.validationLog().count() > 0) {
+    fail("Vulkan validation reported ", context.validationLog().count(), " message(s); the image was not written");
+  }
+  io::writeImage(options.output, first[0].width, first[0].height, first[0].rgba);
+
+  if (options.report) {
+    const auto& stats = renderer.stats();
+    nlohmann::json report = {
+        {"device", context.driverDescription()},
+        {"gpu_ms", frameMs[0]},
+        {"upload_ms", stats.uploadMs},
+        {"load_ms", prepared.loadMs},
+        {"warm_up_ms", stats.warmUpMs},
+        {"first_frame_ms", stats.uploadMs + stats.warmUpMs + firstFrameMs},
+        {"samples", firstSamples},
+        {"bricks_total", stats.bricksTotal},
+        {"bricks_skipped", stats.bricksTotal - stats.bricksResident},
+        {"device_memory_bytes", stats.deviceBytes},
+        {"non_finite_voxels", prepared.volume.nonFiniteVoxels},
+        {"settings", sceneToJson(scene)},
+    };
+    if (options.frames > 1) {
+      report["frames"] = frameMs;
+      report["median_gpu_ms"] = median(frameMs, 1);
+      report["orbit_deg"] = options.orbitDeg;
+    }
+    report["total_ms"] = total.elapsedMs();
+    writeJson(*options.report, report);
+  }
+  log::info("rendered ", options.output, " in ", frameMs[0], " ms GPU");
+  return 0;
+}
+
+}  // namespace voltra::app

@@ -1,0 +1,16 @@
+// Reports as JSON files, written atomically like images.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace voltra::app {
+
+void writeJson(const std::filesystem::path& path, const nlohmann::json& document);
+
+// Median of values[first..]; 0 for an empty range.
+double median(std::vector<double> values, std::size_t first = 0);
+
+}  // namespace voltra::app

@@ -1,0 +1,77 @@
+// The Vulkan context: instance, optional validation, the chosen physical device, one
+// logical device with one queue that does compute, graphics and transfer, and the
+// memory allocator. No window, no surface: everything renders offscreen.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "gpu/allocator.hpp"
+#include "gpu/validation_log.hpp"
+#include "gpu/vk.hpp"
+
+namespace voltra::gpu {
+
+struct ContextOptions {
+  bool validation = false;   // Khronos validation + synchronization validation, messages collected
+  std::string deviceName;    // substring of the device name; empty: $VOLTRA_DEVICE, else first
+};
+
+// What the renderer needs to know about the device, read once.
+struct DeviceLimits {
+  uint32_t maxImageDimension3D = 0;
+  vk::DeviceSize maxMemoryAllocationSize = 0;
+  vk::DeviceSize maxStorageBufferRange = 0;
+  uint32_t maxPushConstantsSize = 0;
+  uint32_t maxComputeWorkGroupInvocations = 0;
+  double timestampPeriodNs = 0.0;
+  uint32_t timestampValidBits = 0;
+};
+
+class Context {
+ public:
+  explicit Context(const ContextOptions& options = {});
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+  ~Context();
+
+  const vk::raii::Device& device() const { return device_; }
+  const vk::raii::PhysicalDevice& physicalDevice() const { return physicalDevice_; }
+  const vk::raii::Queue& queue() const { return queue_; }
+  uint32_t queueFamily() const { return queueFamily_; }
+  const DeviceLimits& limits() const { return limits_; }
+  const std::string& deviceName() const { return deviceName_; }
+  std::string driverDescription() const;
+  MemoryAllocator& allocator() { return *allocator_; }
+  ValidationLog& validationLog() { return validationLog_; }
+  bool validationEnabled() const { return validationEnabled_; }
+
+  // True where the format can be sampled with linear filtering in optimal tiling.
+  bool supportsLinearFilter(vk::Format format) const;
+  bool supportsStorageImage(vk::Format format) const;
+
+  // Debug name for a handle; a no-op without validation (the extension is not loaded).
+  template <typename Handle>
+  void setName(const Handle& handle, const std::string& name) const {
+    setObjectName(Handle::objectType, reinterpret_cast<uint64_t>(static_cast<typename Handle::CType>(handle)), name);
+  }
+
+ private:
+  void setObjectName(vk::ObjectType type, uint64_t handle, const std::string& name) const;
+
+  // Member order is construction order; destruction runs in reverse, device before instance.
+  ValidationLog validationLog_;
+  bool validationEnabled_ = false;
+  vk::raii::Context loader_;
+  vk::raii::Instance instance_{nullptr};
+  vk::raii::DebugUtilsMessengerEXT messenger_{nullptr};
+  vk::raii::PhysicalDevice physicalDevice_{nullptr};
+  uint32_t queueFamily_ = 0;
+  std::string deviceName_;
+  DeviceLimits limits_;
+  vk::raii::Device device_{nullptr};
+  vk::raii::Queue queue_{nullptr};
+  std::unique_ptr<MemoryAllocator> allocator_;
+};
+
+}  // namespace voltra::gpu

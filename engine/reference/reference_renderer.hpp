@@ -1,0 +1,31 @@
+// The CPU reference renderer: the same camera, sampling positions, reconstruction,
+// classification, shading and compositing as shaders/raycast.comp, in double precision
+// and without bricks or empty-space skipping (skipped samples contribute exactly zero,
+// so the images must agree). Tests hold the GPU to it; `voltra study` uses it as the
+// converged reference.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scene/scene.hpp"
+#include "volume/volume.hpp"
+
+namespace voltra::reference {
+
+struct ReferenceImage {
+  int width = 0;
+  int height = 0;
+  std::vector<glm::dvec4> rgba;  // premultiplied, over the background
+  std::vector<double> depth;     // termination distance, +inf where the ray left or missed
+  glm::dvec4 at(int x, int y) const { return rgba[std::size_t(y) * width + x]; }
+};
+
+// `scene` must have its defaults resolved (resolveDefaults); `camera` may be an orbit of it.
+ReferenceImage renderReference(const Scene& scene, const Volume& volume, const CameraSettings& camera);
+inline ReferenceImage renderReference(const Scene& scene, const Volume& volume) {
+  return renderReference(scene, volume, scene.camera);
+}
+
+}  // namespace voltra::reference

@@ -1,0 +1,159 @@
+#include "render/device_volume.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "gpu/staging.hpp"
+
+namespace voltra::render {
+
+vk::Format atlasFormat(AtlasEncoding encoding) {
+  switch (encoding) {
+    case AtlasEncoding::kValue16: return vk::Format::eR16Unorm;
+    case AtlasEncoding::kValueFloat: return vk::Format::eR32Sfloat;
+    case AtlasEncoding::kValueGradient16: case AtlasEncoding::kClassified16: return vk::Format::eR16G16B16A16Unorm;
+    case AtlasEncoding::kValueGradientFloat: return vk::Format::eR32G32B32A32Sfloat;
+  }
+  return vk::Format::eUndefined;
+}
+
+DeviceVolume::DeviceVolume(gpu::Context& context, gpu::CommandSubmitter& submitter, const Volume& volume,
+                           const BrickLayout& layout, std::vector<AtlasEncoding> encodings, const BrickPlan& plan,
+                           const Preclassification& classification)
+    : context_(context), submitter_(submitter), volume_(volume), layout_(layout), encodings_(std::move(encodings)) {
+  for (AtlasEncoding encoding : encodings_) {
+    if (!context.supportsLinearFilter(atlasFormat(encoding))) {
+      fail("device '", context.deviceName(), "' cannot filter ", vk::to_string(atlasFormat(encoding)),
+           " linearly, which the brick atlas needs");
+    }
+  }
+  rebuild(plan, classification);
+}
+
+void DeviceVolume::rebuild(const BrickPlan& plan, const Preclassification& classification) {
+  slotOfBrick_.assign(layout_.brickCount(), -1);
+  freeSlots_.clear();
+  createAtlases(plan.residentCount);
+  std::vector<std::size_t> bricks;
+  for (std::size_t b = 0; b < plan.resident.size(); ++b) {
+    if (!plan.resident[b]) continue;
+    slotOfBrick_[b] = int64_t(bricks.size());
+    bricks.push_back(b);
+  }
+  for (std::size_t s = atlasLayout_.capacity(); s-- > bricks.size();) freeSlots_.push_back(s);
+  residentCount_ = bricks.size();
+  uploadBricks(bricks, classification, true);
+  uploadPageTable(plan);
+}
+
+void DeviceVolume::createAtlases(std::size_t capacity) {
+  atlasLayout_ = makeAtlasLayout(capacity, layout_.slotSize(), int(context_.limits().maxImageDimension3D));
+  atlases_.clear();
+  const glm::ivec3 extent = atlasLayout_.extent();
+  for (std::size_t i = 0; i < encodings_.size(); ++i) {
+    atlases_.push_back(std::make_unique<gpu::Image>(
+        context_, gpu::ImageDesc{.type = vk::ImageType::e3D,
+                                 .format = atlasFormat(encodings_[i]),
+                                 .extent = {uint32_t(extent.x), uint32_t(extent.y), uint32_t(extent.z)},
+                                 .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
+                                 .name = "brick atlas " + std::to_string(i)}));
+  }
+}
+
+void DeviceVolume::uploadBricks(const std::vector<std::size_t>& bricks, const Preclassification& classification,
+                                bool firstUse, std::size_t onlyAtlas) {
+  const int slot = layout_.slotSize();
+  for (std::size_t a = 0; a < atlases_.size(); ++a) {
+    if (onlyAtlas != SIZE_MAX && a != onlyAtlas) continue;
+    std::vector<gpu::ImageRegionUpload> regions;
+    regions.reserve(bricks.size());
+    for (std::size_t brick : bricks) {
+      const glm::ivec3 origin = atlasLayout_.slotCoord(std::size_t(slotOfBrick_[brick])) * slot;
+      const AtlasEncoding encoding = encodings_[a];
+      regions.push_back({.offset = {origin.x, origin.y, origin.z},
+                         .extent = {uint32_t(slot), uint32_t(slot), uint32_t(slot)},
+                         .fill = [this, brick, encoding, &classification](std::span<std::byte> out) {
+                           fillSlot(volume_, layout_, layout_.brickCoord(brick), encoding, out, classification);
+                         }});
+    }
+    // An atlas nobody wrote yet starts undefined; later uploads keep what is there.
+    const gpu::ImageState before = firstUse ? gpu::ImageState{vk::ImageLayout::eUndefined, gpu::access::kNone}
+                                            : gpu::ImageState{vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead};
+    gpu::uploadImageRegions(context_, submitter_, *atlases_[a], before,
+                            {vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead}, regions);
+  }
+}
+
+void DeviceVolume::uploadPageTable(const BrickPlan& plan) {
+  const glm::ivec3 grid = layout_.grid;
+  if (!pageTable_) {
+    pageTable_ = std::make_unique<gpu::Image>(
+        context_, gpu::ImageDesc{.type = vk::ImageType::e3D,
+                                 .format = vk::Format::eR32G32B32A32Uint,
+                                 .extent = {uint32_t(grid.x), uint32_t(grid.y), uint32_t(grid.z)},
+                                 .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
+                                 .name = "page table"});
+  }
+  std::vector<uint32_t> texels(layout_.brickCount() * 4, 0);
+  for (std::size_t b = 0; b < layout_.brickCount(); ++b) {
+    texels[4 * b + 0] = slotOfBrick_[b] >= 0 ? uint32_t(slotOfBrick_[b] + 1) : 0u;
+    texels[4 * b + 1] = plan.occupancyLo[b];
+    texels[4 * b + 2] = plan.occupancyHi[b];
+    texels[4 * b + 3] = plan.aboveIso[b];
+  }
+  const bool firstUse = !pageTableWritten_;
+  pageTableWritten_ = true;
+  const gpu::ImageRegionUpload region{.offset = {0, 0, 0},
+                                      .extent = {uint32_t(grid.x), uint32_t(grid.y), uint32_t(grid.z)},
+                                      .fill = [&](std::span<std::byte> out) { std::memcpy(out.data(), texels.data(), out.size()); }};
+  const gpu::ImageState before = firstUse ? gpu::ImageState{vk::ImageLayout::eUndefined, gpu::access::kNone}
+                                          : gpu::ImageState{vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead};
+  gpu::uploadImageRegions(context_, submitter_, *pageTable_, before,
+                          {vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead}, std::span(&region, 1));
+}
+
+void DeviceVolume::update(const BrickPlan& plan, const Preclassification& classification, bool reclassify) {
+  std::vector<std::size_t> added;
+  for (std::size_t b = 0; b < plan.resident.size(); ++b) {
+    if (!plan.resident[b] && slotOfBrick_[b] >= 0) {
+      freeSlots_.push_back(std::size_t(slotOfBrick_[b]));
+      slotOfBrick_[b] = -1;
+    } else if (plan.resident[b] && slotOfBrick_[b] < 0) {
+      added.push_back(b);
+    }
+  }
+  if (added.size() > freeSlots_.size()) {
+    // The atlas is full: re-pack every resident brick into a new one.
+    log::info("brick atlas full, re-packing ", plan.residentCount, " bricks");
+    rebuild(plan, classification);
+    return;
+  }
+  std::sort(freeSlots_.begin(), freeSlots_.end(), std::greater<>());  // lowest slot last, taken first
+  for (std::size_t b : added) {
+    slotOfBrick_[b] = int64_t(freeSlots_.back());
+    freeSlots_.pop_back();
+  }
+  residentCount_ = plan.residentCount;
+  if (reclassify) {
+    // Pre-classified bricks change with the transfer function: refill every resident one.
+    std::vector<std::size_t> resident;
+    for (std::size_t b = 0; b < slotOfBrick_.size(); ++b) {
+      if (slotOfBrick_[b] >= 0) resident.push_back(b);
+    }
+    uploadBricks(resident, classification, false, 0);
+    if (!added.empty() && atlases_.size() > 1) uploadBricks(added, classification, false, 1);
+  } else if (!added.empty()) {
+    uploadBricks(added, classification, false);
+  }
+  uploadPageTable(plan);
+}
+
+vk::DeviceSize DeviceVolume::deviceBytes() const {
+  vk::DeviceSize bytes = pageTable_ ? pageTable_->memorySize() : 0;
+  for (const auto& atlas : atlases_) bytes += atlas->memorySize();
+  return bytes;
+}
+
+}  // namespace voltra::render

@@ -1,0 +1,59 @@
+// The volume on the device: one or two brick atlases sharing one slot assignment (the
+// second holds value+gradient beside a pre-classified first), and the page table that
+// maps each brick to its slot. Only bricks the plan marks resident are uploaded; a new
+// plan (transfer function, window or mode changed) uploads what became visible, reuses
+// slots freed by what became empty, and re-packs only when the atlas is full.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "gpu/commands.hpp"
+#include "gpu/context.hpp"
+#include "gpu/image.hpp"
+#include "volume/bricking.hpp"
+#include "volume/empty_space.hpp"
+#include "volume/volume.hpp"
+
+namespace voltra::render {
+
+vk::Format atlasFormat(AtlasEncoding encoding);
+
+class DeviceVolume {
+ public:
+  DeviceVolume(gpu::Context& context, gpu::CommandSubmitter& submitter, const Volume& volume, const BrickLayout& layout,
+               std::vector<AtlasEncoding> encodings, const BrickPlan& plan, const Preclassification& classification);
+
+  // Applies a new plan. `reclassify`: the pre-classified atlas must be refilled.
+  void update(const BrickPlan& plan, const Preclassification& classification, bool reclassify);
+
+  const gpu::Image& atlas(std::size_t i) const { return *atlases_.at(i); }
+  std::size_t atlasCount() const { return atlases_.size(); }
+  const gpu::Image& pageTable() const { return *pageTable_; }
+  const BrickLayout& brickLayout() const { return layout_; }
+  const AtlasLayout& atlasLayout() const { return atlasLayout_; }
+  std::size_t residentCount() const { return residentCount_; }
+  vk::DeviceSize deviceBytes() const;
+
+ private:
+  void rebuild(const BrickPlan& plan, const Preclassification& classification);
+  void createAtlases(std::size_t capacity);
+  void uploadBricks(const std::vector<std::size_t>& bricks, const Preclassification& classification, bool firstUse,
+                    std::size_t onlyAtlas = SIZE_MAX);
+  void uploadPageTable(const BrickPlan& plan);
+
+  gpu::Context& context_;
+  gpu::CommandSubmitter& submitter_;
+  const Volume& volume_;
+  BrickLayout layout_;
+  std::vector<AtlasEncoding> encodings_;
+  AtlasLayout atlasLayout_;
+  std::vector<int64_t> slotOfBrick_;  // -1: not resident
+  std::vector<std::size_t> freeSlots_;
+  std::size_t residentCount_ = 0;
+  std::vector<std::unique_ptr<gpu::Image>> atlases_;
+  std::unique_ptr<gpu::Image> pageTable_;
+  bool pageTableWritten_ = false;
+};
+
+}  // namespace voltra::render

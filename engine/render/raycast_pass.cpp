@@ -1,0 +1,131 @@
+#include "render/raycast_pass.hpp"
+
+#include "core/error.hpp"
+#include "render/device_volume.hpp"
+#include "render/transfer_table.hpp"
+#include "shaders/raycast_comp.spv.h"
+
+namespace voltra::render {
+namespace {
+
+glm::vec4 toVec4(glm::dvec3 v, double w = 0.0) { return glm::vec4(glm::dvec4(v, w)); }
+
+}  // namespace
+
+RaycastVariant raycastVariant(const Scene& scene) {
+  RaycastVariant variant;
+  variant.mode = static_cast<int>(scene.mode);
+  const bool surfaceModes = scene.mode == BlendMode::kComposite || scene.mode == BlendMode::kIsosurface;
+  variant.shading = surfaceModes && scene.shading.enabled;
+  variant.gradientOpacity = scene.mode == BlendMode::kComposite && scene.gradientOpacity > 0.0;
+  if (variant.shading || variant.gradientOpacity) {
+    variant.gradientSource = scene.gradient == GradientMethod::kStored ? shader::kGradientStored : shader::kGradientOnTheFly;
+  }
+  variant.jitter = scene.jitter;
+  variant.skipping = scene.emptySpaceSkipping;
+  variant.preclassified = scene.classification == Classification::kPre;
+  variant.perspective = scene.camera.projection == Projection::kPerspective;
+  variant.headlight = scene.light.headlight;
+  variant.earlyTermination = scene.earlyTermination.has_value();
+  variant.tile = scene.tile;
+  return variant;
+}
+
+RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, const RaycastInputs& inputs)
+    : variant_(variant),
+      inputs_(inputs),
+      pipeline_(context,
+                [&] {
+                  using vk::DescriptorType;
+                  const auto stage = vk::ShaderStageFlagBits::eCompute;
+                  gpu::ComputePipelineDesc desc{.name = "raycast " + std::to_string(variant.mode),
+                                                .spirv = kRaycastCompSpirv,
+                                                .bindings = {{shader::kBindingParams, DescriptorType::eUniformBuffer, 1, stage},
+                                                             {shader::kBindingAtlas, DescriptorType::eCombinedImageSampler, 1, stage},
+                                                             {shader::kBindingPageTable, DescriptorType::eCombinedImageSampler, 1, stage},
+                                                             {shader::kBindingTransferLut, DescriptorType::eCombinedImageSampler, 1, stage},
+                                                             {shader::kBindingColor, DescriptorType::eStorageImage, 1, stage},
+                                                             {shader::kBindingRayInfo, DescriptorType::eStorageImage, 1, stage},
+                                                             {shader::kBindingGradientAtlas, DescriptorType::eCombinedImageSampler, 1, stage}},
+                                                .localSize = {uint32_t(variant.tile.x), uint32_t(variant.tile.y), 1}};
+                  auto& c = desc.constants;
+                  c.setInt(shader::kSpecMode, variant.mode);
+                  c.setBool(shader::kSpecShading, variant.shading);
+                  c.setInt(shader::kSpecGradientSource, variant.gradientSource);
+                  c.setBool(shader::kSpecJitter, variant.jitter);
+                  c.setBool(shader::kSpecSkipping, variant.skipping);
+                  c.setBool(shader::kSpecPreclassified, variant.preclassified);
+                  c.setBool(shader::kSpecGradientOpacity, variant.gradientOpacity);
+                  c.setBool(shader::kSpecPerspective, variant.perspective);
+                  c.setBool(shader::kSpecHeadlight, variant.headlight);
+                  c.setBool(shader::kSpecEarlyTermination, variant.earlyTermination);
+                  return desc;
+                }()),
+      descriptors_(context, pipeline_),
+      params_(context, sizeof(shader::RaycastParams), vk::BufferUsageFlagBits::eUniformBuffer, gpu::MemoryUsage::kUpload,
+              "raycast parameters") {
+  static_assert(sizeof(shader::RaycastParams) % 16 == 0, "std140 block of vec4s");
+  const vk::Sampler volumeSampler = inputs.volumeSampler->handle();
+  const DeviceVolume& volume = *inputs.volume;
+  descriptors_.bindUniformBuffer(shader::kBindingParams, params_.handle());
+  descriptors_.bindSampledImage(shader::kBindingAtlas, volume.atlas(0).view(), volumeSampler);
+  descriptors_.bindSampledImage(shader::kBindingPageTable, volume.pageTable().view(), inputs.nearestSampler->handle());
+  descriptors_.bindSampledImage(shader::kBindingTransferLut, inputs.transfer->image().view(), inputs.lutSampler->handle());
+  descriptors_.bindStorageImage(shader::kBindingColor, inputs.color->view());
+  descriptors_.bindStorageImage(shader::kBindingRayInfo, inputs.rayInfo->view());
+  // Statically declared, so always bound; only pre-classified shading reads a second atlas.
+  const gpu::Image& gradientAtlas = volume.atlasCount() > 1 ? volume.atlas(1) : volume.atlas(0);
+  descriptors_.bindSampledImage(shader::kBindingGradientAtlas, gradientAtlas.view(), volumeSampler);
+}
+
+void RaycastPass::setParams(const shader::RaycastParams& params) {
+  params_.write(std::span<const shader::RaycastParams>(&params, 1));
+}
+
+void RaycastPass::record(const vk::raii::CommandBuffer& cmd, glm::ivec2 imageSize) const {
+  gpu::dispatch(cmd, pipeline_, descriptors_.handle(), {uint32_t(imageSize.x), uint32_t(imageSize.y), 1});
+}
+
+void RaycastPass::warmUp(gpu::CommandSubmitter& submitter) {
+  shader::RaycastParams empty{};  // imageSize 0: every invocation returns at its bounds check
+  setParams(empty);
+  submitter.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
+    for (const gpu::Image* image : {inputs_.color, inputs_.rayInfo}) {
+      gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, gpu::access::kNone,
+                        gpu::access::kComputeWrite);
+    }
+    record(cmd, {1, 1});
+  });
+}
+
+shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
+  const Scene& scene = *in.scene;
+  const RayGeometry& g = *in.geometry;
+  shader::RaycastParams p{};
+  p.origin = toVec4(g.origin);
+  p.forward = toVec4(g.forward);
+  p.right = toVec4(g.right);
+  p.up = toVec4(g.up);
+  p.forwardWorld = toVec4(g.frame.forward);
+  p.rightWorld = toVec4(g.frame.right);
+  p.upWorld = toVec4(g.frame.up);
+  p.lightWorld = toVec4(scene.light.direction);
+  for (int row = 0; row < 3; ++row) {
+    p.gradientToWorld[row] = toVec4({g.gradientToWorld[0][row], g.gradientToWorld[1][row], g.gradientToWorld[2][row]});
+  }
+  p.projection = glm::vec4(glm::dvec4(g.frame.halfExtent, 1.0 / scene.image.width, 1.0 / scene.image.height));
+  p.imageSize = glm::ivec4(scene.image.width, scene.image.height, 0, 0);
+  p.volumeDims = glm::ivec4(in.bricks->volumeDims, 0);
+  p.brickGrid = glm::ivec4(in.bricks->grid, in.bricks->brickSize);
+  p.atlasSlots = glm::ivec4(in.atlas->slots, in.atlas->slotSize);
+  p.atlasInvSize = glm::vec4(glm::dvec4(1.0 / glm::dvec3(in.atlas->extent()), double(in.bricks->apron)));
+  p.window = glm::vec4(glm::dvec4(in.window.scale, in.window.bias, in.gradientDecode.x, in.gradientDecode.y));
+  p.sampling = glm::vec4(glm::dvec4(g.stepWorld, g.voxelUnit, scene.earlyTermination.value_or(2.0), scene.iso));
+  p.shading = glm::vec4(glm::dvec4(scene.shading.ka, scene.shading.kd, scene.shading.ks, scene.shading.shininess));
+  p.background = glm::vec4(scene.image.background);
+  p.lut = glm::vec4(glm::dvec4(in.lutCoordinates.x, in.lutCoordinates.y, scene.gradientOpacity, 1.0 / scene.step));
+  p.seed = glm::uvec4(scene.jitterSeed, 0, 0, 0);
+  return p;
+}
+
+}  // namespace voltra::render

@@ -1,0 +1,83 @@
+// The raycasting pass: the compute pipeline built for one scene's variant (blend mode,
+// shading, gradient source, jitter, skipping, classification order, projection, light,
+// early termination as specialization constants), its descriptors and parameter block.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "gpu/buffer.hpp"
+#include "gpu/commands.hpp"
+#include "gpu/compute_pipeline.hpp"
+#include "gpu/context.hpp"
+#include "gpu/image.hpp"
+#include "gpu/sampler.hpp"
+#include "scene/ray_geometry.hpp"
+#include "scene/scene.hpp"
+#include "shared/raycast_params.h"
+#include "volume/bricking.hpp"
+
+namespace voltra::render {
+
+class DeviceVolume;
+class TransferTable;
+
+struct RaycastVariant {
+  int mode = shader::kModeComposite;
+  bool shading = false;
+  int gradientSource = shader::kGradientNone;
+  bool jitter = false;
+  bool skipping = true;
+  bool preclassified = false;
+  bool gradientOpacity = false;
+  bool perspective = true;
+  bool headlight = true;
+  bool earlyTermination = true;
+  glm::ivec2 tile{8, 8};
+};
+
+// What the scene needs, and nothing more: a MIP scene has no gradient code.
+RaycastVariant raycastVariant(const Scene& scene);
+
+struct RaycastInputs {
+  const DeviceVolume* volume = nullptr;
+  const TransferTable* transfer = nullptr;
+  const gpu::Sampler* volumeSampler = nullptr;
+  const gpu::Sampler* lutSampler = nullptr;      // linear
+  const gpu::Sampler* nearestSampler = nullptr;  // for the integer page table
+  const gpu::Image* color = nullptr;
+  const gpu::Image* rayInfo = nullptr;
+};
+
+class RaycastPass {
+ public:
+  RaycastPass(gpu::Context& context, const RaycastVariant& variant, const RaycastInputs& inputs);
+
+  const RaycastVariant& variant() const { return variant_; }
+  void setParams(const shader::RaycastParams& params);
+  // The dispatch; the output images must be in eGeneral.
+  void record(const vk::raii::CommandBuffer& cmd, glm::ivec2 imageSize) const;
+  // LLVM-based drivers compile at the first dispatch: one empty dispatch at load time keeps
+  // that out of the first frame.
+  void warmUp(gpu::CommandSubmitter& submitter);
+
+ private:
+  RaycastVariant variant_;
+  RaycastInputs inputs_;
+  gpu::ComputePipeline pipeline_;
+  gpu::DescriptorSet descriptors_;
+  gpu::Buffer params_;
+};
+
+struct ParamsInputs {
+  const Scene* scene = nullptr;
+  const RayGeometry* geometry = nullptr;
+  const BrickLayout* bricks = nullptr;
+  const AtlasLayout* atlas = nullptr;
+  WindowMap window;
+  glm::dvec2 gradientDecode{1.0, 0.0};
+  glm::dvec2 lutCoordinates{1.0, 0.0};
+};
+
+shader::RaycastParams makeRaycastParams(const ParamsInputs& inputs);
+
+}  // namespace voltra::render

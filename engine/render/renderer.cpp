@@ -1,0 +1,166 @@
+#include "render/renderer.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/stopwatch.hpp"
+#include "scene/ray_geometry.hpp"
+
+namespace voltra::render {
+namespace {
+
+// Sample indices are floats in the shader: exact up to 2^24 per ray.
+constexpr double kMaxSamplesPerRay = 16777216.0;
+
+gpu::ImageDesc targetDesc(const Scene& scene, const char* name) {
+  return {.type = vk::ImageType::e2D,
+          .format = vk::Format::eR32G32B32A32Sfloat,
+          .extent = {uint32_t(scene.image.width), uint32_t(scene.image.height), 1},
+          .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc,
+          .name = name};
+}
+
+vk::DeviceSize targetBytes(const Scene& scene) { return vk::DeviceSize(scene.image.width) * scene.image.height * 16; }
+
+SkipRule skipRuleFor(BlendMode mode) {
+  switch (mode) {
+    case BlendMode::kComposite: return SkipRule::kTransparent;
+    case BlendMode::kMip: return SkipRule::kTransparentBelowMax;
+    case BlendMode::kMinip: return SkipRule::kTransparentAboveMin;
+    case BlendMode::kAverage: return SkipRule::kNever;
+    case BlendMode::kAdditive: return SkipRule::kZero;
+    case BlendMode::kIsosurface: return SkipRule::kIsoRange;
+  }
+  return SkipRule::kNever;
+}
+
+void validateScene(const Scene& scene, const Volume& volume) {
+  if (scene.classification == Classification::kPre && scene.mode != BlendMode::kComposite) {
+    fail("classification \"pre\" applies to mode composite only (mode is ", blendModeName(scene.mode), ")");
+  }
+  const double diagonal = glm::length(glm::dvec3(volume.dims()));
+  if (diagonal / scene.step > kMaxSamplesPerRay) {
+    fail("step ", scene.step, " would take ", std::llround(diagonal / scene.step),
+         " samples along the volume's diagonal; at most 2^24 per ray (float sample index)");
+  }
+  if (scene.tile.x * scene.tile.y > 1024) fail("tile ", scene.tile.x, "x", scene.tile.y, " exceeds 1024 invocations");
+}
+
+}  // namespace
+
+Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volume)
+    : context_(context),
+      scene_(scene),
+      volume_(volume),
+      submitter_(context),
+      bricks_(makeBrickLayout(volume.dims(), scene.brickSize,
+                              scene.gradient == GradientMethod::kOnTheFly && (scene.shading.enabled || scene.gradientOpacity > 0) ? 2 : 1)),
+      cells_(),
+      lut_(bakeTransferLut(scene.transferFunction, scene.lutSize, lutStepRatio(scene))),
+      window_(makeWindowMap(volume, scene.window->x, scene.window->y)),
+      volumeSampler_(context, scene.interpolation == Interpolation::kNearest ? vk::Filter::eNearest : vk::Filter::eLinear,
+                     "volume sampler"),
+      linearSampler_(context, vk::Filter::eLinear, "linear sampler"),
+      nearestSampler_(context, vk::Filter::eNearest, "nearest sampler"),
+      color_(context, targetDesc(scene, "colour target")),
+      rayInfo_(context, targetDesc(scene, "ray info target")),
+      colorReadback_(context, targetBytes(scene), vk::BufferUsageFlagBits::eTransferDst, gpu::MemoryUsage::kReadback,
+                     "colour readback"),
+      rayInfoReadback_(context, targetBytes(scene), vk::BufferUsageFlagBits::eTransferDst, gpu::MemoryUsage::kReadback,
+                       "ray info readback"),
+      timer_(context, 1) {
+  validateScene(scene_, volume_);
+  const RaycastVariant variant = raycastVariant(scene_);
+  Stopwatch upload;
+  cells_ = computeCellRanges(volume_, std::min(8, bricks_.brickSize));
+  const BrickPlan plan = planBricks(bricks_, cells_, skipCriteria(), variant.skipping);
+
+  // The atlases this variant reads: value (+gradient when stored), or pre-classified
+  // colour plus a value(+gradient) atlas when shading needs a gradient.
+  const bool storedGradient = variant.gradientSource == shader::kGradientStored;
+  const AtlasEncoding valueAtlas = valueEncoding(volume_.type(), storedGradient);
+  if (variant.preclassified) {
+    stats_.encodings.push_back(AtlasEncoding::kClassified16);
+    if (variant.gradientSource != shader::kGradientNone) stats_.encodings.push_back(valueAtlas);
+  } else {
+    stats_.encodings.push_back(valueAtlas);
+  }
+  const Preclassification classification{&lut_, window_};
+  deviceVolume_ = std::make_unique<DeviceVolume>(context_, submitter_, volume_, bricks_, stats_.encodings, plan, classification);
+  transferTable_ = std::make_unique<TransferTable>(context_, submitter_, lut_);
+  stats_.uploadMs = upload.elapsedMs();
+  stats_.bricksTotal = bricks_.brickCount();
+  stats_.bricksResident = deviceVolume_->residentCount();
+  stats_.deviceBytes = deviceVolume_->deviceBytes();
+
+  Stopwatch warmUp;
+  raycast_ = std::make_unique<RaycastPass>(context_, variant,
+                                           RaycastInputs{.volume = deviceVolume_.get(),
+                                                         .transfer = transferTable_.get(),
+                                                         .volumeSampler = &volumeSampler_,
+                                                         .lutSampler = &linearSampler_,
+                                                         .nearestSampler = &nearestSampler_,
+                                                         .color = &color_,
+                                                         .rayInfo = &rayInfo_});
+  raycast_->warmUp(submitter_);
+  stats_.warmUpMs = warmUp.elapsedMs();
+  log::info("bricks: ", stats_.bricksResident, " of ", stats_.bricksTotal, " resident; device memory ",
+            stats_.deviceBytes >> 20, " MiB; upload ", stats_.uploadMs, " ms; pipeline warm-up ", stats_.warmUpMs, " ms");
+}
+
+SkipCriteria Renderer::skipCriteria() const {
+  return {.rule = skipRuleFor(scene_.mode), .lut = &lut_, .window = window_, .iso = scene_.iso};
+}
+
+Frame Renderer::render(const CameraSettings& camera) {
+  const RayGeometry geometry = makeRayGeometry(scene_, volume_, camera);
+  const AtlasEncoding gradientSource = stats_.encodings.back();
+  raycast_->setParams(makeRaycastParams({.scene = &scene_,
+                                         .geometry = &geometry,
+                                         .bricks = &deviceVolume_->brickLayout(),
+                                         .atlas = &deviceVolume_->atlasLayout(),
+                                         .window = window_,
+                                         .gradientDecode = gradientDecode(gradientSource),
+                                         .lutCoordinates = lut_.textureCoordinateMap()}));
+  const glm::ivec2 size(scene_.image.width, scene_.image.height);
+  timer_.reset();
+  submitter_.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
+    // Whatever the last frame (or the warm-up) left is discarded, after its writes and
+    // read-back copies are done.
+    const gpu::Access lastUse{vk::PipelineStageFlagBits2::eComputeShader | vk::PipelineStageFlagBits2::eCopy,
+                              vk::AccessFlagBits2::eShaderWrite};
+    for (const gpu::Image* image : {&color_, &rayInfo_}) {
+      gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, lastUse,
+                        gpu::access::kComputeWrite);
+    }
+    timer_.begin(cmd, 0);
+    raycast_->record(cmd, size);
+    timer_.end(cmd, 0);
+    const vk::BufferImageCopy copy{.imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor, .layerCount = 1},
+                                   .imageExtent = {uint32_t(size.x), uint32_t(size.y), 1}};
+    for (auto [image, buffer] : {std::pair{&color_, &colorReadback_}, std::pair{&rayInfo_, &rayInfoReadback_}}) {
+      gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
+                        gpu::access::kComputeWrite, gpu::access::kTransferRead);
+      cmd.copyImageToBuffer(image->handle(), vk::ImageLayout::eTransferSrcOptimal, buffer->handle(), copy);
+      gpu::bufferBarrier(cmd, buffer->handle(), gpu::access::kTransferWrite, gpu::access::kHostRead);
+    }
+  });
+
+  Frame frame;
+  frame.width = size.x;
+  frame.height = size.y;
+  frame.gpuMs = timer_.milliseconds(0);
+  const std::size_t floats = std::size_t(size.x) * size.y * 4;
+  frame.rgba.resize(floats);
+  frame.rayInfo.resize(floats);
+  std::memcpy(frame.rgba.data(), colorReadback_.mapped().data(), floats * sizeof(float));
+  std::memcpy(frame.rayInfo.data(), rayInfoReadback_.mapped().data(), floats * sizeof(float));
+  double samples = 0.0;
+  for (std::size_t i = 1; i < floats; i += 4) samples += frame.rayInfo[i];
+  frame.samples = uint64_t(samples);
+  return frame;
+}
+
+}  // namespace voltra::render

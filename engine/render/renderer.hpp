@@ -1,0 +1,79 @@
+// The renderer of one scene: builds what the scene needs (device volume with the atlas
+// encodings its variant reads, transfer table, raycast pipeline), then renders frames.
+// A frame is: clear targets -> raycast (timed) -> copy to host. Later passes (splats,
+// lines) compose after the raycast, reading its termination depth.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "gpu/buffer.hpp"
+#include "gpu/commands.hpp"
+#include "gpu/context.hpp"
+#include "gpu/image.hpp"
+#include "gpu/sampler.hpp"
+#include "gpu/timestamps.hpp"
+#include "render/device_volume.hpp"
+#include "render/raycast_pass.hpp"
+#include "render/transfer_table.hpp"
+#include "scene/scene.hpp"
+#include "volume/bricking.hpp"
+#include "volume/empty_space.hpp"
+#include "volume/volume.hpp"
+
+namespace voltra::render {
+
+struct Frame {
+  int width = 0;
+  int height = 0;
+  std::vector<float> rgba;     // premultiplied, over the background
+  std::vector<float> rayInfo;  // per pixel: termination depth, samples taken, 0, 0
+  double gpuMs = 0.0;
+  uint64_t samples = 0;
+};
+
+struct RendererStats {
+  double uploadMs = 0.0;       // bricking, staging and upload, warm-up excluded
+  double warmUpMs = 0.0;       // pipeline creation and the compile-triggering dispatch
+  std::size_t bricksTotal = 0;
+  std::size_t bricksResident = 0;
+  vk::DeviceSize deviceBytes = 0;
+  std::vector<AtlasEncoding> encodings;
+};
+
+class Renderer {
+ public:
+  // `scene` must have its defaults resolved; `volume` must outlive the renderer.
+  Renderer(gpu::Context& context, const Scene& scene, const Volume& volume);
+
+  Frame render(const CameraSettings& camera);
+  Frame render() { return render(scene_.camera); }
+  const RendererStats& stats() const { return stats_; }
+  const RaycastVariant& variant() const { return raycast_->variant(); }
+
+ private:
+  SkipCriteria skipCriteria() const;
+
+  gpu::Context& context_;
+  Scene scene_;
+  const Volume& volume_;
+  gpu::CommandSubmitter submitter_;
+  BrickLayout bricks_;
+  CellRanges cells_;
+  TransferLut lut_;
+  WindowMap window_;
+  RendererStats stats_;
+  std::unique_ptr<DeviceVolume> deviceVolume_;
+  std::unique_ptr<TransferTable> transferTable_;
+  gpu::Sampler volumeSampler_;
+  gpu::Sampler linearSampler_;
+  gpu::Sampler nearestSampler_;
+  gpu::Image color_;
+  gpu::Image rayInfo_;
+  gpu::Buffer colorReadback_;
+  gpu::Buffer rayInfoReadback_;
+  gpu::GpuTimer timer_;
+  std::unique_ptr<RaycastPass> raycast_;
+};
+
+}  // namespace voltra::render

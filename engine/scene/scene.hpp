@@ -1,0 +1,98 @@
+// A validated scene: what to render and how. Built from JSON by scene_json.hpp; every
+// field here has a key in README.md "Scene format". Defaults that depend on the data
+// (window, camera framing) are resolved by resolveDefaults() once the volume is loaded.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "volume/transfer_function.hpp"
+#include "volume/voxel_type.hpp"
+
+namespace voltra {
+
+class Volume;
+
+struct VolumeSource {
+  // Either a raw file ...
+  std::filesystem::path file;
+  glm::ivec3 dims{0};
+  VoxelType type = VoxelType::kFloat32;
+  // ... or a generated volume.
+  std::string generator;
+  double value = 1.0;
+  // Geometry (both).
+  glm::dvec3 spacing{1.0};
+  glm::dvec3 origin{0.0};
+  bool isGenerated() const { return !generator.empty(); }
+};
+
+enum class BlendMode { kComposite, kMip, kMinip, kAverage, kAdditive, kIsosurface };
+enum class Interpolation { kNearest, kTrilinear };
+enum class Classification { kPost, kPre };
+enum class GradientMethod { kStored, kOnTheFly };
+enum class Projection { kPerspective, kOrthographic };
+
+struct CameraSettings {
+  Projection projection = Projection::kPerspective;
+  std::optional<glm::dvec3> eye;     // default: framed from +z, see resolveDefaults
+  std::optional<glm::dvec3> target;  // default: the volume's centre
+  glm::dvec3 up{0.0, 1.0, 0.0};
+  double fovDeg = 30.0;
+  std::optional<double> orthoHeight;  // default: the bounding sphere's diameter
+};
+
+struct LightSettings {
+  bool headlight = true;
+  glm::dvec3 direction{0.0, 0.0, 1.0};  // towards the light, world space (directional light)
+};
+
+struct ShadingSettings {
+  bool enabled = false;
+  double ka = 0.2, kd = 0.7, ks = 0.3, shininess = 10.0;
+};
+
+struct ImageSettings {
+  int width = 512;
+  int height = 512;
+  glm::dvec4 background{0.0, 0.0, 0.0, 1.0};
+};
+
+struct Scene {
+  VolumeSource volume;
+  std::optional<glm::dvec2> window;  // raw values; default: the data's range
+  BlendMode mode = BlendMode::kComposite;
+  double iso = 0.5;                  // windowed value
+  double step = 0.5;                 // voxel units
+  Interpolation interpolation = Interpolation::kTrilinear;
+  bool jitter = false;
+  uint32_t jitterSeed = 0;
+  std::optional<double> earlyTermination = 0.99;  // nullopt: off
+  TransferFunction transferFunction = TransferFunction::ramp();
+  CameraSettings camera;
+  LightSettings light;
+  ShadingSettings shading;
+  ImageSettings image;
+  Classification classification = Classification::kPost;
+  GradientMethod gradient = GradientMethod::kStored;
+  double gradientOpacity = 0.0;      // 0: off; else opacity scale per windowed gradient unit
+  int brickSize = 32;
+  bool emptySpaceSkipping = true;
+  glm::ivec2 tile{8, 8};
+  int lutSize = 4096;
+};
+
+std::string blendModeName(BlendMode mode);
+
+// The opacity exponent the transfer function table is baked with: composite integrates
+// step opacities (one step = `step` voxels), the other modes read per-voxel opacity.
+inline double lutStepRatio(const Scene& scene) { return scene.mode == BlendMode::kComposite ? scene.step : 1.0; }
+
+// Fills the defaults that depend on the volume: window, camera target, eye, ortho height.
+void resolveDefaults(Scene& scene, const Volume& volume);
+
+}  // namespace voltra

@@ -1,0 +1,395 @@
+#include "scene/scene_json.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include "core/error.hpp"
+
+namespace voltra {
+namespace {
+
+using nlohmann::json;
+
+std::string describe(const json& value) {
+  switch (value.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    default: return "a number";
+  }
+}
+
+// Reads one JSON object, remembering which keys were consumed so that finish() can
+// name any key nobody asked for.
+class ObjectReader {
+ public:
+  ObjectReader(const json& object, std::string path) : object_(object), path_(std::move(path)) {
+    if (!object_.is_object()) fail(where(), ": expected an object, got ", describe(object_));
+  }
+
+  bool has(const std::string& key) const { return object_.contains(key); }
+  const json& raw(const std::string& key) {
+    used_.insert(key);
+    return object_.at(key);
+  }
+  std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  double number(const std::string& key, double fallback) { return has(key) ? numberValue(raw(key), child(key)) : fallback; }
+  double requireNumber(const std::string& key) {
+    if (!has(key)) fail(child(key), ": missing");
+    return numberValue(raw(key), child(key));
+  }
+  int integer(const std::string& key, int fallback) { return has(key) ? integerValue(raw(key), child(key)) : fallback; }
+  bool boolean(const std::string& key, bool fallback) {
+    if (!has(key)) return fallback;
+    const json& v = raw(key);
+    if (!v.is_boolean()) fail(child(key), ": expected true or false, got ", describe(v));
+    return v.get<bool>();
+  }
+  std::string string(const std::string& key, const std::string& fallback) {
+    if (!has(key)) return fallback;
+    const json& v = raw(key);
+    if (!v.is_string()) fail(child(key), ": expected a string, got ", describe(v));
+    return v.get<std::string>();
+  }
+  template <int N>
+  glm::vec<N, double> vector(const std::string& key, glm::vec<N, double> fallback) {
+    return has(key) ? vectorValue<N>(raw(key), child(key)) : fallback;
+  }
+  // One of `choices`, returned as its index.
+  int choice(const std::string& key, std::initializer_list<const char*> choices, int fallback) {
+    if (!has(key)) return fallback;
+    const std::string value = string(key, "");
+    int index = 0;
+    std::string names;
+    for (const char* option : choices) {
+      if (value == option) return index;
+      names += std::string(index ? ", " : "") + "\"" + option + "\"";
+      ++index;
+    }
+    fail(child(key), ": \"", value, "\" is not one of ", names);
+  }
+
+  void finish() const {
+    for (const auto& [key, value] : object_.items()) {
+      if (!used_.count(key)) fail(child(key), ": unknown key");
+    }
+  }
+
+  static double numberValue(const json& v, const std::string& path) {
+    if (!v.is_number()) fail(path, ": expected a number, got ", describe(v));
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(path, ": must be finite");
+    return d;
+  }
+  static int integerValue(const json& v, const std::string& path) {
+    const double d = numberValue(v, path);
+    if (d != std::floor(d) || std::abs(d) > 2147483647.0) fail(path, ": expected an integer, got ", d);
+    return static_cast<int>(d);
+  }
+  template <int N>
+  static glm::vec<N, double> vectorValue(const json& v, const std::string& path) {
+    if (!v.is_array() || v.size() != N) fail(path, ": expected an array of ", N, " numbers, got ", describe(v));
+    glm::vec<N, double> result;
+    for (int i = 0; i < N; ++i) result[i] = numberValue(v[i], path + "[" + std::to_string(i) + "]");
+    return result;
+  }
+
+ private:
+  std::string where() const { return path_.empty() ? "scene" : path_; }
+  const json& object_;
+  std::string path_;
+  std::set<std::string> used_;
+};
+
+void require(bool condition, const std::string& path, const std::string& message) {
+  if (!condition) fail(path, ": ", message);
+}
+
+VolumeSource parseVolume(ObjectReader reader, const std::filesystem::path& baseDirectory) {
+  VolumeSource source;
+  const bool generated = reader.has("generate");
+  const bool file = reader.has("file");
+  if (generated == file) fail("volume: give exactly one of \"file\" and \"generate\"");
+  source.spacing = reader.vector<3>("spacing", glm::dvec3(1.0));
+  source.origin = reader.vector<3>("origin", glm::dvec3(0.0));
+  for (int i = 0; i < 3; ++i) require(source.spacing[i] > 0.0, reader.child("spacing"), "components must be > 0");
+  const std::string typeName = reader.string("type", generated ? "float32" : "");
+  if (file) {
+    source.file = reader.string("file", "");
+    if (source.file.is_relative()) source.file = baseDirectory / source.file;
+    if (!reader.has("dims")) fail(reader.child("dims"), ": missing (a raw file needs its dimensions)");
+    if (typeName.empty()) fail(reader.child("type"), ": missing (a raw file needs its voxel type)");
+  } else {
+    source.generator = reader.string("generate", "");
+    source.value = reader.number("value", 1.0);
+  }
+  const auto type = parseVoxelType(typeName);
+  if (!type) fail(reader.child("type"), ": \"", typeName, "\" is not one of \"uint8\", \"uint16\", \"int16\", \"float32\"");
+  source.type = *type;
+  const std::string dimsKey = file ? "dims" : "size";
+  const glm::dvec3 dims = reader.vector<3>(dimsKey, glm::dvec3(64.0));
+  for (int i = 0; i < 3; ++i) {
+    const std::string path = reader.child(dimsKey) + "[" + std::to_string(i) + "]";
+    require(dims[i] == std::floor(dims[i]), path, "expected an integer");
+    require(dims[i] >= 1.0, path, "dimensions must be at least 1, got " + std::to_string(int64_t(dims[i])));
+    require(dims[i] <= 1048576.0, path, "dimension above 2^20");
+    source.dims[i] = int(dims[i]);
+  }
+  reader.finish();
+  return source;
+}
+
+TransferFunction parseTransferFunction(ObjectReader reader) {
+  if (!reader.has("points")) fail(reader.child("points"), ": missing");
+  const json& points = reader.raw("points");
+  const std::string path = reader.child("points");
+  if (!points.is_array() || points.empty()) fail(path, ": expected a non-empty array of [value, r, g, b, a]");
+  std::vector<ControlPoint> controlPoints;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string pointPath = path + "[" + std::to_string(i) + "]";
+    const json& point = points[i];
+    if (!point.is_array() || point.size() != 5) fail(pointPath, ": expected [value, r, g, b, a], got ", describe(point));
+    ControlPoint cp;
+    cp.value = ObjectReader::numberValue(point[0], pointPath);
+    for (int c = 0; c < 4; ++c) cp.rgba[c] = ObjectReader::numberValue(point[c + 1], pointPath);
+    controlPoints.push_back(cp);
+  }
+  reader.finish();
+  try {
+    return TransferFunction(std::move(controlPoints));
+  } catch (const Error& error) {
+    fail(path, ": ", error.what());
+  }
+}
+
+}  // namespace
+
+nlohmann::json loadSceneDocument(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) fail("scene file '", file.string(), "' does not exist");
+  if (std::filesystem::is_directory(file, ec)) fail("scene file '", file.string(), "' is a directory");
+  std::ifstream in(file);
+  if (!in) fail("cannot open scene file '", file.string(), "'");
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& error) {
+    fail("scene file '", file.string(), "' is not valid JSON: ", error.what());
+  }
+}
+
+nlohmann::json demoSceneDocument() {
+  return json::parse(R"({
+    "volume": {"generate": "blobs", "size": [128, 128, 128]},
+    "mode": "composite",
+    "step": 0.5,
+    "transfer_function": {"points": [
+      [0.00, 0.10, 0.20, 0.50, 0.000],
+      [0.22, 0.10, 0.30, 0.80, 0.000],
+      [0.34, 0.20, 0.55, 1.00, 0.015],
+      [0.50, 0.95, 0.85, 0.40, 0.060],
+      [0.70, 1.00, 0.45, 0.15, 0.350],
+      [1.00, 1.00, 0.95, 0.85, 0.800]]},
+    "camera": {"projection": "perspective", "eye": [260.0, 190.0, 330.0], "target": [64, 64, 64], "fov_deg": 32},
+    "shading": {"ka": 0.25, "kd": 0.7, "ks": 0.35, "shininess": 24},
+    "image": {"width": 512, "height": 512, "background": [0.04, 0.04, 0.06, 1.0]}
+  })");
+}
+
+void applyOverride(nlohmann::json& document, const std::string& assignment) {
+  const auto equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0) fail("--set '", assignment, "': expected key=value");
+  const std::string key = assignment.substr(0, equals);
+  const std::string text = assignment.substr(equals + 1);
+  json value;
+  try {
+    value = json::parse(text);
+  } catch (const json::parse_error&) {
+    value = text;  // a bare word is a string: mode=mip
+  }
+  json* node = &document;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty()) fail("--set '", assignment, "': empty key component");
+    if (!node->is_object()) fail("--set '", assignment, "': '", key.substr(0, start - 1), "' is not an object");
+    if (dot == std::string::npos) {
+      (*node)[part] = value;
+      return;
+    }
+    node = &(*node)[part];
+    if (node->is_null()) *node = json::object();
+    start = dot + 1;
+  }
+}
+
+Scene parseScene(const nlohmann::json& document, const std::filesystem::path& baseDirectory) {
+  ObjectReader root(document, "");
+  Scene scene;
+  if (!root.has("volume")) fail("volume: missing");
+  scene.volume = parseVolume(ObjectReader(root.raw("volume"), "volume"), baseDirectory);
+  if (root.has("window")) {
+    scene.window = ObjectReader::vectorValue<2>(root.raw("window"), "window");
+    require(scene.window->y > scene.window->x, "window", "needs lo < hi (a window of zero width maps nothing)");
+  }
+  scene.mode = static_cast<BlendMode>(
+      root.choice("mode", {"composite", "mip", "minip", "average", "additive", "isosurface"}, 0));
+  scene.iso = root.number("iso", scene.iso);
+  require(scene.iso >= 0.0 && scene.iso <= 1.0, "iso", "must be a windowed value in [0, 1]");
+  scene.step = root.number("step", scene.step);
+  require(scene.step > 0.0, "step", "must be > 0 voxels");
+  require(scene.step <= 1e6, "step", "must be at most 1e6 voxels");
+  scene.interpolation = static_cast<Interpolation>(root.choice("interpolation", {"nearest", "trilinear"}, 1));
+  scene.jitter = root.boolean("jitter", scene.jitter);
+  const int seed = root.integer("jitter_seed", 0);
+  require(seed >= 0, "jitter_seed", "must be >= 0");
+  scene.jitterSeed = uint32_t(seed);
+  if (root.has("early_termination")) {
+    const json& et = root.raw("early_termination");
+    if (et.is_boolean()) {
+      scene.earlyTermination = et.get<bool>() ? std::optional<double>(0.99) : std::nullopt;
+    } else {
+      scene.earlyTermination = ObjectReader::numberValue(et, "early_termination");
+      require(*scene.earlyTermination > 0.0 && *scene.earlyTermination <= 1.0, "early_termination",
+              "threshold must be in (0, 1], or false");
+    }
+  }
+  if (root.has("transfer_function")) {
+    scene.transferFunction = parseTransferFunction(ObjectReader(root.raw("transfer_function"), "transfer_function"));
+  }
+  if (root.has("camera")) {
+    ObjectReader camera(root.raw("camera"), "camera");
+    scene.camera.projection = static_cast<Projection>(camera.choice("projection", {"perspective", "orthographic"}, 0));
+    if (camera.has("eye")) scene.camera.eye = camera.vector<3>("eye", {});
+    if (camera.has("target")) scene.camera.target = camera.vector<3>("target", {});
+    scene.camera.up = camera.vector<3>("up", scene.camera.up);
+    require(glm::length(scene.camera.up) > 0.0, "camera.up", "must not be zero");
+    scene.camera.fovDeg = camera.number("fov_deg", scene.camera.fovDeg);
+    require(scene.camera.fovDeg > 0.0 && scene.camera.fovDeg < 180.0, "camera.fov_deg", "must be in (0, 180)");
+    if (camera.has("ortho_height")) {
+      scene.camera.orthoHeight = camera.requireNumber("ortho_height");
+      require(*scene.camera.orthoHeight > 0.0, "camera.ortho_height", "must be > 0");
+    }
+    camera.finish();
+  }
+  if (root.has("light")) {
+    ObjectReader light(root.raw("light"), "light");
+    scene.light.headlight = light.choice("type", {"headlight", "directional"}, 0) == 0;
+    scene.light.direction = light.vector<3>("direction", scene.light.direction);
+    require(glm::length(scene.light.direction) > 0.0, "light.direction", "must not be zero");
+    scene.light.direction = glm::normalize(scene.light.direction);
+    light.finish();
+  }
+  if (root.has("shading")) {
+    const json& shading = root.raw("shading");
+    if (shading.is_boolean()) {
+      scene.shading.enabled = shading.get<bool>();
+    } else if (!shading.is_null()) {
+      ObjectReader reader(shading, "shading");
+      scene.shading.enabled = reader.boolean("enabled", true);
+      scene.shading.ka = reader.number("ka", scene.shading.ka);
+      scene.shading.kd = reader.number("kd", scene.shading.kd);
+      scene.shading.ks = reader.number("ks", scene.shading.ks);
+      scene.shading.shininess = reader.number("shininess", scene.shading.shininess);
+      for (const char* key : {"ka", "kd", "ks"}) {
+        const double v = key[1] == 'a' ? scene.shading.ka : key[1] == 'd' ? scene.shading.kd : scene.shading.ks;
+        require(v >= 0.0, std::string("shading.") + key, "must be >= 0");
+      }
+      require(scene.shading.shininess > 0.0, "shading.shininess", "must be > 0");
+      reader.finish();
+    }
+  }
+  if (root.has("image")) {
+    ObjectReader image(root.raw("image"), "image");
+    scene.image.width = image.integer("width", scene.image.width);
+    scene.image.height = image.integer("height", scene.image.height);
+    require(scene.image.width >= 1 && scene.image.width <= 16384, "image.width", "must be in [1, 16384]");
+    require(scene.image.height >= 1 && scene.image.height <= 16384, "image.height", "must be in [1, 16384]");
+    scene.image.background = image.vector<4>("background", scene.image.background);
+    for (int i = 0; i < 4; ++i) {
+      require(scene.image.background[i] >= 0.0 && scene.image.background[i] <= 1.0, "image.background",
+              "components must be in [0, 1]");
+    }
+    image.finish();
+  }
+  scene.classification = static_cast<Classification>(root.choice("classification", {"post", "pre"}, 0));
+  scene.gradient = static_cast<GradientMethod>(root.choice("gradient", {"stored", "on_the_fly"}, 0));
+  scene.gradientOpacity = root.number("gradient_opacity", 0.0);
+  require(scene.gradientOpacity >= 0.0, "gradient_opacity", "must be >= 0 (0 turns it off)");
+  scene.brickSize = root.integer("brick_size", scene.brickSize);
+  require(scene.brickSize >= 8 && scene.brickSize <= 256 && (scene.brickSize & (scene.brickSize - 1)) == 0,
+          "brick_size", "must be a power of two in [8, 256]");
+  scene.emptySpaceSkipping = root.boolean("empty_space_skipping", scene.emptySpaceSkipping);
+  if (root.has("tile")) {
+    const glm::dvec2 tile = ObjectReader::vectorValue<2>(root.raw("tile"), "tile");
+    require(tile.x >= 1 && tile.y >= 1 && tile.x * tile.y <= 1024 && tile == glm::floor(tile), "tile",
+            "must be two integers >= 1 with a product of at most 1024");
+    scene.tile = glm::ivec2(tile);
+  }
+  scene.lutSize = root.integer("lut_size", scene.lutSize);
+  require(scene.lutSize >= 2 && scene.lutSize <= 16384, "lut_size", "must be in [2, 16384]");
+  root.finish();
+  return scene;
+}
+
+std::string blendModeName(BlendMode mode) {
+  static const char* names[] = {"composite", "mip", "minip", "average", "additive", "isosurface"};
+  return names[static_cast<int>(mode)];
+}
+
+nlohmann::json sceneToJson(const Scene& scene) {
+  auto vec = [](auto v) {
+    json array = json::array();
+    for (int i = 0; i < v.length(); ++i) array.push_back(v[i]);
+    return array;
+  };
+  json volume;
+  if (scene.volume.isGenerated()) {
+    volume = {{"generate", scene.volume.generator}, {"size", vec(scene.volume.dims)}, {"value", scene.volume.value}};
+  } else {
+    volume = {{"file", scene.volume.file.string()}, {"dims", vec(scene.volume.dims)}};
+  }
+  volume["type"] = std::string(voxelTypeName(scene.volume.type));
+  volume["spacing"] = vec(scene.volume.spacing);
+  volume["origin"] = vec(scene.volume.origin);
+  json points = json::array();
+  for (const auto& p : scene.transferFunction.points()) points.push_back({p.value, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
+  json out = {
+      {"volume", volume},
+      {"mode", blendModeName(scene.mode)},
+      {"iso", scene.iso},
+      {"step", scene.step},
+      {"interpolation", scene.interpolation == Interpolation::kNearest ? "nearest" : "trilinear"},
+      {"jitter", scene.jitter},
+      {"jitter_seed", scene.jitterSeed},
+      {"early_termination", scene.earlyTermination ? json(*scene.earlyTermination) : json(false)},
+      {"transfer_function", {{"points", points}}},
+      {"light", {{"type", scene.light.headlight ? "headlight" : "directional"}, {"direction", vec(scene.light.direction)}}},
+      {"shading", scene.shading.enabled ? json{{"ka", scene.shading.ka}, {"kd", scene.shading.kd}, {"ks", scene.shading.ks},
+                                                {"shininess", scene.shading.shininess}}
+                                        : json(false)},
+      {"image", {{"width", scene.image.width}, {"height", scene.image.height}, {"background", vec(scene.image.background)}}},
+      {"classification", scene.classification == Classification::kPost ? "post" : "pre"},
+      {"gradient", scene.gradient == GradientMethod::kStored ? "stored" : "on_the_fly"},
+      {"gradient_opacity", scene.gradientOpacity},
+      {"brick_size", scene.brickSize},
+      {"empty_space_skipping", scene.emptySpaceSkipping},
+      {"tile", vec(scene.tile)},
+      {"lut_size", scene.lutSize},
+  };
+  if (scene.window) out["window"] = vec(*scene.window);
+  json camera = {{"projection", scene.camera.projection == Projection::kPerspective ? "perspective" : "orthographic"},
+                 {"up", vec(scene.camera.up)},
+                 {"fov_deg", scene.camera.fovDeg}};
+  if (scene.camera.eye) camera["eye"] = vec(*scene.camera.eye);
+  if (scene.camera.target) camera["target"] = vec(*scene.camera.target);
+  if (scene.camera.orthoHeight) camera["ortho_height"] = *scene.camera.orthoHeight;
+  out["camera"] = camera;
+  return out;
+}
+
+}  // namespace voltra

@@ -1,0 +1,27 @@
+// The scene file: JSON in, validated Scene out. Strict: an unknown key or a value of the
+// wrong type is an error naming its path ("camera.eye: expected 3 numbers"). Relative
+// volume paths resolve against the scene file's folder.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "scene/scene.hpp"
+
+namespace voltra {
+
+nlohmann::json loadSceneDocument(const std::filesystem::path& file);
+// The built-in demo: a generated volume, no dataset needed.
+nlohmann::json demoSceneDocument();
+
+// "camera.eye=[1,2,3]", "mode=mip": the value is JSON when it parses as JSON, else a string.
+void applyOverride(nlohmann::json& document, const std::string& assignment);
+
+Scene parseScene(const nlohmann::json& document, const std::filesystem::path& baseDirectory);
+
+// The settings actually used (after defaults), for reports.
+nlohmann::json sceneToJson(const Scene& scene);
+
+}  // namespace voltra

@@ -1,0 +1,94 @@
+// Bricking: the volume is cut into bricks of brickSize^3 voxels; each brick is stored in
+// an atlas slot of (brickSize + 2 apron)^3 texels, the apron copied from the neighbours
+// (clamped at the volume border), so filtering inside a slot matches filtering the whole
+// volume. Value ranges are kept per cell (a cube of cellSize voxels inside a brick) for
+// empty-space skipping. This file knows no Vulkan: it describes layouts and fills bytes.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "volume/transfer_function.hpp"
+#include "volume/volume.hpp"
+
+namespace voltra {
+
+struct BrickLayout {
+  glm::ivec3 volumeDims{0};
+  int brickSize = 32;
+  int apron = 1;
+  glm::ivec3 grid{0};  // bricks per axis
+
+  int slotSize() const { return brickSize + 2 * apron; }
+  std::size_t brickCount() const { return std::size_t(grid.x) * grid.y * grid.z; }
+  std::size_t brickIndex(glm::ivec3 b) const { return std::size_t(b.x) + std::size_t(grid.x) * (std::size_t(b.y) + std::size_t(grid.y) * b.z); }
+  glm::ivec3 brickCoord(std::size_t index) const {
+    return {int(index % grid.x), int((index / grid.x) % grid.y), int(index / (std::size_t(grid.x) * grid.y))};
+  }
+};
+
+// brickSize in [4, 256], apron in [1, 2] (2 for on-the-fly gradients).
+BrickLayout makeBrickLayout(glm::ivec3 volumeDims, int brickSize, int apron);
+
+// Min and max storage value (see Volume::storageValue) over every voxel that a trilinear
+// sample inside each cell reads: the cell and one voxel around it.
+struct CellRanges {
+  int cellSize = 8;
+  glm::ivec3 grid{0};
+  std::vector<float> min;
+  std::vector<float> max;
+  std::size_t cellIndex(glm::ivec3 c) const { return std::size_t(c.x) + std::size_t(grid.x) * (std::size_t(c.y) + std::size_t(grid.y) * c.z); }
+};
+
+CellRanges computeCellRanges(const Volume& volume, int cellSize);
+
+// How bricks are arranged in the atlas image: slots in a 3D grid, filled x first.
+struct AtlasLayout {
+  glm::ivec3 slots{1};
+  int slotSize = 34;
+  std::size_t capacity() const { return std::size_t(slots.x) * slots.y * slots.z; }
+  glm::ivec3 extent() const { return slots * slotSize; }
+  glm::ivec3 slotCoord(std::size_t slot) const {
+    return {int(slot % slots.x), int((slot / slots.x) % slots.y), int(slot / (std::size_t(slots.x) * slots.y))};
+  }
+};
+
+// The smallest near-cubic arrangement of `slotCount` slots with no side above maxDimension.
+AtlasLayout makeAtlasLayout(std::size_t slotCount, int slotSize, int maxDimension);
+
+// What an atlas texel holds.
+enum class AtlasEncoding {
+  kValue16,            // R16 unorm: storage value
+  kValueFloat,         // R32 float: storage value
+  kValueGradient16,    // RGBA16 unorm: value and central differences, 0 at 32767
+  kValueGradientFloat, // RGBA32 float: value and central differences
+  kClassified16,       // RGBA16 unorm: premultiplied colour and step opacity (pre-classification)
+};
+std::size_t texelBytes(AtlasEncoding encoding);
+AtlasEncoding valueEncoding(VoxelType type, bool withGradient);
+
+// Gradient decoding for the shader: g = encoded * scale + bias.
+glm::dvec2 gradientDecode(AtlasEncoding encoding);
+
+// Storage value -> windowed value clamp(s * scale + bias, 0, 1).
+struct WindowMap {
+  double scale = 1.0;
+  double bias = 0.0;
+  double apply(double s) const { return s * scale + bias < 0.0 ? 0.0 : (s * scale + bias > 1.0 ? 1.0 : s * scale + bias); }
+};
+WindowMap makeWindowMap(const Volume& volume, double lo, double hi);
+
+struct Preclassification {
+  const TransferLut* lut = nullptr;
+  WindowMap window;
+};
+
+// Writes the slot of `brick` (slotSize^3 texels, x fastest) into `out`.
+void fillSlot(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick, AtlasEncoding encoding,
+              std::span<std::byte> out, const Preclassification& classification = {});
+
+}  // namespace voltra

@@ -1,0 +1,44 @@
+// Empty-space skipping decisions, made on the CPU whenever the transfer function,
+// window, mode or iso value changes (never per frame): which bricks a ray may skip (and
+// so need not be on the device at all), and, inside the others, the box of cells where
+// samples can contribute. Each blend mode has its own notion of "contributes nothing".
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "volume/bricking.hpp"
+#include "volume/transfer_function.hpp"
+
+namespace voltra {
+
+enum class SkipRule {
+  kNever,               // average: every sample counts
+  kTransparent,         // composite: step opacity is zero over the cell's value range
+  kTransparentBelowMax, // MIP: the opacity is zero from 0 up to the cell's max
+  kTransparentAboveMin, // MinIP: the opacity is zero from the cell's min up to 1
+  kZero,                // additive: the windowed values are all 0
+  kIsoRange,            // isosurface: the iso value is outside the cell's range
+};
+
+struct SkipCriteria {
+  SkipRule rule = SkipRule::kTransparent;
+  const TransferLut* lut = nullptr;
+  WindowMap window;
+  double iso = 0.5;
+};
+
+struct BrickPlan {
+  std::vector<uint8_t> resident;       // per brick: must be in the atlas
+  std::vector<uint32_t> occupancyLo;   // per brick: box in half voxels from the brick origin,
+  std::vector<uint32_t> occupancyHi;   //   10 bits per axis (x low)
+  std::vector<uint8_t> aboveIso;       // per skipped brick (isosurface): values above iso
+  std::size_t residentCount = 0;
+};
+
+uint32_t packHalfVoxels(glm::ivec3 halfVoxels);
+
+// With `skipping` off every brick is resident and its box is the whole brick.
+BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const SkipCriteria& criteria, bool skipping);
+
+}  // namespace voltra

@@ -1,0 +1,37 @@
+// Front-to-back compositing (seed 004, eq. 4.9) with premultiplied colour, and the
+// opacity correction for a step of another length. C++ twin: engine/reference/compositing.hpp.
+#ifndef VOLTRA_LIB_COMPOSITING_GLSL
+#define VOLTRA_LIB_COMPOSITING_GLSL
+
+// C_out = C_in + (1 - A_in) alpha c ;  A_out = A_in + (1 - A_in) alpha
+void compositeOver(inout vec4 accumulated, vec3 color, float alpha) {
+  float weight = (1.0 - accumulated.a) * alpha;
+  accumulated.rgb += weight * color;
+  accumulated.a += weight;
+}
+
+// log(1 + x) for x in (-1, 0], accurate for tiny |x| (Goldberg's trick: the rounding
+// error of u = 1 + x cancels in log(u) * x / (u - 1)). `precise` keeps the compiler
+// from folding (1 + x) - 1 into x.
+float log1pAccurate(float x) {
+  precise float u = 1.0 + x;
+  precise float uMinusOne = u - 1.0;
+  return uMinusOne == 0.0 ? x : log(u) * (x / uMinusOne);
+}
+
+// exp(y) - 1 for y <= 0, accurate for tiny |y| (Kahan's trick, same idea).
+float expm1Accurate(float y) {
+  if (y < -88.0) return -1.0;  // exp underflows; avoids log(0)
+  precise float u = exp(y);
+  precise float uMinusOne = u - 1.0;
+  return uMinusOne == 0.0 ? y : uMinusOne * (y / log(u));
+}
+
+// 1 - (1 - alpha)^ratio: the opacity of a segment `ratio` times as long as the one
+// `alpha` belongs to, without cancellation for tiny alpha or ratio.
+float opacityForLength(float alpha, float ratio) {
+  if (alpha >= 1.0) return ratio > 0.0 ? 1.0 : 0.0;
+  return -expm1Accurate(ratio * log1pAccurate(-max(alpha, 0.0)));
+}
+
+#endif

@@ -1,0 +1,319 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Direct volume raycaster: one invocation per pixel, front to back through the bricked
+// volume. Samples sit at t_k = (k + xi) * step from the box entry (xi = 0.5, or a
+// per-pixel jitter); the last segment of a ray is shorter and its opacity corrected.
+// Rays walk brick by brick: the page table is read once per brick, and the samples
+// inside a brick are plain atlas fetches. Everything a scene does not use is removed by
+// specialization constants before the driver compiles (see engine/render/raycast_pass.cpp).
+
+#include "shared/raycast_params.h"
+#include "lib/hash.glsl"
+#include "lib/ray.glsl"
+#include "lib/brick_sampling.glsl"
+#include "lib/classification.glsl"
+#include "lib/gradient.glsl"
+#include "lib/shading.glsl"
+#include "lib/compositing.glsl"
+
+layout(local_size_x_id = 0, local_size_y_id = 1, local_size_z_id = 2) in;
+
+layout(constant_id = kSpecMode) const int kMode = kModeComposite;
+layout(constant_id = kSpecShading) const bool kShading = false;
+layout(constant_id = kSpecGradientSource) const int kGradientSource = kGradientNone;
+layout(constant_id = kSpecJitter) const bool kJitter = false;
+layout(constant_id = kSpecSkipping) const bool kSkipping = true;
+layout(constant_id = kSpecPreclassified) const bool kPreclassified = false;
+layout(constant_id = kSpecGradientOpacity) const bool kGradientOpacity = false;
+layout(constant_id = kSpecPerspective) const bool kPerspective = false;
+layout(constant_id = kSpecHeadlight) const bool kHeadlight = true;
+layout(constant_id = kSpecEarlyTermination) const bool kEarlyTermination = true;
+
+layout(binding = kBindingParams, std140) uniform Params { RaycastParams params; };
+layout(binding = kBindingAtlas) uniform sampler3D atlas;
+layout(binding = kBindingPageTable) uniform usampler3D pageTable;
+layout(binding = kBindingTransferLut) uniform sampler1D transferLut;
+layout(binding = kBindingColor, rgba32f) uniform writeonly image2D colorImage;
+layout(binding = kBindingRayInfo, rg32f) uniform writeonly image2D rayInfoImage;
+layout(binding = kBindingGradientAtlas) uniform sampler3D gradientAtlas;
+
+const int kBisectionSteps = 12;
+const bool kNeedsGradient = kShading || kGradientOpacity;
+
+struct RayState {
+  vec4 color;       // premultiplied, composite and isosurface
+  float value;      // MIP/MinIP extreme, average/additive sum (in steps)
+  float depth;      // termination distance from the ray origin (world units)
+  float samples;
+  bool done;
+  // isosurface: side of the last sample and where it was
+  bool above;
+  bool haveSide;
+  float tSide;
+  float tHit;
+};
+
+// Lanes of a subgroup of 8 take 2x4 pixel blocks: rays that close together cross brick
+// faces at nearly the same sample, which keeps the per-brick loops of a subgroup aligned
+// (measured: +24% instead of +44% over an unbricked loop on lavapipe, 32^3 bricks).
+ivec2 pixelOfInvocation() {
+  uvec2 tile = gl_WorkGroupSize.xy;
+  if (tile.x % 2u != 0u || tile.y % 4u != 0u) return ivec2(gl_GlobalInvocationID.xy);
+  uint index = gl_LocalInvocationIndex;
+  uint block = index / 8u;
+  uint lane = index % 8u;
+  uint blocksPerRow = tile.x / 2u;
+  uvec2 local = uvec2((block % blocksPerRow) * 2u + lane % 2u, (block / blocksPerRow) * 4u + lane / 2u);
+  return ivec2(gl_WorkGroupID.xy * tile + local);
+}
+
+vec3 inverseAtlasSize() { return params.atlasInvSize.xyz; }
+
+// Gradient (stored units per voxel) at a normalized atlas coordinate.
+vec3 sampleGradient(vec4 atlasSample, vec3 coord) {
+  if (kGradientSource == kGradientStored) {
+    vec4 source = kPreclassified ? textureLod(gradientAtlas, coord, 0.0) : atlasSample;
+    return decodeStoredGradient(params, source.gba);
+  }
+  if (kGradientSource == kGradientOnTheFly) {
+    return kPreclassified ? gradientOnTheFly(gradientAtlas, coord, inverseAtlasSize())
+                          : gradientOnTheFly(atlas, coord, inverseAtlasSize());
+  }
+  return vec3(0.0);
+}
+
+vec3 lightDirection(vec3 view) { return kHeadlight ? view : params.lightWorld.xyz; }
+
+// Classified, shaded sample for compositing: premultiplied colour and opacity of a
+// segment `lengthRatio` steps long.
+vec4 classifiedSample(vec4 atlasSample, vec3 coord, vec3 view, float lengthRatio, bool fullStep) {
+  vec3 g = kNeedsGradient ? sampleGradient(atlasSample, coord) : vec3(0.0);
+  vec3 gWorld = kNeedsGradient ? gradientToWorld(params, g) : vec3(0.0);
+  vec2 terms = vec2(1.0, 0.0);
+  if (kShading) {
+    terms = blinnPhongTerms(gWorld, length(g) > kZeroGradient, view, lightDirection(view), params.shading);
+  }
+  vec4 premultiplied;
+  if (kPreclassified) {
+    premultiplied = atlasSample;  // (c alpha_step, alpha_step) interpolated
+    if (kShading) premultiplied.rgb = shadePremultiplied(premultiplied.rgb, premultiplied.a, terms);
+  } else {
+    vec4 c = lookupTransfer(params, transferLut, windowValue(params, atlasSample.r));
+    vec3 color = kShading ? shadeColor(c.rgb, terms) : c.rgb;
+    premultiplied = vec4(color * c.a, c.a);
+  }
+  if (kGradientOpacity || !fullStep) {
+    // Both rescale the extinction of the step: alpha' = 1 - (1 - alpha)^ratio, where
+    // gradient-magnitude modulation contributes ratio m = clamp(|grad| scale, 0, 1).
+    float ratio = fullStep ? 1.0 : lengthRatio;
+    if (kGradientOpacity) ratio *= clamp(length(gWorld) * params.window.x * params.lut.z, 0.0, 1.0);
+    float alpha = opacityForLength(premultiplied.a, ratio);
+    float scale = premultiplied.a > 0.0 ? alpha / premultiplied.a : 0.0;
+    premultiplied = vec4(premultiplied.rgb * scale, alpha);
+  }
+  return premultiplied;
+}
+
+// The sample at ray distance t (relative to the entry) folds into the ray state.
+// `fullStep` is a compile-time true for the regular samples.
+void accumulate(inout RayState state, vec4 atlasSample, vec3 coord, float t, vec3 view, float lengthRatio,
+                bool fullStep) {
+  state.samples += 1.0;
+  if (kMode == kModeComposite) {
+    vec4 c = classifiedSample(atlasSample, coord, view, lengthRatio, fullStep);
+    state.color.rgb += (1.0 - state.color.a) * c.rgb;
+    state.color.a += (1.0 - state.color.a) * c.a;
+    if (kEarlyTermination && state.color.a >= params.sampling.z) {
+      state.done = true;
+      state.depth = t;
+    }
+  } else if (kMode == kModeMip || kMode == kModeMinip) {
+    float w = windowValue(params, atlasSample.r);
+    bool better = kMode == kModeMip ? w > state.value : w < state.value;
+    state.depth = better ? t : state.depth;
+    state.value = better ? w : state.value;
+  } else if (kMode == kModeAverage || kMode == kModeAdditive) {
+    state.value += windowValue(params, atlasSample.r) * (fullStep ? 1.0 : lengthRatio);
+  } else if (kMode == kModeIsosurface) {
+    bool above = windowValue(params, atlasSample.r) >= params.sampling.w;
+    if (state.haveSide && above != state.above) {
+      state.done = true;
+      state.tHit = t;
+    } else {
+      state.above = above;
+      state.haveSide = true;
+      state.tSide = t;
+    }
+  }
+}
+
+// One point anywhere in the volume: page table, then atlas. False for a skipped brick.
+bool fetchAt(vec3 p, out vec4 atlasSample, out vec3 coord, out uvec4 entry) {
+  ivec3 brick = brickOfPoint(params, p);
+  entry = texelFetch(pageTable, brick, 0);
+  coord = (p + atlasOffset(params, entry, brick)) * inverseAtlasSize();
+  atlasSample = textureLod(atlas, coord, 0.0);
+  return entry.x != kPageNotResident;
+}
+
+// Isosurface: is the windowed value at p at or above the iso value? Skipped bricks lie
+// entirely on one side, recorded in their page entry.
+bool aboveIso(vec3 p) {
+  vec4 s;
+  vec3 coord;
+  uvec4 entry;
+  if (!fetchAt(p, s, coord, entry)) return (entry.w & kPageAboveIso) != 0u;
+  return windowValue(params, s.r) >= params.sampling.w;
+}
+
+// A skipped brick in isosurface mode is a run of samples all on one side.
+void crossSkippedBrick(inout RayState state, uvec4 entry, float tEnterBrick, float tExitBrick) {
+  bool above = (entry.w & kPageAboveIso) != 0u;
+  if (state.haveSide && above != state.above) {
+    state.done = true;
+    state.tHit = tEnterBrick;
+  } else {
+    state.above = above;
+    state.haveSide = true;
+    state.tSide = tExitBrick;
+  }
+}
+
+// Index of the first sample at or after ray distance t, clamped to [0, count] before the
+// float becomes an int (t may be +-1e30 for rays parallel to a face).
+int firstSampleAtOrAfter(float t, float step, float xi, int count) {
+  return int(clamp(ceil(t / step - xi), 0.0, float(count)));
+}
+
+void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inverseDirection, float step,
+                         float xi, int regularCount, vec3 view) {
+  vec3 atlasStep = direction * step * inverseAtlasSize();
+  int k = 0;
+  while (k < regularCount && !state.done) {
+    vec3 p = p0 + ((float(k) + xi) * step) * direction;
+    ivec3 brick = brickOfPoint(params, p);
+    float tBrickExit = brickExit(params, p0, inverseDirection, brick);
+    // First sample at or past the exit; at least one step of progress even when rounding
+    // puts sample k on the face itself (it is then read from this brick's apron).
+    int kExit = max(firstSampleAtOrAfter(tBrickExit, step, xi, regularCount), k + 1);
+    uvec4 entry = texelFetch(pageTable, brick, 0);
+    int kBegin = k;
+    int kEnd = kExit;
+    if (kSkipping) {
+      if (entry.x == kPageNotResident) {
+        if (kMode == kModeIsosurface) crossSkippedBrick(state, entry, (float(k) + xi) * step, tBrickExit);
+        kEnd = kBegin;
+      } else if (kMode == kModeComposite) {
+        vec3 lo, hi;
+        occupancyBox(params, entry, brick, lo, hi);
+        vec2 span = intersectBox(p0 - lo, inverseDirection, hi - lo);
+        kBegin = max(kBegin, firstSampleAtOrAfter(span.x, step, xi, regularCount));
+        kEnd = min(kEnd, firstSampleAtOrAfter(span.y, step, xi, regularCount));
+      }
+    }
+    vec3 base = (p0 + atlasOffset(params, entry, brick)) * inverseAtlasSize();
+    for (int j = kBegin; j < kEnd; ++j) {
+      vec3 coord = base + (float(j) + xi) * atlasStep;
+      accumulate(state, textureLod(atlas, coord, 0.0), coord, (float(j) + xi) * step, view, 1.0, true);
+      if (state.done) break;
+    }
+    k = kExit;
+  }
+}
+
+// Bisection between the last sample on one side and the first on the other.
+float refineIsoHit(vec3 p0, vec3 direction, float tLow, float tHigh, bool aboveAtLow) {
+  for (int i = 0; i < kBisectionSteps; ++i) {
+    float tMid = 0.5 * (tLow + tHigh);
+    bool above = aboveIso(p0 + tMid * direction);
+    tLow = above == aboveAtLow ? tMid : tLow;
+    tHigh = above == aboveAtLow ? tHigh : tMid;
+  }
+  return 0.5 * (tLow + tHigh);
+}
+
+vec4 shadeIsoHit(vec3 p, vec3 view) {
+  vec4 c = lookupTransfer(params, transferLut, params.sampling.w);
+  if (!kShading) return vec4(c.rgb, 1.0);
+  vec4 s;
+  vec3 coord;
+  uvec4 entry;
+  fetchAt(p, s, coord, entry);
+  vec3 g = sampleGradient(s, coord);
+  vec2 terms = blinnPhongTerms(gradientToWorld(params, g), length(g) > kZeroGradient, view, lightDirection(view),
+                               params.shading);
+  return vec4(shadeColor(c.rgb, terms), 1.0);
+}
+
+vec4 overBackground(vec4 premultiplied) {
+  vec4 background = vec4(params.background.rgb * params.background.a, params.background.a);
+  return premultiplied + (1.0 - premultiplied.a) * background;
+}
+
+void main() {
+  ivec2 pixel = pixelOfInvocation();
+  if (any(greaterThanEqual(pixel, params.imageSize.xy))) return;
+
+  CameraRay ray = cameraRay(params, pixel, kPerspective);
+  vec3 inverseDirection = safeInverse(ray.direction);
+  vec2 span = intersectBox(ray.origin, inverseDirection, vec3(params.volumeDims.xyz));
+  float tEnter = max(span.x, 0.0);
+  float rayLength = span.y - tEnter;
+  float step = params.sampling.x;
+
+  RayState state;
+  state.color = vec4(0.0);
+  // Below any windowed value for MIP, above for MinIP, an empty sum otherwise.
+  state.value = kMode == kModeMip ? -1.0 : (kMode == kModeMinip ? 2.0 : 0.0);
+  state.depth = uintBitsToFloat(0x7f800000u);  // +inf: the ray left or missed the volume
+  state.samples = 0.0;
+  state.done = false;
+  state.above = false;
+  state.haveSide = false;
+  state.tSide = 0.0;
+  state.tHit = 0.0;
+
+  if (rayLength > 0.0) {
+    vec3 p0 = ray.origin + tEnter * ray.direction;
+    float xi = kJitter ? jitterOffset(uvec2(pixel), params.seed.x) : 0.5;
+    int segmentCount = max(int(ceil(rayLength / step)), 1);
+    marchRegularSamples(state, p0, ray.direction, inverseDirection, step, xi, segmentCount - 1, ray.viewWorld);
+
+    if (!state.done) {
+      // The last segment, shorter than a step: its own length ratio.
+      float lastLength = clamp(rayLength - float(segmentCount - 1) * step, 0.0, step);
+      float tLast = float(segmentCount - 1) * step + xi * lastLength;
+      vec4 s;
+      vec3 coord;
+      uvec4 entry;
+      bool resident = fetchAt(p0 + tLast * ray.direction, s, coord, entry);
+      if (resident || !kSkipping) {
+        accumulate(state, s, coord, tLast, ray.viewWorld, lastLength / step, false);
+      } else if (kMode == kModeIsosurface) {
+        crossSkippedBrick(state, entry, tLast, tLast);
+      }
+    }
+
+    if (kMode == kModeComposite) {
+      if (!kEarlyTermination || !state.done) state.depth = uintBitsToFloat(0x7f800000u);
+    } else if (kMode == kModeMip || kMode == kModeMinip) {
+      bool sampled = kMode == kModeMip ? state.value >= 0.0 : state.value <= 1.0;
+      vec4 c = lookupTransfer(params, transferLut, clamp(state.value, 0.0, 1.0));
+      state.color = sampled ? vec4(c.rgb * c.a, c.a) : vec4(0.0);
+    } else if (kMode == kModeAverage || kMode == kModeAdditive) {
+      // average: mean windowed value over the ray; additive: integral per voxel length.
+      float integral = kMode == kModeAverage ? state.value * step / rayLength : state.value * step / params.sampling.y;
+      vec4 c = lookupTransfer(params, transferLut, clamp(integral, 0.0, 1.0));
+      state.color = vec4(c.rgb * c.a, c.a);
+      state.depth = span.y;
+    } else if (kMode == kModeIsosurface && state.done) {
+      float tHit = refineIsoHit(p0, ray.direction, state.tSide, state.tHit, state.above);
+      state.color = shadeIsoHit(p0 + tHit * ray.direction, ray.viewWorld);
+      state.depth = tHit;
+    }
+    if (kMode != kModeAverage && kMode != kModeAdditive && !isinf(state.depth)) state.depth += tEnter;
+  }
+
+  imageStore(colorImage, pixel, overBackground(state.color));
+  imageStore(rayInfoImage, pixel, vec4(state.depth, state.samples, 0.0, 0.0));
+}

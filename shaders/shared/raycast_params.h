@@ -1,0 +1,81 @@
+// Everything the raycaster reads per frame, written once per frame by the renderer
+// (engine/render/raycast_pass.cpp) and read by shaders/raycast.comp. std140 layout:
+// only vec4-sized members, so C++ and GLSL agree without padding rules.
+#ifndef VOLTRA_SHARED_RAYCAST_PARAMS_H
+#define VOLTRA_SHARED_RAYCAST_PARAMS_H
+
+#include "shared/bridge.h"
+
+VOLTRA_SHARED_BEGIN
+
+// Blend modes (specialization constant kMode).
+VOLTRA_CONST(int, kModeComposite, 0)
+VOLTRA_CONST(int, kModeMip, 1)
+VOLTRA_CONST(int, kModeMinip, 2)
+VOLTRA_CONST(int, kModeAverage, 3)
+VOLTRA_CONST(int, kModeAdditive, 4)
+VOLTRA_CONST(int, kModeIsosurface, 5)
+
+// Where the shading gradient comes from (kGradientSource).
+VOLTRA_CONST(int, kGradientNone, 0)
+VOLTRA_CONST(int, kGradientStored, 1)     // value atlas is RGBA: value + central differences
+VOLTRA_CONST(int, kGradientOnTheFly, 2)   // six extra fetches per sample, apron of 2
+
+// Descriptor bindings of raycast.comp (set 0).
+VOLTRA_CONST(uint, kBindingParams, 0)
+VOLTRA_CONST(uint, kBindingAtlas, 1)        // value, value+gradient, or pre-classified RGBA
+VOLTRA_CONST(uint, kBindingPageTable, 2)
+VOLTRA_CONST(uint, kBindingTransferLut, 3)
+VOLTRA_CONST(uint, kBindingColor, 4)
+VOLTRA_CONST(uint, kBindingRayInfo, 5)      // per pixel: termination depth, samples taken
+VOLTRA_CONST(uint, kBindingGradientAtlas, 6)  // value+gradient when the atlas is pre-classified
+
+// Specialization constant ids (0..2 are the local size).
+VOLTRA_CONST(uint, kSpecMode, 10)
+VOLTRA_CONST(uint, kSpecShading, 11)
+VOLTRA_CONST(uint, kSpecGradientSource, 12)
+VOLTRA_CONST(uint, kSpecJitter, 13)
+VOLTRA_CONST(uint, kSpecSkipping, 14)
+VOLTRA_CONST(uint, kSpecPreclassified, 15)
+VOLTRA_CONST(uint, kSpecGradientOpacity, 16)
+VOLTRA_CONST(uint, kSpecPerspective, 17)
+VOLTRA_CONST(uint, kSpecHeadlight, 18)
+VOLTRA_CONST(uint, kSpecEarlyTermination, 19)
+
+// Page table entry (RGBA32UI texel per brick):
+//  x: atlas slot + 1, or 0 for a brick that is not resident (skipped);
+//  y, z: occupancy box (lo, hi) in voxels relative to the brick origin, 10 bits per axis;
+//  w: bit 0 set when a skipped brick lies above the iso value (isosurface mode).
+VOLTRA_CONST(uint, kPageNotResident, 0u)
+VOLTRA_CONST(uint, kPageAboveIso, 1u)
+
+struct RaycastParams {
+  vec4 origin;          // xyz: ray origin in index space (eye, or centre of the orthographic image plane)
+  vec4 forward;         // xyz: view direction, index units per world unit
+  vec4 right;           // xyz: image right, index units per world unit
+  vec4 up;              // xyz: image up, index units per world unit
+  vec4 forwardWorld;    // xyz: view direction in world space (unit)
+  vec4 rightWorld;      // xyz: unit
+  vec4 upWorld;         // xyz: unit
+  vec4 lightWorld;      // xyz: unit vector towards a directional light (unused for a headlight)
+  vec4 gradientToWorld[3];  // rows of A^-T: index-space gradient -> world-space gradient
+  vec4 projection;      // x, y: image half extent (tan of half fov for perspective, world units for
+                        // orthographic) along right and up; z, w: 1/width, 1/height
+  ivec4 imageSize;      // xy: pixels
+  ivec4 volumeDims;     // xyz: voxels
+  ivec4 brickGrid;      // xyz: bricks per axis; w: brick size in voxels
+  ivec4 atlasSlots;     // xyz: slots per atlas axis; w: slot size in voxels (brick + 2 aprons)
+  vec4 atlasInvSize;    // xyz: 1 / atlas extent in texels; w: apron in voxels
+  vec4 window;          // x, y: stored s -> windowed clamp(s*x + y); z: gradient decode scale, w: decode bias
+  vec4 sampling;        // x: step (world), y: voxel unit (world length of one voxel), z: early
+                        // termination threshold, w: iso value (windowed)
+  vec4 shading;         // ka, kd, ks, shininess
+  vec4 background;      // rgba, straight alpha
+  vec4 lut;             // x, y: windowed value -> LUT coordinate (scale, offset); z: gradient
+                        // opacity scale; w: 1 / step in voxel units
+  uvec4 seed;           // x: jitter seed
+};
+
+VOLTRA_SHARED_END
+
+#endif

@@ -1,0 +1,17 @@
+# Tests: unit tests per layer (no GPU) and GPU tests against the CPU reference, with
+# validation layers on. GPU tests skip, never fail, where no Vulkan device exists.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(voltra_test_support STATIC support/gpu_fixture.cpp support/image_compare.cpp support/scene_builder.cpp)
+target_include_directories(voltra_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(voltra_test_support PUBLIC voltra_render voltra_reference voltra_io GTest::gtest)
+target_compile_definitions(voltra_test_support PUBLIC
+  VOLTRA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  VOLTRA_BINARY="$<TARGET_FILE:voltra>")
+target_precompile_headers(voltra_test_support REUSE_FROM voltra_gpu)
+
+add_executable(voltra_gpu_tests gpu/raycaster_reference_test.cpp)
+target_link_libraries(voltra_gpu_tests PRIVATE voltra_test_support GTest::gtest_main)
+target_precompile_headers(voltra_gpu_tests REUSE_FROM voltra_gpu)
+gtest_discover_tests(voltra_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,105 @@
+// The GPU raycaster against the CPU double-precision reference on generated volumes and
+// a real dataset: every blend mode, both projections, shading, both gradient methods,
+// both classification orders, jitter, nearest and trilinear, skipping on and off, bricks
+// that do not divide the volume. Tolerances: max abs error 2/255 and RMSE 0.5/255 per
+// channel (float32 on the GPU against double on the CPU; the sampler's weights on
+// lavapipe are float).
+#include <gtest/gtest.h>
+
+#include "reference/reference_renderer.hpp"
+#include "render/renderer.hpp"
+#include "support/gpu_fixture.hpp"
+#include "support/image_compare.hpp"
+#include "support/scene_builder.hpp"
+
+namespace voltra::test {
+namespace {
+
+constexpr double kMaxAbs = 2.0 / 255.0;
+constexpr double kRmse = 0.5 / 255.0;
+
+const char* kWarmTransfer = R"({"points": [[0.0, 0.1, 0.2, 0.9, 0.0], [0.2, 0.1, 0.3, 1.0, 0.0], [0.45, 0.3, 0.8, 0.6, 0.08],
+                                            [0.7, 1.0, 0.6, 0.2, 0.3], [1.0, 1.0, 1.0, 0.9, 0.9]]})";
+
+struct Case {
+  std::string name;
+  std::string json;
+};
+
+class RaycasterReference : public GpuTest, public ::testing::WithParamInterface<Case> {};
+
+TEST_P(RaycasterReference, MatchesCpuReference) {
+  nlohmann::json document = nlohmann::json::parse(GetParam().json);
+  if (!document.contains("transfer_function")) document["transfer_function"] = nlohmann::json::parse(kWarmTransfer);
+  TestScene test = buildScene(document);
+  render::Renderer renderer(context(), test.scene, test.volume.volume);
+  const render::Frame frame = renderer.render();
+  const reference::ReferenceImage expected = reference::renderReference(test.scene, test.volume.volume);
+  const std::string failure = checkImages(GetParam().name, frame, expected, kMaxAbs, kRmse);
+  EXPECT_TRUE(failure.empty()) << failure;
+  // The scene must show something: an empty image would pass any tolerance.
+  double coverage = 0.0;
+  for (const auto& p : expected.rgba) coverage += p.r + p.g + p.b;
+  EXPECT_GT(coverage, 0.01 * expected.rgba.size()) << "test scene renders (nearly) black";
+}
+
+const std::vector<Case> kCases = {
+    {"sphere_ortho", R"({"camera": {"projection": "orthographic", "eye": [60, 40, 70], "target": [16, 16, 16]}})"},
+    {"sphere_perspective_shaded", R"({"camera": {"eye": [60, 40, 70], "target": [16, 16, 16], "fov_deg": 40},
+                                      "shading": {"ka": 0.2, "kd": 0.7, "ks": 0.5, "shininess": 16}})"},
+    {"marschner_lobb_shaded", R"({"volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
+                                  "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5], "fov_deg": 35},
+                                  "shading": {"ka": 0.3, "kd": 0.6, "ks": 0.4, "shininess": 20}})"},
+    {"ramp_composite", R"({"volume": {"generate": "ramp", "size": [24, 20, 28]},
+                           "camera": {"projection": "orthographic", "eye": [40, 30, 60], "target": [12, 10, 14]}})"},
+    {"mip", R"({"mode": "mip", "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
+    {"minip", R"({"mode": "minip", "volume": {"generate": "marschner-lobb", "size": [33, 33, 33]},
+                  "transfer_function": {"points": [[0, 1, 1, 1, 1], [1, 0.2, 0.1, 0.0, 0.5]]},
+                  "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
+    {"average", R"({"mode": "average", "camera": {"eye": [10, 70, 50], "target": [16, 16, 16]},
+                    "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.5, 1, 0.8, 0.5, 1]]}})"},
+    {"additive", R"({"mode": "additive", "camera": {"eye": [10, 70, 50], "target": [16, 16, 16]},
+                     "window": [0, 30], "transfer_function": {"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]}})"},
+    {"isosurface_shaded", R"({"mode": "isosurface", "iso": 0.45, "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
+                              "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5], "fov_deg": 35},
+                              "shading": {"ka": 0.2, "kd": 0.8, "ks": 0.3, "shininess": 12}})"},
+    {"preclassified_shaded", R"({"classification": "pre", "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]},
+                                 "shading": true})"},
+    {"jitter", R"({"jitter": true, "jitter_seed": 7, "step": 1.0, "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
+    {"nearest_shaded", R"({"interpolation": "nearest", "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]},
+                           "shading": true})"},
+    {"on_the_fly_gradient", R"({"gradient": "on_the_fly", "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
+                                "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}, "shading": true})"},
+    {"no_skipping", R"({"empty_space_skipping": false, "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
+    {"small_bricks_odd_dims", R"({"brick_size": 8, "volume": {"generate": "marschner-lobb", "size": [37, 29, 23]},
+                                  "camera": {"eye": [70, 50, 60], "target": [18.5, 14.5, 11.5]}, "shading": true})"},
+    {"anisotropic_spacing", R"({"volume": {"generate": "sphere", "size": [32, 32, 16], "spacing": [1, 1, 2.5]},
+                                "camera": {"eye": [60, 60, 80], "target": [16, 16, 20]}, "shading": true})"},
+    {"directional_light_gradient_opacity", R"({"light": {"type": "directional", "direction": [1, 1, 0.2]},
+                                              "gradient_opacity": 8.0, "shading": true,
+                                              "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
+                                              "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}})"},
+    {"camera_inside", R"({"camera": {"eye": [16, 16, 16], "target": [16, 16, 0], "fov_deg": 80}, "shading": true})"},
+    {"uint16_dataset_like", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint16"},
+                                "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}, "shading": true})"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Scenes, RaycasterReference, ::testing::ValuesIn(kCases),
+                         [](const auto& param) { return param.param.name; });
+
+TEST_F(GpuTest, NucleonDatasetMatchesReference) {
+  nlohmann::json document = {
+      {"volume", {{"file", sharedDataPath("nucleon/nucleon.raw")}, {"dims", {41, 41, 41}}, {"type", "uint8"}}},
+      {"window", {0, 255}},
+      {"transfer_function", nlohmann::json::parse(kWarmTransfer)},
+      {"camera", {{"eye", {90, 70, 100}}, {"target", {20.5, 20.5, 20.5}}}},
+      {"shading", true}};
+  TestScene test = buildScene(document);
+  render::Renderer renderer(context(), test.scene, test.volume.volume);
+  const std::string failure =
+      checkImages("nucleon", renderer.render(), reference::renderReference(test.scene, test.volume.volume), kMaxAbs, kRmse);
+  EXPECT_TRUE(failure.empty()) << failure;
+}
+
+}  // namespace
+}  // namespace voltra::test
