@@ -14,8 +14,8 @@ int main(int argc, char** argv) {
   CLI::App app{"voltra: volume rendering on Vulkan compute"};
   app.require_subcommand(1);
   app.fallthrough();  // -v works after the subcommand too
-  bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "print progress")->configurable(false);
+  int verbosity = 0;
+  app.add_flag("-v,--verbose", verbosity, "print progress (-vv: details)")->configurable(false);
   app::GpuOptions gpu;
   app::RenderOptions render;
   app::addRenderCommand(app, render, gpu);
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     return app.exit(error);
   }
-  if (verbose) log::setLevel(log::Level::kInfo);
+  if (verbosity > 0) log::setLevel(verbosity > 1 ? log::Level::kDebug : log::Level::kInfo);
   try {
     if (app.got_subcommand("render")) return app::runRender(render, gpu);
     if (app.got_subcommand("bench")) return app::runBench(bench, gpu);

@@ -1,11 +1,33 @@
 #include "gpu/allocator.hpp"
 
 #include <algorithm>
+#include <cstdint>
+
+#include <sys/mman.h>
 #include <optional>
 
 #include "core/error.hpp"
 
 namespace voltra::gpu {
+namespace {
+
+// On drivers whose device memory is host memory (lavapipe), first touches of fresh
+// memory dominate uploads: measured 350-600 MB/s in 4 KiB page faults on a VM. Asking for
+// transparent huge pages on the mapped block cuts the fault count 512-fold where the
+// kernel allows it (THP "madvise" mode); elsewhere it is a no-op.
+void adviseHugePages(std::byte* data, vk::DeviceSize size) {
+#ifdef MADV_HUGEPAGE
+  constexpr uintptr_t kHugePage = 2u << 20;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHugePage - 1) & ~(kHugePage - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + size) & ~(kHugePage - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)size;
+#endif
+}
+
+}  // namespace
 
 // One vkDeviceMemory and the free ranges inside it (offset -> size, coalesced on free).
 struct MemoryBlock {
@@ -123,6 +145,7 @@ MemoryBlock& MemoryAllocator::createBlock(uint32_t memoryType, ResourceTiling ti
   }
   if (memoryProperties_.memoryTypes[memoryType].propertyFlags & vk::MemoryPropertyFlagBits::eHostVisible) {
     block->mapped = static_cast<std::byte*>(block->memory.mapMemory(0, VK_WHOLE_SIZE));
+    adviseHugePages(block->mapped, size);
   }
   block->freeRanges.emplace(0, size);
   blocks_.push_back(std::move(block));

@@ -4,6 +4,8 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/stopwatch.hpp"
 #include "gpu/buffer.hpp"
 #include "gpu/context.hpp"
 #include "gpu/image.hpp"
@@ -49,6 +51,7 @@ void uploadImageRegions(Context& context, CommandSubmitter& submitter, const Ima
     if (!staging && used > 0) {
       staging.emplace(context, capacity, vk::BufferUsageFlagBits::eTransferSrc, MemoryUsage::kUpload, image.name() + " staging");
     }
+    Stopwatch fillTime;
     std::byte* base = staging ? staging->mapped().data() : nullptr;
     const auto count = static_cast<std::ptrdiff_t>(end - next);
 #pragma omp parallel for schedule(dynamic, 4)
@@ -57,6 +60,8 @@ void uploadImageRegions(Context& context, CommandSubmitter& submitter, const Ima
       region.fill({base + offsets[i], static_cast<std::size_t>(regionBytes(region, texel))});
     }
     const bool last = end == regions.size();
+    const double fillMs = fillTime.elapsedMs();
+    Stopwatch copyTime;
     submitter.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
       if (first) {
         imageBarrier(cmd, image.handle(), before.layout, vk::ImageLayout::eTransferDstOptimal, before.access,
@@ -82,6 +87,8 @@ void uploadImageRegions(Context& context, CommandSubmitter& submitter, const Ima
                      after.access);
       }
     });
+    log::debug(image.name(), ": ", end - next, " regions, ", used >> 20, " MiB: fill ", fillMs, " ms, copy ",
+               copyTime.elapsedMs(), " ms");
     first = false;
     next = end;
   } while (next < regions.size());

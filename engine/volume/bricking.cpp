@@ -13,11 +13,11 @@ namespace {
 
 int ceilDiv(int a, int b) { return (a + b - 1) / b; }
 
-uint16_t unorm16(double v) { return static_cast<uint16_t>(std::lround(std::clamp(v, 0.0, 1.0) * 65535.0)); }
+uint16_t unorm16(double v) { return static_cast<uint16_t>(std::floor(std::clamp(v, 0.0, 1.0) * 65535.0 + 0.5)); }
 
 // Signed gradient in [-0.5, 0.5] -> unorm16 with 0 at code 32767.
 uint16_t encodeGradient16(double g) {
-  return static_cast<uint16_t>(std::clamp(std::lround(32767.0 + g * 65534.0), 0l, 65535l));
+  return static_cast<uint16_t>(std::clamp(std::floor(32767.5 + g * 65534.0), 0.0, 65535.0));
 }
 
 }  // namespace
@@ -118,78 +118,88 @@ WindowMap makeWindowMap(const Volume& volume, double lo, double hi) {
   return {volume.storageScale() / width, (volume.storageOffset() - lo) / width};
 }
 
+namespace {
+
+// One slot of one encoding from typed voxels. Clamped index tables per axis turn the
+// apron's clamp-to-edge into plain lookups, so the inner loop has no branches.
+template <AtlasEncoding kEncoding, typename T>
+void fillSlotTyped(std::span<const T> voxels, glm::ivec3 dims, glm::ivec3 first, int slot, double offset,
+                   double inverseScale, std::byte* out, const Preclassification& classification) {
+  std::vector<std::size_t> index[3], below[3], above[3];
+  const std::size_t stride[3] = {1, std::size_t(dims.x), std::size_t(dims.x) * dims.y};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int t = 0; t < slot; ++t) {
+      const int i = std::clamp(first[axis] + t, 0, dims[axis] - 1);
+      index[axis].push_back(std::size_t(i) * stride[axis]);
+      below[axis].push_back(std::size_t(std::max(i - 1, 0)) * stride[axis]);
+      above[axis].push_back(std::size_t(std::min(i + 1, dims[axis] - 1)) * stride[axis]);
+    }
+  }
+  auto storage = [&](std::size_t i) { return (double(voxels[i]) - offset) * inverseScale; };
+  auto code16 = [&](std::size_t i) -> uint16_t {
+    if constexpr (std::is_same_v<T, uint8_t>) return static_cast<uint16_t>(voxels[i] * 257u);
+    else if constexpr (std::is_same_v<T, uint16_t>) return voxels[i];
+    else if constexpr (std::is_same_v<T, int16_t>) return static_cast<uint16_t>(int(voxels[i]) + 32768);
+    else return unorm16(storage(i));
+  };
+  constexpr std::size_t kTexel = kEncoding == AtlasEncoding::kValue16 ? 2
+                                 : kEncoding == AtlasEncoding::kValueFloat ? 4
+                                 : kEncoding == AtlasEncoding::kValueGradientFloat ? 16 : 8;
+  for (int tz = 0; tz < slot; ++tz) {
+    for (int ty = 0; ty < slot; ++ty) {
+      const std::size_t yz = index[1][ty] + index[2][tz];
+      for (int tx = 0; tx < slot; ++tx, out += kTexel) {
+        const std::size_t i = index[0][tx] + yz;
+        if constexpr (kEncoding == AtlasEncoding::kValue16) {
+          const uint16_t code = code16(i);
+          std::memcpy(out, &code, 2);
+        } else if constexpr (kEncoding == AtlasEncoding::kValueFloat) {
+          const float value = static_cast<float>(storage(i));
+          std::memcpy(out, &value, 4);
+        } else if constexpr (kEncoding == AtlasEncoding::kClassified16) {
+          // Opacity-weighted (premultiplied) colours interpolate without colour bleeding.
+          const glm::dvec4 c = classification.lut->lookup(classification.window.apply(storage(i)));
+          const uint16_t codes[4] = {unorm16(c.r * c.a), unorm16(c.g * c.a), unorm16(c.b * c.a), unorm16(c.a)};
+          std::memcpy(out, codes, 8);
+        } else {
+          // Central differences at the voxel, indices clamped (seed 004 eq. 4.4, t = 1).
+          const std::size_t x = index[0][tx], y = index[1][ty], z = index[2][tz];
+          const double g[3] = {0.5 * (storage(above[0][tx] + y + z) - storage(below[0][tx] + y + z)),
+                               0.5 * (storage(x + above[1][ty] + z) - storage(x + below[1][ty] + z)),
+                               0.5 * (storage(x + y + above[2][tz]) - storage(x + y + below[2][tz]))};
+          if constexpr (kEncoding == AtlasEncoding::kValueGradient16) {
+            const uint16_t codes[4] = {code16(i), encodeGradient16(g[0]), encodeGradient16(g[1]), encodeGradient16(g[2])};
+            std::memcpy(out, codes, 8);
+          } else {
+            const float values[4] = {float(storage(i)), float(g[0]), float(g[1]), float(g[2])};
+            std::memcpy(out, values, 16);
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void fillSlot(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick, AtlasEncoding encoding,
               std::span<std::byte> out, const Preclassification& classification) {
   const int slot = layout.slotSize();
   if (out.size() != std::size_t(slot) * slot * slot * texelBytes(encoding)) fail("fillSlot: wrong slot buffer size");
   if (encoding == AtlasEncoding::kClassified16 && !classification.lut) fail("fillSlot: pre-classification without a table");
-  const glm::ivec3 dims = volume.dims();
   const glm::ivec3 first = brick * layout.brickSize - layout.apron;
   const double offset = volume.storageOffset();
   const double inverseScale = 1.0 / volume.storageScale();
-  const std::size_t texelSize = texelBytes(encoding);
-
   volume.visit([&]<typename T>(std::span<const T> voxels) {
-    auto storage = [&](std::size_t i) { return (double(voxels[i]) - offset) * inverseScale; };
-    auto code16 = [&](std::size_t i) -> uint16_t {
-      if constexpr (std::is_same_v<T, uint8_t>) return static_cast<uint16_t>(voxels[i] * 257u);
-      else if constexpr (std::is_same_v<T, uint16_t>) return voxels[i];
-      else if constexpr (std::is_same_v<T, int16_t>) return static_cast<uint16_t>(int(voxels[i]) + 32768);
-      else return unorm16(storage(i));
+    auto run = [&]<AtlasEncoding kEncoding>() {
+      fillSlotTyped<kEncoding, T>(voxels, volume.dims(), first, slot, offset, inverseScale, out.data(), classification);
     };
-    const std::size_t strideY = std::size_t(dims.x);
-    const std::size_t strideZ = std::size_t(dims.x) * dims.y;
-    std::size_t texel = 0;
-    for (int tz = 0; tz < slot; ++tz) {
-      // The voxel a texel copies; beyond the border the edge voxel (clamp to edge).
-      const int z = std::clamp(first.z + tz, 0, dims.z - 1);
-      const std::size_t zm = std::size_t(std::max(z - 1, 0)) * strideZ, zp = std::size_t(std::min(z + 1, dims.z - 1)) * strideZ;
-      for (int ty = 0; ty < slot; ++ty) {
-        const int y = std::clamp(first.y + ty, 0, dims.y - 1);
-        const std::size_t ym = std::size_t(std::max(y - 1, 0)) * strideY, yp = std::size_t(std::min(y + 1, dims.y - 1)) * strideY;
-        const std::size_t row = std::size_t(y) * strideY + std::size_t(z) * strideZ;
-        for (int tx = 0; tx < slot; ++tx, ++texel) {
-          const int x = std::clamp(first.x + tx, 0, dims.x - 1);
-          const std::size_t i = row + x;
-          std::byte* target = out.data() + texel * texelSize;
-          switch (encoding) {
-            case AtlasEncoding::kValue16: {
-              const uint16_t code = code16(i);
-              std::memcpy(target, &code, 2);
-              break;
-            }
-            case AtlasEncoding::kValueFloat: {
-              const float s = static_cast<float>(storage(i));
-              std::memcpy(target, &s, 4);
-              break;
-            }
-            case AtlasEncoding::kValueGradient16:
-            case AtlasEncoding::kValueGradientFloat: {
-              // Central differences at the voxel, indices clamped (seed 004 eq. 4.4, t = 1).
-              const std::size_t xm = std::size_t(std::max(x - 1, 0)), xp = std::size_t(std::min(x + 1, dims.x - 1));
-              const std::size_t yz = std::size_t(z) * strideZ, xz = std::size_t(z) * strideZ + x, xy = std::size_t(y) * strideY + x;
-              const double g[3] = {0.5 * (storage(xp + std::size_t(y) * strideY + yz) - storage(xm + std::size_t(y) * strideY + yz)),
-                                   0.5 * (storage(yp + xz) - storage(ym + xz)),
-                                   0.5 * (storage(zp + xy) - storage(zm + xy))};
-              if (encoding == AtlasEncoding::kValueGradient16) {
-                const uint16_t codes[4] = {code16(i), encodeGradient16(g[0]), encodeGradient16(g[1]), encodeGradient16(g[2])};
-                std::memcpy(target, codes, 8);
-              } else {
-                const float values[4] = {float(storage(i)), float(g[0]), float(g[1]), float(g[2])};
-                std::memcpy(target, values, 16);
-              }
-              break;
-            }
-            case AtlasEncoding::kClassified16: {
-              // Opacity-weighted (premultiplied) colours interpolate without colour bleeding.
-              const glm::dvec4 c = classification.lut->lookup(classification.window.apply(storage(i)));
-              const uint16_t codes[4] = {unorm16(c.r * c.a), unorm16(c.g * c.a), unorm16(c.b * c.a), unorm16(c.a)};
-              std::memcpy(target, codes, 8);
-              break;
-            }
-          }
-        }
-      }
+    switch (encoding) {
+      case AtlasEncoding::kValue16: run.template operator()<AtlasEncoding::kValue16>(); break;
+      case AtlasEncoding::kValueFloat: run.template operator()<AtlasEncoding::kValueFloat>(); break;
+      case AtlasEncoding::kValueGradient16: run.template operator()<AtlasEncoding::kValueGradient16>(); break;
+      case AtlasEncoding::kValueGradientFloat: run.template operator()<AtlasEncoding::kValueGradientFloat>(); break;
+      case AtlasEncoding::kClassified16: run.template operator()<AtlasEncoding::kClassified16>(); break;
     }
   });
 }

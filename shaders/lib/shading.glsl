@@ -7,15 +7,21 @@
 #ifndef VOLTRA_LIB_SHADING_GLSL
 #define VOLTRA_LIB_SHADING_GLSL
 
-// coefficients: ka, kd, ks, shininess (> 0)
-vec2 blinnPhongTerms(vec3 gradientWorld, bool hasSurface, vec3 view, vec3 light, vec4 coefficients) {
+// H = normalize(L + V), or 0 when the light is exactly behind the viewer's line; constant
+// along a ray, so callers compute it once per ray.
+vec3 halfwayVector(vec3 view, vec3 light) {
+  vec3 h = light + view;
+  return h / max(length(h), 1e-30);
+}
+
+// coefficients: ka, kd, ks, shininess (> 0). The normal N = g / |g| is turned towards
+// the viewer by the sign of g.V; dot products are taken with g and divided once.
+vec2 blinnPhongTerms(vec3 gradientWorld, bool hasSurface, vec3 view, vec3 light, vec3 halfway, vec4 coefficients) {
   float len = length(gradientWorld);
-  vec3 normal = gradientWorld / max(len, 1e-30);
-  normal = dot(normal, view) < 0.0 ? -normal : normal;
-  float diffuse = max(dot(normal, light), 0.0);
-  vec3 halfway = light + view;  // zero when the light is exactly behind the viewer's line
-  halfway /= max(length(halfway), 1e-30);
-  float specular = pow(max(dot(normal, halfway), 0.0), coefficients.w);
+  float facing = dot(gradientWorld, view) < 0.0 ? -1.0 : 1.0;
+  float scale = facing / max(len, 1e-30);
+  float diffuse = max(dot(gradientWorld, light) * scale, 0.0);
+  float specular = pow(max(dot(gradientWorld, halfway) * scale, 0.0), coefficients.w);
   vec2 terms = vec2(coefficients.x + coefficients.y * diffuse, coefficients.z * specular);
   return hasSurface && len > 0.0 ? terms : vec2(1.0, 0.0);
 }
