@@ -1,7 +1,12 @@
-# Tests: unit tests per layer (no GPU) and GPU tests against the CPU reference, with
-# validation layers on. GPU tests skip, never fail, where no Vulkan device exists.
+# Tests: unit tests per layer (no GPU) and GPU tests against the CPU reference and closed
+# forms, with validation layers on. GPU tests skip, never fail, where no Vulkan device exists.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+add_executable(voltra_unit_tests
+  unit/bricking_test.cpp unit/scene_json_test.cpp unit/transfer_function_test.cpp unit/volume_test.cpp)
+target_link_libraries(voltra_unit_tests PRIVATE voltra_scene voltra_volume GTest::gtest_main)
+gtest_discover_tests(voltra_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_library(voltra_test_support STATIC support/gpu_fixture.cpp support/image_compare.cpp support/scene_builder.cpp)
 target_include_directories(voltra_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -11,7 +16,13 @@ target_compile_definitions(voltra_test_support PUBLIC
   VOLTRA_BINARY="$<TARGET_FILE:voltra>")
 target_precompile_headers(voltra_test_support REUSE_FROM voltra_gpu)
 
-add_executable(voltra_gpu_tests gpu/raycaster_reference_test.cpp)
+add_executable(voltra_gpu_tests gpu/closed_form_test.cpp gpu/raycaster_reference_test.cpp)
 target_link_libraries(voltra_gpu_tests PRIVATE voltra_test_support GTest::gtest_main)
 target_precompile_headers(voltra_gpu_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_executable(voltra_cli_tests cli/cli_test.cpp)
+target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support PkgConfig::OpenImageIO GTest::gtest_main)
+target_precompile_headers(voltra_cli_tests REUSE_FROM voltra_gpu)
+add_dependencies(voltra_cli_tests voltra)
+gtest_discover_tests(voltra_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,163 @@
+// The command line as users meet it: bad input gets one clear error naming the problem,
+// a non-zero exit and no output file; good input writes the image and a report. Every
+// run has --validation, so a validation message would fail it too.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <OpenImageIO/imageio.h>
+
+#include "support/gpu_fixture.hpp"
+
+namespace voltra::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exitCode = -1;
+  std::string output;
+};
+
+class Cli : public GpuTest {
+ protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    if (IsSkipped()) return;
+    directory_ = fs::temp_directory_path() / ("voltra-cli-" + std::to_string(::getpid()) + "-" +
+                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(directory_);
+  }
+  void TearDown() override {
+    if (!directory_.empty()) fs::remove_all(directory_);
+    GpuTest::TearDown();
+  }
+
+  CommandResult voltra(const std::string& arguments) {
+    const std::string command = std::string(VOLTRA_BINARY) + " " + arguments + " 2>&1";
+    CommandResult run;
+    FILE* pipe = popen(command.c_str(), "r");
+    char buffer[4096];
+    while (pipe && fgets(buffer, sizeof(buffer), pipe)) run.output += buffer;
+    const int status = pipe ? pclose(pipe) : -1;
+    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return run;
+  }
+
+  fs::path file(const std::string& name) const { return directory_ / name; }
+  fs::path writeText(const std::string& name, const std::string& text) {
+    std::ofstream(file(name)) << text;
+    return file(name);
+  }
+  fs::path writeScene(const nlohmann::json& scene) { return writeText("scene.json", scene.dump()); }
+  fs::path writeRaw(const std::string& name, std::size_t bytes, const void* data = nullptr) {
+    std::ofstream out(file(name), std::ios::binary);
+    std::vector<char> zeros(bytes, 0);
+    out.write(data ? static_cast<const char*>(data) : zeros.data(), std::streamsize(bytes));
+    return file(name);
+  }
+  // A failure: exit 1, one line naming `needle`, and no image left behind.
+  void expectRefused(const std::string& arguments, const std::string& needle) {
+    const CommandResult run = voltra(arguments + " -o " + file("out.png").string() + " --validation");
+    EXPECT_EQ(run.exitCode, 1) << run.output;
+    EXPECT_NE(run.output.find(needle), std::string::npos) << "expected '" << needle << "' in: " << run.output;
+    EXPECT_NE(run.output.find("voltra: error: "), std::string::npos) << run.output;
+    EXPECT_FALSE(fs::exists(file("out.png")));
+    for (const auto& entry : fs::directory_iterator(directory_)) {
+      EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << "left " << entry.path();
+    }
+  }
+
+  static nlohmann::json rawScene(const fs::path& raw, std::vector<int> dims, const std::string& type) {
+    return {{"volume", {{"file", raw.string()}, {"dims", dims}, {"type", type}}},
+            {"image", {{"width", 32}, {"height", 32}}}};
+  }
+
+  fs::path directory_;
+};
+
+TEST_F(Cli, RendersTheDemoWithAReport) {
+  const CommandResult run = voltra("render -o " + file("demo.png").string() + " --report " + file("report.json").string() +
+                         " --set image.width=64 --set image.height=48 --validation");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  auto input = OIIO::ImageInput::open(file("demo.png").string());
+  ASSERT_TRUE(input);
+  EXPECT_EQ(input->spec().width, 64);
+  EXPECT_EQ(input->spec().height, 48);
+  const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
+  for (const char* key : {"gpu_ms", "upload_ms", "total_ms", "samples", "bricks_total", "bricks_skipped", "settings"}) {
+    EXPECT_TRUE(report.contains(key)) << key;
+  }
+  EXPECT_GT(report["gpu_ms"].get<double>(), 0.0);
+  EXPECT_GT(report["samples"].get<double>(), 0.0);
+  EXPECT_EQ(report["settings"]["image"]["width"], 64);
+}
+
+TEST_F(Cli, FramesReportPerFrameTimesAndTheirMedian) {
+  const CommandResult run = voltra("render -o " + file("orbit.exr").string() + " --report " + file("report.json").string() +
+                         " --frames 3 --orbit-deg 10 --set image.width=32 --set image.height=32 --validation");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
+  ASSERT_EQ(report["frames"].size(), 3u);
+  const double a = report["frames"][1], b = report["frames"][2];
+  EXPECT_DOUBLE_EQ(report["median_gpu_ms"].get<double>(), 0.5 * (a + b));
+}
+
+TEST_F(Cli, RefusesMissingAndBrokenSceneFiles) {
+  expectRefused("render " + file("nope.json").string(), "does not exist");
+  expectRefused("render " + writeText("broken.json", "{\"volume\": ").string(), "not valid JSON");
+  expectRefused("render " + fs::temp_directory_path().string(), "is a directory");
+  expectRefused("render --set camera.fovv=3", "camera.fovv: unknown key");
+  expectRefused("render --set step=0", "step: must be > 0");
+  expectRefused("render --set window=[2,2]", "window");
+  expectRefused("render --set step=1e-9", "samples");
+  expectRefused("render --set mode=xray", "mode");
+}
+
+TEST_F(Cli, RefusesBadRawVolumes) {
+  expectRefused("render " + writeScene(rawScene(file("missing.raw"), {8, 8, 8}, "uint8")).string(), "does not exist");
+  const fs::path shortRaw = writeRaw("short.raw", 8 * 8 * 7);
+  expectRefused("render " + writeScene(rawScene(shortRaw, {8, 8, 8}, "uint8")).string(), "needs 512");
+  expectRefused("render " + writeScene(rawScene(shortRaw, {8, 0, 8}, "uint8")).string(), "volume.dims[1]");
+  expectRefused("render " + writeScene(rawScene(shortRaw, {8, 8, 8}, "uint12")).string(), "volume.type");
+  expectRefused("render " + writeScene(rawScene(directory_, {8, 8, 8}, "uint8")).string(), "is a directory");
+}
+
+TEST_F(Cli, RefusesBadOutputPaths) {
+  const CommandResult unknown = voltra("render -o " + file("out.bmp").string());
+  EXPECT_EQ(unknown.exitCode, 1);
+  EXPECT_NE(unknown.output.find("unknown image type"), std::string::npos) << unknown.output;
+  const CommandResult folder = voltra("render -o " + file("no/such/folder/out.png").string());
+  EXPECT_EQ(folder.exitCode, 1);
+  EXPECT_NE(folder.output.find("does not exist"), std::string::npos) << folder.output;
+}
+
+TEST_F(Cli, NanVoxelsAreReportedAndNeverReachTheImage) {
+  std::vector<float> voxels(16 * 16 * 16);
+  for (std::size_t i = 0; i < voxels.size(); ++i) voxels[i] = float(i % 16) / 15.0f;
+  voxels[100] = std::numeric_limits<float>::quiet_NaN();
+  voxels[2000] = std::numeric_limits<float>::infinity();
+  const fs::path raw = writeRaw("nan.raw", voxels.size() * 4, voxels.data());
+  nlohmann::json scene = rawScene(raw, {16, 16, 16}, "float32");
+  scene["shading"] = true;
+  const CommandResult run = voltra("render " + writeScene(scene).string() + " -o " + file("nan.exr").string() + " --report " +
+                         file("report.json").string() + " --validation");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("2 NaN or infinite voxels"), std::string::npos) << run.output;
+  const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
+  EXPECT_EQ(report["non_finite_voxels"], 2);
+  auto input = OIIO::ImageInput::open(file("nan.exr").string());
+  ASSERT_TRUE(input);
+  std::vector<float> pixels(32 * 32 * 4);
+  ASSERT_TRUE(input->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, pixels.data()));
+  for (float v : pixels) ASSERT_TRUE(std::isfinite(v));
+}
+
+}  // namespace
+}  // namespace voltra::test

@@ -1,0 +1,148 @@
+// The GPU raycaster (and the CPU reference) against closed forms, where there is no
+// shared code to hide a shared mistake:
+//  - a constant medium of length L gives colour (1 - (1 - alpha)^L), for any step;
+//  - an orthographic MIP down -z with one pixel per voxel is the max of each column;
+//  - additive and average integrate exactly on piecewise-linear data;
+//  - early termination stops where the closed form says;
+//  - a first-hit isosurface on a linear ramp lies where the ramp crosses the iso value.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "reference/reference_renderer.hpp"
+#include "render/renderer.hpp"
+#include "support/gpu_fixture.hpp"
+#include "support/scene_builder.hpp"
+
+namespace voltra::test {
+namespace {
+
+using nlohmann::json;
+
+// Constant medium, 8 x 8 x `depth` voxels, viewed orthographically down -z, one pixel per
+// voxel column, so every ray runs the full depth.
+json constantMedium(double depthVoxels, double spacingZ, double step) {
+  return {{"volume", {{"generate", "constant"}, {"size", {8, 8, int(depthVoxels)}}, {"value", 1.0},
+                      {"spacing", {1.0, 1.0, spacingZ}}}},
+          {"window", {0.0, 1.0}},
+          {"step", step},
+          {"early_termination", false},
+          {"transfer_function", {{"points", {{0.0, 0.8, 0.4, 0.2, 0.3}, {1.0, 0.8, 0.4, 0.2, 0.3}}}}},
+          {"camera", {{"projection", "orthographic"}, {"eye", {4, 4, 1000}}, {"target", {4, 4, 0}}, {"ortho_height", 8}}},
+          {"image", {{"width", 8}, {"height", 8}, {"background", {0, 0, 0, 1}}}}};
+}
+
+class ConstantMedium : public GpuTest, public ::testing::WithParamInterface<double> {};
+
+TEST_P(ConstantMedium, GivesTheClosedFormForAnyStep) {
+  const double step = GetParam();
+  for (double spacingZ : {1.0, 1.3}) {
+    TestScene test = buildScene(constantMedium(12, spacingZ, step));
+    render::Renderer renderer(context(), test.scene, test.volume.volume);
+    const render::Frame frame = renderer.render();
+    const reference::ReferenceImage reference = reference::renderReference(test.scene, test.volume.volume);
+    const double length = 12 * spacingZ;  // voxel units: the voxel unit is the x spacing, 1
+    const double expected = 1.0 - std::pow(1.0 - 0.3, length);
+    for (int i = 0; i < 64; ++i) {
+      const double color[3] = {0.8, 0.4, 0.2};
+      for (int c = 0; c < 3; ++c) {
+        // float32 compositing of up to 62 steps: a few ulp per step.
+        ASSERT_NEAR(frame.rgba[4 * i + c], color[c] * expected, 2e-6) << "step " << step << " pixel " << i;
+        // The reference reads the same float32 table: its opacity carries float rounding.
+        ASSERT_NEAR(reference.rgba[i][c], color[c] * expected, 1e-7);
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Steps, ConstantMedium, ::testing::Values(1.0, 0.5, 0.25, 0.7));
+
+TEST_F(GpuTest, OrthographicMipIsTheColumnMaximum) {
+  for (const char* interpolation : {"nearest", "trilinear"}) {
+    // Trilinear at step 1 samples exactly at voxel centres; nearest at step 0.5 visits every voxel.
+    const double step = std::string(interpolation) == "nearest" ? 0.5 : 1.0;
+    TestScene test = buildScene({{"volume", {{"generate", "blobs"}, {"size", {16, 12, 20}}, {"type", "uint8"}}},
+                                 {"mode", "mip"},
+                                 {"window", {0, 255}},
+                                 {"interpolation", interpolation},
+                                 {"step", step},
+                                 {"transfer_function", {{"points", {{0, 0, 0, 0, 1}, {1, 1, 1, 1, 1}}}}},
+                                 {"camera", {{"projection", "orthographic"}, {"eye", {8, 6, 500}}, {"target", {8, 6, 0}},
+                                             {"ortho_height", 12}}},
+                                 {"image", {{"width", 16}, {"height", 12}}}});
+    const Volume& volume = test.volume.volume;
+    render::Renderer renderer(context(), test.scene, volume);
+    const render::Frame frame = renderer.render();
+    for (int y = 0; y < 12; ++y) {
+      for (int x = 0; x < 16; ++x) {
+        int columnMax = 0;
+        // Image row 0 is the top: world y = 11 - row.
+        for (int z = 0; z < 20; ++z) columnMax = std::max(columnMax, int(volume.as<uint8_t>()[volume.index(x, 11 - y, z)]));
+        ASSERT_NEAR(frame.rgba[4 * (y * 16 + x)], columnMax / 255.0, 1e-6) << interpolation << " pixel " << x << "," << y;
+      }
+    }
+  }
+}
+
+TEST_F(GpuTest, AdditiveIntegratesPerVoxelLength) {
+  json document = constantMedium(12, 1.0, 0.5);
+  document["mode"] = "additive";
+  document["volume"]["value"] = 0.05;  // windowed 0.05 over 12 voxels: 0.6
+  document["transfer_function"] = {{"points", {{0, 0, 0, 0, 0}, {1, 1, 1, 1, 1}}}};
+  TestScene test = buildScene(document);
+  render::Renderer renderer(context(), test.scene, test.volume.volume);
+  const render::Frame frame = renderer.render();
+  EXPECT_NEAR(frame.rgba[0], 0.6 * 0.6, 1e-5);  // colour 0.6 times opacity 0.6
+}
+
+TEST_F(GpuTest, AverageOfARampIsItsMean) {
+  // The reconstructed ramp is linear inside and constant in the outer half voxels; the
+  // midpoint rule at step 0.5 from the box face is exact for it, and the mean is 1/2.
+  TestScene test = buildScene({{"volume", {{"generate", "ramp"}, {"size", {16, 4, 4}}}},
+                               {"mode", "average"},
+                               {"window", {0, 1}},
+                               {"transfer_function", {{"points", {{0, 0, 0, 0, 0}, {1, 1, 1, 1, 1}}}}},
+                               {"camera", {{"projection", "orthographic"}, {"eye", {100, 2, 2}}, {"target", {0, 2, 2}},
+                                           {"ortho_height", 4}}},
+                               {"image", {{"width", 4}, {"height", 4}}}});
+  render::Renderer renderer(context(), test.scene, test.volume.volume);
+  const render::Frame frame = renderer.render();
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(frame.rgba[4 * i], 0.25, 1e-6) << "pixel " << i;
+}
+
+TEST_F(GpuTest, EarlyTerminationStopsWhereTheClosedFormSays) {
+  json document = constantMedium(40, 1.0, 1.0);
+  document["early_termination"] = 0.5;  // 1 - 0.7^2 = 0.51: the second sample terminates
+  TestScene test = buildScene(document);
+  render::Renderer renderer(context(), test.scene, test.volume.volume);
+  const render::Frame frame = renderer.render();
+  EXPECT_NEAR(frame.rgba[0], 0.8 * 0.51, 1e-6);
+  // Termination depth: entry at z = 40 (eye at z = 1000), second sample at 1.5 voxels in.
+  EXPECT_NEAR(frame.rayInfo[0], 1000.0 - 40.0 + 1.5, 1e-3);
+  EXPECT_EQ(frame.rayInfo[1], 2.0f);  // samples taken
+
+  document["early_termination"] = 1.0;  // never reached with alpha < 1: the full integral
+  TestScene full = buildScene(document);
+  render::Renderer fullRenderer(context(), full.scene, full.volume.volume);
+  EXPECT_NEAR(fullRenderer.render().rgba[0], 0.8 * (1.0 - std::pow(0.7, 40)), 1e-6);
+}
+
+TEST_F(GpuTest, IsosurfaceHitsWhereTheRampCrosses) {
+  TestScene test = buildScene({{"volume", {{"generate", "ramp"}, {"size", {32, 4, 4}}}},
+                               {"mode", "isosurface"},
+                               {"iso", 0.3},
+                               {"window", {0, 1}},
+                               {"camera", {{"projection", "orthographic"}, {"eye", {100, 2, 2}}, {"target", {0, 2, 2}},
+                                           {"ortho_height", 4}}},
+                               {"image", {{"width", 4}, {"height", 4}}}});
+  render::Renderer renderer(context(), test.scene, test.volume.volume);
+  const render::Frame frame = renderer.render();
+  // f(x) = x / 32 inside the ramp: the surface is at x = 9.6, 90.4 from the eye.
+  for (int i = 0; i < 16; ++i) {
+    EXPECT_NEAR(frame.rayInfo[4 * i], 100.0 - 0.3 * 32, 1e-3) << "pixel " << i;
+    EXPECT_EQ(frame.rgba[4 * i + 3], 1.0f);
+  }
+}
+
+}  // namespace
+}  // namespace voltra::test

@@ -1,0 +1,159 @@
+// Bricking: layouts, apron copies, gradient encoding, value ranges and skip plans,
+// checked against brute force on small volumes.
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "volume/bricking.hpp"
+#include "volume/empty_space.hpp"
+#include "volume/generate.hpp"
+
+namespace voltra {
+namespace {
+
+Volume countingVolume(glm::ivec3 dims) {
+  Volume volume(dims, VoxelType::kUint16);
+  auto v = volume.as<uint16_t>();
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = uint16_t((i * 7919u) % 65536u);
+  return volume;
+}
+
+TEST(BrickLayout, CoversTheVolume) {
+  const BrickLayout layout = makeBrickLayout({70, 32, 1}, 32, 1);
+  EXPECT_EQ(layout.grid, glm::ivec3(3, 1, 1));
+  EXPECT_EQ(layout.slotSize(), 34);
+  EXPECT_EQ(layout.brickCoord(layout.brickIndex({2, 0, 0})), glm::ivec3(2, 0, 0));
+  EXPECT_THROW(makeBrickLayout({8, 8, 8}, 2, 1), Error);
+  EXPECT_THROW(makeBrickLayout({8, 8, 8}, 8, 3), Error);
+}
+
+TEST(AtlasLayout, PacksSlotsWithinTheImageLimit) {
+  const AtlasLayout small = makeAtlasLayout(10, 34, 4096);
+  EXPECT_GE(small.capacity(), 10u);
+  EXPECT_LE(small.capacity(), 18u);
+  const AtlasLayout large = makeAtlasLayout(5000, 34, 4096);
+  EXPECT_GE(large.capacity(), 5000u);
+  EXPECT_TRUE(glm::all(glm::lessThanEqual(large.extent(), glm::ivec3(4096))));
+  // The atlas does not grow with a volume's side: a 10000-voxel-long row of bricks packs.
+  const AtlasLayout row = makeAtlasLayout(313, 34, 4096);
+  EXPECT_TRUE(glm::all(glm::lessThanEqual(row.extent(), glm::ivec3(4096))));
+  EXPECT_THROW(makeAtlasLayout(121 * 121 * 121, 34, 4096), Error);
+}
+
+TEST(FillSlot, CopiesTheBrickAndClampsItsApronAtTheBorder) {
+  const Volume volume = countingVolume({19, 11, 7});
+  const BrickLayout layout = makeBrickLayout(volume.dims(), 8, 1);
+  const int slot = layout.slotSize();
+  std::vector<std::byte> bytes(std::size_t(slot) * slot * slot * 2);
+  for (std::size_t b = 0; b < layout.brickCount(); ++b) {
+    const glm::ivec3 brick = layout.brickCoord(b);
+    fillSlot(volume, layout, brick, AtlasEncoding::kValue16, bytes);
+    for (int z = 0; z < slot; ++z) {
+      for (int y = 0; y < slot; ++y) {
+        for (int x = 0; x < slot; ++x) {
+          const glm::ivec3 voxel = glm::clamp(brick * 8 - 1 + glm::ivec3(x, y, z), glm::ivec3(0), volume.dims() - 1);
+          uint16_t code;
+          std::memcpy(&code, bytes.data() + 2 * (x + slot * (y + slot * z)), 2);
+          ASSERT_EQ(code, volume.as<uint16_t>()[volume.index(voxel.x, voxel.y, voxel.z)])
+              << "brick " << b << " texel " << x << "," << y << "," << z;
+        }
+      }
+    }
+  }
+}
+
+TEST(FillSlot, EncodesCentralDifferencesSoThatZeroIsExact) {
+  Volume volume = generateVolume("ramp", {16, 4, 4}, 1.0, VoxelType::kUint8);
+  const BrickLayout layout = makeBrickLayout(volume.dims(), 8, 1);
+  const int slot = layout.slotSize();
+  std::vector<std::byte> bytes(std::size_t(slot) * slot * slot * 8);
+  fillSlot(volume, layout, {0, 0, 0}, AtlasEncoding::kValueGradient16, bytes);
+  const glm::dvec2 decode = gradientDecode(AtlasEncoding::kValueGradient16);
+  auto texel = [&](int x, int y, int z) {
+    uint16_t codes[4];
+    std::memcpy(codes, bytes.data() + 8 * (x + slot * (y + slot * z)), 8);
+    return glm::dvec4(codes[0], codes[1], codes[2], codes[3]) / 65535.0;
+  };
+  const glm::dvec4 inner = texel(4, 2, 2);  // voxel (3, 1, 1)
+  const double expectedGx = 0.5 * (volume.storageValue(volume.index(4, 1, 1)) - volume.storageValue(volume.index(2, 1, 1)));
+  EXPECT_NEAR(inner.y * decode.x + decode.y, expectedGx, 1e-5);
+  EXPECT_EQ(inner.z * decode.x + decode.y, 0.0);  // no change along y: exactly zero
+  EXPECT_EQ(inner.w * decode.x + decode.y, 0.0);
+}
+
+TEST(CellRanges, CoverEveryVoxelATrilinearSampleInTheCellReads) {
+  const Volume volume = generateVolume("marschner-lobb", {21, 18, 13});
+  const CellRanges cells = computeCellRanges(volume, 4);
+  for (int cz = 0; cz < cells.grid.z; ++cz) {
+    for (int cy = 0; cy < cells.grid.y; ++cy) {
+      for (int cx = 0; cx < cells.grid.x; ++cx) {
+        double lo = 1e9, hi = -1e9;
+        for (int z = cz * 4 - 1; z <= cz * 4 + 4; ++z) {
+          for (int y = cy * 4 - 1; y <= cy * 4 + 4; ++y) {
+            for (int x = cx * 4 - 1; x <= cx * 4 + 4; ++x) {
+              const glm::ivec3 v = glm::clamp(glm::ivec3(x, y, z), glm::ivec3(0), volume.dims() - 1);
+              const double s = volume.storageValue(volume.index(v.x, v.y, v.z));
+              lo = std::min(lo, s);
+              hi = std::max(hi, s);
+            }
+          }
+        }
+        const std::size_t c = cells.cellIndex({cx, cy, cz});
+        ASSERT_FLOAT_EQ(cells.min[c], float(lo));
+        ASSERT_FLOAT_EQ(cells.max[c], float(hi));
+      }
+    }
+  }
+}
+
+TEST(EmptySpace, SkipsBricksOnlyWhereTheTableIsTransparent) {
+  // A sphere in a 32^3 volume with 8^3 bricks: outer bricks are empty under a TF that
+  // is transparent below 0.3.
+  const Volume volume = generateVolume("sphere", {32, 32, 32});
+  const BrickLayout layout = makeBrickLayout(volume.dims(), 8, 1);
+  const CellRanges cells = computeCellRanges(volume, 4);
+  const TransferLut lut =
+      bakeTransferLut(TransferFunction({{0.0, {1, 1, 1, 0}}, {0.3, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 1}}}), 256, 1.0);
+  const WindowMap window = makeWindowMap(volume, 0.0, 1.0);
+  const BrickPlan plan = planBricks(layout, cells, {.rule = SkipRule::kTransparent, .lut = &lut, .window = window}, true);
+  std::size_t resident = 0;
+  for (std::size_t b = 0; b < layout.brickCount(); ++b) {
+    // Brute force: does any voxel a sample in this brick reads map to non-zero opacity?
+    const glm::ivec3 brick = layout.brickCoord(b);
+    double hi = 0.0;
+    for (int z = brick.z * 8 - 1; z <= brick.z * 8 + 8; ++z)
+      for (int y = brick.y * 8 - 1; y <= brick.y * 8 + 8; ++y)
+        for (int x = brick.x * 8 - 1; x <= brick.x * 8 + 8; ++x) {
+          const glm::ivec3 v = glm::clamp(glm::ivec3(x, y, z), glm::ivec3(0), volume.dims() - 1);
+          hi = std::max(hi, volume.storageValue(volume.index(v.x, v.y, v.z)));
+        }
+    const bool visible = lut.maxOpacity(0.0, window.apply(hi)) > 0.0;
+    EXPECT_EQ(bool(plan.resident[b]), visible) << "brick " << b;
+    resident += visible;
+  }
+  EXPECT_EQ(plan.residentCount, resident);
+  EXPECT_LT(resident, layout.brickCount());  // the test must skip something
+  EXPECT_GT(resident, 0u);
+  const BrickPlan all = planBricks(layout, cells, {.rule = SkipRule::kTransparent, .lut = &lut, .window = window}, false);
+  EXPECT_EQ(all.residentCount, layout.brickCount());
+}
+
+TEST(EmptySpace, IsosurfaceSkipsBricksOnOneSideAndRecordsTheSide) {
+  const Volume volume = generateVolume("ramp", {32, 8, 8});
+  const BrickLayout layout = makeBrickLayout(volume.dims(), 8, 1);
+  const CellRanges cells = computeCellRanges(volume, 8);
+  const WindowMap window = makeWindowMap(volume, 0.0, 1.0);
+  const BrickPlan plan = planBricks(layout, cells, {.rule = SkipRule::kIsoRange, .window = window, .iso = 0.4}, true);
+  // Ramp (x + 0.5) / 32: iso 0.4 lies between voxels 12 and 13, in brick 1.
+  EXPECT_EQ(plan.resident[0], 0);
+  EXPECT_EQ(plan.aboveIso[0], 0);
+  EXPECT_EQ(plan.resident[1], 1);
+  EXPECT_EQ(plan.resident[2], 0);
+  EXPECT_EQ(plan.aboveIso[2], 1);
+  EXPECT_EQ(plan.resident[3], 0);
+}
+
+}  // namespace
+}  // namespace voltra

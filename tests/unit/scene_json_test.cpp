@@ -1,0 +1,119 @@
+// The scene file: strict validation with messages naming the key, --set overrides,
+// data-dependent defaults.
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "scene/scene_json.hpp"
+#include "scene/view_frame.hpp"
+#include "volume/generate.hpp"
+
+namespace voltra {
+namespace {
+
+using nlohmann::json;
+
+json minimal() { return json::parse(R"({"volume": {"generate": "sphere", "size": [8, 8, 8]}})"); }
+
+std::string errorOf(const json& document) {
+  try {
+    parseScene(document, ".");
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(SceneJson, ParsesEveryKey) {
+  const json document = json::parse(R"({
+    "volume": {"file": "data.raw", "dims": [4, 5, 6], "type": "int16", "spacing": [1, 2, 3], "origin": [-1, 0, 1]},
+    "window": [-100, 300], "mode": "isosurface", "iso": 0.3, "step": 0.25, "interpolation": "nearest",
+    "jitter": true, "jitter_seed": 5, "early_termination": 0.95,
+    "transfer_function": {"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]},
+    "camera": {"projection": "orthographic", "eye": [0, 0, 10], "target": [0, 0, 0], "up": [0, 1, 0],
+               "fov_deg": 45, "ortho_height": 20},
+    "light": {"type": "directional", "direction": [0, 0, 2]},
+    "shading": {"ka": 0.1, "kd": 0.8, "ks": 0.2, "shininess": 5},
+    "image": {"width": 32, "height": 16, "background": [0.1, 0.2, 0.3, 1]},
+    "classification": "post", "gradient": "on_the_fly", "gradient_opacity": 2, "brick_size": 16,
+    "empty_space_skipping": false, "tile": [16, 4], "lut_size": 256})");
+  const Scene scene = parseScene(document, "/scenes");
+  EXPECT_EQ(scene.volume.file, std::filesystem::path("/scenes/data.raw"));
+  EXPECT_EQ(scene.volume.dims, glm::ivec3(4, 5, 6));
+  EXPECT_EQ(scene.volume.type, VoxelType::kInt16);
+  EXPECT_EQ(scene.mode, BlendMode::kIsosurface);
+  EXPECT_EQ(scene.interpolation, Interpolation::kNearest);
+  EXPECT_EQ(*scene.earlyTermination, 0.95);
+  EXPECT_EQ(scene.camera.projection, Projection::kOrthographic);
+  EXPECT_FALSE(scene.light.headlight);
+  EXPECT_DOUBLE_EQ(scene.light.direction.z, 1.0);  // normalized
+  EXPECT_TRUE(scene.shading.enabled);
+  EXPECT_EQ(scene.gradient, GradientMethod::kOnTheFly);
+  EXPECT_EQ(scene.tile, glm::ivec2(16, 4));
+  EXPECT_FALSE(scene.emptySpaceSkipping);
+  // The report's settings parse back to the same scene.
+  const Scene again = parseScene(sceneToJson(scene), "/");
+  EXPECT_EQ(again.step, scene.step);
+  EXPECT_EQ(again.transferFunction.points().size(), 2u);
+}
+
+TEST(SceneJson, ErrorsNameTheKey) {
+  json unknown = minimal();
+  unknown["camera"] = {{"fovv", 30}};
+  EXPECT_NE(errorOf(unknown).find("camera.fovv: unknown key"), std::string::npos) << errorOf(unknown);
+  json wrongType = minimal();
+  wrongType["camera"] = {{"eye", "far away"}};
+  EXPECT_NE(errorOf(wrongType).find("camera.eye: expected an array of 3 numbers"), std::string::npos);
+  json badMode = minimal();
+  badMode["mode"] = "xray";
+  EXPECT_NE(errorOf(badMode).find("mode: \"xray\" is not one of"), std::string::npos);
+  json zeroWindow = minimal();
+  zeroWindow["window"] = {5, 5};
+  EXPECT_NE(errorOf(zeroWindow).find("window"), std::string::npos);
+  json badStep = minimal();
+  badStep["step"] = 0;
+  EXPECT_NE(errorOf(badStep).find("step: must be > 0"), std::string::npos);
+  json zeroDims = json::parse(R"({"volume": {"file": "a.raw", "dims": [4, 0, 4], "type": "uint8"}})");
+  EXPECT_NE(errorOf(zeroDims).find("volume.dims[1]"), std::string::npos) << errorOf(zeroDims);
+  json noType = json::parse(R"({"volume": {"file": "a.raw", "dims": [4, 4, 4]}})");
+  EXPECT_NE(errorOf(noType).find("volume.type"), std::string::npos);
+  json both = json::parse(R"({"volume": {"file": "a.raw", "generate": "sphere"}})");
+  EXPECT_NE(errorOf(both).find("exactly one"), std::string::npos);
+  EXPECT_NE(errorOf(json::parse("{}")).find("volume: missing"), std::string::npos);
+  json badTf = minimal();
+  badTf["transfer_function"] = {{"points", {{0, 0, 0, 0}}}};
+  EXPECT_NE(errorOf(badTf).find("transfer_function.points[0]"), std::string::npos);
+}
+
+TEST(SceneJson, OverridesSetNestedKeys) {
+  json document = minimal();
+  applyOverride(document, "camera.eye=[1,2,3]");
+  applyOverride(document, "mode=mip");
+  applyOverride(document, "step=0.125");
+  const Scene scene = parseScene(document, ".");
+  EXPECT_EQ(*scene.camera.eye, glm::dvec3(1, 2, 3));
+  EXPECT_EQ(scene.mode, BlendMode::kMip);
+  EXPECT_EQ(scene.step, 0.125);
+  EXPECT_THROW(applyOverride(document, "noequals"), Error);
+  EXPECT_THROW(applyOverride(document, "mode.sub=1"), Error);  // mode is a string, not an object
+}
+
+TEST(SceneDefaults, FrameTheVolumeAndUseItsRange) {
+  Scene scene = parseScene(minimal(), ".");
+  const Volume volume = generateVolume("ramp", {20, 10, 10});
+  resolveDefaults(scene, volume);
+  EXPECT_NEAR(scene.window->x, 0.5 / 20, 1e-6);
+  EXPECT_NEAR(scene.window->y, 19.5 / 20, 1e-6);
+  EXPECT_EQ(*scene.camera.target, glm::dvec3(10, 5, 5));
+  EXPECT_GT(scene.camera.eye->z, 10.0);
+  // Looking down -z with +y up, image x grows with world x.
+  const ViewFrame frame = makeViewFrame(scene.camera, 64, 64);
+  EXPECT_NEAR(frame.right.x, 1.0, 1e-12);
+  EXPECT_NEAR(frame.up.y, 1.0, 1e-12);
+  Scene parallel = parseScene(minimal(), ".");
+  parallel.camera.eye = glm::dvec3(0, 10, 0);
+  parallel.camera.target = glm::dvec3(0);
+  EXPECT_THROW(resolveDefaults(parallel, volume), Error);  // up parallel to the view
+}
+
+}  // namespace
+}  // namespace voltra
