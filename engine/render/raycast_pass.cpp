@@ -65,14 +65,17 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
       params_(context, sizeof(shader::RaycastParams), vk::BufferUsageFlagBits::eUniformBuffer, gpu::MemoryUsage::kUpload,
               "raycast parameters") {
   static_assert(sizeof(shader::RaycastParams) % 16 == 0, "std140 block of vec4s");
-  const vk::Sampler volumeSampler = inputs.volumeSampler->handle();
-  const DeviceVolume& volume = *inputs.volume;
   descriptors_.bindUniformBuffer(shader::kBindingParams, params_.handle());
-  descriptors_.bindSampledImage(shader::kBindingAtlas, volume.atlas(0).view(), volumeSampler);
-  descriptors_.bindSampledImage(shader::kBindingPageTable, volume.pageTable().view(), inputs.nearestSampler->handle());
   descriptors_.bindSampledImage(shader::kBindingTransferLut, inputs.transfer->image().view(), inputs.lutSampler->handle());
   descriptors_.bindStorageImage(shader::kBindingColor, inputs.color->view());
   descriptors_.bindStorageImage(shader::kBindingRayInfo, inputs.rayInfo->view());
+  bindVolume(*inputs.volume);
+}
+
+void RaycastPass::bindVolume(const DeviceVolume& volume) {
+  const vk::Sampler volumeSampler = inputs_.volumeSampler->handle();
+  descriptors_.bindSampledImage(shader::kBindingAtlas, volume.atlas(0).view(), volumeSampler);
+  descriptors_.bindSampledImage(shader::kBindingPageTable, volume.pageTable().view(), inputs_.nearestSampler->handle());
   // Statically declared, so always bound; only pre-classified shading reads a second atlas.
   const gpu::Image& gradientAtlas = volume.atlasCount() > 1 ? volume.atlas(1) : volume.atlas(0);
   descriptors_.bindSampledImage(shader::kBindingGradientAtlas, gradientAtlas.view(), volumeSampler);

@@ -53,6 +53,9 @@ class RaycastPass {
   RaycastPass(gpu::Context& context, const RaycastVariant& variant, const RaycastInputs& inputs);
 
   const RaycastVariant& variant() const { return variant_; }
+  // Points the descriptors at the volume's current atlases and page table (they are new
+  // images after the device volume re-packs).
+  void bindVolume(const DeviceVolume& volume);
   void setParams(const shader::RaycastParams& params);
   // The dispatch; the output images must be in eGeneral.
   void record(const vk::raii::CommandBuffer& cmd, glm::ivec2 imageSize) const;

@@ -110,6 +110,30 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
             stats_.deviceBytes >> 20, " MiB; upload ", stats_.uploadMs, " ms; pipeline warm-up ", stats_.warmUpMs, " ms");
 }
 
+void Renderer::setTransferFunction(const TransferFunction& function) {
+  scene_.transferFunction = function;
+  lut_ = bakeTransferLut(scene_.transferFunction, scene_.lutSize, lutStepRatio(scene_));
+  reclassify();
+}
+
+void Renderer::setWindow(glm::dvec2 window) {
+  window_ = makeWindowMap(volume_, window.x, window.y);
+  scene_.window = window;
+  reclassify();
+}
+
+void Renderer::reclassify() {
+  Stopwatch time;
+  const BrickPlan plan = planBricks(bricks_, cells_, skipCriteria(), raycast_->variant().skipping);
+  deviceVolume_->update(plan, Preclassification{&lut_, window_}, raycast_->variant().preclassified);
+  transferTable_->update(lut_);
+  raycast_->bindVolume(*deviceVolume_);
+  stats_.bricksResident = deviceVolume_->residentCount();
+  stats_.deviceBytes = deviceVolume_->deviceBytes();
+  log::info("reclassified in ", time.elapsedMs(), " ms: ", stats_.bricksResident, " of ", stats_.bricksTotal,
+            " bricks resident");
+}
+
 SkipCriteria Renderer::skipCriteria() const {
   return {.rule = skipRuleFor(scene_.mode), .lut = &lut_, .window = window_, .iso = scene_.iso};
 }

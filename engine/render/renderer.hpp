@@ -48,11 +48,17 @@ class Renderer {
 
   Frame render(const CameraSettings& camera);
   Frame render() { return render(scene_.camera); }
+
+  // Classification changes (an interactive viewer's edits): re-plans empty space, uploads
+  // the bricks that became visible, refreshes the table. The pipeline stays.
+  void setTransferFunction(const TransferFunction& function);
+  void setWindow(glm::dvec2 window);
   const RendererStats& stats() const { return stats_; }
   const RaycastVariant& variant() const { return raycast_->variant(); }
 
  private:
   SkipCriteria skipCriteria() const;
+  void reclassify();
 
   gpu::Context& context_;
   Scene scene_;

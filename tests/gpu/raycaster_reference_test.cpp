@@ -80,6 +80,11 @@ const std::vector<Case> kCases = {
                                               "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
                                               "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}})"},
     {"camera_inside", R"({"camera": {"eye": [16, 16, 16], "target": [16, 16, 0], "fov_deg": 80}, "shading": true})"},
+    // A side above maxImageDimension3D (4096 on lavapipe): the atlas packs bricks in a
+    // cube, so slots sit far from their volume positions; the view crosses brick faces.
+    {"wider_than_max_image_dimension", R"({"volume": {"generate": "marschner-lobb", "size": [4200, 8, 8]},
+                                           "window": [0, 1], "shading": true,
+                                           "camera": {"eye": [2160, 30, 40], "target": [2112, 4, 4], "fov_deg": 40}})"},
     {"uint16_dataset_like", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint16"},
                                 "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}, "shading": true})"},
 };
