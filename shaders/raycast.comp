@@ -23,7 +23,7 @@ layout(constant_id = kSpecShading) const bool kShading = false;
 layout(constant_id = kSpecGradientSource) const int kGradientSource = kGradientNone;
 layout(constant_id = kSpecJitter) const bool kJitter = false;
 layout(constant_id = kSpecSkipping) const bool kSkipping = true;
-layout(constant_id = kSpecPreclassified) const bool kPreclassified = false;
+layout(constant_id = kSpecClassification) const int kClassification = kClassificationPost;
 layout(constant_id = kSpecGradientOpacity) const bool kGradientOpacity = false;
 layout(constant_id = kSpecPerspective) const bool kPerspective = false;
 layout(constant_id = kSpecHeadlight) const bool kHeadlight = true;
@@ -32,13 +32,15 @@ layout(constant_id = kSpecEarlyTermination) const bool kEarlyTermination = true;
 layout(binding = kBindingParams, std140) uniform Params { RaycastParams params; };
 layout(binding = kBindingAtlas) uniform sampler3D atlas;
 layout(binding = kBindingPageTable) uniform usampler3D pageTable;
-layout(binding = kBindingTransferLut) uniform sampler1D transferLut;
+layout(binding = kBindingTransferLut) uniform sampler2D transferLut;
 layout(binding = kBindingColor, rgba32f) uniform writeonly image2D colorImage;
 layout(binding = kBindingRayInfo, rg32f) uniform writeonly image2D rayInfoImage;
 layout(binding = kBindingGradientAtlas) uniform sampler3D gradientAtlas;
 
 const int kBisectionSteps = 12;
 const bool kNeedsGradient = kShading || kGradientOpacity;
+const bool kPreclassified = kClassification == kClassificationPre;
+const bool kPreintegrated = kClassification == kClassificationPreintegrated;
 
 struct RayState {
   vec4 color;       // premultiplied, composite and isosurface
@@ -51,6 +53,9 @@ struct RayState {
   bool haveSide;
   float tSide;
   float tHit;
+  // pre-integration: the windowed value at the front of the next slab
+  float front;
+  bool haveFront;
 };
 
 // Lanes of a subgroup of 8 take 2x4 pixel blocks: rays that close together cross brick
@@ -99,8 +104,10 @@ Lighting rayLighting(vec3 view) {
 }
 
 // Classified, shaded sample for compositing: premultiplied colour and opacity of a
-// segment `lengthRatio` steps long.
-vec4 classifiedSample(vec4 atlasSample, vec3 coord, Lighting lighting, float lengthRatio, bool fullStep) {
+// segment `lengthRatio` steps long. Pre-integrated: of the slab from `front` to this
+// sample (a constant slab when `constantSlab`), shaded with this sample's gradient.
+vec4 classifiedSample(vec4 atlasSample, vec3 coord, Lighting lighting, float lengthRatio, bool fullStep, float front,
+                      bool constantSlab) {
   vec3 g = kNeedsGradient ? sampleGradient(atlasSample, coord) : vec3(0.0);
   vec3 gWorld = kNeedsGradient ? gradientToWorld(params, g) : vec3(0.0);
   vec2 terms = vec2(1.0, 0.0);
@@ -111,6 +118,10 @@ vec4 classifiedSample(vec4 atlasSample, vec3 coord, Lighting lighting, float len
   vec4 premultiplied;
   if (kPreclassified) {
     premultiplied = atlasSample;  // (c alpha_step, alpha_step) interpolated
+    if (kShading) premultiplied.rgb = shadePremultiplied(premultiplied.rgb, premultiplied.a, terms);
+  } else if (kPreintegrated) {
+    float back = windowValue(params, atlasSample.r);
+    premultiplied = lookupSlab(params, transferLut, constantSlab ? back : front, back);
     if (kShading) premultiplied.rgb = shadePremultiplied(premultiplied.rgb, premultiplied.a, terms);
   } else {
     vec4 c = lookupTransfer(params, transferLut, windowValue(params, atlasSample.r));
@@ -130,14 +141,21 @@ vec4 classifiedSample(vec4 atlasSample, vec3 coord, Lighting lighting, float len
 }
 
 // The sample at ray distance t (relative to the entry) folds into the ray state.
-// `fullStep` is a compile-time true for the regular samples.
+// `fullStep` is a compile-time true for the regular samples. `constantSlab`
+// (pre-integration only): the head or tail piece of a ray, of this sample's value.
 void accumulate(inout RayState state, vec4 atlasSample, vec3 coord, float t, Lighting lighting, float lengthRatio,
-                bool fullStep) {
+                bool fullStep, bool constantSlab) {
   if (kMode == kModeComposite) {
     // Once terminated, later samples of an unrolled batch change nothing.
     float live = state.done ? 0.0 : 1.0;
-    state.samples += live;
-    vec4 c = classifiedSample(atlasSample, coord, lighting, lengthRatio, fullStep);
+    state.samples += constantSlab ? 0.0 : live;
+    vec4 c = classifiedSample(atlasSample, coord, lighting, lengthRatio, fullStep, state.front, constantSlab);
+    if (kPreintegrated) {
+      // A slab whose front was skipped lies in empty space (see SkipRule::kPreintegrated).
+      c *= constantSlab || state.haveFront ? 1.0 : 0.0;
+      state.front = windowValue(params, atlasSample.r);
+      state.haveFront = true;
+    }
     float transmittance = (1.0 - state.color.a) * live;
     state.color += transmittance * c;
     bool terminated = kEarlyTermination && !state.done && state.color.a >= params.sampling.z;
@@ -206,9 +224,9 @@ int firstSampleAtOrAfter(float t, float step, float xi, int count) {
 }
 
 void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inverseDirection, float step,
-                         float xi, int regularCount, Lighting lighting) {
+                         float xi, int firstSample, int regularCount, Lighting lighting) {
   vec3 atlasStep = direction * step * inverseAtlasSize();
-  int k = 0;
+  int k = firstSample;
   while (k < regularCount && !state.done) {
     vec3 p = p0 + ((float(k) + xi) * step) * direction;
     ivec3 brick = brickOfPoint(params, p);
@@ -231,6 +249,8 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
         kEnd = min(kEnd, firstSampleAtOrAfter(span.y, step, xi, regularCount));
       }
     }
+    // Pre-integration: skipped samples break the chain of slabs.
+    if (kBegin > k || kEnd <= kBegin) state.haveFront = false;
     vec3 base = (p0 + atlasOffset(params, entry, brick)) * inverseAtlasSize();
     int j = kBegin;
     // Four fetches issued together before their results are used: measured 13% faster on
@@ -242,15 +262,16 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
       vec4 s2 = textureLod(atlas, coord0 + 2.0 * atlasStep, 0.0);
       vec4 s3 = textureLod(atlas, coord0 + 3.0 * atlasStep, 0.0);
       float t0 = (float(j) + xi) * step;
-      accumulate(state, s0, coord0, t0, lighting, 1.0, true);
-      accumulate(state, s1, coord0 + atlasStep, t0 + step, lighting, 1.0, true);
-      accumulate(state, s2, coord0 + 2.0 * atlasStep, t0 + 2.0 * step, lighting, 1.0, true);
-      accumulate(state, s3, coord0 + 3.0 * atlasStep, t0 + 3.0 * step, lighting, 1.0, true);
+      accumulate(state, s0, coord0, t0, lighting, 1.0, true, false);
+      accumulate(state, s1, coord0 + atlasStep, t0 + step, lighting, 1.0, true, false);
+      accumulate(state, s2, coord0 + 2.0 * atlasStep, t0 + 2.0 * step, lighting, 1.0, true, false);
+      accumulate(state, s3, coord0 + 3.0 * atlasStep, t0 + 3.0 * step, lighting, 1.0, true, false);
     }
     for (; j < kEnd && !state.done; ++j) {
       vec3 coord = base + (float(j) + xi) * atlasStep;
-      accumulate(state, textureLod(atlas, coord, 0.0), coord, (float(j) + xi) * step, lighting, 1.0, true);
+      accumulate(state, textureLod(atlas, coord, 0.0), coord, (float(j) + xi) * step, lighting, 1.0, true, false);
     }
+    if (kEnd < kExit) state.haveFront = false;
     k = kExit;
   }
 }
@@ -306,24 +327,45 @@ void main() {
   state.haveSide = false;
   state.tSide = 0.0;
   state.tHit = 0.0;
+  state.front = 0.0;
+  state.haveFront = false;
 
   if (rayLength > 0.0) {
     vec3 p0 = ray.origin + tEnter * ray.direction;
     float xi = kJitter ? jitterOffset(uvec2(pixel), params.seed.x) : 0.5;
     int segmentCount = max(int(ceil(rayLength / step)), 1);
+    // The last segment is shorter than a step.
+    float lastLength = clamp(rayLength - float(segmentCount - 1) * step, 0.0, step);
+    float tLast = float(segmentCount - 1) * step + xi * lastLength;
     Lighting lighting = rayLighting(ray.viewWorld);
-    marchRegularSamples(state, p0, ray.direction, inverseDirection, step, xi, segmentCount - 1, lighting);
+    vec4 s;
+    vec3 coord;
+    uvec4 entry;
+
+    int firstRegular = 0;
+    if (kPreintegrated && kMode == kModeComposite) {
+      // Pre-integration composites slabs between samples; the piece before the first
+      // sample is a constant slab of that sample's value.
+      float tFirst = segmentCount > 1 ? xi * step : tLast;
+      if (fetchAt(p0 + tFirst * ray.direction, s, coord, entry) || !kSkipping) {
+        accumulate(state, s, coord, tFirst, lighting, tFirst / step, false, true);
+        state.samples += 1.0;
+      }
+      firstRegular = 1;
+    }
+    marchRegularSamples(state, p0, ray.direction, inverseDirection, step, xi, firstRegular, segmentCount - 1, lighting);
 
     if (!state.done) {
-      // The last segment, shorter than a step: its own length ratio.
-      float lastLength = clamp(rayLength - float(segmentCount - 1) * step, 0.0, step);
-      float tLast = float(segmentCount - 1) * step + xi * lastLength;
-      vec4 s;
-      vec3 coord;
-      uvec4 entry;
       bool resident = fetchAt(p0 + tLast * ray.direction, s, coord, entry);
       if (resident || !kSkipping) {
-        accumulate(state, s, coord, tLast, lighting, lastLength / step, false);
+        if (!kPreintegrated || segmentCount > 1) {
+          // Pre-integrated, the slab from the previous sample is longer than the last segment.
+          float ratio = kPreintegrated ? 1.0 - xi + xi * lastLength / step : lastLength / step;
+          accumulate(state, s, coord, tLast, lighting, ratio, false, false);
+        }
+        if (kPreintegrated && kMode == kModeComposite) {
+          accumulate(state, s, coord, tLast, lighting, (1.0 - xi) * lastLength / step, false, true);
+        }
       } else if (kMode == kModeIsosurface) {
         crossSkippedBrick(state, entry, tLast, tLast);
       }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "reference/hash.hpp"
 #include "reference/ray.hpp"
@@ -11,6 +12,7 @@
 #include "scene/ray_geometry.hpp"
 #include "volume/bricking.hpp"
 #include "volume/opacity.hpp"
+#include "volume/preintegration.hpp"
 #include "volume/transfer_function.hpp"
 
 namespace voltra::reference {
@@ -30,6 +32,7 @@ struct RayState {
   bool haveSide = false;
   double tSide = 0.0;
   double tHit = 0.0;
+  double front = 0.0;  // pre-integration: the value at the front of the next slab
 };
 
 class Tracer {
@@ -38,9 +41,12 @@ class Tracer {
       : scene_(scene),
         geometry_(makeRayGeometry(scene, volume, camera)),
         sampler_(volume, scene.interpolation, scene.gradient),
-        lut_(bakeTransferLut(scene.transferFunction, scene.lutSize, lutStepRatio(scene))),
+        preintegrated_(scene.classification == Classification::kPreintegrated),
+        lut_(bakeTransferLut(scene.transferFunction, scene.lutSize, preintegrated_ ? 1.0 : lutStepRatio(scene))),
         window_(makeWindowMap(volume, scene.window->x, scene.window->y)),
-        needsGradient_(scene.shading.enabled || scene.gradientOpacity > 0.0) {}
+        needsGradient_(scene.shading.enabled || scene.gradientOpacity > 0.0) {
+    if (preintegrated_) preintegration_ = bakePreintegrationTable(lut_, scene.preintegrationSize, scene.step);
+  }
 
   const RayGeometry& geometry() const { return geometry_; }
 
@@ -56,14 +62,27 @@ class Tracer {
       const double step = geometry_.stepWorld;
       const double xi = scene_.jitter ? jitterOffset(uint32_t(x), uint32_t(y), scene_.jitterSeed) : 0.5;
       const long long segments = std::max(1ll, (long long)std::ceil(length / step));
-      for (long long k = 0; k + 1 < segments && !state.done; ++k) {
-        const double t = (double(k) + xi) * step;
-        accumulate(state, p0 + t * ray.direction, t, ray.viewWorld, 1.0);
+      const double lastLength = std::clamp(length - double(segments - 1) * step, 0.0, step);
+      const double tLast = double(segments - 1) * step + xi * lastLength;
+      const bool slabs = preintegrated_ && scene_.mode == BlendMode::kComposite;
+      long long first = 0;
+      if (slabs) {
+        // The piece before the first sample: a constant slab of its value.
+        const double t = segments > 1 ? xi * step : tLast;
+        accumulate(state, p0 + t * ray.direction, t, ray.viewWorld, t / step, true);
+        first = 1;
       }
-      if (!state.done) {
-        const double lastLength = std::clamp(length - double(segments - 1) * step, 0.0, step);
-        const double t = double(segments - 1) * step + xi * lastLength;
-        accumulate(state, p0 + t * ray.direction, t, ray.viewWorld, lastLength / step);
+      for (long long k = first; k + 1 < segments && !state.done; ++k) {
+        const double t = (double(k) + xi) * step;
+        accumulate(state, p0 + t * ray.direction, t, ray.viewWorld, 1.0, false);
+      }
+      if (!state.done && (!slabs || segments > 1)) {
+        // Pre-integrated, the slab from the previous sample is longer than the last segment.
+        const double ratio = slabs ? 1.0 - xi + xi * lastLength / step : lastLength / step;
+        accumulate(state, p0 + tLast * ray.direction, tLast, ray.viewWorld, ratio, false);
+      }
+      if (!state.done && slabs) {
+        accumulate(state, p0 + tLast * ray.direction, tLast, ray.viewWorld, (1.0 - xi) * lastLength / step, true);
       }
       finish(state, p0, ray, tEnter, span->y, length);
     }
@@ -82,12 +101,18 @@ class Tracer {
     return blinnPhongTerms(geometry_.gradientToWorld * g, glm::length(g) > kZeroGradient, view, light(view), scene_.shading);
   }
 
-  // Premultiplied colour and opacity of a segment `ratio` steps long.
-  glm::dvec4 classifiedSample(glm::dvec3 p, glm::dvec3 view, double ratio) const {
+  // Premultiplied colour and opacity of a segment `ratio` steps long; pre-integrated, of
+  // the slab from `front` to p (constant when `constantSlab`).
+  glm::dvec4 classifiedSample(glm::dvec3 p, glm::dvec3 view, double ratio, double front, bool constantSlab) const {
     const glm::dvec3 g = needsGradient_ ? sampler_.gradient(p) : glm::dvec3(0.0);
     glm::dvec4 premultiplied;
-    if (scene_.classification == Classification::kPre) {
-      premultiplied = sampler_.classified(p, lut_, window_);
+    if (scene_.classification == Classification::kPre || preintegrated_) {
+      if (preintegrated_) {
+        const double back = windowed(p);
+        premultiplied = preintegration_->lookup(constantSlab ? back : front, back);
+      } else {
+        premultiplied = sampler_.classified(p, lut_, window_);
+      }
       if (scene_.shading.enabled) {
         premultiplied = glm::dvec4(shadePremultiplied(glm::dvec3(premultiplied), premultiplied.a, shadingTerms(g, view)),
                                    premultiplied.a);
@@ -108,10 +133,11 @@ class Tracer {
     return premultiplied;
   }
 
-  void accumulate(RayState& state, glm::dvec3 p, double t, glm::dvec3 view, double ratio) const {
+  void accumulate(RayState& state, glm::dvec3 p, double t, glm::dvec3 view, double ratio, bool constantSlab) const {
     switch (scene_.mode) {
       case BlendMode::kComposite: {
-        const glm::dvec4 c = classifiedSample(p, view, ratio);
+        const glm::dvec4 c = classifiedSample(p, view, ratio, state.front, constantSlab);
+        if (preintegrated_) state.front = windowed(p);
         compositeOver(state.color, glm::dvec3(c), c.a);
         if (scene_.earlyTermination && state.color.a >= *scene_.earlyTermination) {
           state.done = true;
@@ -191,7 +217,9 @@ class Tracer {
   const Scene& scene_;
   RayGeometry geometry_;
   VolumeSampler sampler_;
+  bool preintegrated_;
   TransferLut lut_;
+  std::optional<PreintegrationTable> preintegration_;
   WindowMap window_;
   bool needsGradient_;
 };

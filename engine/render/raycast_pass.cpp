@@ -23,7 +23,7 @@ RaycastVariant raycastVariant(const Scene& scene) {
   }
   variant.jitter = scene.jitter;
   variant.skipping = scene.emptySpaceSkipping;
-  variant.preclassified = scene.classification == Classification::kPre;
+  variant.classification = static_cast<int>(scene.classification);
   variant.perspective = scene.camera.projection == Projection::kPerspective;
   variant.headlight = scene.light.headlight;
   variant.earlyTermination = scene.earlyTermination.has_value();
@@ -54,7 +54,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                   c.setInt(shader::kSpecGradientSource, variant.gradientSource);
                   c.setBool(shader::kSpecJitter, variant.jitter);
                   c.setBool(shader::kSpecSkipping, variant.skipping);
-                  c.setBool(shader::kSpecPreclassified, variant.preclassified);
+                  c.setInt(shader::kSpecClassification, variant.classification);
                   c.setBool(shader::kSpecGradientOpacity, variant.gradientOpacity);
                   c.setBool(shader::kSpecPerspective, variant.perspective);
                   c.setBool(shader::kSpecHeadlight, variant.headlight);

@@ -27,7 +27,7 @@ struct RaycastVariant {
   int gradientSource = shader::kGradientNone;
   bool jitter = false;
   bool skipping = true;
-  bool preclassified = false;
+  int classification = shader::kClassificationPost;
   bool gradientOpacity = false;
   bool perspective = true;
   bool headlight = true;

@@ -36,19 +36,44 @@ SkipRule skipRuleFor(BlendMode mode) {
   return SkipRule::kNever;
 }
 
-void validateScene(const Scene& scene, const Volume& volume) {
-  if (scene.classification == Classification::kPre && scene.mode != BlendMode::kComposite) {
-    fail("classification \"pre\" applies to mode composite only (mode is ", blendModeName(scene.mode), ")");
-  }
+void validateStep(double step, const Volume& volume) {
+  if (!(step > 0.0) || !std::isfinite(step)) fail("step ", step, " must be a positive number of voxels");
   const double diagonal = glm::length(glm::dvec3(volume.dims()));
-  if (diagonal / scene.step > kMaxSamplesPerRay) {
-    fail("step ", scene.step, " would take ", std::llround(diagonal / scene.step),
+  if (diagonal / step > kMaxSamplesPerRay) {
+    fail("step ", step, " would take ", std::llround(diagonal / step),
          " samples along the volume's diagonal; at most 2^24 per ray (float sample index)");
   }
+}
+
+void validateScene(const Scene& scene, const Volume& volume) {
+  if (scene.classification != Classification::kPost && scene.mode != BlendMode::kComposite) {
+    fail("classification \"", classificationName(scene.classification), "\" applies to mode composite only (mode is ",
+         blendModeName(scene.mode), ")");
+  }
+  validateStep(scene.step, volume);
   if (scene.tile.x * scene.tile.y > 1024) fail("tile ", scene.tile.x, "x", scene.tile.y, " exceeds 1024 invocations");
 }
 
+// Pre-integration reads samples a step away from the cell: widen the ranges by a step.
+int cellMargin(const Scene& scene) {
+  return scene.classification == Classification::kPreintegrated ? 1 + int(std::ceil(scene.step)) : 1;
+}
+
 }  // namespace
+
+void Renderer::bakeTables() {
+  if (scene_.classification == Classification::kPreintegrated) {
+    lut_ = bakeTransferLut(scene_.transferFunction, scene_.lutSize, 1.0);
+    preintegration_ = bakePreintegrationTable(lut_, scene_.preintegrationSize, scene_.step);
+  } else {
+    lut_ = bakeTransferLut(scene_.transferFunction, scene_.lutSize, lutStepRatio(scene_));
+  }
+}
+
+glm::dvec2 Renderer::tableCoordinates() const {
+  const int size = preintegration_ ? preintegration_->size : lut_.size;
+  return {double(size - 1) / size, 0.5 / size};
+}
 
 Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volume)
     : context_(context),
@@ -58,7 +83,6 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
       bricks_(makeBrickLayout(volume.dims(), scene.brickSize,
                               scene.gradient == GradientMethod::kOnTheFly && (scene.shading.enabled || scene.gradientOpacity > 0) ? 2 : 1)),
       cells_(),
-      lut_(bakeTransferLut(scene.transferFunction, scene.lutSize, lutStepRatio(scene))),
       window_(makeWindowMap(volume, scene.window->x, scene.window->y)),
       volumeSampler_(context, scene.interpolation == Interpolation::kNearest ? vk::Filter::eNearest : vk::Filter::eLinear,
                      "volume sampler"),
@@ -74,14 +98,15 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   validateScene(scene_, volume_);
   const RaycastVariant variant = raycastVariant(scene_);
   Stopwatch upload;
-  cells_ = computeCellRanges(volume_, std::min(8, bricks_.brickSize));
+  bakeTables();
+  cells_ = computeCellRanges(volume_, std::min(8, bricks_.brickSize), cellMargin(scene_));
   const BrickPlan plan = planBricks(bricks_, cells_, skipCriteria(), variant.skipping);
 
   // The atlases this variant reads: value (+gradient when stored), or pre-classified
   // colour plus a value(+gradient) atlas when shading needs a gradient.
   const bool storedGradient = variant.gradientSource == shader::kGradientStored;
   const AtlasEncoding valueAtlas = valueEncoding(volume_.type(), storedGradient);
-  if (variant.preclassified) {
+  if (variant.classification == shader::kClassificationPre) {
     stats_.encodings.push_back(AtlasEncoding::kClassified16);
     if (variant.gradientSource != shader::kGradientNone) stats_.encodings.push_back(valueAtlas);
   } else {
@@ -89,7 +114,8 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   }
   const Preclassification classification{&lut_, window_};
   deviceVolume_ = std::make_unique<DeviceVolume>(context_, submitter_, volume_, bricks_, stats_.encodings, plan, classification);
-  transferTable_ = std::make_unique<TransferTable>(context_, submitter_, lut_);
+  transferTable_ = preintegration_ ? std::make_unique<TransferTable>(context_, submitter_, *preintegration_)
+                                   : std::make_unique<TransferTable>(context_, submitter_, lut_);
   stats_.uploadMs = upload.elapsedMs();
   stats_.bricksTotal = bricks_.brickCount();
   stats_.bricksResident = deviceVolume_->residentCount();
@@ -112,7 +138,16 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
 
 void Renderer::setTransferFunction(const TransferFunction& function) {
   scene_.transferFunction = function;
-  lut_ = bakeTransferLut(scene_.transferFunction, scene_.lutSize, lutStepRatio(scene_));
+  bakeTables();
+  reclassify();
+}
+
+void Renderer::setStep(double step) {
+  validateStep(step, volume_);
+  const int margin = cellMargin(scene_);
+  scene_.step = step;
+  bakeTables();
+  if (cellMargin(scene_) != margin) cells_ = computeCellRanges(volume_, cells_.cellSize, cellMargin(scene_));
   reclassify();
 }
 
@@ -125,8 +160,13 @@ void Renderer::setWindow(glm::dvec2 window) {
 void Renderer::reclassify() {
   Stopwatch time;
   const BrickPlan plan = planBricks(bricks_, cells_, skipCriteria(), raycast_->variant().skipping);
-  deviceVolume_->update(plan, Preclassification{&lut_, window_}, raycast_->variant().preclassified);
-  transferTable_->update(lut_);
+  deviceVolume_->update(plan, Preclassification{&lut_, window_},
+                        raycast_->variant().classification == shader::kClassificationPre);
+  if (preintegration_) {
+    transferTable_->update(*preintegration_);
+  } else {
+    transferTable_->update(lut_);
+  }
   raycast_->bindVolume(*deviceVolume_);
   stats_.bricksResident = deviceVolume_->residentCount();
   stats_.deviceBytes = deviceVolume_->deviceBytes();
@@ -135,7 +175,11 @@ void Renderer::reclassify() {
 }
 
 SkipCriteria Renderer::skipCriteria() const {
-  return {.rule = skipRuleFor(scene_.mode), .lut = &lut_, .window = window_, .iso = scene_.iso};
+  return {.rule = preintegration_ ? SkipRule::kPreintegrated : skipRuleFor(scene_.mode),
+          .lut = &lut_,
+          .preintegration = preintegration_ ? &*preintegration_ : nullptr,
+          .window = window_,
+          .iso = scene_.iso};
 }
 
 Frame Renderer::render(const CameraSettings& camera) {
@@ -147,7 +191,7 @@ Frame Renderer::render(const CameraSettings& camera) {
                                          .atlas = &deviceVolume_->atlasLayout(),
                                          .window = window_,
                                          .gradientDecode = gradientDecode(gradientSource),
-                                         .lutCoordinates = lut_.textureCoordinateMap()}));
+                                         .lutCoordinates = tableCoordinates()}));
   const glm::ivec2 size(scene_.image.width, scene_.image.height);
   timer_.reset();
   submitter_.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "gpu/buffer.hpp"
@@ -19,6 +20,7 @@
 #include "scene/scene.hpp"
 #include "volume/bricking.hpp"
 #include "volume/empty_space.hpp"
+#include "volume/preintegration.hpp"
 #include "volume/volume.hpp"
 
 namespace voltra::render {
@@ -53,12 +55,17 @@ class Renderer {
   // the bricks that became visible, refreshes the table. The pipeline stays.
   void setTransferFunction(const TransferFunction& function);
   void setWindow(glm::dvec2 window);
+  // A new step re-bakes the step-dependent tables (and pre-classified bricks).
+  void setStep(double step);
+  const Scene& scene() const { return scene_; }
   const RendererStats& stats() const { return stats_; }
   const RaycastVariant& variant() const { return raycast_->variant(); }
 
  private:
   SkipCriteria skipCriteria() const;
   void reclassify();
+  void bakeTables();
+  glm::dvec2 tableCoordinates() const;
 
   gpu::Context& context_;
   Scene scene_;
@@ -67,6 +74,7 @@ class Renderer {
   BrickLayout bricks_;
   CellRanges cells_;
   TransferLut lut_;
+  std::optional<PreintegrationTable> preintegration_;
   WindowMap window_;
   RendererStats stats_;
   std::unique_ptr<DeviceVolume> deviceVolume_;

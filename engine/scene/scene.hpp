@@ -33,7 +33,7 @@ struct VolumeSource {
 
 enum class BlendMode { kComposite, kMip, kMinip, kAverage, kAdditive, kIsosurface };
 enum class Interpolation { kNearest, kTrilinear };
-enum class Classification { kPost, kPre };
+enum class Classification { kPost, kPre, kPreintegrated };
 enum class GradientMethod { kStored, kOnTheFly };
 enum class Projection { kPerspective, kOrthographic };
 
@@ -84,9 +84,11 @@ struct Scene {
   bool emptySpaceSkipping = true;
   glm::ivec2 tile{8, 8};
   int lutSize = 4096;
+  int preintegrationSize = 256;      // entries per axis of the pre-integration table
 };
 
 std::string blendModeName(BlendMode mode);
+std::string classificationName(Classification classification);
 
 // The opacity exponent the transfer function table is baked with: composite integrates
 // step opacities (one step = `step` voxels), the other modes read per-voxel opacity.

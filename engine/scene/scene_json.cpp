@@ -316,7 +316,8 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
     }
     image.finish();
   }
-  scene.classification = static_cast<Classification>(root.choice("classification", {"post", "pre"}, 0));
+  scene.classification =
+      static_cast<Classification>(root.choice("classification", {"post", "pre", "preintegrated"}, 0));
   scene.gradient = static_cast<GradientMethod>(root.choice("gradient", {"stored", "on_the_fly"}, 0));
   scene.gradientOpacity = root.number("gradient_opacity", 0.0);
   require(scene.gradientOpacity >= 0.0, "gradient_opacity", "must be >= 0 (0 turns it off)");
@@ -332,8 +333,16 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   }
   scene.lutSize = root.integer("lut_size", scene.lutSize);
   require(scene.lutSize >= 2 && scene.lutSize <= 16384, "lut_size", "must be in [2, 16384]");
+  scene.preintegrationSize = root.integer("preintegration_size", scene.preintegrationSize);
+  require(scene.preintegrationSize >= 16 && scene.preintegrationSize <= 1024, "preintegration_size",
+          "must be in [16, 1024]");
   root.finish();
   return scene;
+}
+
+std::string classificationName(Classification classification) {
+  static const char* names[] = {"post", "pre", "preintegrated"};
+  return names[static_cast<int>(classification)];
 }
 
 std::string blendModeName(BlendMode mode) {
@@ -373,13 +382,14 @@ nlohmann::json sceneToJson(const Scene& scene) {
                                                 {"shininess", scene.shading.shininess}}
                                         : json(false)},
       {"image", {{"width", scene.image.width}, {"height", scene.image.height}, {"background", vec(scene.image.background)}}},
-      {"classification", scene.classification == Classification::kPost ? "post" : "pre"},
+      {"classification", classificationName(scene.classification)},
       {"gradient", scene.gradient == GradientMethod::kStored ? "stored" : "on_the_fly"},
       {"gradient_opacity", scene.gradientOpacity},
       {"brick_size", scene.brickSize},
       {"empty_space_skipping", scene.emptySpaceSkipping},
       {"tile", vec(scene.tile)},
       {"lut_size", scene.lutSize},
+      {"preintegration_size", scene.preintegrationSize},
   };
   if (scene.window) out["window"] = vec(*scene.window);
   json camera = {{"projection", scene.camera.projection == Projection::kPerspective ? "perspective" : "orthographic"},

@@ -33,9 +33,11 @@ BrickLayout makeBrickLayout(glm::ivec3 volumeDims, int brickSize, int apron) {
   return layout;
 }
 
-CellRanges computeCellRanges(const Volume& volume, int cellSize) {
+CellRanges computeCellRanges(const Volume& volume, int cellSize, int margin) {
+  if (margin < 1) fail("cell range margin must be at least 1 voxel, got ", margin);
   CellRanges ranges;
   ranges.cellSize = cellSize;
+  ranges.margin = margin;
   const glm::ivec3 dims = volume.dims();
   ranges.grid = {ceilDiv(dims.x, cellSize), ceilDiv(dims.y, cellSize), ceilDiv(dims.z, cellSize)};
   const std::size_t cells = std::size_t(ranges.grid.x) * ranges.grid.y * ranges.grid.z;
@@ -45,14 +47,15 @@ CellRanges computeCellRanges(const Volume& volume, int cellSize) {
   const double offset = volume.storageOffset();
   const double inverseScale = 1.0 / volume.storageScale();
   volume.visit([&]<typename T>(std::span<const T> voxels) {
-  // Each cell scans its widened footprint [c*C - 1, (c+1)*C]; cells are independent.
+  // Each cell scans its widened footprint [c*C - margin, (c+1)*C - 1 + margin]; cells are
+  // independent.
 #pragma omp parallel for schedule(dynamic)
   for (int cz = 0; cz < ranges.grid.z; ++cz) {
-    const int z0 = std::max(cz * cellSize - 1, 0), z1 = std::min((cz + 1) * cellSize, dims.z - 1);
+    const int z0 = std::max(cz * cellSize - margin, 0), z1 = std::min((cz + 1) * cellSize - 1 + margin, dims.z - 1);
     for (int cy = 0; cy < ranges.grid.y; ++cy) {
-      const int y0 = std::max(cy * cellSize - 1, 0), y1 = std::min((cy + 1) * cellSize, dims.y - 1);
+      const int y0 = std::max(cy * cellSize - margin, 0), y1 = std::min((cy + 1) * cellSize - 1 + margin, dims.y - 1);
       for (int cx = 0; cx < ranges.grid.x; ++cx) {
-        const int x0 = std::max(cx * cellSize - 1, 0), x1 = std::min((cx + 1) * cellSize, dims.x - 1);
+        const int x0 = std::max(cx * cellSize - margin, 0), x1 = std::min((cx + 1) * cellSize - 1 + margin, dims.x - 1);
         double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
         for (int z = z0; z <= z1; ++z) {
           for (int y = y0; y <= y1; ++y) {

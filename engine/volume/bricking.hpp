@@ -35,16 +35,19 @@ struct BrickLayout {
 BrickLayout makeBrickLayout(glm::ivec3 volumeDims, int brickSize, int apron);
 
 // Min and max storage value (see Volume::storageValue) over every voxel that a trilinear
-// sample inside each cell reads: the cell and one voxel around it.
+// sample inside each cell reads: the cell and `margin` voxels around it (1 for trilinear;
+// more when a sample's contribution also depends on samples a step away, as with
+// pre-integration).
 struct CellRanges {
   int cellSize = 8;
+  int margin = 1;
   glm::ivec3 grid{0};
   std::vector<float> min;
   std::vector<float> max;
   std::size_t cellIndex(glm::ivec3 c) const { return std::size_t(c.x) + std::size_t(grid.x) * (std::size_t(c.y) + std::size_t(grid.y) * c.z); }
 };
 
-CellRanges computeCellRanges(const Volume& volume, int cellSize);
+CellRanges computeCellRanges(const Volume& volume, int cellSize, int margin = 1);
 
 // How bricks are arranged in the atlas image: slots in a 3D grid, filled x first.
 struct AtlasLayout {

@@ -17,6 +17,7 @@ bool cellContributes(const SkipCriteria& criteria, double storageMin, double sto
     case SkipRule::kTransparentAboveMin: return criteria.lut->maxOpacity(lo, 1.0) > 0.0;
     case SkipRule::kZero: return hi > 0.0;
     case SkipRule::kIsoRange: return lo < criteria.iso && hi >= criteria.iso;
+    case SkipRule::kPreintegrated: return criteria.preintegration->maxOpacity(lo, hi) > 0.0;
   }
   return true;
 }
@@ -35,6 +36,9 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
   const bool needsLut = criteria.rule == SkipRule::kTransparent || criteria.rule == SkipRule::kTransparentBelowMax ||
                         criteria.rule == SkipRule::kTransparentAboveMin;
   if (skipping && needsLut && !criteria.lut) fail("planBricks: skip rule needs a transfer function table");
+  if (skipping && criteria.rule == SkipRule::kPreintegrated && !criteria.preintegration) {
+    fail("planBricks: skip rule needs a pre-integration table");
+  }
   const std::size_t count = layout.brickCount();
   BrickPlan plan;
   plan.resident.assign(count, 0);
@@ -73,7 +77,8 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
       plan.aboveIso[b] = criteria.window.apply(brickMin) >= criteria.iso ? 1 : 0;
     }
     if (!any) continue;
-    if (criteria.rule != SkipRule::kTransparent || !skipping) {
+    const bool clipsRays = criteria.rule == SkipRule::kTransparent || criteria.rule == SkipRule::kPreintegrated;
+    if (!clipsRays || !skipping) {
       lo = glm::ivec3(0);  // only composite clips rays to the occupied cells
       hi = glm::ivec3(fullBrick);
     }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "volume/bricking.hpp"
+#include "volume/preintegration.hpp"
 #include "volume/transfer_function.hpp"
 
 namespace voltra {
@@ -19,11 +20,14 @@ enum class SkipRule {
   kTransparentAboveMin, // MinIP: the opacity is zero from the cell's min up to 1
   kZero,                // additive: the windowed values are all 0
   kIsoRange,            // isosurface: the iso value is outside the cell's range
+  kPreintegrated,       // composite, pre-integrated: every slab between two values of the
+                        // cell's range (widened by a step) is transparent
 };
 
 struct SkipCriteria {
   SkipRule rule = SkipRule::kTransparent;
   const TransferLut* lut = nullptr;
+  const PreintegrationTable* preintegration = nullptr;
   WindowMap window;
   double iso = 0.5;
 };

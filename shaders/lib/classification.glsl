@@ -1,7 +1,9 @@
 // Classification: stored value -> windowed value in [0, 1] -> transfer function lookup.
-// The LUT holds colour and the opacity of one step (already corrected for the step
+// The table holds colour and the opacity of one step (already corrected for the step
 // length, see engine/volume/transfer_function.cpp), at N entries for windowed values
-// i/(N-1), linearly interpolated. C++ twin: engine/reference/classification.hpp.
+// i/(N-1), linearly interpolated; it is an N x 1 image. Pre-integrated, it is N x N over
+// (back, front) values of a slab (engine/volume/preintegration.cpp), bilinear.
+// C++ twins: TransferLut::lookup and PreintegrationTable::lookup.
 #ifndef VOLTRA_LIB_CLASSIFICATION_GLSL
 #define VOLTRA_LIB_CLASSIFICATION_GLSL
 
@@ -12,8 +14,13 @@ float windowValue(RaycastParams params, float stored) {
   return clamp(stored * params.window.x + params.window.y, 0.0, 1.0);
 }
 
-vec4 lookupTransfer(RaycastParams params, sampler1D lut, float windowed) {
-  return textureLod(lut, windowed * params.lut.x + params.lut.y, 0.0);
+vec4 lookupTransfer(RaycastParams params, sampler2D lut, float windowed) {
+  return textureLod(lut, vec2(windowed * params.lut.x + params.lut.y, 0.5), 0.0);
+}
+
+// Premultiplied colour and opacity of a slab one step long from `front` to `back`.
+vec4 lookupSlab(RaycastParams params, sampler2D table, float front, float back) {
+  return textureLod(table, vec2(back, front) * params.lut.x + params.lut.y, 0.0);
 }
 
 #endif

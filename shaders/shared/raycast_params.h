@@ -21,11 +21,16 @@ VOLTRA_CONST(int, kGradientNone, 0)
 VOLTRA_CONST(int, kGradientStored, 1)     // value atlas is RGBA: value + central differences
 VOLTRA_CONST(int, kGradientOnTheFly, 2)   // six extra fetches per sample, apron of 2
 
+// Classification order (kClassification).
+VOLTRA_CONST(int, kClassificationPost, 0)           // classify interpolated values
+VOLTRA_CONST(int, kClassificationPre, 1)            // interpolate classified voxels
+VOLTRA_CONST(int, kClassificationPreintegrated, 2)  // classify slabs between samples
+
 // Descriptor bindings of raycast.comp (set 0).
 VOLTRA_CONST(uint, kBindingParams, 0)
 VOLTRA_CONST(uint, kBindingAtlas, 1)        // value, value+gradient, or pre-classified RGBA
 VOLTRA_CONST(uint, kBindingPageTable, 2)
-VOLTRA_CONST(uint, kBindingTransferLut, 3)
+VOLTRA_CONST(uint, kBindingTransferLut, 3)      // N x 1, or N x N pre-integrated
 VOLTRA_CONST(uint, kBindingColor, 4)
 VOLTRA_CONST(uint, kBindingRayInfo, 5)      // per pixel: termination depth, samples taken
 VOLTRA_CONST(uint, kBindingGradientAtlas, 6)  // value+gradient when the atlas is pre-classified
@@ -36,7 +41,7 @@ VOLTRA_CONST(uint, kSpecShading, 11)
 VOLTRA_CONST(uint, kSpecGradientSource, 12)
 VOLTRA_CONST(uint, kSpecJitter, 13)
 VOLTRA_CONST(uint, kSpecSkipping, 14)
-VOLTRA_CONST(uint, kSpecPreclassified, 15)
+VOLTRA_CONST(uint, kSpecClassification, 15)
 VOLTRA_CONST(uint, kSpecGradientOpacity, 16)
 VOLTRA_CONST(uint, kSpecPerspective, 17)
 VOLTRA_CONST(uint, kSpecHeadlight, 18)

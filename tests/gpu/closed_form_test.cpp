@@ -36,8 +36,11 @@ class ConstantMedium : public GpuTest, public ::testing::WithParamInterface<doub
 
 TEST_P(ConstantMedium, GivesTheClosedFormForAnyStep) {
   const double step = GetParam();
+  for (const char* classification : {"post", "preintegrated"})
   for (double spacingZ : {1.0, 1.3}) {
-    TestScene test = buildScene(constantMedium(12, spacingZ, step));
+    json document = constantMedium(12, spacingZ, step);
+    document["classification"] = classification;
+    TestScene test = buildScene(document);
     render::Renderer renderer(context(), test.scene, test.volume.volume);
     const render::Frame frame = renderer.render();
     const reference::ReferenceImage reference = reference::renderReference(test.scene, test.volume.volume);
@@ -47,7 +50,7 @@ TEST_P(ConstantMedium, GivesTheClosedFormForAnyStep) {
       const double color[3] = {0.8, 0.4, 0.2};
       for (int c = 0; c < 3; ++c) {
         // float32 compositing of up to 62 steps: a few ulp per step.
-        ASSERT_NEAR(frame.rgba[4 * i + c], color[c] * expected, 2e-6) << "step " << step << " pixel " << i;
+        ASSERT_NEAR(frame.rgba[4 * i + c], color[c] * expected, 2e-6) << classification << " step " << step << " pixel " << i;
         // The reference reads the same float32 table: its opacity carries float rounding.
         ASSERT_NEAR(reference.rgba[i][c], color[c] * expected, 1e-7);
       }
@@ -56,6 +59,39 @@ TEST_P(ConstantMedium, GivesTheClosedFormForAnyStep) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Steps, ConstantMedium, ::testing::Values(1.0, 0.5, 0.25, 0.7));
+
+// Pre-integration exists for transfer functions with features thinner than a step: a
+// spike of opacity 0.01 wide, crossed by a ramp at step 2. Post-classification at that
+// step lands between the spike's values or on them depending on the sample; the table
+// integrates the spike for every slab that crosses it.
+TEST_F(GpuTest, PreintegrationResolvesFeaturesThinnerThanAStep) {
+  auto scene = [](const char* classification, double step) {
+    return json{{"volume", {{"generate", "ramp"}, {"size", {64, 8, 8}}}},
+                {"window", {0, 1}},
+                {"step", step},
+                {"classification", classification},
+                {"early_termination", false},
+                {"transfer_function", {{"points", {{0.0, 1, 1, 1, 0}, {0.495, 1, 1, 1, 0}, {0.5, 1, 0.5, 0.2, 0.9},
+                                                   {0.505, 1, 1, 1, 0}, {1.0, 1, 1, 1, 0}}}}},
+                {"camera", {{"projection", "orthographic"}, {"eye", {100, 4.2, 4.3}}, {"target", {0, 4.2, 4.3}},
+                            {"ortho_height", 6}}},
+                {"image", {{"width", 8}, {"height", 8}}}};
+  };
+  TestScene converged = buildScene(scene("post", 1.0 / 64));
+  const reference::ReferenceImage truth = reference::renderReference(converged.scene, converged.volume.volume);
+  auto error = [&](const char* classification) {
+    TestScene test = buildScene(scene(classification, 2.0));
+    render::Renderer renderer(context(), test.scene, test.volume.volume);
+    const render::Frame frame = renderer.render();
+    double worst = 0.0;
+    for (std::size_t i = 0; i < truth.rgba.size(); ++i) worst = std::max(worst, std::abs(frame.rgba[4 * i] - truth.rgba[i].r));
+    return worst;
+  };
+  const double post = error("post");
+  const double preintegrated = error("preintegrated");
+  EXPECT_GT(post, 0.05) << "the spike must be under-sampled at step 2 for this test to mean anything";
+  EXPECT_LT(preintegrated, 0.1 * post) << "post " << post << ", pre-integrated " << preintegrated;
+}
 
 TEST_F(GpuTest, OrthographicMipIsTheColumnMaximum) {
   for (const char* interpolation : {"nearest", "trilinear"}) {
