@@ -1,12 +1,14 @@
 #include "render_command.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/stopwatch.hpp"
 #include "gpu/context.hpp"
 #include "io/image_writer.hpp"
+#include "render/error_estimate.hpp"
 #include "render/renderer.hpp"
 #include "report.hpp"
 #include "scene/scene_json.hpp"
@@ -36,6 +38,8 @@ void addRenderCommand(CLI::App& app, RenderOptions& options, GpuOptions& gpu) {
   render->add_option("--report", options.report, "write a JSON report (timings, samples, bricks, settings)");
   render->add_option("--frames", options.frames, "render N frames, orbiting the camera")->check(CLI::Range(1, 100000));
   render->add_option("--orbit-deg", options.orbitDeg, "azimuth step per frame in degrees")->check(CLI::Range(-360.0, 360.0));
+  render->add_flag("--error-estimate", options.errorEstimate,
+                   "also render at half the step and report the estimated error of the image (Richardson)");
   addGpuOptions(*render, gpu);
 }
 
@@ -63,6 +67,8 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
       first.push_back(std::move(frame));
     }
   }
+  std::optional<render::ErrorEstimate> estimate;
+  if (options.errorEstimate) estimate = render::estimateError(renderer, first[0], scene.camera);
   if (context.validationLog().count() > 0) {
     fail("Vulkan validation reported ", context.validationLog().count(), " message(s); the image was not written");
   }
@@ -88,6 +94,14 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
       report["frames"] = frameMs;
       report["median_gpu_ms"] = median(frameMs, 1);
       report["orbit_deg"] = options.orbitDeg;
+    }
+    if (estimate) {
+      report["error_estimate"] = {{"rmse", estimate->rmse},
+                                  {"max_abs", estimate->maxAbs},
+                                  {"extra_ms", estimate->extraMs},
+                                  {"extra_gpu_ms", estimate->extraGpuMs},
+                                  {"half_step", estimate->step},
+                                  {"estimator", "Richardson, order 2: 4/3 x |I(step) - I(step/2)| on RGB"}};
     }
     report["total_ms"] = total.elapsedMs();
     writeJson(*options.report, report);

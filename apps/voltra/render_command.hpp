@@ -21,6 +21,7 @@ struct RenderOptions {
   std::optional<std::string> report;
   int frames = 1;
   double orbitDeg = 1.0;
+  bool errorEstimate = false;
 };
 
 void addGpuOptions(CLI::App& command, GpuOptions& options);

@@ -57,6 +57,7 @@ class Renderer {
   void setWindow(glm::dvec2 window);
   // A new step re-bakes the step-dependent tables (and pre-classified bricks).
   void setStep(double step);
+  void setJitterSeed(uint32_t seed) { scene_.jitterSeed = seed; }
   const Scene& scene() const { return scene_; }
   const RendererStats& stats() const { return stats_; }
   const RaycastVariant& variant() const { return raycast_->variant(); }

@@ -109,6 +109,19 @@ TEST_F(Cli, FramesReportPerFrameTimesAndTheirMedian) {
   EXPECT_DOUBLE_EQ(report["median_gpu_ms"].get<double>(), 0.5 * (a + b));
 }
 
+TEST_F(Cli, ErrorEstimateIsReported) {
+  const CommandResult run = voltra("render -o " + file("e.png").string() + " --report " + file("report.json").string() +
+                                   " --error-estimate --set image.width=32 --set image.height=32 --validation");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
+  ASSERT_TRUE(report.contains("error_estimate"));
+  const auto& estimate = report["error_estimate"];
+  EXPECT_GT(estimate["rmse"].get<double>(), 0.0);
+  EXPECT_GE(estimate["max_abs"].get<double>(), estimate["rmse"].get<double>());
+  EXPECT_GT(estimate["extra_ms"].get<double>(), 0.0);
+  EXPECT_EQ(estimate["half_step"].get<double>(), 0.25);
+}
+
 TEST_F(Cli, RefusesMissingAndBrokenSceneFiles) {
   expectRefused("render " + file("nope.json").string(), "does not exist");
   expectRefused("render " + writeText("broken.json", "{\"volume\": ").string(), "not valid JSON");
