@@ -244,7 +244,7 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
       } else if (kMode == kModeComposite) {
         vec3 lo, hi;
         occupancyBox(params, entry, brick, lo, hi);
-        vec2 span = intersectBox(p0 - lo, inverseDirection, hi - lo);
+        vec2 span = intersectBox(p0 - lo, direction, inverseDirection, hi - lo);
         kBegin = max(kBegin, firstSampleAtOrAfter(span.x, step, xi, regularCount));
         kEnd = min(kEnd, firstSampleAtOrAfter(span.y, step, xi, regularCount));
       }
@@ -311,7 +311,7 @@ void main() {
 
   CameraRay ray = cameraRay(params, pixel, kPerspective);
   vec3 inverseDirection = safeInverse(ray.direction);
-  vec2 span = intersectBox(ray.origin, inverseDirection, vec3(params.volumeDims.xyz));
+  vec2 span = intersectBox(ray.origin, ray.direction, inverseDirection, vec3(params.volumeDims.xyz));
   float tEnter = max(span.x, 0.0);
   float rayLength = span.y - tEnter;
   float step = params.sampling.x;
@@ -390,6 +390,7 @@ void main() {
     }
     if (kMode != kModeAverage && kMode != kModeAdditive && !isinf(state.depth)) state.depth += tEnter;
   }
+  state.depth += params.origin.w;  // from the eye, not from the shifted origin
 
   imageStore(colorImage, pixel, overBackground(state.color));
   imageStore(rayInfoImage, pixel, vec4(state.depth, state.samples, 0.0, 0.0));

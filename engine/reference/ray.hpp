@@ -16,8 +16,8 @@ struct CameraRay {
 };
 
 inline glm::dvec2 imagePlanePoint(const RayGeometry& g, int width, int height, int x, int y) {
-  const glm::dvec2 ndc(2.0 * (x + 0.5) / width - 1.0, 1.0 - 2.0 * (y + 0.5) / height);
-  return ndc * g.frame.halfExtent;
+  const glm::dvec2 offset(x + 0.5 - 0.5 * width, 0.5 * height - y - 0.5);
+  return offset * (2.0 * g.frame.halfExtent / glm::dvec2(width, height));
 }
 
 inline CameraRay cameraRay(const RayGeometry& g, int width, int height, int x, int y) {

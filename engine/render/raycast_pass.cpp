@@ -105,10 +105,13 @@ shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
   const Scene& scene = *in.scene;
   const RayGeometry& g = *in.geometry;
   shader::RaycastParams p{};
-  p.origin = toVec4(g.origin);
+  p.origin = toVec4(g.shiftedOrigin, g.shift);
   p.forward = toVec4(g.forward);
   p.right = toVec4(g.right);
   p.up = toVec4(g.up);
+  p.shiftedForward = toVec4(g.shift * g.forward);
+  p.shiftedRight = toVec4(g.shift * g.right);
+  p.shiftedUp = toVec4(g.shift * g.up);
   p.forwardWorld = toVec4(g.frame.forward);
   p.rightWorld = toVec4(g.frame.right);
   p.upWorld = toVec4(g.frame.up);
@@ -116,13 +119,14 @@ shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
   for (int row = 0; row < 3; ++row) {
     p.gradientToWorld[row] = toVec4({g.gradientToWorld[0][row], g.gradientToWorld[1][row], g.gradientToWorld[2][row]});
   }
-  p.projection = glm::vec4(glm::dvec4(g.frame.halfExtent, 1.0 / scene.image.width, 1.0 / scene.image.height));
+  const glm::dvec2 pixels(scene.image.width, scene.image.height);
+  p.projection = glm::vec4(glm::dvec4(2.0 * g.frame.halfExtent / pixels, 0.5 * pixels));
   p.imageSize = glm::ivec4(scene.image.width, scene.image.height, 0, 0);
   p.volumeDims = glm::ivec4(in.bricks->volumeDims, 0);
   p.brickGrid = glm::ivec4(in.bricks->grid, in.bricks->brickSize);
   p.atlasSlots = glm::ivec4(in.atlas->slots, in.atlas->slotSize);
   p.atlasInvSize = glm::vec4(glm::dvec4(1.0 / glm::dvec3(in.atlas->extent()), double(in.bricks->apron)));
-  p.window = glm::vec4(glm::dvec4(in.window.scale, in.window.bias, in.gradientDecode.x, in.gradientDecode.y));
+  p.window = glm::vec4(glm::dvec4(in.window.scale, in.window.lo, in.gradientDecode.x, in.gradientDecode.y));
   p.sampling = glm::vec4(glm::dvec4(g.stepWorld, g.voxelUnit, scene.earlyTermination.value_or(2.0), scene.iso));
   p.shading = glm::vec4(glm::dvec4(scene.shading.ka, scene.shading.kd, scene.shading.ks, scene.shading.shininess));
   p.background = glm::vec4(scene.image.background);

@@ -1,5 +1,7 @@
 #include "scene/ray_geometry.hpp"
 
+#include <algorithm>
+
 #include "volume/volume.hpp"
 
 namespace voltra {
@@ -17,6 +19,11 @@ RayGeometry makeRayGeometry(const Scene& scene, const Volume& volume, const Came
   g.up = inverse * g.frame.up;
   g.gradientToWorld = glm::transpose(inverse) * g.voxelUnit;
   g.boxMax = glm::dvec3(volume.dims());
+  // The nearest the volume's bounding sphere comes along the view axis, with a margin.
+  const glm::dvec3 centre = volume.origin + a * (g.boxMax * 0.5);
+  const double radius = 0.5 * glm::length(a * g.boxMax);
+  g.shift = std::max(0.0, glm::dot(centre - g.frame.eye, g.frame.forward) - 1.01 * radius);
+  g.shiftedOrigin = g.origin + g.shift * g.forward;
   return g;
 }
 

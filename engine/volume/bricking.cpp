@@ -118,7 +118,7 @@ WindowMap makeWindowMap(const Volume& volume, double lo, double hi) {
   if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) fail("window [", lo, ", ", hi, "] must have lo < hi");
   // windowed = (raw - lo) / (hi - lo), raw = offset + s * scale
   const double width = hi - lo;
-  return {volume.storageScale() / width, (volume.storageOffset() - lo) / width};
+  return {.scale = volume.storageScale() / width, .lo = (lo - volume.storageOffset()) / volume.storageScale()};
 }
 
 namespace {

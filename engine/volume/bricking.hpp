@@ -77,11 +77,16 @@ AtlasEncoding valueEncoding(VoxelType type, bool withGradient);
 // Gradient decoding for the shader: g = encoded * scale + bias.
 glm::dvec2 gradientDecode(AtlasEncoding encoding);
 
-// Storage value -> windowed value clamp(s * scale + bias, 0, 1).
+// Storage value -> windowed value clamp((s - lo) * scale, 0, 1). The subtraction comes
+// first: for a window much narrower than the data, s - lo is exact in float (Sterbenz)
+// where s * scale + bias would cancel catastrophically.
 struct WindowMap {
   double scale = 1.0;
-  double bias = 0.0;
-  double apply(double s) const { return s * scale + bias < 0.0 ? 0.0 : (s * scale + bias > 1.0 ? 1.0 : s * scale + bias); }
+  double lo = 0.0;  // storage value of the window's low end
+  double apply(double s) const {
+    const double w = (s - lo) * scale;
+    return w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w);
+  }
 };
 WindowMap makeWindowMap(const Volume& volume, double lo, double hi);
 

@@ -10,8 +10,9 @@
 #include "shared/raycast_params.h"
 
 // The window is applied after interpolation, so values outside it interpolate as data.
+// Subtracting the window's low end first keeps narrow windows exact (WindowMap::apply).
 float windowValue(RaycastParams params, float stored) {
-  return clamp(stored * params.window.x + params.window.y, 0.0, 1.0);
+  return clamp((stored - params.window.y) * params.window.x, 0.0, 1.0);
 }
 
 vec4 lookupTransfer(RaycastParams params, sampler2D lut, float windowed) {

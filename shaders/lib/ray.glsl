@@ -1,7 +1,8 @@
 // Camera rays and their intersection with the volume's box, in index space.
 // A ray is p(t) = origin + t * direction, t in world units along a unit world-space
 // direction, p in voxel index coordinates (voxel i covers [i, i+1), centre i + 0.5).
-// C++ twin: engine/reference/ray.hpp.
+// The origin is the point `shift` world units from the eye along the ray (see
+// RaycastParams); t is measured from there. C++ twin: engine/reference/ray.hpp.
 #ifndef VOLTRA_LIB_RAY_GLSL
 #define VOLTRA_LIB_RAY_GLSL
 
@@ -13,20 +14,26 @@ struct CameraRay {
   vec3 viewWorld;  // unit vector from the sample towards the eye, world space
 };
 
-// Pixel centre -> image-plane coordinates in [-half, half], row 0 at the top.
+// Pixel centre -> image-plane coordinates in [-half, half], row 0 at the top. The offset
+// from the image centre in pixels is exact in float; with an exact pixel pitch (one
+// pixel per voxel, say) so is the point, and rays meant to run in a face do.
 vec2 imagePlanePoint(RaycastParams params, ivec2 pixel) {
-  vec2 ndc = vec2(2.0 * (float(pixel.x) + 0.5) * params.projection.z - 1.0,
-                  1.0 - 2.0 * (float(pixel.y) + 0.5) * params.projection.w);
-  return ndc * params.projection.xy;
+  vec2 offset = vec2(float(pixel.x) + 0.5 - params.projection.z, params.projection.w - float(pixel.y) - 0.5);
+  return offset * params.projection.xy;
 }
 
 CameraRay cameraRay(RaycastParams params, ivec2 pixel, bool perspective) {
   vec2 q = imagePlanePoint(params, pixel);
   CameraRay ray;
   if (perspective) {
-    // World direction forward + q.x right + q.y up has length sqrt(1 + |q|^2).
-    float inverseLength = inversesqrt(1.0 + dot(q, q));
-    ray.origin = params.origin.xyz;
+    // World direction forward + q.x right + q.y up has length n = sqrt(1 + |q|^2).
+    float q2 = dot(q, q);
+    float inverseLength = inversesqrt(1.0 + q2);
+    // eye + shift d = (eye + shift forward) + shift (d - forward), and
+    // d - forward = (q.x right + q.y up) / n - forward |q|^2 / (n (1 + n)): no cancellation.
+    float axial = q2 * inverseLength / (1.0 + 1.0 / inverseLength);
+    ray.origin = params.origin.xyz + (q.x * params.shiftedRight.xyz + q.y * params.shiftedUp.xyz) * inverseLength -
+                 axial * params.shiftedForward.xyz;
     ray.direction = (params.forward.xyz + q.x * params.right.xyz + q.y * params.up.xyz) * inverseLength;
     ray.viewWorld = -(params.forwardWorld.xyz + q.x * params.rightWorld.xyz + q.y * params.upWorld.xyz) * inverseLength;
   } else {
@@ -47,11 +54,19 @@ vec3 safeInverse(vec3 d) {
 }
 
 // Slab test against [0, boxMax]; returns (tEnter, tExit), empty when tExit <= tEnter.
-vec2 intersectBox(vec3 origin, vec3 inverseDirection, vec3 boxMax) {
+// A ray parallel to a slab (direction exactly 0 there) is inside it for all t when its
+// origin lies in the closed slab, including on either face, and never otherwise.
+vec2 intersectBox(vec3 origin, vec3 direction, vec3 inverseDirection, vec3 boxMax) {
+  const float kFar = 3.0e38;
   vec3 t0 = (vec3(0.0) - origin) * inverseDirection;
   vec3 t1 = (boxMax - origin) * inverseDirection;
   vec3 tNear = min(t0, t1);
   vec3 tFar = max(t0, t1);
+  bvec3 parallel = equal(direction, vec3(0.0));
+  bvec3 inside = bvec3(uvec3(greaterThanEqual(origin, vec3(0.0))) & uvec3(lessThanEqual(origin, boxMax)));
+  vec3 parallelNear = mix(vec3(kFar), vec3(-kFar), inside);
+  tNear = mix(tNear, parallelNear, parallel);
+  tFar = mix(tFar, -parallelNear, parallel);
   return vec2(max(max(tNear.x, tNear.y), tNear.z), min(min(tFar.x, tFar.y), tFar.z));
 }
 

@@ -55,23 +55,31 @@ VOLTRA_CONST(uint, kPageNotResident, 0u)
 VOLTRA_CONST(uint, kPageAboveIso, 1u)
 
 struct RaycastParams {
-  vec4 origin;          // xyz: ray origin in index space (eye, or centre of the orthographic image plane)
+  // Rays start `shift` world units along themselves from the eye, just before the
+  // volume, so that a far camera loses no precision in float (the CPU computes the
+  // shifted origins in double). t and depths stay measured from the eye.
+  vec4 origin;          // xyz: index space, eye (perspective) or image-plane centre (orthographic)
+                        //   moved `shift` along the view axis; w: shift (world units)
   vec4 forward;         // xyz: view direction, index units per world unit
   vec4 right;           // xyz: image right, index units per world unit
   vec4 up;              // xyz: image up, index units per world unit
+  vec4 shiftedForward;  // xyz: shift * forward (perspective origin correction)
+  vec4 shiftedRight;    // xyz: shift * right
+  vec4 shiftedUp;       // xyz: shift * up
   vec4 forwardWorld;    // xyz: view direction in world space (unit)
   vec4 rightWorld;      // xyz: unit
   vec4 upWorld;         // xyz: unit
   vec4 lightWorld;      // xyz: unit vector towards a directional light (unused for a headlight)
   vec4 gradientToWorld[3];  // rows of A^-T: index-space gradient -> world-space gradient
-  vec4 projection;      // x, y: image half extent (tan of half fov for perspective, world units for
-                        // orthographic) along right and up; z, w: 1/width, 1/height
+  vec4 projection;      // x, y: pixel pitch on the image plane (2 x half extent / pixels; the half
+                        // extent is tan(fov/2) for perspective, world units for orthographic);
+                        // z, w: width / 2, height / 2
   ivec4 imageSize;      // xy: pixels
   ivec4 volumeDims;     // xyz: voxels
   ivec4 brickGrid;      // xyz: bricks per axis; w: brick size in voxels
   ivec4 atlasSlots;     // xyz: slots per atlas axis; w: slot size in voxels (brick + 2 aprons)
   vec4 atlasInvSize;    // xyz: 1 / atlas extent in texels; w: apron in voxels
-  vec4 window;          // x, y: stored s -> windowed clamp(s*x + y); z: gradient decode scale, w: decode bias
+  vec4 window;          // x, y: stored s -> windowed clamp((s - y) * x); z: gradient decode scale, w: decode bias
   vec4 sampling;        // x: step (world), y: voxel unit (world length of one voxel), z: early
                         // termination threshold, w: iso value (windowed)
   vec4 shading;         // ka, kd, ks, shininess
