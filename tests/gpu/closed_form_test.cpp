@@ -6,6 +6,7 @@
 //  - early termination stops where the closed form says;
 //  - a first-hit isosurface on a linear ramp lies where the ramp crosses the iso value.
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -91,6 +92,72 @@ TEST_F(GpuTest, PreintegrationResolvesFeaturesThinnerThanAStep) {
   const double preintegrated = error("preintegrated");
   EXPECT_GT(post, 0.05) << "the spike must be under-sampled at step 2 for this test to mean anything";
   EXPECT_LT(preintegrated, 0.1 * post) << "post " << post << ", pre-integrated " << preintegrated;
+}
+
+// The emission-absorption integral along a linear ramp through a piecewise-linear
+// opacity, in closed form: with extinction s(w) = -ln(1 - a(w)) per voxel and a constant
+// colour c, the ray's colour is c (1 - exp(-integral of s)), and on a piece where
+// a = a0 + b w, the integral of -ln(1 - a0 - b w) dw is (u ln u - u) / b at u = 1 - a0 - b w.
+double extinctionIntegral(double a0, double b, double w0, double w1) {
+  auto primitive = [&](double w) {
+    const double u = 1.0 - a0 - b * w;
+    return std::abs(b) < 1e-15 ? -std::log(u) * w : (u * std::log(u) - u) / b;
+  };
+  return primitive(w1) - primitive(w0);
+}
+
+TEST_F(GpuTest, RampThroughPiecewiseLinearOpacityMatchesTheClosedForm) {
+  // Ramp along x over 32 voxels: reconstructed w(x) = x / 32 on [0.5, 31.5], constant
+  // w = 0.5/32 and 31.5/32 in the outer half voxels. Opacity: 0 up to w = 0.25, then
+  // linear to 0.4 at w = 0.75, then linear to 0.1 at w = 1 (breakpoints on table entries).
+  const int n = 32;
+  struct Piece {
+    double w0, w1, a0, b;
+  };
+  const Piece pieces[] = {{0.25, 0.75, -0.2, 0.8}, {0.75, 1.0, 1.3, -1.2}};
+  auto integral = [&](double lo, double hi) {  // of s(w) dw over [lo, hi]
+    double total = 0.0;
+    for (const Piece& p : pieces) {
+      const double a = std::max(lo, p.w0), b = std::min(hi, p.w1);
+      if (b > a) total += extinctionIntegral(p.a0, p.b, a, b);
+    }
+    return total;
+  };
+  auto extinctionAt = [&](double w) {
+    for (const Piece& p : pieces) {
+      if (w >= p.w0 && w <= p.w1) return -std::log(1.0 - p.a0 - p.b * w);
+    }
+    return 0.0;
+  };
+  const double wLow = 0.5 / n, wHigh = (n - 0.5) / n;
+  // dx = n dw on the linear part; half a voxel at each constant end.
+  const double optical = n * integral(wLow, wHigh) + 0.5 * extinctionAt(wLow) + 0.5 * extinctionAt(wHigh);
+  const double expected = 0.9 * -std::expm1(-optical);
+
+  double previous = 1.0;
+  for (double step : {2.0, 1.0, 0.5, 0.25, 1.0 / 16}) {
+    TestScene test = buildScene({{"volume", {{"generate", "ramp"}, {"size", {n, 4, 4}}}},
+                                 {"window", {0, 1}},
+                                 {"step", step},
+                                 {"early_termination", false},
+                                 {"lut_size", 4097},  // entries at multiples of 1/4096: the breakpoints are nodes
+                                 {"transfer_function", {{"points", {{0.0, 0.9, 0.9, 0.9, 0.0}, {0.25, 0.9, 0.9, 0.9, 0.0},
+                                                                    {0.75, 0.9, 0.9, 0.9, 0.4}, {1.0, 0.9, 0.9, 0.9, 0.1}}}}},
+                                 {"camera", {{"projection", "orthographic"}, {"eye", {100, 2, 2}}, {"target", {0, 2, 2}},
+                                             {"ortho_height", 4}}},
+                                 {"image", {{"width", 4}, {"height", 4}}}});
+    render::Renderer renderer(context(), test.scene, test.volume.volume);
+    const double error = std::abs(renderer.render().rgba[0] - expected);
+    std::printf("ramp through piecewise-linear opacity, step %g: error %.3g\n", step, error);
+    // The midpoint rule converges with the step until float compositing's floor: N samples
+    // accumulate at most N 2^-24 (4e-5 at step 1/16 over 32 voxels; measured ~5e-7).
+    if (step >= 0.5) {
+      EXPECT_LT(error, previous) << "step " << step;
+    } else {
+      EXPECT_LT(error, (n / step) * 0x1p-24) << "step " << step;
+    }
+    previous = error;
+  }
 }
 
 TEST_F(GpuTest, OrthographicMipIsTheColumnMaximum) {
