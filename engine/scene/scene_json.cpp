@@ -193,7 +193,7 @@ nlohmann::json demoSceneDocument() {
       [0.50, 0.95, 0.85, 0.40, 0.060],
       [0.70, 1.00, 0.45, 0.15, 0.350],
       [1.00, 1.00, 0.95, 0.85, 0.800]]},
-    "camera": {"projection": "perspective", "eye": [260.0, 190.0, 330.0], "target": [64, 64, 64], "fov_deg": 32},
+    "camera": {"projection": "perspective", "eye": [215.0, 160.0, 270.0], "target": [64, 64, 64], "fov_deg": 32},
     "shading": {"ka": 0.25, "kd": 0.7, "ks": 0.35, "shininess": 24},
     "image": {"width": 512, "height": 512, "background": [0.04, 0.04, 0.06, 1.0]}
   })");
