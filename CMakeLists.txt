@@ -1,6 +1,7 @@
 # voltra: a volume renderer on Vulkan compute. See README.md for the layers.
 cmake_minimum_required(VERSION 3.25)
-project(voltra VERSION 0.1.0 LANGUAGES CXX)
+# C as well: ITK's package configuration probes HDF5 with a C compiler.
+project(voltra VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -12,10 +13,16 @@ endif()
 
 option(VOLTRA_BUILD_TESTS "Build the test suite" ON)
 option(VOLTRA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(VOLTRA_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
 if(VOLTRA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(VOLTRA_FUZZ)
+  # Coverage for libFuzzer in every library the targets link; fuzz/ adds libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -29,12 +36,24 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+# Volume formats (engine/io, docs/io.md): ITK 5 for NRRD, MetaImage, legacy VTK, TIFF and
+# DICOM (through GDCM); OpenVDB; zlib and tinyxml2 for the formats voltra reads itself.
+find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIOMeta ITKIOVTK ITKIOTIFF ITKIOGDCM)
+set(VOLTRA_ITK_LIBRARIES ${ITK_LIBRARIES})
+# Debian ships FindOpenVDB.cmake, not a package config.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 include(cmake/shaders.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(apps)
+if(VOLTRA_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(VOLTRA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -14,6 +14,13 @@ packages=(
   libcli11-dev                          # command line
   libgtest-dev                          # tests
   python3-numpy                         # ../shared/bench/make_volume.py, the benchmark volume
+  libinsighttoolkit5-dev                # volume files: ITK 5 reads NRRD, MetaImage, legacy VTK, TIFF, DICOM (GDCM)
+  libgdcm-tools                         # GDCM's tools: ITK's CMake config warns without them; gdcmdump inspects DICOM
+  libopenvdb-dev                        # OpenVDB grids (.vdb)
+  libboost-iostreams-dev                # needed by Debian's FindOpenVDB.cmake
+  libtinyxml2-dev                       # the XML of VTK .vti and Voreen .vvd headers
+  zlib1g-dev                            # gzip/zlib streams: NIfTI, MGH, MetaImage, vtk.js, VTK XML, NRRD checks
+  clang libclang-rt-14-dev libomp-dev   # scripts/fuzz.sh: libFuzzer, its sanitizer runtimes, OpenMP for clang
 )
 
 missing=()

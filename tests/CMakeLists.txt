@@ -22,8 +22,31 @@ target_link_libraries(voltra_gpu_tests PRIVATE voltra_test_support GTest::gtest_
 target_precompile_headers(voltra_gpu_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-add_executable(voltra_cli_tests cli/cli_test.cpp)
+add_executable(voltra_cli_tests cli/cli_test.cpp cli/info_test.cpp cli/study_test.cpp)
 target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support PkgConfig::OpenImageIO GTest::gtest_main)
 target_precompile_headers(voltra_cli_tests REUSE_FROM voltra_gpu)
 add_dependencies(voltra_cli_tests voltra)
 gtest_discover_tests(voltra_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# `voltra study`'s parts without a GPU: the plot module, sweeps and designs, error
+# metrics, the Pareto front, progress and tables.
+add_executable(voltra_study_tests
+  plot/canvas_test.cpp plot/chart_test.cpp study/metrics_test.cpp study/pareto_test.cpp study/sweep_test.cpp)
+target_link_libraries(voltra_study_tests PRIVATE voltra_study voltra_plot GTest::gtest_main)
+target_precompile_headers(voltra_study_tests REUSE_FROM voltra_gpu)
+gtest_discover_tests(voltra_study_tests DISCOVERY_TIMEOUT 60)
+
+# Volume I/O (engine/io, docs/io.md): every dataset of ../shared/data against its README,
+# geometry, formats made in the tests (DICOM series, NIfTI-2, OpenVDB, stacks), corrupt
+# variants. No GPU, so that scripts/test.sh can also run it under ASan and UBSan.
+add_executable(voltra_io_tests
+  io/corrupt_test.cpp io/dataset_test.cpp io/dicom_test.cpp io/formats_test.cpp io/geometry_test.cpp io/parsers_test.cpp)
+target_link_libraries(voltra_io_tests PRIVATE voltra_io PkgConfig::OpenImageIO GTest::gtest_main)
+target_compile_definitions(voltra_io_tests PRIVATE VOLTRA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+gtest_discover_tests(voltra_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# A smoke render of every dataset from a scene that names only the file (GPU, lavapipe).
+add_executable(voltra_io_render_tests io/smoke_render_test.cpp)
+target_link_libraries(voltra_io_render_tests PRIVATE voltra_test_support GTest::gtest_main)
+target_precompile_headers(voltra_io_render_tests REUSE_FROM voltra_gpu)
+gtest_discover_tests(voltra_io_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

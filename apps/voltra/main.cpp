@@ -7,7 +7,9 @@
 #include "bench_command.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "info_command.hpp"
 #include "render_command.hpp"
+#include "study_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace voltra;
@@ -21,6 +23,10 @@ int main(int argc, char** argv) {
   app::addRenderCommand(app, render, gpu);
   app::BenchOptions bench;
   app::addBenchCommand(app, bench, gpu);
+  app::InfoOptions info;
+  app::addInfoCommand(app, info);
+  app::StudyOptions study;
+  app::addStudyCommand(app, study, gpu);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -30,6 +36,8 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("render")) return app::runRender(render, gpu);
     if (app.got_subcommand("bench")) return app::runBench(bench, gpu);
+    if (app.got_subcommand("info")) return app::runInfo(info);
+    if (app.got_subcommand("study")) return app::runStudy(study, gpu);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "voltra: error: %s\n", error.what());
     return 1;

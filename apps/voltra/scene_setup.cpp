@@ -13,6 +13,7 @@ PreparedScene prepareScene(const std::optional<std::string>& sceneFile, const st
   Stopwatch load;
   io::LoadedVolume volume = io::loadVolume(scene.volume);
   const double loadMs = load.elapsedMs();
+  io::adoptFileModality(scene.volume, volume);  // a CT header selects the CT window
   resolveDefaults(scene, volume.volume);
   return {std::move(scene), std::move(volume), loadMs};
 }

@@ -1,50 +1,42 @@
 #include "io/raw_reader.hpp"
 
-#include <bit>
-#include <fstream>
-
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "io/byte_stream.hpp"
+#include "io/volume_limits.hpp"
 
 namespace voltra::io {
 
-LoadedVolume readRawVolume(const RawVolumeInfo& info) {
-  static_assert(std::endian::native == std::endian::little, "raw files are little-endian; add a byte swap here");
-  const std::string name = info.file.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(info.file, ec)) fail("volume file '", name, "' does not exist");
-  if (std::filesystem::is_directory(info.file, ec)) fail("volume file '", name, "' is a directory");
-  const auto fileSize = std::filesystem::file_size(info.file, ec);
-  if (ec) fail("cannot read the size of volume file '", name, "': ", ec.message());
-
-  Volume volume(info.dims, info.type);
-  const std::uintmax_t expected = volume.bytes().size();
-  if (fileSize < expected) {
-    fail("volume file '", name, "' has ", fileSize, " bytes, but ", info.dims.x, "x", info.dims.y, "x", info.dims.z, " ",
-         voxelTypeName(info.type), " needs ", expected);
+LoadedVolume readRawVolume(const RawVolumeInfo& info, const ReadOptions& options) {
+  requireFile(info.file);
+  SampleLayout layout{.type = info.type, .components = info.components};
+  layout.component = pickComponent(info.file, info.components, options);
+  layout.swapBytes = info.bigEndian && sampleSize(info.type) > 1;
+  const VoxelType target = storageType(info.type);
+  const std::uint64_t needed = checkVolumeSize(info.file, info.dims, layout.voxelBytes());
+  const std::uintmax_t size = fileSize(info.file);
+  const std::string shape = concat(info.dims[0], "x", info.dims[1], "x", info.dims[2], " ", sampleTypeName(info.type),
+                                   info.components > 1 ? concat(" x ", info.components, " components") : "");
+  if (size < info.headerBytes || size - info.headerBytes < needed) {
+    fail("volume file ", quoted(info.file), " has ", size, " bytes, but ",
+         info.headerBytes ? concat(info.headerBytes, " header bytes + ") : "", shape, " needs ", info.headerBytes + needed);
   }
-  if (fileSize > expected) {
-    log::warning("volume file '", name, "' has ", fileSize - expected, " bytes more than ", info.dims.x, "x", info.dims.y,
-                 "x", info.dims.z, " ", voxelTypeName(info.type), " needs; reading the first ", expected);
+  if (size - info.headerBytes > needed) {
+    log::warning("volume file ", quoted(info.file), " has ", size - info.headerBytes - needed, " bytes more than ", shape,
+                 " needs; reading the first ", needed, info.headerBytes ? concat(" after ", info.headerBytes, " header bytes") : "");
   }
-  std::ifstream in(info.file, std::ios::binary);
-  if (!in) fail("cannot open volume file '", name, "'");
-  auto bytes = volume.bytes();
-  constexpr std::size_t kChunk = 64u << 20;
-  for (std::size_t offset = 0; offset < bytes.size(); offset += kChunk) {
-    const std::size_t count = std::min(kChunk, bytes.size() - offset);
-    in.read(reinterpret_cast<char*>(bytes.data() + offset), std::streamsize(count));
-    if (std::size_t(in.gcount()) != count) fail("volume file '", name, "': read failed at byte ", offset + in.gcount());
-  }
+  Volume volume = allocateVolume(info.file, info.dims, target, readVoxelsScratchBytes(layout, target, needed));
+  FileStream stream(info.file, info.headerBytes);
+  readVoxels(stream, layout, volume, shape);
   volume.spacing = info.spacing;
   volume.origin = info.origin;
-  LoadedVolume loaded{std::move(volume), 0};
-  loaded.nonFiniteVoxels = loaded.volume.sanitizeNonFinite();
-  if (loaded.nonFiniteVoxels > 0) {
-    log::warning("volume file '", name, "': ", loaded.nonFiniteVoxels,
-                 " NaN or infinite voxels treated as empty (set to the minimum finite value ",
-                 loaded.volume.range().min, ")");
-  }
+  volume.direction = info.direction;
+  LoadedVolume loaded{std::move(volume), 0, {}};
+  loaded.info.format = "raw";
+  loaded.info.fileType = std::string(sampleTypeName(info.type));
+  loaded.info.components = info.components;
+  loaded.info.component = layout.component;
+  loaded.info.modality = info.modality;
   return loaded;
 }
 

@@ -1,30 +1,34 @@
-// Raw volumes: headerless voxels, x fastest, little-endian, with dimensions and type
-// given by the scene. Refuses missing, unreadable and short files with a message naming
-// the file; float NaN and Inf voxels are counted, replaced (Volume::sanitizeNonFinite)
-// and reported.
+// Raw volumes: headerless voxels, x fastest, with dimensions, type, byte order and a
+// header to skip given by the scene or a sidecar (raw_sidecar.hpp). Refuses missing,
+// unreadable and short files with a message naming the file.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
 
 #include <glm/glm.hpp>
 
-#include "volume/volume.hpp"
+#include "io/loaded_volume.hpp"
+#include "io/read_options.hpp"
+#include "io/sample_type.hpp"
 
 namespace voltra::io {
 
 struct RawVolumeInfo {
   std::filesystem::path file;
-  glm::ivec3 dims{0};
-  VoxelType type = VoxelType::kUint8;
+  std::array<std::int64_t, 3> dims{0, 0, 0};
+  SampleType type = SampleType::kUint8;
+  int components = 1;
+  bool bigEndian = false;
+  std::uint64_t headerBytes = 0;
   glm::dvec3 spacing{1.0};
-  glm::dvec3 origin{0.0};
+  glm::dvec3 origin{0.0};  // corner of voxel 0 (voltra's convention)
+  glm::dmat3 direction{1.0};
+  std::string modality;
 };
 
-struct LoadedVolume {
-  Volume volume;
-  std::size_t nonFiniteVoxels = 0;
-};
-
-LoadedVolume readRawVolume(const RawVolumeInfo& info);
+// Reads the voxels; the caller sanitizes non-finite values.
+LoadedVolume readRawVolume(const RawVolumeInfo& info, const ReadOptions& options = {});
 
 }  // namespace voltra::io

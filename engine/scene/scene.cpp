@@ -1,20 +1,76 @@
 #include "scene/scene.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "core/error.hpp"
 #include "volume/volume.hpp"
 
 namespace voltra {
+namespace {
+
+// The default window of a CT in Hounsfield units: from fat (-100) to dense bone (+1500),
+// so that air is transparent, soft tissue faint under the ramp and bone bright (docs/io.md).
+constexpr glm::dvec2 kCtWindow{-100.0, 1500.0};
+// The default window of other data: robust percentiles that ignore a few outliers.
+constexpr double kLowPercentile = 0.005, kHighPercentile = 0.995;
+
+bool isCt(const std::string& modality) {
+  std::string upper = modality;
+  std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return std::toupper(c); });
+  return upper == "CT";
+}
+
+// The kLowPercentile and kHighPercentile values of the finite voxels, from a histogram:
+// exact bins for integer types (one per value), 4096 bins over the range for float32.
+glm::dvec2 percentileWindow(const Volume& volume, ValueRange range) {
+  const bool exact = isInteger(volume.type()) && range.max - range.min < 65536.0;
+  const std::size_t bins = exact ? std::size_t(range.max - range.min) + 1 : 4096;
+  const double scale = exact ? 1.0 : double(bins) / (range.max - range.min);
+  std::vector<std::uint64_t> histogram(bins, 0);
+  std::uint64_t total = 0;
+  volume.visit([&](auto values) {
+    for (const auto v : values) {
+      const double x = double(v);
+      if (!std::isfinite(x)) continue;
+      histogram[std::min(bins - 1, std::size_t((x - range.min) * scale))]++;
+      ++total;
+    }
+  });
+  auto valueAt = [&](double fraction) {
+    const double target = fraction * double(total);
+    double seen = 0.0;
+    for (std::size_t b = 0; b < bins; ++b) {
+      if (seen + double(histogram[b]) >= target && histogram[b] > 0) {
+        // Inside bin b, linearly (exact bins hold one value: the value itself).
+        const double t = exact ? 0.0 : (target - seen) / double(histogram[b]);
+        return range.min + (double(b) + t) / scale;
+      }
+      seen += double(histogram[b]);
+    }
+    return range.max;
+  };
+  return {valueAt(kLowPercentile), valueAt(kHighPercentile)};
+}
+
+glm::dvec2 defaultWindow(const Scene& scene, const Volume& volume) {
+  const ValueRange range = volume.range();
+  // A constant volume has no range to span: its value maps to the top of the window.
+  if (!(range.max > range.min)) return glm::dvec2(range.min - 1.0, range.max);
+  // Generated volumes are exact test signals: their whole range.
+  if (scene.volume.isGenerated()) return glm::dvec2(range.min, range.max);
+  if (isCt(scene.volume.modality) && range.min <= kCtWindow.x && range.max >= kCtWindow.x) return kCtWindow;
+  const glm::dvec2 window = percentileWindow(volume, range);
+  return window.y > window.x ? window : glm::dvec2(range.min, range.max);
+}
+
+}  // namespace
 
 void resolveDefaults(Scene& scene, const Volume& volume) {
-  if (!scene.window) {
-    const ValueRange range = volume.range();
-    // A constant volume has no range to span: its value maps to the top of the window.
-    scene.window = range.max > range.min ? glm::dvec2(range.min, range.max) : glm::dvec2(range.min - 1.0, range.max);
-  }
+  if (!scene.window) scene.window = defaultWindow(scene, volume);
   const glm::dmat3 a = volume.indexToWorld();
   const glm::dvec3 centre = volume.origin + a * (glm::dvec3(volume.dims()) * 0.5);
   const double radius = 0.5 * glm::length(a * glm::dvec3(volume.dims()));

@@ -18,17 +18,26 @@ namespace voltra {
 class Volume;
 
 struct VolumeSource {
-  // Either a raw file ...
+  // Either a file in any format engine/io reads (docs/io.md) ...
   std::filesystem::path file;
-  glm::ivec3 dims{0};
-  VoxelType type = VoxelType::kFloat32;
+  // Headerless raw files: dims and type (the type as stored: "int8", "float64", ...),
+  // from the scene or a sidecar; both are required together. Other formats have a header.
+  glm::ivec3 dims{0};                     // also the size of a generated volume
+  VoxelType type = VoxelType::kFloat32;   // in memory (raw: what rawType converts to)
+  std::string rawType;                    // raw: the stored type; empty: not raw or from the sidecar
+  std::optional<bool> bigEndian;          // raw: "endianness"; default little
+  std::optional<uint64_t> headerBytes;    // raw: "header_bytes" to skip before the voxels
+  std::optional<int> component;           // multi-component and multi-frame files: which one
+  std::string modality;                   // "CT" selects the CT window; empty: from the header
   // ... or a generated volume.
   std::string generator;
   double value = 1.0;
-  // Geometry (both).
-  glm::dvec3 spacing{1.0};
-  glm::dvec3 origin{0.0};
+  // Geometry: overrides what the file says; generated volumes default to 1 and 0.
+  std::optional<glm::dvec3> spacing;
+  std::optional<glm::dvec3> origin;       // corner of voxel 0
+  std::optional<glm::dmat3> direction;    // columns: world directions of the index axes
   bool isGenerated() const { return !generator.empty(); }
+  bool isRaw() const { return !rawType.empty(); }
 };
 
 enum class BlendMode { kComposite, kMip, kMinip, kAverage, kAdditive, kIsosurface };
@@ -64,7 +73,7 @@ struct ImageSettings {
 
 struct Scene {
   VolumeSource volume;
-  std::optional<glm::dvec2> window;  // raw values; default: the data's range
+  std::optional<glm::dvec2> window;  // raw values; default from the data, see resolveDefaults
   BlendMode mode = BlendMode::kComposite;
   double iso = 0.5;                  // windowed value
   double step = 0.5;                 // voxel units

@@ -109,35 +109,92 @@ void require(bool condition, const std::string& path, const std::string& message
   if (!condition) fail(path, ": ", message);
 }
 
+// The types a raw file may store, and what each becomes in memory (engine/io converts).
+struct RawTypeName {
+  const char* name;
+  VoxelType storage;
+};
+constexpr RawTypeName kRawTypes[] = {{"uint8", VoxelType::kUint8},     {"int8", VoxelType::kInt16},
+                                     {"uint16", VoxelType::kUint16},   {"int16", VoxelType::kInt16},
+                                     {"uint32", VoxelType::kFloat32},  {"int32", VoxelType::kFloat32},
+                                     {"float32", VoxelType::kFloat32}, {"float64", VoxelType::kFloat32}};
+
+glm::ivec3 parseDims(ObjectReader& reader, const std::string& key, glm::dvec3 fallback) {
+  const glm::dvec3 dims = reader.vector<3>(key, fallback);
+  glm::ivec3 out;
+  for (int i = 0; i < 3; ++i) {
+    const std::string path = reader.child(key) + "[" + std::to_string(i) + "]";
+    require(dims[i] == std::floor(dims[i]), path, "expected an integer");
+    require(dims[i] >= 1.0, path, "dimensions must be at least 1, got " + std::to_string(int64_t(dims[i])));
+    require(dims[i] <= 1048576.0, path, "dimension above 2^20");
+    out[i] = int(dims[i]);
+  }
+  return out;
+}
+
 VolumeSource parseVolume(ObjectReader reader, const std::filesystem::path& baseDirectory) {
   VolumeSource source;
   const bool generated = reader.has("generate");
   const bool file = reader.has("file");
   if (generated == file) fail("volume: give exactly one of \"file\" and \"generate\"");
-  source.spacing = reader.vector<3>("spacing", glm::dvec3(1.0));
-  source.origin = reader.vector<3>("origin", glm::dvec3(0.0));
-  for (int i = 0; i < 3; ++i) require(source.spacing[i] > 0.0, reader.child("spacing"), "components must be > 0");
-  const std::string typeName = reader.string("type", generated ? "float32" : "");
+  if (reader.has("spacing")) {
+    source.spacing = reader.vector<3>("spacing", glm::dvec3(1.0));
+    for (int i = 0; i < 3; ++i) require((*source.spacing)[i] > 0.0, reader.child("spacing"), "components must be > 0");
+  }
+  if (reader.has("origin")) source.origin = reader.vector<3>("origin", glm::dvec3(0.0));
+  if (reader.has("direction")) {
+    const json& columns = reader.raw("direction");
+    const std::string path = reader.child("direction");
+    if (!columns.is_array() || columns.size() != 3) fail(path, ": expected 3 columns of 3 numbers (the index axes in world space)");
+    glm::dmat3 direction;
+    for (int c = 0; c < 3; ++c) direction[c] = ObjectReader::vectorValue<3>(columns[c], path + "[" + std::to_string(c) + "]");
+    require(std::abs(glm::determinant(direction)) > 1e-12, path, "the columns are degenerate (determinant 0)");
+    source.direction = direction;
+  }
   if (file) {
     source.file = reader.string("file", "");
+    require(!source.file.empty(), reader.child("file"), "must not be empty");
     if (source.file.is_relative()) source.file = baseDirectory / source.file;
-    if (!reader.has("dims")) fail(reader.child("dims"), ": missing (a raw file needs its dimensions)");
-    if (typeName.empty()) fail(reader.child("type"), ": missing (a raw file needs its voxel type)");
+    // dims and type make the file headerless raw; they come together.
+    const bool hasDims = reader.has("dims"), hasType = reader.has("type");
+    if (hasType && !hasDims) fail(reader.child("dims"), ": missing (a raw file with volume.type needs its dimensions)");
+    if (hasDims && !hasType) fail(reader.child("type"), ": missing (a raw file needs its voxel type)");
+    if (hasDims) {
+      source.dims = parseDims(reader, "dims", glm::dvec3(1.0));
+      const std::string typeName = reader.string("type", "");
+      std::string names;
+      for (const RawTypeName& type : kRawTypes) {
+        if (typeName == type.name) {
+          source.rawType = type.name;
+          source.type = type.storage;
+        }
+        names += std::string(names.empty() ? "" : ", ") + "\"" + type.name + "\"";
+      }
+      if (source.rawType.empty()) fail(reader.child("type"), ": \"", typeName, "\" is not one of ", names);
+    }
+    if (reader.has("endianness")) source.bigEndian = reader.choice("endianness", {"little", "big"}, 0) == 1;
+    if (reader.has("header_bytes")) {
+      const double bytes = reader.requireNumber("header_bytes");
+      require(bytes >= 0.0 && bytes == std::floor(bytes) && bytes <= 9007199254740992.0, reader.child("header_bytes"),
+              "expected a byte count (an integer >= 0)");
+      source.headerBytes = uint64_t(bytes);
+    }
+    if (reader.has("component")) {
+      source.component = reader.integer("component", 0);
+      require(*source.component >= 0, reader.child("component"), "must be >= 0");
+    }
+    source.modality = reader.string("modality", "");
   } else {
+    for (const char* key : {"endianness", "header_bytes", "component", "modality", "dims"}) {
+      if (reader.has(key)) fail(reader.child(key), ": only for volume files (a generated volume has \"size\")");
+    }
     source.generator = reader.string("generate", "");
     source.value = reader.number("value", 1.0);
-  }
-  const auto type = parseVoxelType(typeName);
-  if (!type) fail(reader.child("type"), ": \"", typeName, "\" is not one of \"uint8\", \"uint16\", \"int16\", \"float32\"");
-  source.type = *type;
-  const std::string dimsKey = file ? "dims" : "size";
-  const glm::dvec3 dims = reader.vector<3>(dimsKey, glm::dvec3(64.0));
-  for (int i = 0; i < 3; ++i) {
-    const std::string path = reader.child(dimsKey) + "[" + std::to_string(i) + "]";
-    require(dims[i] == std::floor(dims[i]), path, "expected an integer");
-    require(dims[i] >= 1.0, path, "dimensions must be at least 1, got " + std::to_string(int64_t(dims[i])));
-    require(dims[i] <= 1048576.0, path, "dimension above 2^20");
-    source.dims[i] = int(dims[i]);
+    const std::string typeName = reader.string("type", "float32");
+    const auto type = parseVoxelType(typeName);
+    if (!type) fail(reader.child("type"), ": \"", typeName, "\" is not one of \"uint8\", \"uint16\", \"int16\", \"float32\"");
+    source.type = *type;
+    source.dims = parseDims(reader, "size", glm::dvec3(64.0));
   }
   reader.finish();
   return source;
@@ -357,14 +414,24 @@ nlohmann::json sceneToJson(const Scene& scene) {
     return array;
   };
   json volume;
-  if (scene.volume.isGenerated()) {
-    volume = {{"generate", scene.volume.generator}, {"size", vec(scene.volume.dims)}, {"value", scene.volume.value}};
+  const VolumeSource& source = scene.volume;
+  if (source.isGenerated()) {
+    volume = {{"generate", source.generator}, {"size", vec(source.dims)}, {"value", source.value},
+              {"type", std::string(voxelTypeName(source.type))}};
   } else {
-    volume = {{"file", scene.volume.file.string()}, {"dims", vec(scene.volume.dims)}};
+    volume = {{"file", source.file.string()}};
+    if (source.isRaw()) {
+      volume["dims"] = vec(source.dims);
+      volume["type"] = source.rawType;
+    }
+    if (source.bigEndian) volume["endianness"] = *source.bigEndian ? "big" : "little";
+    if (source.headerBytes) volume["header_bytes"] = *source.headerBytes;
+    if (source.component) volume["component"] = *source.component;
+    if (!source.modality.empty()) volume["modality"] = source.modality;
   }
-  volume["type"] = std::string(voxelTypeName(scene.volume.type));
-  volume["spacing"] = vec(scene.volume.spacing);
-  volume["origin"] = vec(scene.volume.origin);
+  if (source.spacing) volume["spacing"] = vec(*source.spacing);
+  if (source.origin) volume["origin"] = vec(*source.origin);
+  if (source.direction) volume["direction"] = {vec((*source.direction)[0]), vec((*source.direction)[1]), vec((*source.direction)[2])};
   json points = json::array();
   for (const auto& p : scene.transferFunction.points()) points.push_back({p.value, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
   json out = {

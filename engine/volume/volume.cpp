@@ -15,6 +15,7 @@ T saturateTo(double value) {
   if constexpr (std::is_floating_point_v<T>) {
     return static_cast<T>(value);
   } else {
+    if (std::isnan(value)) return T(0);  // an integer has no NaN; casting one is undefined
     const double rounded = std::nearbyint(value);
     return static_cast<T>(std::clamp(rounded, double(std::numeric_limits<T>::lowest()), double(std::numeric_limits<T>::max())));
   }

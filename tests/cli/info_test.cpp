@@ -1,0 +1,94 @@
+// `voltra info` as users meet it: every dataset described in text and JSON, with load time
+// and memory; bad input refused with one line naming the file and a non-zero exit. No
+// GPU is needed.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace voltra::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int exitCode = -1;
+  std::string output;
+};
+
+CommandRun voltra(const std::string& arguments) {
+  const std::string command = std::string(VOLTRA_BINARY) + " " + arguments + " 2>&1";
+  CommandRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  while (pipe && fgets(buffer, sizeof(buffer), pipe)) run.output += buffer;
+  const int status = pipe ? pclose(pipe) : -1;
+  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string data(const std::string& relative) { return std::string(VOLTRA_SHARED_DATA_DIR) + "/" + relative; }
+
+TEST(InfoCommand, DescribesADatasetAsText) {
+  const CommandRun run = voltra("info " + data("mha.mha"));
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  for (const char* needle : {"MetaImage", "64 x 64 x 37", "int16", "3.4375 3.4375 3.8", "0 .. 6690", "0 NaN/Inf", "histogram",
+                             "load", "direction    [1 0 0] [0 -1 0] [0 0 1]"}) {
+    EXPECT_NE(run.output.find(needle), std::string::npos) << "expected '" << needle << "' in:\n" << run.output;
+  }
+}
+
+TEST(InfoCommand, JsonHasEveryField) {
+  const CommandRun run = voltra("info --json " + data("shear.nii.gz"));
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto info = nlohmann::json::parse(run.output);
+  EXPECT_EQ(info["format"], "NIfTI-1");
+  EXPECT_EQ(info["dims"], nlohmann::json({306, 422, 54}));
+  EXPECT_EQ(info["type"], "float32");
+  EXPECT_EQ(info["file_type"], "uint8");
+  EXPECT_EQ(info["modality"], "CT");
+  EXPECT_NEAR(info["rescale"]["slope"].get<double>(), 7.1098, 1e-4);
+  EXPECT_NEAR(info["value_range"][0].get<double>(), -1024.0, 1e-3);
+  EXPECT_EQ(info["non_finite_voxels"], 0);
+  EXPECT_EQ(info["memory_bytes"], 306 * 422 * 54 * 4);
+  EXPECT_EQ(info["default_window"], nlohmann::json({-100.0, 1500.0}));
+  for (const char* key : {"spacing", "origin", "direction", "bounds", "histogram", "load_ms", "peak_rss_growth_bytes", "notes"}) {
+    EXPECT_TRUE(info.contains(key)) << key;
+  }
+  EXPECT_GT(info["load_ms"].get<double>(), 0.0);
+  EXPECT_EQ(info["histogram"]["bins"].size(), 32u);
+  EXPECT_TRUE(info["histogram"]["percentiles"].contains("p50"));
+}
+
+TEST(InfoCommand, RawNeedsItsDimensionsWhichSetGives) {
+  const fs::path raw = fs::temp_directory_path() / ("voltra-info-" + std::to_string(::getpid()) + ".raw");
+  {
+    std::ofstream out(raw, std::ios::binary);
+    for (int i = 0; i < 4 * 4 * 4; ++i) out.put(char(i));
+  }
+  const CommandRun refused = voltra("info " + raw.string());
+  EXPECT_EQ(refused.exitCode, 1);
+  EXPECT_NE(refused.output.find("volume.dims"), std::string::npos) << refused.output;
+  const CommandRun run = voltra("info --json " + raw.string() + " --set dims=[4,4,4] --set type=uint8");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_EQ(nlohmann::json::parse(run.output)["value_range"][1], 63.0);
+  fs::remove(raw);
+}
+
+TEST(InfoCommand, BadInputIsOneLineAndExitOne) {
+  for (const std::string& path : {std::string("/no/such/volume.nrrd"), fs::temp_directory_path().string() + "/voltra-missing.mgz"}) {
+    const CommandRun run = voltra("info " + path);
+    EXPECT_EQ(run.exitCode, 1) << run.output;
+    EXPECT_NE(run.output.find("voltra: error: "), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("does not exist"), std::string::npos) << run.output;
+    EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+  }
+}
+
+}  // namespace
+}  // namespace voltra::test

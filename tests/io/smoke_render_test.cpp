@@ -1,0 +1,50 @@
+// A scene that names only the file renders something useful on every dataset: defaults
+// from the data (window, camera framing), 32 x 32 pixels, finite, with content, and the
+// Vulkan validation layers silent (GpuTest fails on any message).
+#include <cmath>
+
+#include "io/volume_source.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene_json.hpp"
+#include "support/gpu_fixture.hpp"
+#include "support/scene_builder.hpp"
+
+namespace voltra::test {
+namespace {
+
+class SmokeRender : public GpuTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(SmokeRender, FileOnlySceneGivesAPicture) {
+  Scene scene = parseScene({{"volume", {{"file", sharedDataPath(GetParam())}}}, {"image", {{"width", 32}, {"height", 32}}}}, "/");
+  io::LoadedVolume loaded = io::loadVolume(scene.volume);
+  io::adoptFileModality(scene.volume, loaded);
+  resolveDefaults(scene, loaded.volume);
+  render::Renderer renderer(context(), scene, loaded.volume);
+  const render::Frame frame = renderer.render();
+  ASSERT_EQ(frame.rgba.size(), 32u * 32u * 4u);
+  int lit = 0;
+  for (std::size_t i = 0; i < frame.rgba.size(); i += 4) {
+    for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(frame.rgba[i + c])) << "pixel " << i / 4;
+    if (frame.rgba[i] + frame.rgba[i + 1] + frame.rgba[i + 2] > 0.03) ++lit;
+  }
+  // The volume is framed: some pixels show it, and it does not fill every pixel.
+  EXPECT_GT(lit, 20) << GetParam();
+  EXPECT_LT(lit, 32 * 32) << GetParam();
+}
+
+std::string name(const ::testing::TestParamInfo<const char*>& info) {
+  std::string n = info.param;
+  for (char& c : n) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, SmokeRender,
+                         ::testing::Values("nucleon/nucleon.nrrd", "walnut/walnut.vvd", "ironProt.vtk", "hydrogen.vti",
+                                           "frog/frogtissue.mhd", "shear.nii.gz", "FLAIR.nrrd", "MNI152_2009_template.nii.gz",
+                                           "mha.mha", "LIDC2.vti", "brainmask.mgz", "enh.dcm"),
+                         name);
+
+}  // namespace
+}  // namespace voltra::test
