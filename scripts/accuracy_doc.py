@@ -3,7 +3,7 @@
 
 usage: scripts/accuracy_doc.py [--data docs/accuracy] [-o docs/accuracy.md]
 
-Reads study-shaded.json, study-unshaded.json and study-no-specular.json (the `voltra study`
+Reads study-shaded.json, study-unshaded.json, study-no-specular.json and study-layers.json (the `voltra study`
 outputs that accuracy_report.py copies into docs/accuracy/) and writes the page: the machine,
 how the figures were measured, where voltra stands against the issue's targets, the Pareto
 fronts, each method, the peers, and a reading whose every figure comes from the data, so that
@@ -339,7 +339,20 @@ def vtk_load(*studies):
     return f"{min(loads):.2f} to {max(loads):.2f}" if loads else "not recorded"
 
 
-def write_doc(shaded, unshaded, nospec, path):
+def layers_comparison(data):
+    """Fastest post-classified and pre-integrated configurations below each error level."""
+    post = [r for r in data["rows"] if "post-classification" in r["method"]]
+    pre = [r for r in data["rows"] if "pre-integration" in r["method"]]
+    lines = ["| RMSE (RGB) at most | post-classification | pre-integration | time ratio |", "|---:|---|---|---:|"]
+    for level in (3e-2, 1e-2, 3e-3, 1e-3, 3e-4):
+        a, b = fastest_below(post, level), fastest_below(pre, level)
+        cell = lambda r: f"{fmt_ms(r['gpu_ms'])} ms (step {step_of(r):g}, {r['rmse_rgb']:.2e})" if r else "not reached"
+        ratio = f"{a['gpu_ms'] / b['gpu_ms']:.2f}" if a and b else ""
+        lines.append(f"| {level:.0e} | {cell(a)} | {cell(b)} | {ratio} |")
+    return "\n".join(lines)
+
+
+def write_doc(shaded, unshaded, nospec, path, layers=None):
     m = shaded["machine"]
     now = shaded["date_utc"]
     frames, passes = shaded["frames"], shaded["passes"]
@@ -444,6 +457,23 @@ up to their normals) remain. Plot: [accuracy/error_vs_time-no-specular.png](accu
 
 {peers_table(nospec)}
 """)
+    if layers:
+        sections.append(f"""## Pre-integration on sharp iso-layers
+
+The unshaded anchor volume with a transfer function of two opacity peaks 0.02 wide in
+windowed value (at 0.34 and 0.6), early termination off: a step of a voxel jumps over a layer
+on some rays and lands on it on others, which post-classification shows as noise and
+wood-grain, and which the pre-integration table integrates for every slab that crosses a
+layer. Both are measured against the same trilinear post-classified reference at step 1/64.
+
+![error versus time, layers](accuracy/error_vs_time-layers.png)
+
+{layers_comparison(layers)}
+
+### Pareto front
+
+{pareto_table(layers['rows'])}
+""")
     sections.append(f"""## Reading
 
 {reading(shaded, unshaded, nospec)}
@@ -479,7 +509,8 @@ def main():
         with open(path) as f:
             return json.load(f)
 
-    write_doc(load("shaded", True), load("unshaded", False), load("no-specular", False), args.output)
+    write_doc(load("shaded", True), load("unshaded", False), load("no-specular", False), args.output,
+              load("layers", False))
 
 
 if __name__ == "__main__":

@@ -94,7 +94,15 @@ def write_scenes(work):
     unshaded = os.path.join(work, "anchor-unshaded.json")
     with open(unshaded, "w") as f:
         json.dump(scene, f, indent=1)
-    return shaded, unshaded, nospec
+    # Sharp iso-layers: opacity peaks 0.02 wide in windowed value, where a step of a voxel
+    # jumps over a layer on some rays and lands on it on others: pre-integration's case.
+    scene["transfer_function"] = {"points": [
+        [0.0, 0.2, 0.4, 1.0, 0.0], [0.33, 0.2, 0.4, 1.0, 0.0], [0.34, 0.3, 0.6, 1.0, 0.6], [0.35, 0.2, 0.4, 1.0, 0.0],
+        [0.59, 1.0, 0.7, 0.3, 0.0], [0.6, 1.0, 0.7, 0.3, 0.9], [0.61, 1.0, 0.7, 0.3, 0.0], [1.0, 1.0, 0.7, 0.3, 0.0]]}
+    layers = os.path.join(work, "anchor-layers.json")
+    with open(layers, "w") as f:
+        json.dump(scene, f, indent=1)
+    return shaded, unshaded, nospec, layers
 
 
 def render_vtk(scene, out, frames, passes, mappers, steps, convention):
@@ -155,7 +163,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     os.makedirs(FIGURES, exist_ok=True)
     info = {"load_before": load_average()}
-    shaded_scene, unshaded_scene, nospec_scene = write_scenes(work)
+    shaded_scene, unshaded_scene, nospec_scene, layers_scene = write_scenes(work)
 
     peers = {}
     for name, scene in (("shaded", shaded_scene), ("unshaded", unshaded_scene), ("no-specular", nospec_scene)):
@@ -173,7 +181,11 @@ def main():
     study(args.voltra, nospec_scene, os.path.join(work, "study-no-specular"),
           ["--sweep", "early_termination=false", "--sweep", f"step={UNSHADED_STEPS}"] + REFERENCE,
           peers["no-specular"], args.frames, args.passes)
-    for name in ("shaded", "unshaded", "no-specular"):
+    # Post-classification against pre-integration on sharp layers (no peers).
+    study(args.voltra, layers_scene, os.path.join(work, "study-layers"),
+          ["--sweep", "classification=post,preintegrated", "--sweep", "early_termination=false",
+           "--sweep", f"step={UNSHADED_STEPS}"] + REFERENCE, None, args.frames, args.passes)
+    for name in ("shaded", "unshaded", "no-specular", "layers"):
         folder = os.path.join(work, f"study-{name}")
         shutil.copyfile(os.path.join(folder, "error_vs_time.png"), os.path.join(FIGURES, f"error_vs_time-{name}.png"))
         shutil.copyfile(os.path.join(folder, "study.csv"), os.path.join(FIGURES, f"study-{name}.csv"))

@@ -165,9 +165,9 @@ TEST_F(StudyCommand, DefaultDesignGivesEveryMethodACurve) {
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto study = nlohmann::json::parse(std::ifstream(out() / "study.json"));
   EXPECT_EQ(study["design"], "one-factor-at-a-time");
-  // Baseline, jitter, nearest, pre-classification, skipping, and three early terminations
-  // (0.95, 0.99, 0.999; the scene has it off), two steps each.
-  EXPECT_EQ(study["rows"].size(), 16u);
+  // Baseline, jitter, nearest, pre-classification, pre-integration, skipping, and three early
+  // terminations (0.95, 0.99, 0.999; the scene has it off), two steps each.
+  EXPECT_EQ(study["rows"].size(), 18u);
   const auto csv = readCsv(out() / "study.csv");
   EXPECT_EQ(csv[0][0], "step");
   EXPECT_EQ(csv[0][5], "early_termination");

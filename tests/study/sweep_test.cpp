@@ -73,17 +73,19 @@ TEST(Design, DefaultVariesOneFactorAtATimeAroundTheScene) {
   EXPECT_EQ(design.name, "one-factor-at-a-time");
   EXPECT_EQ(design.keys, (std::vector<std::string>{"step", "jitter", "interpolation", "classification",
                                                    "empty_space_skipping", "early_termination"}));
-  // Baseline, jitter, nearest, pre, skipping off, early termination off / 0.95 / 0.999.
-  ASSERT_EQ(design.configurations.size(), 8u * 2u);
+  // Baseline, jitter, nearest, pre, pre-integration, skipping off, early termination
+  // off / 0.95 / 0.999.
+  ASSERT_EQ(design.configurations.size(), 9u * 2u);
   EXPECT_EQ(methodLabel(design.configurations[0]),
             "jitter off, trilinear, post-classification, skipping on, early termination 0.99");
   EXPECT_EQ(*design.configurations[2].find("jitter"), "true");
   EXPECT_EQ(*design.configurations[4].find("interpolation"), "nearest");
   EXPECT_EQ(*design.configurations[6].find("classification"), "pre");
-  EXPECT_EQ(*design.configurations[8].find("empty_space_skipping"), "false");
-  EXPECT_EQ(*design.configurations[10].find("early_termination"), "false");
-  EXPECT_EQ(*design.configurations[15].find("early_termination"), "0.999");
-  EXPECT_EQ(*design.configurations[15].find("step"), "0.5");
+  EXPECT_EQ(*design.configurations[8].find("classification"), "preintegrated");
+  EXPECT_EQ(*design.configurations[10].find("empty_space_skipping"), "false");
+  EXPECT_EQ(*design.configurations[12].find("early_termination"), "false");
+  EXPECT_EQ(*design.configurations[17].find("early_termination"), "0.999");
+  EXPECT_EQ(*design.configurations[17].find("step"), "0.5");
   EXPECT_EQ(defaultSteps().front(), "4");
   EXPECT_EQ(defaultSteps().back(), "0.0625");
 
@@ -98,6 +100,7 @@ TEST(Design, DescribesAssignments) {
   EXPECT_EQ(describeAssignment({"empty_space_skipping", "true"}), "skipping on");
   EXPECT_EQ(describeAssignment({"interpolation", "nearest"}), "nearest");
   EXPECT_EQ(describeAssignment({"classification", "pre"}), "pre-classification");
+  EXPECT_EQ(describeAssignment({"classification", "preintegrated"}), "pre-integration");
   EXPECT_EQ(describeAssignment({"shading", "false"}), "shading off");
   EXPECT_EQ(describeAssignment({"camera.fov_deg", "20"}), "camera.fov_deg=20");
   EXPECT_EQ(methodLabel(Configuration{{{"step", "1"}}}), "scene settings");

@@ -127,8 +127,12 @@ Design defaultDesign(const Scene& base, const std::vector<std::string>& steps) {
   const bool nearest = base.interpolation == Interpolation::kNearest;
   factors.push_back({"interpolation", nearest ? "nearest" : "trilinear", {nearest ? "trilinear" : "nearest"}});
   if (composite) {
-    const std::string classification = base.classification == Classification::kPre ? "pre" : "post";
-    factors.push_back({"classification", classification, {classification == "pre" ? "post" : "pre"}});
+    const std::string classification = classificationName(base.classification);
+    Factor factor{"classification", classification, {}};
+    for (std::string value : {"post", "pre", "preintegrated"}) {
+      if (value != classification) factor.alternatives.push_back(value);
+    }
+    factors.push_back(factor);
   }
   factors.push_back({"empty_space_skipping", base.emptySpaceSkipping ? "true" : "false", {flip(base.emptySpaceSkipping)}});
   if (composite) {
@@ -176,7 +180,9 @@ std::string describeAssignment(const Assignment& assignment) {
   const nlohmann::json value = assignmentValue(assignment);
   const auto onOff = [&](const std::string& name) { return name + (value.get<bool>() ? " on" : " off"); };
   if (assignment.key == "interpolation" && value.is_string()) return value.get<std::string>();
-  if (assignment.key == "classification" && value.is_string()) return value.get<std::string>() + "-classification";
+  if (assignment.key == "classification" && value.is_string()) {
+    return value.get<std::string>() == "preintegrated" ? "pre-integration" : value.get<std::string>() + "-classification";
+  }
   if (assignment.key == "empty_space_skipping" && value.is_boolean()) return onOff("skipping");
   if (assignment.key == "early_termination") {
     if (value.is_boolean()) return onOff("early termination");
