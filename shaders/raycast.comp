@@ -38,6 +38,7 @@ layout(binding = kBindingRayInfo, rg32f) uniform writeonly image2D rayInfoImage;
 layout(binding = kBindingGradientAtlas) uniform sampler3D gradientAtlas;
 
 const int kBisectionSteps = 12;
+const int kBatch = 4;
 const bool kNeedsGradient = kShading || kGradientOpacity;
 const bool kPreclassified = kClassification == kClassificationPre;
 const bool kPreintegrated = kClassification == kClassificationPreintegrated;
@@ -223,56 +224,65 @@ int firstSampleAtOrAfter(float t, float step, float xi, int count) {
   return int(clamp(ceil(t / step - xi), 0.0, float(count)));
 }
 
+// One flat loop over batches of four samples; a lane that has used up the samples of its
+// brick looks up the next brick at the top of the iteration. Every lane of a subgroup runs
+// every iteration (lavapipe executes both sides of an `if` under a mask), so the cost is
+// the longest ray's batches, not the sum over bricks of the longest run in each, as with
+// a loop nested per brick (measured: that was 30% slower on the bench workload, 32^3 bricks).
 void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inverseDirection, float step,
                          float xi, int firstSample, int regularCount, Lighting lighting) {
   vec3 atlasStep = direction * step * inverseAtlasSize();
   int k = firstSample;
+  int kEnd = k;   // end of the run of samples to take in the current brick
+  int kExit = k;  // first sample past the current brick
+  vec3 base = vec3(0.0);
   while (k < regularCount && !state.done) {
-    vec3 p = p0 + ((float(k) + xi) * step) * direction;
-    ivec3 brick = brickOfPoint(params, p);
-    float tBrickExit = brickExit(params, p0, inverseDirection, brick);
-    // First sample at or past the exit; at least one step of progress even when rounding
-    // puts sample k on the face itself (it is then read from this brick's apron).
-    int kExit = max(firstSampleAtOrAfter(tBrickExit, step, xi, regularCount), k + 1);
-    uvec4 entry = texelFetch(pageTable, brick, 0);
-    int kBegin = k;
-    int kEnd = kExit;
-    if (kSkipping) {
-      if (entry.x == kPageNotResident) {
-        if (kMode == kModeIsosurface) crossSkippedBrick(state, entry, (float(k) + xi) * step, tBrickExit);
-        kEnd = kBegin;
-      } else if (kMode == kModeComposite) {
-        vec3 lo, hi;
-        occupancyBox(params, entry, brick, lo, hi);
-        vec2 span = intersectBox(p0 - lo, direction, inverseDirection, hi - lo);
-        kBegin = max(kBegin, firstSampleAtOrAfter(span.x, step, xi, regularCount));
-        kEnd = min(kEnd, firstSampleAtOrAfter(span.y, step, xi, regularCount));
+    if (k >= kEnd) {
+      // An occupancy box ended the run before the brick's exit: the rest is empty.
+      if (k < kExit) {
+        state.haveFront = false;
+        k = kExit;
       }
+      vec3 p = p0 + ((float(k) + xi) * step) * direction;
+      ivec3 brick = brickOfPoint(params, p);
+      float tBrickExit = brickExit(params, p0, inverseDirection, brick);
+      // First sample at or past the exit; at least one step of progress even when rounding
+      // puts sample k on the face itself (it is then read from this brick's apron).
+      kExit = max(firstSampleAtOrAfter(tBrickExit, step, xi, regularCount), k + 1);
+      uvec4 entry = texelFetch(pageTable, brick, 0);
+      int kBegin = k;
+      kEnd = min(kExit, regularCount);
+      if (kSkipping) {
+        if (entry.x == kPageNotResident) {
+          if (kMode == kModeIsosurface) crossSkippedBrick(state, entry, (float(k) + xi) * step, tBrickExit);
+          kEnd = kBegin;
+        } else if (kMode == kModeComposite) {
+          vec3 lo, hi;
+          occupancyBox(params, entry, brick, lo, hi);
+          vec2 span = intersectBox(p0 - lo, direction, inverseDirection, hi - lo);
+          kBegin = max(kBegin, firstSampleAtOrAfter(span.x, step, xi, regularCount));
+          kEnd = min(kEnd, firstSampleAtOrAfter(span.y, step, xi, regularCount));
+        }
+      }
+      // Pre-integration: skipped samples break the chain of slabs.
+      if (kBegin > k || kEnd <= kBegin) state.haveFront = false;
+      base = (p0 + atlasOffset(params, entry, brick)) * inverseAtlasSize();
+      // An empty run: the next iteration looks up the next brick.
+      k = kEnd <= kBegin ? kExit : kBegin;
+      kEnd = kEnd <= kBegin ? kExit : kEnd;
+      if (k >= kEnd) continue;
     }
-    // Pre-integration: skipped samples break the chain of slabs.
-    if (kBegin > k || kEnd <= kBegin) state.haveFront = false;
-    vec3 base = (p0 + atlasOffset(params, entry, brick)) * inverseAtlasSize();
-    int j = kBegin;
-    // Four fetches issued together before their results are used: measured 13% faster on
-    // lavapipe than one sample per iteration.
-    for (; j + 3 < kEnd && !state.done; j += 4) {
-      vec3 coord0 = base + (float(j) + xi) * atlasStep;
-      vec4 s0 = textureLod(atlas, coord0, 0.0);
-      vec4 s1 = textureLod(atlas, coord0 + atlasStep, 0.0);
-      vec4 s2 = textureLod(atlas, coord0 + 2.0 * atlasStep, 0.0);
-      vec4 s3 = textureLod(atlas, coord0 + 3.0 * atlasStep, 0.0);
-      float t0 = (float(j) + xi) * step;
-      accumulate(state, s0, coord0, t0, lighting, 1.0, true, false);
-      accumulate(state, s1, coord0 + atlasStep, t0 + step, lighting, 1.0, true, false);
-      accumulate(state, s2, coord0 + 2.0 * atlasStep, t0 + 2.0 * step, lighting, 1.0, true, false);
-      accumulate(state, s3, coord0 + 3.0 * atlasStep, t0 + 3.0 * step, lighting, 1.0, true, false);
+    // Four fetches issued together before their results are used (measured 13% faster on
+    // lavapipe than one sample per iteration); those past the run are discarded.
+    vec3 coord0 = base + (float(k) + xi) * atlasStep;
+    vec4 s[kBatch];
+    for (int i = 0; i < kBatch; ++i) s[i] = textureLod(atlas, coord0 + float(i) * atlasStep, 0.0);
+    float t0 = (float(k) + xi) * step;
+    accumulate(state, s[0], coord0, t0, lighting, 1.0, true, false);
+    for (int i = 1; i < kBatch; ++i) {
+      if (k + i < kEnd) accumulate(state, s[i], coord0 + float(i) * atlasStep, t0 + float(i) * step, lighting, 1.0, true, false);
     }
-    for (; j < kEnd && !state.done; ++j) {
-      vec3 coord = base + (float(j) + xi) * atlasStep;
-      accumulate(state, textureLod(atlas, coord, 0.0), coord, (float(j) + xi) * step, lighting, 1.0, true, false);
-    }
-    if (kEnd < kExit) state.haveFront = false;
-    k = kExit;
+    k = min(k + kBatch, kEnd);
   }
 }
 

@@ -30,10 +30,13 @@ struct ImageState {
 };
 
 // Uploads `regions` into `image`, moving it from `before` to `after`. Regions are filled
-// in parallel on the host.
+// in parallel on the host, in batches through one staging buffer of `stagingBytes`. A
+// small buffer, reused, stays in cache and is faulted in once: on lavapipe the 148 MiB
+// shaded bench atlas went up in 160-200 ms through 8 MiB and in 420-520 ms through 64 MiB,
+// most of it first touches of fresh staging pages and copies from memory.
 void uploadImageRegions(Context& context, CommandSubmitter& submitter, const Image& image, ImageState before,
                         ImageState after, std::span<const ImageRegionUpload> regions,
-                        vk::DeviceSize stagingBytes = 64ull << 20);
+                        vk::DeviceSize stagingBytes = 8ull << 20);
 
 void uploadBuffer(Context& context, CommandSubmitter& submitter, const Buffer& buffer, std::span<const std::byte> data,
                   Access after);

@@ -78,6 +78,17 @@ const std::vector<Case> kCases = {
     {"on_the_fly_gradient", R"({"gradient": "on_the_fly", "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
                                 "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}, "shading": true})"},
     {"no_skipping", R"({"empty_space_skipping": false, "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
+    // Many small bricks, with empty ones and occupancy boxes that end runs of samples
+    // before a brick's exit: the ray loop's brick changes, skips and pre-integration chains.
+    {"small_bricks_sphere_jitter", R"({"brick_size": 8, "step": 0.3, "jitter": true, "shading": true,
+                                       "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
+    {"small_bricks_preintegrated", R"({"brick_size": 8, "classification": "preintegrated", "step": 0.7,
+                                       "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
+    {"small_bricks_isosurface", R"({"brick_size": 8, "mode": "isosurface", "iso": 0.45,
+                                    "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
+                                    "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5], "fov_deg": 35},
+                                    "shading": true})"},
+    {"small_bricks_mip", R"({"brick_size": 8, "mode": "mip", "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
     {"small_bricks_odd_dims", R"({"brick_size": 8, "volume": {"generate": "marschner-lobb", "size": [37, 29, 23]},
                                   "camera": {"eye": [70, 50, 60], "target": [18.5, 14.5, 11.5]}, "shading": true})"},
     {"anisotropic_spacing", R"({"volume": {"generate": "sphere", "size": [32, 32, 16], "spacing": [1, 1, 2.5]},
