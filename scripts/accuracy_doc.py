@@ -3,7 +3,8 @@
 
 usage: scripts/accuracy_doc.py [--data docs/accuracy] [-o docs/accuracy.md]
 
-Reads study-shaded.json, study-unshaded.json, study-no-specular.json and study-layers.json (the `voltra study`
+Reads study-shaded.json, study-unshaded.json, study-no-specular.json, study-layers.json and
+study-layers-table.json (the `voltra study`
 outputs that accuracy_report.py copies into docs/accuracy/) and writes the page: the machine,
 how the figures were measured, where voltra stands against the issue's targets, the Pareto
 fronts, each method, the peers, and a reading whose every figure comes from the data, so that
@@ -242,6 +243,14 @@ def reading(shaded, unshaded, nospec=None):
                    f"post-classification: their errors level off at {nearest['rmse_rgb']:.1e} and "
                    f"{pre['rmse_rgb']:.1e}.{where}")
     base_by_step = {step_of(r): r for r in rows if is_baseline(r)}
+    integrated = {step_of(r): r for r in rows if r.get("classification") == "preintegrated"}
+    common = [k for k in integrated if k in base_by_step]
+    if common:
+        error = statistics.median(integrated[k]["rmse_rgb"] / base_by_step[k]["rmse_rgb"] for k in common)
+        time = statistics.median(integrated[k]["gpu_ms"] / base_by_step[k]["gpu_ms"] for k in common)
+        out.append(f"- **Pre-integration** on this smooth transfer function changes the error by {(error - 1) * 100:+.0f}% "
+                   f"and the time by {(time - 1) * 100:+.0f}% (medians over the steps, against the baseline at the same "
+                   f"step): nothing here varies faster than a step can follow. Its case is the sharp layers below.")
     jittered = {step_of(r): r for r in rows if r.get("jitter") is True}
     ratios = [jittered[k]["rmse_rgb"] / base_by_step[k]["rmse_rgb"] for k in jittered if k in base_by_step]
     if ratios:
@@ -352,7 +361,27 @@ def layers_comparison(data):
     return "\n".join(lines)
 
 
-def write_doc(shaded, unshaded, nospec, path, layers=None):
+def table_resolution(layers, table):
+    """Pre-integration's floor on the layers scene, and what a finer table does to it."""
+    pre = [r for r in layers["rows"] if r.get("classification") == "preintegrated"]
+    if not pre:
+        return ""
+    best = min(pre, key=lambda r: r["rmse_rgb"])
+    size = layers["settings"]["preintegration_size"]
+    text = (f"\nPre-integration stops improving at {best['rmse_rgb']:.2e} (step {step_of(best):g}): its table has "
+            f"{size} entries per axis, so a peak 0.02 wide spans about {0.02 * (size - 1):.0f} of them, and the "
+            f"bilinear lookup between entries, not the step, is then the error.")
+    if table:
+        rows = sorted(table["rows"], key=lambda r: -step_of(r))
+        finest = min(rows, key=lambda r: r["rmse_rgb"])
+        bigger = rows[0].get("preintegration_size", table["settings"]["preintegration_size"])
+        text += (f" With {bigger} entries per axis (`preintegration_size`) it goes on to {finest['rmse_rgb']:.2e} at step "
+                 f"{step_of(finest):g} ({fmt_ms(finest['gpu_ms'])} ms); by step: "
+                 + ", ".join(f"{step_of(r):g}: {r['rmse_rgb']:.2e} in {fmt_ms(r['gpu_ms'])} ms" for r in rows) + ".")
+    return text + "\n"
+
+
+def write_doc(shaded, unshaded, nospec, path, layers=None, table=None):
     m = shaded["machine"]
     now = shaded["date_utc"]
     frames, passes = shaded["frames"], shaded["passes"]
@@ -361,12 +390,13 @@ def write_doc(shaded, unshaded, nospec, path, layers=None):
                        f"{', '.join(f'{e * 100:+.1f}%' for e in effect)}: "
                        + ("the half voxel at the border matters little on this scene." if max(map(abs, effect)) < 0.05
                           else "the half voxel at the border matters on this scene.") if effect else "")
+    names = ["shaded", "unshaded", "no-specular"] + (["layers"] if layers else []) + (["layers-table"] if table else [])
+    data_links = ", ".join(f"[`accuracy/study-{n}.json`](accuracy/study-{n}.json)" for n in names)
     sections = [f"""# Accuracy against time
 
 Measured by `scripts/accuracy_report.py` (the `voltra study` runs of {now[:10]}) and written by
 `scripts/accuracy_doc.py` from their data; rerun them rather than editing this file. Measured data:
-[`accuracy/study-shaded.json`](accuracy/study-shaded.json), [`accuracy/study-unshaded.json`](accuracy/study-unshaded.json)
-and [`accuracy/study-no-specular.json`](accuracy/study-no-specular.json), with `.csv` twins.
+{data_links}, with `.csv` twins.
 
 ## The machine
 
@@ -397,7 +427,8 @@ and [`accuracy/study-no-specular.json`](accuracy/study-no-specular.json), with `
   of `Render()` plus `glFinish`, taken the same way (median of frames 2..{frames}, smallest of {passes} passes).
 - **Design**: the default of `voltra study`: a baseline method (the scene's settings: trilinear,
   post-classification, no jitter, skipping on, early termination 0.99) and one factor changed at a
-  time (jitter on, nearest, pre-classification, skipping off, early termination off, 0.95, 0.999),
+  time (jitter on, nearest, pre-classification, pre-integration, skipping off, early termination off,
+  0.95, 0.999),
   each at steps {', '.join(f'{v:g}' for v in sweep_values(shaded, 'step'))} voxel.
 - **Peers**: VTK 9.1 (Debian's python3-vtk9) rendered by `scripts/peers_vtk.py` in this run, on
   llvmpipe inside Xvfb, at sample distances {', '.join(vtk_settings(shaded)) or 'none'}; their 8-bit images are
@@ -469,6 +500,7 @@ layer. Both are measured against the same trilinear post-classified reference at
 ![error versus time, layers](accuracy/error_vs_time-layers.png)
 
 {layers_comparison(layers)}
+{table_resolution(layers, table)}
 
 ### Pareto front
 
@@ -510,7 +542,7 @@ def main():
             return json.load(f)
 
     write_doc(load("shaded", True), load("unshaded", False), load("no-specular", False), args.output,
-              load("layers", False))
+              load("layers", False), load("layers-table", False))
 
 
 if __name__ == "__main__":

@@ -43,6 +43,7 @@ PEER_PACKAGES = [
 
 SHADED_STEPS = "8,4,2,1.5,1,0.75,0.5,0.35,0.25,0.125,0.0625"
 UNSHADED_STEPS = "8,4,2,1,0.5,0.25,0.125,0.0625"
+LAYERS_TABLE_STEPS = "1,0.5,0.25,0.125,0.0625"
 VTK_STEPS = "4,2,1,0.5,0.25,0.125"
 CONVENTION_STEPS = "2,0.5"
 TARGETS = [(50.0, 1.0e-3), (8.0, 5.0e-3)]  # the issue's, on the shaded anchor scene
@@ -152,9 +153,9 @@ def main():
     args = parser.parse_args()
     if not os.access(args.voltra, os.X_OK):
         sys.exit(f"accuracy_report: no voltra binary at {args.voltra}; build first (scripts/build.sh) or pass --voltra")
-    global SHADED_STEPS, UNSHADED_STEPS, VTK_STEPS, CONVENTION_STEPS
+    global SHADED_STEPS, UNSHADED_STEPS, VTK_STEPS, CONVENTION_STEPS, LAYERS_TABLE_STEPS
     if args.quick:
-        SHADED_STEPS, UNSHADED_STEPS, VTK_STEPS = "4,1,0.25", "4,1,0.25", "2,0.5"
+        SHADED_STEPS, UNSHADED_STEPS, VTK_STEPS, LAYERS_TABLE_STEPS = "4,1,0.25", "4,1,0.25", "2,0.5", "1,0.25"
         CONVENTION_STEPS = "2"
         args.passes = 1
     if not args.no_peers:
@@ -185,9 +186,14 @@ def main():
     study(args.voltra, layers_scene, os.path.join(work, "study-layers"),
           ["--sweep", "classification=post,preintegrated", "--sweep", "early_termination=false",
            "--sweep", f"step={UNSHADED_STEPS}"] + REFERENCE, None, args.frames, args.passes)
-    for name in ("shaded", "unshaded", "no-specular", "layers"):
+    # The same with a finer pre-integration table: where the 256 x 256 table stops it.
+    study(args.voltra, layers_scene, os.path.join(work, "study-layers-table"),
+          ["--sweep", "classification=preintegrated", "--sweep", "preintegration_size=1024", "--sweep",
+           "early_termination=false", "--sweep", f"step={LAYERS_TABLE_STEPS}"] + REFERENCE, None, args.frames, args.passes)
+    for name in ("shaded", "unshaded", "no-specular", "layers", "layers-table"):
         folder = os.path.join(work, f"study-{name}")
-        shutil.copyfile(os.path.join(folder, "error_vs_time.png"), os.path.join(FIGURES, f"error_vs_time-{name}.png"))
+        if name != "layers-table":  # one method: the layers plot and a sentence show it
+            shutil.copyfile(os.path.join(folder, "error_vs_time.png"), os.path.join(FIGURES, f"error_vs_time-{name}.png"))
         shutil.copyfile(os.path.join(folder, "study.csv"), os.path.join(FIGURES, f"study-{name}.csv"))
         with open(os.path.join(folder, "study.json")) as f:
             data = json.load(f)

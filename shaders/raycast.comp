@@ -54,8 +54,9 @@ struct RayState {
   bool haveSide;
   float tSide;
   float tHit;
-  // pre-integration: the windowed value at the front of the next slab
+  // pre-integration: the windowed value and shading terms at the front of the next slab
   float front;
+  vec2 frontTerms;
   bool haveFront;
 };
 
@@ -106,12 +107,15 @@ Lighting rayLighting(vec3 view) {
 
 // Classified, shaded sample for compositing: premultiplied colour and opacity of a
 // segment `lengthRatio` steps long. Pre-integrated: of the slab from `front` to this
-// sample (a constant slab when `constantSlab`), shaded with this sample's gradient.
+// sample (a constant slab when `constantSlab`), shaded with the mean of the shading terms
+// at its two ends (`frontTerms` and this sample's): the trapezoid rule, second order in
+// the step like the midpoint rule of post-classification, where the terms of one end
+// alone would be first order. `terms` returns this sample's.
 vec4 classifiedSample(vec4 atlasSample, vec3 coord, Lighting lighting, float lengthRatio, bool fullStep, float front,
-                      bool constantSlab) {
+                      vec2 frontTerms, bool constantSlab, out vec2 terms) {
   vec3 g = kNeedsGradient ? sampleGradient(atlasSample, coord) : vec3(0.0);
   vec3 gWorld = kNeedsGradient ? gradientToWorld(params, g) : vec3(0.0);
-  vec2 terms = vec2(1.0, 0.0);
+  terms = vec2(1.0, 0.0);
   if (kShading) {
     terms = blinnPhongTerms(gWorld, length(g) > kZeroGradient, lighting.view, lighting.light, lighting.halfway,
                             params.shading);
@@ -123,7 +127,8 @@ vec4 classifiedSample(vec4 atlasSample, vec3 coord, Lighting lighting, float len
   } else if (kPreintegrated) {
     float back = windowValue(params, atlasSample.r);
     premultiplied = lookupSlab(params, transferLut, constantSlab ? back : front, back);
-    if (kShading) premultiplied.rgb = shadePremultiplied(premultiplied.rgb, premultiplied.a, terms);
+    vec2 slabTerms = constantSlab ? terms : 0.5 * (frontTerms + terms);
+    if (kShading) premultiplied.rgb = shadePremultiplied(premultiplied.rgb, premultiplied.a, slabTerms);
   } else {
     vec4 c = lookupTransfer(params, transferLut, windowValue(params, atlasSample.r));
     vec3 color = kShading ? shadeColor(c.rgb, terms) : c.rgb;
@@ -150,11 +155,14 @@ void accumulate(inout RayState state, vec4 atlasSample, vec3 coord, float t, Lig
     // Once terminated, later samples of an unrolled batch change nothing.
     float live = state.done ? 0.0 : 1.0;
     state.samples += constantSlab ? 0.0 : live;
-    vec4 c = classifiedSample(atlasSample, coord, lighting, lengthRatio, fullStep, state.front, constantSlab);
+    vec2 terms;
+    vec4 c = classifiedSample(atlasSample, coord, lighting, lengthRatio, fullStep, state.front, state.frontTerms,
+                              constantSlab, terms);
     if (kPreintegrated) {
       // A slab whose front was skipped lies in empty space (see SkipRule::kPreintegrated).
       c *= constantSlab || state.haveFront ? 1.0 : 0.0;
       state.front = windowValue(params, atlasSample.r);
+      state.frontTerms = terms;
       state.haveFront = true;
     }
     float transmittance = (1.0 - state.color.a) * live;
@@ -338,6 +346,7 @@ void main() {
   state.tSide = 0.0;
   state.tHit = 0.0;
   state.front = 0.0;
+  state.frontTerms = vec2(1.0, 0.0);
   state.haveFront = false;
 
   if (rayLength > 0.0) {

@@ -32,7 +32,9 @@ struct RayState {
   bool haveSide = false;
   double tSide = 0.0;
   double tHit = 0.0;
-  double front = 0.0;  // pre-integration: the value at the front of the next slab
+  // pre-integration: the windowed value and the shading terms at the front of the next slab
+  double front = 0.0;
+  glm::dvec2 frontTerms{1.0, 0.0};
 };
 
 class Tracer {
@@ -102,24 +104,29 @@ class Tracer {
   }
 
   // Premultiplied colour and opacity of a segment `ratio` steps long; pre-integrated, of
-  // the slab from `front` to p (constant when `constantSlab`).
-  glm::dvec4 classifiedSample(glm::dvec3 p, glm::dvec3 view, double ratio, double front, bool constantSlab) const {
+  // the slab from `front` to p (constant when `constantSlab`), shaded with the mean of
+  // the terms at its ends (trapezoid rule). `terms` returns p's shading terms.
+  glm::dvec4 classifiedSample(glm::dvec3 p, glm::dvec3 view, double ratio, double front, glm::dvec2 frontTerms,
+                              bool constantSlab, glm::dvec2& terms) const {
     const glm::dvec3 g = needsGradient_ ? sampler_.gradient(p) : glm::dvec3(0.0);
+    terms = scene_.shading.enabled ? shadingTerms(g, view) : glm::dvec2(1.0, 0.0);
     glm::dvec4 premultiplied;
     if (scene_.classification == Classification::kPre || preintegrated_) {
+      glm::dvec2 slabTerms = terms;
       if (preintegrated_) {
         const double back = windowed(p);
         premultiplied = preintegration_->lookup(constantSlab ? back : front, back);
+        if (!constantSlab) slabTerms = 0.5 * (frontTerms + terms);
       } else {
         premultiplied = sampler_.classified(p, lut_, window_);
       }
       if (scene_.shading.enabled) {
-        premultiplied = glm::dvec4(shadePremultiplied(glm::dvec3(premultiplied), premultiplied.a, shadingTerms(g, view)),
+        premultiplied = glm::dvec4(shadePremultiplied(glm::dvec3(premultiplied), premultiplied.a, slabTerms),
                                    premultiplied.a);
       }
     } else {
       const glm::dvec4 c = lut_.lookup(windowed(p));
-      const glm::dvec3 color = scene_.shading.enabled ? shadeColor(glm::dvec3(c), shadingTerms(g, view)) : glm::dvec3(c);
+      const glm::dvec3 color = scene_.shading.enabled ? shadeColor(glm::dvec3(c), terms) : glm::dvec3(c);
       premultiplied = glm::dvec4(color * c.a, c.a);
     }
     if (scene_.gradientOpacity > 0.0) {
@@ -136,8 +143,12 @@ class Tracer {
   void accumulate(RayState& state, glm::dvec3 p, double t, glm::dvec3 view, double ratio, bool constantSlab) const {
     switch (scene_.mode) {
       case BlendMode::kComposite: {
-        const glm::dvec4 c = classifiedSample(p, view, ratio, state.front, constantSlab);
-        if (preintegrated_) state.front = windowed(p);
+        glm::dvec2 terms;
+        const glm::dvec4 c = classifiedSample(p, view, ratio, state.front, state.frontTerms, constantSlab, terms);
+        if (preintegrated_) {
+          state.front = windowed(p);
+          state.frontTerms = terms;
+        }
         compositeOver(state.color, glm::dvec3(c), c.a);
         if (scene_.earlyTermination && state.color.a >= *scene_.earlyTermination) {
           state.done = true;
