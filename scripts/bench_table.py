@@ -1,23 +1,40 @@
 #!/usr/bin/env python3
-"""Prints the README's benchmark table (markdown) from the JSON `voltra bench -o` writes.
+"""Prints the README's benchmark table (markdown) from the JSON files `voltra bench -o` writes.
 
-usage: scripts/bench_table.py [bench.json]
+usage: scripts/bench_table.py bench.json [more.json ...]
+
+With several runs of the same benchmark, each cell is the smallest over the runs (on a
+shared machine bursts of other work inflate some runs, never deflate them) and the
+median column also gives the largest, so the spread stays visible.
 """
 import json
 import sys
 
 
 def main():
-    path = sys.argv[1] if len(sys.argv) > 1 else "bench.json"
-    with open(path) as f:
-        bench = json.load(f)
-    print(f"Device: {bench['device']}.\n")
-    print("| configuration | skipping | step | median ms | first frame ms | upload ms | M samples | M samples/s |")
+    paths = sys.argv[1:] or ["bench.json"]
+    runs = []
+    for path in paths:
+        with open(path) as f:
+            runs.append(json.load(f))
+    print(f"Device: {runs[0]['device']}; {len(runs)} run(s).\n")
+    spread = len(runs) > 1
+    print("| configuration | skipping | step | median ms" + (" (largest)" if spread else "")
+          + " | first frame ms | upload ms | M samples | M samples/s |")
     print("|---|---|---:|---:|---:|---:|---:|---:|")
-    for r in bench["results"]:
-        print(f"| {r['configuration']} | {'on' if r['empty_space_skipping'] else 'off'} | {r['step']:g} "
-              f"| {r['median_gpu_ms']:.0f} | {r['first_frame_ms']:.0f} | {r['upload_ms']:.0f} "
-              f"| {r['samples'] * 1e-6:.1f} | {r['msamples_per_s']:.0f} |")
+    for i, first in enumerate(runs[0]["results"]):
+        rows = [run["results"][i] for run in runs]
+        if any(r["configuration"] != first["configuration"] or r["step"] != first["step"]
+               or r["empty_space_skipping"] != first["empty_space_skipping"] for r in rows):
+            sys.exit("bench_table: the runs do not hold the same configurations")
+        median = min(r["median_gpu_ms"] for r in rows)
+        largest = max(r["median_gpu_ms"] for r in rows)
+        first_ms = min(r["first_frame_ms"] for r in rows)
+        upload = min(r["upload_ms"] for r in rows)
+        median_text = f"{median:.0f} ({largest:.0f})" if spread else f"{median:.0f}"
+        print(f"| {first['configuration']} | {'on' if first['empty_space_skipping'] else 'off'} | {first['step']:g} "
+              f"| {median_text} | {first_ms:.0f} | {upload:.0f} "
+              f"| {first['samples'] * 1e-6:.1f} | {first['samples'] * 1e-3 / median:.0f} |")
 
 
 if __name__ == "__main__":

@@ -232,11 +232,15 @@ int firstSampleAtOrAfter(float t, float step, float xi, int count) {
   return int(clamp(ceil(t / step - xi), 0.0, float(count)));
 }
 
-// One flat loop over batches of four samples; a lane that has used up the samples of its
-// brick looks up the next brick at the top of the iteration. Every lane of a subgroup runs
-// every iteration (lavapipe executes both sides of an `if` under a mask), so the cost is
-// the longest ray's batches, not the sum over bricks of the longest run in each, as with
-// a loop nested per brick (measured: that was 30% slower on the bench workload, 32^3 bricks).
+// One flat loop over batches of four samples: the cost is the longest ray's batches, not
+// the sum over bricks of the longest run in each, as with a loop nested per brick
+// (measured: that was 10-30% slower on the bench workload, 32^3 bricks). A lane that has
+// used up the samples of its brick looks up bricks in an inner loop until it finds samples
+// to take. A loop rather than an `if`: lavapipe leaves a loop as soon as no lane needs it
+// but runs an `if`'s body on every iteration under a mask, and empty bricks cost a lookup
+// instead of a batch of fetches (measured: 15-20% faster on the frog and brain datasets,
+// 70% of their bricks empty; an empty scene 5.4 instead of 9.5 ms; 3% slower on the bench
+// workload, whose bricks are all resident).
 void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inverseDirection, float step,
                          float xi, int firstSample, int regularCount, Lighting lighting) {
   vec3 atlasStep = direction * step * inverseAtlasSize();
@@ -245,7 +249,7 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
   int kExit = k;  // first sample past the current brick
   vec3 base = vec3(0.0);
   while (k < regularCount && !state.done) {
-    if (k >= kEnd) {
+    while (k >= kEnd && k < regularCount) {
       // An occupancy box ended the run before the brick's exit: the rest is empty.
       if (k < kExit) {
         state.haveFront = false;
@@ -275,11 +279,11 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
       // Pre-integration: skipped samples break the chain of slabs.
       if (kBegin > k || kEnd <= kBegin) state.haveFront = false;
       base = (p0 + atlasOffset(params, entry, brick)) * inverseAtlasSize();
-      // An empty run: the next iteration looks up the next brick.
+      // An empty run: go on to the next brick.
       k = kEnd <= kBegin ? kExit : kBegin;
       kEnd = kEnd <= kBegin ? kExit : kEnd;
-      if (k >= kEnd) continue;
     }
+    if (k >= regularCount) break;
     // Four fetches issued together before their results are used (measured 13% faster on
     // lavapipe than one sample per iteration); those past the run are discarded.
     vec3 coord0 = base + (float(k) + xi) * atlasStep;

@@ -31,7 +31,7 @@ void addGpuOptions(CLI::App& command, GpuOptions& options) {
 
 void addRenderCommand(CLI::App& app, RenderOptions& options, GpuOptions& gpu) {
   CLI::App* render = app.add_subcommand("render", "render a scene (default: the built-in demo) to an image");
-  render->add_option("scene", options.scene, "scene file (JSON); none: the built-in demo");
+  render->add_option("scene", options.scene, "scene file (*.json), or a volume file or folder to show with default settings; none: the built-in demo");
   render->add_option("--set", options.overrides, "override a scene key, e.g. --set step=0.25 --set camera.eye=[0,0,300]")
       ->take_all();
   render->add_option("-o,--output", options.output, "output image: .png, .exr (linear float) or .tiff")->required();

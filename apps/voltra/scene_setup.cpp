@@ -1,12 +1,35 @@
 #include "scene_setup.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 #include "core/stopwatch.hpp"
 #include "scene/scene_json.hpp"
 
 namespace voltra::app {
 
+namespace {
+
+// `voltra render scan.nii.gz`: a folder, or a file not named *.json (vtk.js's index.json
+// excepted), is a volume, rendered by the scene that names only it.
+bool namesVolume(const std::filesystem::path& path) {
+  std::string name = path.filename().string();
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::error_code ec;
+  return std::filesystem::is_directory(path, ec) || name == "index.json" || !name.ends_with(".json");
+}
+
+}  // namespace
+
 PreparedScene prepareScene(const std::optional<std::string>& sceneFile, const std::vector<std::string>& overrides) {
-  nlohmann::json document = sceneFile ? loadSceneDocument(*sceneFile) : demoSceneDocument();
+  nlohmann::json document;
+  if (!sceneFile) {
+    document = demoSceneDocument();
+  } else if (namesVolume(*sceneFile)) {
+    document = {{"volume", {{"file", std::filesystem::absolute(*sceneFile).string()}}}};
+  } else {
+    document = loadSceneDocument(*sceneFile);
+  }
   for (const auto& assignment : overrides) applyOverride(document, assignment);
   const std::filesystem::path base = sceneFile ? std::filesystem::path(*sceneFile).parent_path() : std::filesystem::path(".");
   Scene scene = parseScene(document, base);

@@ -232,7 +232,7 @@ void addStudyCommand(CLI::App& app, StudyOptions& options, GpuOptions& gpu) {
       "(the swept keys, method, gpu_ms, rmse, rmse_rgb, max_abs, psnr, samples, pareto), DIR/study.json\n"
       "(the same, with settings, device, machine and references) and DIR/error_vs_time.png;\n"
       "references are cached in DIR as reference-KEY.exr and .json, so reruns skip them.");
-  study->add_option("scene", options.scene, "scene file (JSON); none: the built-in demo");
+  study->add_option("scene", options.scene, "scene file (*.json), or a volume file or folder to show with default settings; none: the built-in demo");
   study->add_option("--set", options.overrides, "override a scene key for every configuration, e.g. --set image.width=128")
       ->expected(1)
       ->allow_extra_args(false)

@@ -7,48 +7,31 @@
 #include <fstream>
 #include <limits>
 
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <OpenImageIO/imageio.h>
 
 #include "support/gpu_fixture.hpp"
+#include "run_voltra.hpp"
 
 namespace voltra::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exitCode = -1;
-  std::string output;
-};
-
 class Cli : public GpuTest {
  protected:
   void SetUp() override {
     GpuTest::SetUp();
     if (IsSkipped()) return;
-    directory_ = fs::temp_directory_path() / ("voltra-cli-" + std::to_string(::getpid()) + "-" +
-                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(directory_);
+    directory_ = makeTestDirectory("voltra-cli-");
   }
   void TearDown() override {
     if (!directory_.empty()) fs::remove_all(directory_);
     GpuTest::TearDown();
   }
 
-  CommandResult voltra(const std::string& arguments) {
-    const std::string command = std::string(VOLTRA_BINARY) + " " + arguments + " 2>&1";
-    CommandResult run;
-    FILE* pipe = popen(command.c_str(), "r");
-    char buffer[4096];
-    while (pipe && fgets(buffer, sizeof(buffer), pipe)) run.output += buffer;
-    const int status = pipe ? pclose(pipe) : -1;
-    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
-  }
+  CommandResult voltra(const std::string& arguments) { return runVoltra(arguments); }
 
   fs::path file(const std::string& name) const { return directory_ / name; }
   fs::path writeText(const std::string& name, const std::string& text) {
@@ -122,10 +105,23 @@ TEST_F(Cli, ErrorEstimateIsReported) {
   EXPECT_EQ(estimate["half_step"].get<double>(), 0.25);
 }
 
+TEST_F(Cli, RendersAVolumeFileGivenInsteadOfAScene) {
+  const std::string nucleon = std::string(VOLTRA_SHARED_DATA_DIR) + "/nucleon/nucleon.nrrd";
+  const CommandResult run = voltra("render " + nucleon + " -o " + file("nucleon.png").string() + " --report " +
+                                   file("report.json").string() + " --set image.width=32 --set image.height=32 --validation");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
+  EXPECT_EQ(report["settings"]["volume"]["file"], fs::absolute(nucleon).string());
+  EXPECT_GT(report["samples"].get<double>(), 0.0);  // the default window and ramp show something
+  EXPECT_TRUE(fs::exists(file("nucleon.png")));
+}
+
 TEST_F(Cli, RefusesMissingAndBrokenSceneFiles) {
   expectRefused("render " + file("nope.json").string(), "does not exist");
   expectRefused("render " + writeText("broken.json", "{\"volume\": ").string(), "not valid JSON");
-  expectRefused("render " + fs::temp_directory_path().string(), "is a directory");
+  fs::create_directories(file("empty"));
+  expectRefused("render " + file("empty").string(), "is empty");  // a folder is a volume (a DICOM series, say)
+  expectRefused("render " + file("scan.nii.gz").string(), "does not exist");
   expectRefused("render --set camera.fovv=3", "camera.fovv: unknown key");
   expectRefused("render --set step=0", "step: must be > 0");
   expectRefused("render --set window=[2,2]", "window");

@@ -5,37 +5,22 @@
 #include <filesystem>
 #include <fstream>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "run_voltra.hpp"
 
 namespace voltra::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exitCode = -1;
-  std::string output;
-};
-
-CommandRun voltra(const std::string& arguments) {
-  const std::string command = std::string(VOLTRA_BINARY) + " " + arguments + " 2>&1";
-  CommandRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  while (pipe && fgets(buffer, sizeof(buffer), pipe)) run.output += buffer;
-  const int status = pipe ? pclose(pipe) : -1;
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+CommandResult voltra(const std::string& arguments) { return runVoltra(arguments); }
 
 std::string data(const std::string& relative) { return std::string(VOLTRA_SHARED_DATA_DIR) + "/" + relative; }
 
 TEST(InfoCommand, DescribesADatasetAsText) {
-  const CommandRun run = voltra("info " + data("mha.mha"));
+  const CommandResult run = voltra("info " + data("mha.mha"));
   ASSERT_EQ(run.exitCode, 0) << run.output;
   for (const char* needle : {"MetaImage", "64 x 64 x 37", "int16", "3.4375 3.4375 3.8", "0 .. 6690", "0 NaN/Inf", "histogram",
                              "load", "direction    [1 0 0] [0 -1 0] [0 0 1]"}) {
@@ -44,7 +29,7 @@ TEST(InfoCommand, DescribesADatasetAsText) {
 }
 
 TEST(InfoCommand, JsonHasEveryField) {
-  const CommandRun run = voltra("info --json " + data("shear.nii.gz"));
+  const CommandResult run = voltra("info --json " + data("shear.nii.gz"));
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto info = nlohmann::json::parse(run.output);
   EXPECT_EQ(info["format"], "NIfTI-1");
@@ -71,10 +56,10 @@ TEST(InfoCommand, RawNeedsItsDimensionsWhichSetGives) {
     std::ofstream out(raw, std::ios::binary);
     for (int i = 0; i < 4 * 4 * 4; ++i) out.put(char(i));
   }
-  const CommandRun refused = voltra("info " + raw.string());
+  const CommandResult refused = voltra("info " + raw.string());
   EXPECT_EQ(refused.exitCode, 1);
   EXPECT_NE(refused.output.find("volume.dims"), std::string::npos) << refused.output;
-  const CommandRun run = voltra("info --json " + raw.string() + " --set dims=[4,4,4] --set type=uint8");
+  const CommandResult run = voltra("info --json " + raw.string() + " --set dims=[4,4,4] --set type=uint8");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_EQ(nlohmann::json::parse(run.output)["value_range"][1], 63.0);
   fs::remove(raw);
@@ -82,7 +67,7 @@ TEST(InfoCommand, RawNeedsItsDimensionsWhichSetGives) {
 
 TEST(InfoCommand, BadInputIsOneLineAndExitOne) {
   for (const std::string& path : {std::string("/no/such/volume.nrrd"), fs::temp_directory_path().string() + "/voltra-missing.mgz"}) {
-    const CommandRun run = voltra("info " + path);
+    const CommandResult run = voltra("info " + path);
     EXPECT_EQ(run.exitCode, 1) << run.output;
     EXPECT_NE(run.output.find("voltra: error: "), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("does not exist"), std::string::npos) << run.output;

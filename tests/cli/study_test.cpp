@@ -8,23 +8,17 @@
 #include <fstream>
 #include <sstream>
 
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <OpenImageIO/imageio.h>
 
 #include "support/gpu_fixture.hpp"
+#include "run_voltra.hpp"
 
 namespace voltra::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Outcome {
-  int exitCode = -1;
-  std::string output;
-};
 
 std::vector<std::vector<std::string>> readCsv(const fs::path& path) {
   std::vector<std::vector<std::string>> rows;
@@ -43,26 +37,14 @@ class StudyCommand : public GpuTest {
   void SetUp() override {
     GpuTest::SetUp();
     if (IsSkipped()) return;
-    directory_ = fs::temp_directory_path() / ("voltra-study-" + std::to_string(::getpid()) + "-" +
-                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
+    directory_ = makeTestDirectory("voltra-study-");
   }
   void TearDown() override {
     if (!directory_.empty()) fs::remove_all(directory_);
     GpuTest::TearDown();
   }
 
-  Outcome voltra(const std::string& arguments) {
-    const std::string command = std::string(VOLTRA_BINARY) + " " + arguments + " 2>&1";
-    Outcome run;
-    FILE* pipe = popen(command.c_str(), "r");
-    char buffer[4096];
-    while (pipe && fgets(buffer, sizeof(buffer), pipe)) run.output += buffer;
-    const int status = pipe ? pclose(pipe) : -1;
-    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
-  }
+  CommandResult voltra(const std::string& arguments) { return runVoltra(arguments); }
 
   // A smooth 16^3 scene on a 16^2 image, without early termination so that nothing but
   // the step separates an image from the reference.
@@ -80,7 +62,7 @@ class StudyCommand : public GpuTest {
   fs::path out() const { return directory_ / "out"; }
 
   void expectRefused(const std::string& arguments, const std::string& needle) {
-    const Outcome run = voltra("study " + tinyScene().string() + " " + arguments + " --validation");
+    const CommandResult run = voltra("study " + tinyScene().string() + " " + arguments + " --validation");
     EXPECT_EQ(run.exitCode, 1) << run.output;
     EXPECT_NE(run.output.find("voltra: error: "), std::string::npos) << run.output;
     EXPECT_NE(run.output.find(needle), std::string::npos) << "expected '" << needle << "' in: " << run.output;
@@ -94,7 +76,7 @@ class StudyCommand : public GpuTest {
 };
 
 TEST_F(StudyCommand, WritesTablesAndPlotWithErrorsFallingWithTheStep) {
-  const Outcome run = voltra("study " + tinyScene().string() + " --sweep step=1,0.5,0.25,0.125 --frames 2 -o " + out().string() +
+  const CommandResult run = voltra("study " + tinyScene().string() + " --sweep step=1,0.5,0.25,0.125 --frames 2 -o " + out().string() +
                          " --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
 
@@ -137,13 +119,13 @@ TEST_F(StudyCommand, WritesTablesAndPlotWithErrorsFallingWithTheStep) {
   // A rerun finds the reference in the folder.
   const std::string key = study["references"][0]["key"];
   EXPECT_TRUE(fs::exists(out() / ("reference-" + key + ".exr")));
-  const Outcome again = voltra("study " + tinyScene().string() + " --sweep step=1 --frames 1 -o " + out().string());
+  const CommandResult again = voltra("study " + tinyScene().string() + " --sweep step=1 --frames 1 -o " + out().string());
   ASSERT_EQ(again.exitCode, 0) << again.output;
   EXPECT_NE(again.output.find("reused"), std::string::npos) << again.output;
 }
 
 TEST_F(StudyCommand, MethodsAreConfigurationsWithoutTheStep) {
-  const Outcome run = voltra("study " + tinyScene().string() + " --sweep interpolation=trilinear,nearest --sweep step=1,0.5 " +
+  const CommandResult run = voltra("study " + tinyScene().string() + " --sweep interpolation=trilinear,nearest --sweep step=1,0.5 " +
                          "--frames 1 --plot-metric rmse --target 1:1e-3 -o " + out().string() + " --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto csv = readCsv(out() / "study.csv");
@@ -161,7 +143,7 @@ TEST_F(StudyCommand, MethodsAreConfigurationsWithoutTheStep) {
 }
 
 TEST_F(StudyCommand, DefaultDesignGivesEveryMethodACurve) {
-  const Outcome run = voltra("study " + tinyScene().string() + " --steps 1,0.5 --frames 1 -o " + out().string() + " --validation");
+  const CommandResult run = voltra("study " + tinyScene().string() + " --steps 1,0.5 --frames 1 -o " + out().string() + " --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto study = nlohmann::json::parse(std::ifstream(out() / "study.json"));
   EXPECT_EQ(study["design"], "one-factor-at-a-time");
@@ -190,7 +172,7 @@ TEST_F(StudyCommand, MeasuresPeersImagesAgainstTheReference) {
                                   {{"renderer", "quoted"}, {"ms", 7.7}, {"rmse_rgb", 1.5e-2}}}}};
   std::ofstream(directory_ / "peers.json") << peers.dump();
   // The scene after a --sweep: one value per --sweep, the scene stays the scene.
-  const Outcome run = voltra("study --sweep step=1 " + tinyScene().string() + " --frames 1 --peers " +
+  const CommandResult run = voltra("study --sweep step=1 " + tinyScene().string() + " --frames 1 --peers " +
                          (directory_ / "peers.json").string() + " -o " + out().string() + " --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto study = nlohmann::json::parse(std::ifstream(out() / "study.json"));
