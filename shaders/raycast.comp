@@ -32,10 +32,11 @@ layout(constant_id = kSpecEarlyTermination) const bool kEarlyTermination = true;
 layout(binding = kBindingParams, std140) uniform Params { RaycastParams params; };
 layout(binding = kBindingAtlas) uniform sampler3D atlas;
 layout(binding = kBindingPageTable) uniform usampler3D pageTable;
-layout(binding = kBindingTransferLut) uniform sampler2D transferLut;
+layout(binding = kBindingTransferLut) uniform sampler1D transferLut;
 layout(binding = kBindingColor, rgba32f) uniform writeonly image2D colorImage;
 layout(binding = kBindingRayInfo, rg32f) uniform writeonly image2D rayInfoImage;
 layout(binding = kBindingGradientAtlas) uniform sampler3D gradientAtlas;
+layout(binding = kBindingPreintegrationTable) uniform sampler2D preintegrationTable;
 
 const int kBisectionSteps = 12;
 const int kBatch = 4;
@@ -126,7 +127,7 @@ vec4 classifiedSample(vec4 atlasSample, vec3 coord, Lighting lighting, float len
     if (kShading) premultiplied.rgb = shadePremultiplied(premultiplied.rgb, premultiplied.a, terms);
   } else if (kPreintegrated) {
     float back = windowValue(params, atlasSample.r);
-    premultiplied = lookupSlab(params, transferLut, constantSlab ? back : front, back);
+    premultiplied = lookupSlab(params, preintegrationTable, constantSlab ? back : front, back);
     vec2 slabTerms = constantSlab ? terms : 0.5 * (frontTerms + terms);
     if (kShading) premultiplied.rgb = shadePremultiplied(premultiplied.rgb, premultiplied.a, slabTerms);
   } else {
@@ -138,7 +139,7 @@ vec4 classifiedSample(vec4 atlasSample, vec3 coord, Lighting lighting, float len
     // Both rescale the extinction of the step: alpha' = 1 - (1 - alpha)^ratio, where
     // gradient-magnitude modulation contributes ratio m = clamp(|grad| scale, 0, 1).
     float ratio = fullStep ? 1.0 : lengthRatio;
-    if (kGradientOpacity) ratio *= clamp(length(gWorld) * params.window.x * params.lut.z, 0.0, 1.0);
+    if (kGradientOpacity) ratio *= clamp(length(gWorld) * params.window.x * params.modulation.x, 0.0, 1.0);
     float alpha = opacityForLength(premultiplied.a, ratio);
     float scale = premultiplied.a > 0.0 ? alpha / premultiplied.a : 0.0;
     premultiplied = vec4(premultiplied.rgb * scale, alpha);

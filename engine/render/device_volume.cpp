@@ -6,8 +6,19 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "gpu/staging.hpp"
+#include "shared/raycast_params.h"
 
 namespace voltra::render {
+
+namespace {
+
+// Page table entry x of a resident brick (layout in shaders/shared/raycast_params.h).
+uint32_t residentPageEntry(glm::ivec3 slotCoord) {
+  const glm::uvec3 c(slotCoord);
+  return shader::kPageResident | c.x | (c.y << 10) | (c.z << 20);
+}
+
+}  // namespace
 
 vk::Format atlasFormat(AtlasEncoding encoding) {
   switch (encoding) {
@@ -98,7 +109,8 @@ void DeviceVolume::uploadPageTable(const BrickPlan& plan) {
   }
   std::vector<uint32_t> texels(layout_.brickCount() * 4, 0);
   for (std::size_t b = 0; b < layout_.brickCount(); ++b) {
-    texels[4 * b + 0] = slotOfBrick_[b] >= 0 ? uint32_t(slotOfBrick_[b] + 1) : 0u;
+    texels[4 * b + 0] = slotOfBrick_[b] >= 0 ? residentPageEntry(atlasLayout_.slotCoord(std::size_t(slotOfBrick_[b])))
+                                            : shader::kPageNotResident;
     texels[4 * b + 1] = plan.occupancyLo[b];
     texels[4 * b + 2] = plan.occupancyHi[b];
     texels[4 * b + 3] = plan.aboveIso[b];

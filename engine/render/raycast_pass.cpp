@@ -46,7 +46,8 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                                                              {shader::kBindingTransferLut, DescriptorType::eCombinedImageSampler, 1, stage},
                                                              {shader::kBindingColor, DescriptorType::eStorageImage, 1, stage},
                                                              {shader::kBindingRayInfo, DescriptorType::eStorageImage, 1, stage},
-                                                             {shader::kBindingGradientAtlas, DescriptorType::eCombinedImageSampler, 1, stage}},
+                                                             {shader::kBindingGradientAtlas, DescriptorType::eCombinedImageSampler, 1, stage},
+                                                             {shader::kBindingPreintegrationTable, DescriptorType::eCombinedImageSampler, 1, stage}},
                                                 .localSize = {uint32_t(variant.tile.x), uint32_t(variant.tile.y), 1}};
                   auto& c = desc.constants;
                   c.setInt(shader::kSpecMode, variant.mode);
@@ -67,6 +68,8 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
   static_assert(sizeof(shader::RaycastParams) % 16 == 0, "std140 block of vec4s");
   descriptors_.bindUniformBuffer(shader::kBindingParams, params_.handle());
   descriptors_.bindSampledImage(shader::kBindingTransferLut, inputs.transfer->image().view(), inputs.lutSampler->handle());
+  descriptors_.bindSampledImage(shader::kBindingPreintegrationTable, inputs.preintegration->image().view(),
+                                inputs.lutSampler->handle());
   descriptors_.bindStorageImage(shader::kBindingColor, inputs.color->view());
   descriptors_.bindStorageImage(shader::kBindingRayInfo, inputs.rayInfo->view());
   bindVolume(*inputs.volume);
@@ -130,7 +133,8 @@ shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
   p.sampling = glm::vec4(glm::dvec4(g.stepWorld, g.voxelUnit, scene.earlyTermination.value_or(2.0), scene.iso));
   p.shading = glm::vec4(glm::dvec4(scene.shading.ka, scene.shading.kd, scene.shading.ks, scene.shading.shininess));
   p.background = glm::vec4(scene.image.background);
-  p.lut = glm::vec4(glm::dvec4(in.lutCoordinates.x, in.lutCoordinates.y, scene.gradientOpacity, 1.0 / scene.step));
+  p.lut = glm::vec4(glm::dvec4(in.lutCoordinates, in.preintegrationCoordinates));
+  p.modulation = glm::vec4(float(scene.gradientOpacity), 0.0f, 0.0f, 0.0f);
   p.seed = glm::uvec4(scene.jitterSeed, 0, 0, 0);
   return p;
 }

@@ -40,7 +40,8 @@ RaycastVariant raycastVariant(const Scene& scene);
 
 struct RaycastInputs {
   const DeviceVolume* volume = nullptr;
-  const TransferTable* transfer = nullptr;
+  const TransferTable* transfer = nullptr;        // 1D
+  const TransferTable* preintegration = nullptr;  // 2D (a placeholder unless pre-integrated)
   const gpu::Sampler* volumeSampler = nullptr;
   const gpu::Sampler* lutSampler = nullptr;      // linear
   const gpu::Sampler* nearestSampler = nullptr;  // for the integer page table
@@ -78,7 +79,8 @@ struct ParamsInputs {
   const AtlasLayout* atlas = nullptr;
   WindowMap window;
   glm::dvec2 gradientDecode{1.0, 0.0};
-  glm::dvec2 lutCoordinates{1.0, 0.0};
+  glm::dvec2 lutCoordinates{1.0, 0.0};             // transfer table
+  glm::dvec2 preintegrationCoordinates{1.0, 0.0};  // pre-integration table
 };
 
 shader::RaycastParams makeRaycastParams(const ParamsInputs& inputs);

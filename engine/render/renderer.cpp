@@ -70,10 +70,12 @@ void Renderer::bakeTables() {
   }
 }
 
-glm::dvec2 Renderer::tableCoordinates() const {
-  const int size = preintegration_ ? preintegration_->size : lut_.size;
-  return {double(size - 1) / size, 0.5 / size};
-}
+namespace {
+
+// Windowed value v in [0, 1] -> texture coordinate of entry v (size - 1) of a table.
+glm::dvec2 tableCoordinates(int size) { return {double(size - 1) / size, 0.5 / size}; }
+
+}  // namespace
 
 Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volume)
     : context_(context),
@@ -114,8 +116,9 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   }
   const Preclassification classification{&lut_, window_};
   deviceVolume_ = std::make_unique<DeviceVolume>(context_, submitter_, volume_, bricks_, stats_.encodings, plan, classification);
-  transferTable_ = preintegration_ ? std::make_unique<TransferTable>(context_, submitter_, *preintegration_)
-                                   : std::make_unique<TransferTable>(context_, submitter_, lut_);
+  transferTable_ = std::make_unique<TransferTable>(context_, submitter_, lut_);
+  preintegrationTable_ = preintegration_ ? std::make_unique<TransferTable>(context_, submitter_, *preintegration_)
+                                         : TransferTable::placeholder2D(context_, submitter_);
   stats_.uploadMs = upload.elapsedMs();
   stats_.bricksTotal = bricks_.brickCount();
   stats_.bricksResident = deviceVolume_->residentCount();
@@ -125,6 +128,7 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   raycast_ = std::make_unique<RaycastPass>(context_, variant,
                                            RaycastInputs{.volume = deviceVolume_.get(),
                                                          .transfer = transferTable_.get(),
+                                                         .preintegration = preintegrationTable_.get(),
                                                          .volumeSampler = &volumeSampler_,
                                                          .lutSampler = &linearSampler_,
                                                          .nearestSampler = &nearestSampler_,
@@ -162,11 +166,8 @@ void Renderer::reclassify() {
   const BrickPlan plan = planBricks(bricks_, cells_, skipCriteria(), raycast_->variant().skipping);
   deviceVolume_->update(plan, Preclassification{&lut_, window_},
                         raycast_->variant().classification == shader::kClassificationPre);
-  if (preintegration_) {
-    transferTable_->update(*preintegration_);
-  } else {
-    transferTable_->update(lut_);
-  }
+  transferTable_->update(lut_);
+  if (preintegration_) preintegrationTable_->update(*preintegration_);
   raycast_->bindVolume(*deviceVolume_);
   stats_.bricksResident = deviceVolume_->residentCount();
   stats_.deviceBytes = deviceVolume_->deviceBytes();
@@ -191,7 +192,9 @@ Frame Renderer::render(const CameraSettings& camera) {
                                          .atlas = &deviceVolume_->atlasLayout(),
                                          .window = window_,
                                          .gradientDecode = gradientDecode(gradientSource),
-                                         .lutCoordinates = tableCoordinates()}));
+                                         .lutCoordinates = tableCoordinates(lut_.size),
+                                         .preintegrationCoordinates =
+                                             tableCoordinates(preintegration_ ? preintegration_->size : 1)}));
   const glm::ivec2 size(scene_.image.width, scene_.image.height);
   timer_.reset();
   submitter_.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {

@@ -66,7 +66,6 @@ class Renderer {
   SkipCriteria skipCriteria() const;
   void reclassify();
   void bakeTables();
-  glm::dvec2 tableCoordinates() const;
 
   gpu::Context& context_;
   Scene scene_;
@@ -80,6 +79,7 @@ class Renderer {
   RendererStats stats_;
   std::unique_ptr<DeviceVolume> deviceVolume_;
   std::unique_ptr<TransferTable> transferTable_;
+  std::unique_ptr<TransferTable> preintegrationTable_;
   gpu::Sampler volumeSampler_;
   gpu::Sampler linearSampler_;
   gpu::Sampler nearestSampler_;

@@ -7,27 +7,34 @@
 
 namespace voltra::render {
 
-TransferTable::TransferTable(gpu::Context& context, gpu::CommandSubmitter& submitter, uint32_t width, uint32_t height)
+TransferTable::TransferTable(gpu::Context& context, gpu::CommandSubmitter& submitter, vk::ImageType type,
+                             uint32_t width, uint32_t height)
     : context_(context),
       submitter_(submitter),
-      image_(context, {.type = vk::ImageType::e2D,
+      image_(context, {.type = type,
                        .format = vk::Format::eR32G32B32A32Sfloat,
                        .extent = {width, height, 1},
                        .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
-                       .name = height > 1 ? "pre-integration table" : "transfer function table"}) {
+                       .name = type == vk::ImageType::e2D ? "pre-integration table" : "transfer function table"}) {
   if (!context.supportsLinearFilter(vk::Format::eR32G32B32A32Sfloat)) {
     fail("device '", context.deviceName(), "' cannot filter R32G32B32A32_SFLOAT linearly (transfer function table)");
   }
 }
 
 TransferTable::TransferTable(gpu::Context& context, gpu::CommandSubmitter& submitter, const TransferLut& lut)
-    : TransferTable(context, submitter, uint32_t(lut.size), 1) {
+    : TransferTable(context, submitter, vk::ImageType::e1D, uint32_t(lut.size), 1) {
   update(lut);
 }
 
 TransferTable::TransferTable(gpu::Context& context, gpu::CommandSubmitter& submitter, const PreintegrationTable& table)
-    : TransferTable(context, submitter, uint32_t(table.size), uint32_t(table.size)) {
+    : TransferTable(context, submitter, vk::ImageType::e2D, uint32_t(table.size), uint32_t(table.size)) {
   update(table);
+}
+
+std::unique_ptr<TransferTable> TransferTable::placeholder2D(gpu::Context& context, gpu::CommandSubmitter& submitter) {
+  std::unique_ptr<TransferTable> table(new TransferTable(context, submitter, vk::ImageType::e2D, 1, 1));
+  table->upload(std::vector<float>(4, 0.0f));
+  return table;
 }
 
 void TransferTable::upload(const std::vector<float>& rgba) {

@@ -78,7 +78,7 @@ CellRanges computeCellRanges(const Volume& volume, int cellSize, int margin) {
 }
 
 AtlasLayout makeAtlasLayout(std::size_t slotCount, int slotSize, int maxDimension) {
-  const int perAxis = maxDimension / slotSize;
+  const int perAxis = std::min(maxDimension / slotSize, kMaxSlotsPerAxis);
   if (perAxis < 1) fail("an atlas slot of ", slotSize, " texels exceeds maxImageDimension3D=", maxDimension);
   slotCount = std::max<std::size_t>(slotCount, 1);
   AtlasLayout layout;

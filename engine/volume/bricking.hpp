@@ -49,7 +49,10 @@ struct CellRanges {
 
 CellRanges computeCellRanges(const Volume& volume, int cellSize, int margin = 1);
 
-// How bricks are arranged in the atlas image: slots in a 3D grid, filled x first.
+// How bricks are arranged in the atlas image: slots in a 3D grid, filled x first. At most
+// kMaxSlotsPerAxis per axis: the page table packs a slot's coordinates in 10 bits each.
+constexpr int kMaxSlotsPerAxis = 1023;
+
 struct AtlasLayout {
   glm::ivec3 slots{1};
   int slotSize = 34;

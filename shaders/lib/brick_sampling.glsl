@@ -20,11 +20,9 @@ float brickExit(RaycastParams params, vec3 p0, vec3 inverseDirection, ivec3 bric
   return min(min(tFar.x, tFar.y), tFar.z);
 }
 
-// Atlas texel coordinate minus index coordinate for a resident brick (entry.x = slot + 1).
+// Atlas texel coordinate minus index coordinate for a resident brick.
 vec3 atlasOffset(RaycastParams params, uvec4 entry, ivec3 brick) {
-  uint slot = entry.x - 1u;
-  uvec3 slots = uvec3(params.atlasSlots.xyz);
-  uvec3 slotCoord = uvec3(slot % slots.x, (slot / slots.x) % slots.y, slot / (slots.x * slots.y));
+  uvec3 slotCoord = uvec3(entry.x, entry.x >> 10u, entry.x >> 20u) & 1023u;
   return vec3(slotCoord) * float(params.atlasSlots.w) + params.atlasInvSize.w - vec3(brick * params.brickGrid.w);
 }
 

@@ -1,8 +1,10 @@
 // Classification: stored value -> windowed value in [0, 1] -> transfer function lookup.
 // The table holds colour and the opacity of one step (already corrected for the step
 // length, see engine/volume/transfer_function.cpp), at N entries for windowed values
-// i/(N-1), linearly interpolated; it is an N x 1 image. Pre-integrated, it is N x N over
-// (back, front) values of a slab (engine/volume/preintegration.cpp), bilinear.
+// i/(N-1), linearly interpolated; it is a 1D image (a 2D N x 1 image costs twice as much on
+// lavapipe, whose bilinear filter reads four texels: measured 15% of an unshaded frame).
+// Pre-integrated, it is N x N over (back, front) values of a slab
+// (engine/volume/preintegration.cpp), bilinear.
 // C++ twins: TransferLut::lookup and PreintegrationTable::lookup.
 #ifndef VOLTRA_LIB_CLASSIFICATION_GLSL
 #define VOLTRA_LIB_CLASSIFICATION_GLSL
@@ -15,13 +17,13 @@ float windowValue(RaycastParams params, float stored) {
   return clamp((stored - params.window.y) * params.window.x, 0.0, 1.0);
 }
 
-vec4 lookupTransfer(RaycastParams params, sampler2D lut, float windowed) {
-  return textureLod(lut, vec2(windowed * params.lut.x + params.lut.y, 0.5), 0.0);
+vec4 lookupTransfer(RaycastParams params, sampler1D lut, float windowed) {
+  return textureLod(lut, windowed * params.lut.x + params.lut.y, 0.0);
 }
 
 // Premultiplied colour and opacity of a slab one step long from `front` to `back`.
 vec4 lookupSlab(RaycastParams params, sampler2D table, float front, float back) {
-  return textureLod(table, vec2(back, front) * params.lut.x + params.lut.y, 0.0);
+  return textureLod(table, vec2(back, front) * params.lut.z + params.lut.w, 0.0);
 }
 
 #endif

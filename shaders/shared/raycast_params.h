@@ -30,10 +30,11 @@ VOLTRA_CONST(int, kClassificationPreintegrated, 2)  // classify slabs between sa
 VOLTRA_CONST(uint, kBindingParams, 0)
 VOLTRA_CONST(uint, kBindingAtlas, 1)        // value, value+gradient, or pre-classified RGBA
 VOLTRA_CONST(uint, kBindingPageTable, 2)
-VOLTRA_CONST(uint, kBindingTransferLut, 3)      // N x 1, or N x N pre-integrated
+VOLTRA_CONST(uint, kBindingTransferLut, 3)      // 1D, N entries
 VOLTRA_CONST(uint, kBindingColor, 4)
 VOLTRA_CONST(uint, kBindingRayInfo, 5)      // per pixel: termination depth, samples taken
 VOLTRA_CONST(uint, kBindingGradientAtlas, 6)  // value+gradient when the atlas is pre-classified
+VOLTRA_CONST(uint, kBindingPreintegrationTable, 7)  // 2D, N x N over (back, front) values
 
 // Specialization constant ids (0..2 are the local size).
 VOLTRA_CONST(uint, kSpecMode, 10)
@@ -48,10 +49,14 @@ VOLTRA_CONST(uint, kSpecHeadlight, 18)
 VOLTRA_CONST(uint, kSpecEarlyTermination, 19)
 
 // Page table entry (RGBA32UI texel per brick):
-//  x: atlas slot + 1, or 0 for a brick that is not resident (skipped);
+//  x: 0 for a brick that is not resident (skipped), else kPageResident | the slot's
+//     coordinates in the atlas grid, 10 bits per axis (x lowest). Packed coordinates
+//     rather than a slot index: unpacking an index takes integer divisions, which 8-wide
+//     CPU code does lane by lane (measured on lavapipe: 15% of an unshaded frame);
 //  y, z: occupancy box (lo, hi) in voxels relative to the brick origin, 10 bits per axis;
 //  w: bit 0 set when a skipped brick lies above the iso value (isosurface mode).
 VOLTRA_CONST(uint, kPageNotResident, 0u)
+VOLTRA_CONST(uint, kPageResident, 0x80000000u)
 VOLTRA_CONST(uint, kPageAboveIso, 1u)
 
 struct RaycastParams {
@@ -84,8 +89,9 @@ struct RaycastParams {
                         // termination threshold, w: iso value (windowed)
   vec4 shading;         // ka, kd, ks, shininess
   vec4 background;      // rgba, straight alpha
-  vec4 lut;             // x, y: windowed value -> LUT coordinate (scale, offset); z: gradient
-                        // opacity scale; w: 1 / step in voxel units
+  vec4 lut;             // windowed value -> table coordinate (scale, offset): x, y for the transfer
+                        // table, z, w for the pre-integration table
+  vec4 modulation;      // x: gradient-magnitude opacity scale
   uvec4 seed;           // x: jitter seed
 };
 

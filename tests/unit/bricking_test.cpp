@@ -40,6 +40,12 @@ TEST(AtlasLayout, PacksSlotsWithinTheImageLimit) {
   const AtlasLayout row = makeAtlasLayout(313, 34, 4096);
   EXPECT_TRUE(glm::all(glm::lessThanEqual(row.extent(), glm::ivec3(4096))));
   EXPECT_THROW(makeAtlasLayout(121 * 121 * 121, 34, 4096), Error);
+  // Page entries pack slot coordinates in 10 bits: a device allowing more slots per axis
+  // (16384 / 10) gets at most kMaxSlotsPerAxis, and fails cleanly past that.
+  const AtlasLayout capped = makeAtlasLayout(std::size_t(1500) * 1500, 10, 16384);
+  EXPECT_TRUE(glm::all(glm::lessThanEqual(capped.slots, glm::ivec3(kMaxSlotsPerAxis))));
+  EXPECT_GE(capped.capacity(), std::size_t(1500) * 1500);
+  EXPECT_THROW(makeAtlasLayout(std::size_t(1024) * 1024 * 1024, 10, 16384), Error);
 }
 
 TEST(FillSlot, CopiesTheBrickAndClampsItsApronAtTheBorder) {
