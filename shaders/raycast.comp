@@ -249,7 +249,9 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
   int kEnd = k;   // end of the run of samples to take in the current brick
   int kExit = k;  // first sample past the current brick
   vec3 base = vec3(0.0);
-  while (k < regularCount && !state.done) {
+  // do-while, not while: lavapipe tests a loop's exit at the bottom, after a body run with
+  // an empty mask, so a while loop pays one wasted iteration (a batch of fetches) per ray.
+  do {
     while (k >= kEnd && k < regularCount) {
       // An occupancy box ended the run before the brick's exit: the rest is empty.
       if (k < kExit) {
@@ -296,7 +298,7 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
       if (k + i < kEnd) accumulate(state, s[i], coord0 + float(i) * atlasStep, t0 + float(i) * step, lighting, 1.0, true, false);
     }
     k = min(k + kBatch, kEnd);
-  }
+  } while (k < regularCount && !state.done);
 }
 
 // Bisection between the last sample on one side and the first on the other.
