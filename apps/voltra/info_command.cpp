@@ -110,7 +110,7 @@ int runInfo(const InfoOptions& options) {
   Scene scene = parseScene(document, ".");
   const io::LoadedVolume loaded = io::loadVolume(scene.volume);
   const Volume& volume = loaded.volume;
-  io::adoptFileModality(scene.volume, loaded);
+  io::adoptFileDefaults(scene.volume, loaded);
   resolveDefaults(scene, volume);
   const Histogram histogram = histogramOf(volume);
   const ValueRange range = volume.range();
@@ -150,6 +150,7 @@ int runInfo(const InfoOptions& options) {
         {"histogram", {{"bins", histogram.counts}, {"summary", summary}}},
         {"default_window", {scene.window->x, scene.window->y}},
         {"modality", loaded.info.modality},
+        {"patient_frame", loaded.info.patientFrame},
         {"files", loaded.info.files},
         {"notes", loaded.info.notes},
         {"load_ms", loaded.info.loadMs},
@@ -175,6 +176,8 @@ int runInfo(const InfoOptions& options) {
   std::printf("origin       %s (corner of voxel 0; its centre is %s)\n", triple(volume.origin).c_str(), triple(volume.origin + a * glm::dvec3(0.5)).c_str());
   std::printf("direction    [%s] [%s] [%s] (columns: the index axes)\n", triple(volume.direction[0]).c_str(),
               triple(volume.direction[1]).c_str(), triple(volume.direction[2]).c_str());
+  std::printf("world        %s\n", loaded.info.patientFrame ? "patient axes, LPS: +x left, +y posterior, +z superior"
+                                                            : "plain axes (no patient orientation in the header)");
   std::printf("bounds       %s .. %s\n", triple(lo).c_str(), triple(hi).c_str());
   std::printf("values       %s .. %s\n", number(range.min).c_str(), number(range.max).c_str());
   std::printf("non-finite   %zu NaN/Inf voxels%s\n", loaded.nonFiniteVoxels, loaded.nonFiniteVoxels ? " (treated as empty)" : "");

@@ -36,7 +36,7 @@ PreparedScene prepareScene(const std::optional<std::string>& sceneFile, const st
   Stopwatch load;
   io::LoadedVolume volume = io::loadVolume(scene.volume);
   const double loadMs = load.elapsedMs();
-  io::adoptFileModality(scene.volume, volume);  // a CT header selects the CT window
+  io::adoptFileDefaults(scene.volume, volume);  // a CT header selects the CT window, LPS the front view
   resolveDefaults(scene, volume.volume);
   return {std::move(scene), std::move(volume), loadMs};
 }

@@ -178,6 +178,7 @@ LoadedVolume readSeries(const std::filesystem::path& directory, const ReadOption
   loaded.info.components = layout.components;
   loaded.info.component = layout.component;
   loaded.info.files = slices.size();
+  loaded.info.patientFrame = true;  // Image Position/Orientation (Patient) are LPS
   loaded.info.modality = tag(first, "0008|0060");
   if (first.GetRescaleSlope() != 1.0 || first.GetRescaleIntercept() != 0.0) {
     loaded.info.rescale = glm::dvec2(first.GetRescaleSlope(), first.GetRescaleIntercept());

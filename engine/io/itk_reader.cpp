@@ -169,7 +169,14 @@ LoadedVolume readItk(const std::filesystem::path& file, ItkFormat format, const 
   loaded.info.fileType = std::string(sampleTypeName(*sample));
   loaded.info.components = layout.components;
   loaded.info.component = layout.component;
+  if (format == ItkFormat::kNrrd) {
+    // A `space` of right-anterior-superior, left-anterior-superior or left-posterior-superior
+    // (and their -time forms) is a patient frame, which ITK's reader maps to LPS; scanner-xyz,
+    // 3D-right-handed and no space at all are plain axes.
+    loaded.info.patientFrame = metaString(*io, "NRRD_space").find("superior") != std::string::npos;
+  }
   if (format == ItkFormat::kDicomFile) {
+    loaded.info.patientFrame = true;
     auto& gdcm = static_cast<itk::GDCMImageIO&>(*io);
     loaded.info.modality = metaString(*io, "0008|0060");
     if (gdcm.GetRescaleSlope() != 1.0 || gdcm.GetRescaleIntercept() != 0.0) {
@@ -184,6 +191,9 @@ LoadedVolume readItk(const std::filesystem::path& file, ItkFormat format, const 
     const auto modality = static_cast<itk::MetaImageIO&>(*io).GetMetaImagePointer()->Modality();
     if (modality == MET_MOD_CT) loaded.info.modality = "CT";
     if (modality == MET_MOD_MR) loaded.info.modality = "MR";
+    // AnatomicalOrientation (e.g. RAI) marks patient axes; "???" when absent.
+    const char* orientation = static_cast<itk::MetaImageIO&>(*io).GetMetaImagePointer()->AnatomicalOrientationAcronym();
+    loaded.info.patientFrame = orientation != nullptr && orientation[0] != '\0' && std::string(orientation).find('?') == std::string::npos;
   }
   return loaded;
 }

@@ -99,6 +99,7 @@ LoadedVolume readMgh(const std::filesystem::path& file, const ReadOptions& optio
   loaded.info.fileType = std::string(sampleTypeName(header.type));
   loaded.info.components = int(header.frames);
   loaded.info.component = frame;
+  loaded.info.patientFrame = true;  // RAS (or FreeSurfer's conformed default), now LPS
   if (!header.goodRas) loaded.info.notes.push_back("no RAS in the header: FreeSurfer's default coronal orientation");
   return loaded;
 }

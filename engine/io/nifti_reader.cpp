@@ -118,6 +118,9 @@ LoadedVolume readNifti(const std::filesystem::path& file, const ReadOptions& opt
   loaded.info.component = frames > 1 ? frame : layout.component;
   if (layout.slope != 1.0 || layout.intercept != 0.0) loaded.info.rescale = glm::dvec2(layout.slope, layout.intercept);
   loaded.info.notes.push_back("geometry from the " + geometry.source);
+  // Either code names a patient-based space (scanner, aligned, Talairach, MNI); pixdim alone
+  // (both 0) is the old Analyze convention with no orientation.
+  loaded.info.patientFrame = header.sformCode > 0 || header.qformCode > 0;
   const glm::dmat3 a = loaded.volume.direction;
   const double shear = std::max({std::abs(glm::dot(a[0], a[1])), std::abs(glm::dot(a[0], a[2])), std::abs(glm::dot(a[1], a[2]))});
   if (shear > 1e-4) loaded.info.notes.push_back(concat("the axes are not orthogonal (sheared, e.g. gantry tilt; max |cos| ", shear, ")"));

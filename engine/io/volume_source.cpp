@@ -130,8 +130,9 @@ LoadedVolume loadVolume(const VolumeSource& source) {
   return loaded;
 }
 
-void adoptFileModality(VolumeSource& source, const LoadedVolume& loaded) {
+void adoptFileDefaults(VolumeSource& source, const LoadedVolume& loaded) {
   if (source.modality.empty()) source.modality = loaded.info.modality;
+  if (!source.patientFrame) source.patientFrame = loaded.info.patientFrame;
 }
 
 }  // namespace voltra::io

@@ -10,7 +10,8 @@ namespace voltra::io {
 
 LoadedVolume loadVolume(const VolumeSource& source);
 
-// After loading: a scene that names no modality takes the file's (for the CT window).
-void adoptFileModality(VolumeSource& source, const LoadedVolume& loaded);
+// After loading: what the scene leaves unset comes from the file's header: the modality
+// (a CT gets the CT window) and whether the world is the patient's frame (the default view).
+void adoptFileDefaults(VolumeSource& source, const LoadedVolume& loaded);
 
 }  // namespace voltra::io

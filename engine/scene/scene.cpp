@@ -67,6 +67,25 @@ glm::dvec2 defaultWindow(const Scene& scene, const Volume& volume) {
   return window.y > window.x ? window : glm::dvec2(range.min, range.max);
 }
 
+// Default views of a volume in the patient frame (LPS): from the front, head up, unless the
+// volume is a slab too thin for that (an axial slab seen from the front is a line): then
+// along its thin axis, as radiologists show it: an axial slab from the feet with anterior
+// up, a sagittal slab from the patient's left, head up. `extent`: the world bounding box.
+struct PatientView {
+  glm::dvec3 towardsEye;
+  glm::dvec3 up;
+};
+
+PatientView patientView(glm::dvec3 extent) {
+  const PatientView front{{0.0, -1.0, 0.0}, {0.0, 0.0, 1.0}};
+  const PatientView axial{{0.0, 0.0, -1.0}, {0.0, -1.0, 0.0}};
+  const PatientView lateral{{1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}};
+  const double frontArea = extent.x * extent.z, axialArea = extent.x * extent.y, lateralArea = extent.y * extent.z;
+  // The front view unless another shows more than twice the area.
+  if (2.0 * frontArea >= std::max(axialArea, lateralArea)) return front;
+  return axialArea >= lateralArea ? axial : lateral;
+}
+
 }  // namespace
 
 void resolveDefaults(Scene& scene, const Volume& volume) {
@@ -75,19 +94,34 @@ void resolveDefaults(Scene& scene, const Volume& volume) {
   const glm::dvec3 centre = volume.origin + a * (glm::dvec3(volume.dims()) * 0.5);
   const double radius = 0.5 * glm::length(a * glm::dvec3(volume.dims()));
   auto& camera = scene.camera;
+  const bool patient = scene.volume.patientFrame.value_or(false);
   if (!camera.target) camera.target = centre;
   const double halfFov = camera.fovDeg * std::numbers::pi / 360.0;
+  // Looking down -z with +y up; a patient from the front (anterior is -y in LPS), head up,
+  // so that the patient's left is on the image's right (or see patientView).
+  const glm::dvec3 extent = glm::abs(a[0]) * double(volume.dims().x) + glm::abs(a[1]) * double(volume.dims().y) +
+                            glm::abs(a[2]) * double(volume.dims().z);
+  const PatientView patientDefault = patientView(extent);
   if (!camera.eye) {
-    // Frame the bounding sphere, looking down -z with +y up.
+    // Frame the bounding sphere.
     const double distance = camera.projection == Projection::kPerspective ? 1.05 * radius / std::sin(halfFov) : 2.0 * radius;
-    camera.eye = *camera.target + glm::dvec3(0.0, 0.0, distance);
+    camera.eye = *camera.target + distance * (patient ? patientDefault.towardsEye : glm::dvec3(0.0, 0.0, 1.0));
   }
   if (!camera.orthoHeight) camera.orthoHeight = 2.1 * radius;
   const glm::dvec3 view = *camera.target - *camera.eye;
   if (glm::length(view) == 0.0) fail("camera: eye and target coincide");
-  if (glm::length(glm::cross(view, camera.up)) <= 1e-12 * glm::length(view) * glm::length(camera.up)) {
-    fail("camera: up is parallel to the viewing direction");
+  auto parallelToView = [&](glm::dvec3 up) {
+    return glm::length(glm::cross(view, up)) <= 1e-12 * glm::length(view) * glm::length(up);
+  };
+  if (!camera.up) {
+    // A given eye keeps the default view's up where it can: superior for a patient
+    // (anterior when looking along the body axis), else +y (-z when looking along y).
+    const glm::dvec3 preferred = patient ? patientDefault.up : glm::dvec3(0.0, 1.0, 0.0);
+    const glm::dvec3 fallback = patient ? (patientDefault.up.z != 0.0 ? glm::dvec3(0.0, -1.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0))
+                                        : glm::dvec3(0.0, 0.0, -1.0);
+    camera.up = parallelToView(preferred) ? fallback : preferred;
   }
+  if (parallelToView(*camera.up)) fail("camera: up is parallel to the viewing direction");
 }
 
 }  // namespace voltra

@@ -29,6 +29,9 @@ struct VolumeSource {
   std::optional<uint64_t> headerBytes;    // raw: "header_bytes" to skip before the voxels
   std::optional<int> component;           // multi-component and multi-frame files: which one
   std::string modality;                   // "CT" selects the CT window; empty: from the header
+  // World axes are the patient's LPS axes (+x left, +y posterior, +z superior), as medical
+  // headers say: the default view is then from the front, head up. Unset: from the header.
+  std::optional<bool> patientFrame;
   // ... or a generated volume.
   std::string generator;
   double value = 1.0;
@@ -48,9 +51,9 @@ enum class Projection { kPerspective, kOrthographic };
 
 struct CameraSettings {
   Projection projection = Projection::kPerspective;
-  std::optional<glm::dvec3> eye;     // default: framed from +z, see resolveDefaults
+  std::optional<glm::dvec3> eye;     // default: framed from +z (patient frame: from the front)
   std::optional<glm::dvec3> target;  // default: the volume's centre
-  glm::dvec3 up{0.0, 1.0, 0.0};
+  std::optional<glm::dvec3> up;      // default: +y (patient frame: superior, +z), see resolveDefaults
   double fovDeg = 30.0;
   std::optional<double> orthoHeight;  // default: the bounding sphere's diameter
 };
@@ -103,7 +106,7 @@ std::string classificationName(Classification classification);
 // step opacities (one step = `step` voxels), the other modes read per-voxel opacity.
 inline double lutStepRatio(const Scene& scene) { return scene.mode == BlendMode::kComposite ? scene.step : 1.0; }
 
-// Fills the defaults that depend on the volume: window, camera target, eye, ortho height.
+// Fills the defaults that depend on the volume: window, camera target, eye, up, ortho height.
 void resolveDefaults(Scene& scene, const Volume& volume);
 
 }  // namespace voltra

@@ -184,8 +184,9 @@ VolumeSource parseVolume(ObjectReader reader, const std::filesystem::path& baseD
       require(*source.component >= 0, reader.child("component"), "must be >= 0");
     }
     source.modality = reader.string("modality", "");
+    if (reader.has("patient_frame")) source.patientFrame = reader.boolean("patient_frame", false);
   } else {
-    for (const char* key : {"endianness", "header_bytes", "component", "modality", "dims"}) {
+    for (const char* key : {"endianness", "header_bytes", "component", "modality", "patient_frame", "dims"}) {
       if (reader.has(key)) fail(reader.child(key), ": only for volume files (a generated volume has \"size\")");
     }
     source.generator = reader.string("generate", "");
@@ -323,8 +324,10 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
     scene.camera.projection = static_cast<Projection>(camera.choice("projection", {"perspective", "orthographic"}, 0));
     if (camera.has("eye")) scene.camera.eye = camera.vector<3>("eye", {});
     if (camera.has("target")) scene.camera.target = camera.vector<3>("target", {});
-    scene.camera.up = camera.vector<3>("up", scene.camera.up);
-    require(glm::length(scene.camera.up) > 0.0, "camera.up", "must not be zero");
+    if (camera.has("up")) {
+      scene.camera.up = camera.vector<3>("up", {});
+      require(glm::length(*scene.camera.up) > 0.0, "camera.up", "must not be zero");
+    }
     scene.camera.fovDeg = camera.number("fov_deg", scene.camera.fovDeg);
     require(scene.camera.fovDeg > 0.0 && scene.camera.fovDeg < 180.0, "camera.fov_deg", "must be in (0, 180)");
     if (camera.has("ortho_height")) {
@@ -428,6 +431,7 @@ nlohmann::json sceneToJson(const Scene& scene) {
     if (source.headerBytes) volume["header_bytes"] = *source.headerBytes;
     if (source.component) volume["component"] = *source.component;
     if (!source.modality.empty()) volume["modality"] = source.modality;
+    if (source.patientFrame) volume["patient_frame"] = *source.patientFrame;
   }
   if (source.spacing) volume["spacing"] = vec(*source.spacing);
   if (source.origin) volume["origin"] = vec(*source.origin);
@@ -460,8 +464,8 @@ nlohmann::json sceneToJson(const Scene& scene) {
   };
   if (scene.window) out["window"] = vec(*scene.window);
   json camera = {{"projection", scene.camera.projection == Projection::kPerspective ? "perspective" : "orthographic"},
-                 {"up", vec(scene.camera.up)},
                  {"fov_deg", scene.camera.fovDeg}};
+  if (scene.camera.up) camera["up"] = vec(*scene.camera.up);
   if (scene.camera.eye) camera["eye"] = vec(*scene.camera.eye);
   if (scene.camera.target) camera["target"] = vec(*scene.camera.target);
   if (scene.camera.orthoHeight) camera["ortho_height"] = *scene.camera.orthoHeight;

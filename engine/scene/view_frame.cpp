@@ -10,12 +10,12 @@
 namespace voltra {
 
 ViewFrame makeViewFrame(const CameraSettings& camera, int width, int height) {
-  if (!camera.eye || !camera.target || !camera.orthoHeight) fail("camera defaults are not resolved");
+  if (!camera.eye || !camera.target || !camera.up || !camera.orthoHeight) fail("camera defaults are not resolved");
   ViewFrame frame;
   frame.perspective = camera.projection == Projection::kPerspective;
   frame.eye = *camera.eye;
   frame.forward = glm::normalize(*camera.target - *camera.eye);
-  frame.right = glm::normalize(glm::cross(frame.forward, camera.up));
+  frame.right = glm::normalize(glm::cross(frame.forward, *camera.up));
   frame.up = glm::cross(frame.right, frame.forward);
   const double aspect = double(width) / double(height);
   const double halfHeight = frame.perspective ? std::tan(camera.fovDeg * std::numbers::pi / 360.0) : 0.5 * *camera.orthoHeight;
@@ -25,7 +25,8 @@ ViewFrame makeViewFrame(const CameraSettings& camera, int width, int height) {
 
 CameraSettings orbitCamera(const CameraSettings& camera, double degrees) {
   CameraSettings orbited = camera;
-  const glm::dmat4 rotation = glm::rotate(glm::dmat4(1.0), degrees * std::numbers::pi / 180.0, glm::normalize(camera.up));
+  if (!camera.eye || !camera.target || !camera.up) fail("camera defaults are not resolved");
+  const glm::dmat4 rotation = glm::rotate(glm::dmat4(1.0), degrees * std::numbers::pi / 180.0, glm::normalize(*camera.up));
   orbited.eye = *camera.target + glm::dvec3(rotation * glm::dvec4(*camera.eye - *camera.target, 0.0));
   return orbited;
 }

@@ -15,23 +15,24 @@ struct Dataset {
   glm::dvec3 spacing;
   double min, max;  // in memory (after a rescale)
   const char* format;
+  bool patientFrame;  // the header orients the volume in the patient (README: space, qform/sform, ...)
 };
 
 // shear.nii.gz: stored 0..255 with scl_slope 7.1098 and scl_inter -1024, so in HU
 // -1024 .. 255 * 7.1098 - 1024 = 788.999.
 const Dataset kDatasets[] = {
-    {"nucleon/nucleon.nrrd", {41, 41, 41}, "uint8", VoxelType::kUint8, {1, 1, 1}, 0, 249, "NRRD"},
-    {"walnut/walnut.vvd", {128, 96, 114}, "uint16", VoxelType::kUint16, {0.015625, 0.015625, 0.015625}, 0, 22526, "Voreen"},
-    {"ironProt.vtk", {68, 68, 68}, "uint8", VoxelType::kUint8, {1, 1, 1}, 0, 255, "VTK legacy"},
-    {"hydrogen.vti", {64, 64, 64}, "float32", VoxelType::kFloat32, {1, 1, 1}, 0.0, 1.0, "VTK XML"},
-    {"frog/frogtissue.mhd", {500, 470, 136}, "uint8", VoxelType::kUint8, {1, 1, 1.5}, 0, 29, "MetaImage"},
-    {"shear.nii.gz", {306, 422, 54}, "uint8", VoxelType::kFloat32, {0.4824, 0.4824, 2.3708}, -1024, 788.999, "NIfTI-1"},
-    {"FLAIR.nrrd", {124, 160, 140}, "uint8", VoxelType::kUint8, {1, 1, 1}, 0, 255, "NRRD"},
-    {"MNI152_2009_template.nii.gz", {193, 229, 193}, "int16", VoxelType::kInt16, {1, 1, 1}, 0, 1570, "NIfTI-1"},
-    {"mha.mha", {64, 64, 37}, "int16", VoxelType::kInt16, {3.4375, 3.4375, 3.8}, 0, 6690, "MetaImage"},
-    {"LIDC2.vti", {256, 256, 133}, "uint8", VoxelType::kUint8, {1.40625, 1.40625, 2.5}, 0, 255, "vtk.js"},
-    {"brainmask.mgz", {256, 256, 256}, "uint8", VoxelType::kUint8, {1, 1, 1}, 0, 250, "FreeSurfer"},
-    {"enh.dcm", {64, 64, 6}, "uint16", VoxelType::kUint16, {3.375, 3.375, 2.4}, 0, 1195, "DICOM"},
+    {"nucleon/nucleon.nrrd", {41, 41, 41}, "uint8", VoxelType::kUint8, {1, 1, 1}, 0, 249, "NRRD", false},
+    {"walnut/walnut.vvd", {128, 96, 114}, "uint16", VoxelType::kUint16, {0.015625, 0.015625, 0.015625}, 0, 22526, "Voreen", false},
+    {"ironProt.vtk", {68, 68, 68}, "uint8", VoxelType::kUint8, {1, 1, 1}, 0, 255, "VTK legacy", false},
+    {"hydrogen.vti", {64, 64, 64}, "float32", VoxelType::kFloat32, {1, 1, 1}, 0.0, 1.0, "VTK XML", false},
+    {"frog/frogtissue.mhd", {500, 470, 136}, "uint8", VoxelType::kUint8, {1, 1, 1.5}, 0, 29, "MetaImage", false},
+    {"shear.nii.gz", {306, 422, 54}, "uint8", VoxelType::kFloat32, {0.4824, 0.4824, 2.3708}, -1024, 788.999, "NIfTI-1", true},
+    {"FLAIR.nrrd", {124, 160, 140}, "uint8", VoxelType::kUint8, {1, 1, 1}, 0, 255, "NRRD", true},
+    {"MNI152_2009_template.nii.gz", {193, 229, 193}, "int16", VoxelType::kInt16, {1, 1, 1}, 0, 1570, "NIfTI-1", true},
+    {"mha.mha", {64, 64, 37}, "int16", VoxelType::kInt16, {3.4375, 3.4375, 3.8}, 0, 6690, "MetaImage", true},
+    {"LIDC2.vti", {256, 256, 133}, "uint8", VoxelType::kUint8, {1.40625, 1.40625, 2.5}, 0, 255, "vtk.js", false},
+    {"brainmask.mgz", {256, 256, 256}, "uint8", VoxelType::kUint8, {1, 1, 1}, 0, 250, "FreeSurfer", true},
+    {"enh.dcm", {64, 64, 6}, "uint16", VoxelType::kUint16, {3.375, 3.375, 2.4}, 0, 1195, "DICOM", true},
 };
 
 // Test names and messages show the path, not the struct's bytes.
@@ -54,6 +55,7 @@ TEST_P(SharedDataset, OpensAsTheReadmeSays) {
   EXPECT_EQ(loaded.nonFiniteVoxels, 0u);
   EXPECT_NE(loaded.info.format.find(d.format), std::string::npos) << loaded.info.format;
   EXPECT_GT(loaded.info.loadMs, 0.0);
+  EXPECT_EQ(loaded.info.patientFrame, d.patientFrame);
 }
 
 std::string datasetName(const ::testing::TestParamInfo<Dataset>& info) {

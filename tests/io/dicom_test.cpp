@@ -53,9 +53,12 @@ TEST_F(DicomSeries, RoundTripWithShuffledFilesGivesHounsfieldUnits) {
   }
   // The scene's default window for this series is the CT window.
   Scene scene = parseScene({{"volume", {{"file", folder.string()}}}}, "/");
-  io::adoptFileModality(scene.volume, loaded);
+  io::adoptFileDefaults(scene.volume, loaded);
   resolveDefaults(scene, v);
   EXPECT_EQ(*scene.window, glm::dvec2(-100, 1500));
+  // ... and, the series being in patient coordinates, its default view is from the front.
+  EXPECT_TRUE(loaded.info.patientFrame);
+  EXPECT_LT(scene.camera.eye->y, scene.camera.target->y);
 }
 
 TEST_F(DicomSeries, GantryTiltMakesAShearedVolume) {

@@ -141,6 +141,11 @@ TEST_F(Formats, Nifti2WithShearAndRescale) {
   EXPECT_NEAR(centre0.x, -10, 1e-12);
   EXPECT_NEAR(centre0.y, -20, 1e-12);
   EXPECT_NEAR(centre0.z, 30, 1e-12);
+  EXPECT_TRUE(loaded.info.patientFrame);  // sform_code 1: scanner-based patient space
+  // With neither code set, pixdim alone places the volume: no patient orientation.
+  std::vector<char> unoriented = bytes;
+  std::memset(unoriented.data() + 348, 0, 4);
+  EXPECT_FALSE(loadFile(writeBytes("pixdim.nii", unoriented)).info.patientFrame);
   // A truncated copy is refused, naming the file.
   bytes.resize(bytes.size() - 7);
   expectFileError(writeBytes("short.nii", bytes), {"ends after", "needs"});

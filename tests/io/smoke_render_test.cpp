@@ -17,7 +17,7 @@ class SmokeRender : public GpuTest, public ::testing::WithParamInterface<const c
 TEST_P(SmokeRender, FileOnlySceneGivesAPicture) {
   Scene scene = parseScene({{"volume", {{"file", sharedDataPath(GetParam())}}}, {"image", {{"width", 32}, {"height", 32}}}}, "/");
   io::LoadedVolume loaded = io::loadVolume(scene.volume);
-  io::adoptFileModality(scene.volume, loaded);
+  io::adoptFileDefaults(scene.volume, loaded);
   resolveDefaults(scene, loaded.volume);
   render::Renderer renderer(context(), scene, loaded.volume);
   const render::Frame frame = renderer.render();

@@ -109,10 +109,55 @@ TEST(SceneDefaults, FrameTheVolumeAndUseItsRange) {
   const ViewFrame frame = makeViewFrame(scene.camera, 64, 64);
   EXPECT_NEAR(frame.right.x, 1.0, 1e-12);
   EXPECT_NEAR(frame.up.y, 1.0, 1e-12);
+  // An eye on the default up's axis: a defaulted up turns to -z, a given one is an error.
   Scene parallel = parseScene(minimal(), ".");
   parallel.camera.eye = glm::dvec3(0, 10, 0);
   parallel.camera.target = glm::dvec3(0);
-  EXPECT_THROW(resolveDefaults(parallel, volume), Error);  // up parallel to the view
+  resolveDefaults(parallel, volume);
+  EXPECT_EQ(*parallel.camera.up, glm::dvec3(0, 0, -1));
+  parallel.camera.up = glm::dvec3(0, 2, 0);
+  EXPECT_THROW(resolveDefaults(parallel, volume), Error);
+}
+
+// A volume in the patient frame (LPS) of the given size in millimetres.
+ViewFrame defaultPatientView(glm::dvec3 extentMm) {
+  Scene scene = parseScene(minimal(), ".");
+  scene.volume.patientFrame = true;
+  Volume volume = generateVolume("sphere", {16, 16, 16});
+  volume.spacing = extentMm / 16.0;
+  resolveDefaults(scene, volume);
+  return makeViewFrame(scene.camera, 64, 64);
+}
+
+TEST(SceneDefaults, PatientVolumesAreSeenAsRadiologistsShowThem) {
+  // A head: from the front, head up, the patient's left (+x) on the image's right.
+  const ViewFrame head = defaultPatientView({180, 220, 200});
+  EXPECT_NEAR(head.forward.y, 1.0, 1e-12);
+  EXPECT_NEAR(head.right.x, 1.0, 1e-12);
+  EXPECT_NEAR(head.up.z, 1.0, 1e-12);
+  // A full-body CT: also from the front.
+  EXPECT_NEAR(defaultPatientView({500, 300, 1800}).forward.y, 1.0, 1e-12);
+  // An axial slab (216 x 216 x 14 mm, like enh.dcm): from the feet, anterior (-y) up, left on the right.
+  const ViewFrame axial = defaultPatientView({216, 216, 14});
+  EXPECT_NEAR(axial.forward.z, 1.0, 1e-12);
+  EXPECT_NEAR(axial.up.y, -1.0, 1e-12);
+  EXPECT_NEAR(axial.right.x, 1.0, 1e-12);
+  // A sagittal slab: from the patient's left, head up.
+  const ViewFrame sagittal = defaultPatientView({10, 240, 240});
+  EXPECT_NEAR(sagittal.forward.x, -1.0, 1e-12);
+  EXPECT_NEAR(sagittal.up.z, 1.0, 1e-12);
+  // Without the patient frame the default stays the view down -z.
+  Scene plain = parseScene(minimal(), ".");
+  resolveDefaults(plain, generateVolume("sphere", {16, 16, 16}));
+  EXPECT_NEAR(makeViewFrame(plain.camera, 64, 64).forward.z, -1.0, 1e-12);
+}
+
+TEST(SceneJson, PatientFrameIsAVolumeFileKey) {
+  json document = {{"volume", {{"file", "scan.nii.gz"}, {"patient_frame", false}}}};
+  EXPECT_EQ(parseScene(document, ".").volume.patientFrame, std::optional<bool>(false));
+  document["volume"]["patient_frame"] = "yes";
+  EXPECT_THROW(parseScene(document, "."), Error);
+  EXPECT_THROW(parseScene({{"volume", {{"generate", "sphere"}, {"patient_frame", true}}}}, "."), Error);
 }
 
 }  // namespace
