@@ -202,7 +202,9 @@ def reading(shaded, unshaded, nospec=None):
             coarse = (f" From step {step_of(b):g} to step {step_of(a):g} the baseline's samples fall "
                       f"{b['samples'] / a['samples']:.1f}× but its time only {b['gpu_ms'] / a['gpu_ms']:.1f}× "
                       f"({fmt_ms(b['gpu_ms'])} to {fmt_ms(a['gpu_ms'])} ms): a cost per frame that does not depend on "
-                      f"the step (per-ray setup and brick walking for 65 536 rays, the dispatch) dominates there.")
+                      f"the step dominates there. On lavapipe it is the shader's straight-line code, which runs in "
+                      f"full for every subgroup of 8 rays (an `if` only masks lanes, a loop's body runs at least "
+                      f"once): a view of 65 536 rays that all miss the volume costs about 4 ms.")
         t5 = fastest_below(rows, 5.0e-3)
         reach = (f" RMSE 5e-3 is first reached at {fmt_ms(t5['gpu_ms'])} ms ({describe(t5)}), "
                  f"{t5['gpu_ms'] / 8:.1f}× the 8 ms asked for." if t5 else "")

@@ -277,6 +277,12 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
           vec2 span = intersectBox(p0 - lo, direction, inverseDirection, hi - lo);
           kBegin = max(kBegin, firstSampleAtOrAfter(span.x, step, xi, regularCount));
           kEnd = min(kEnd, firstSampleAtOrAfter(span.y, step, xi, regularCount));
+        } else if (kMode == kModeMip || kMode == kModeMinip) {
+          // A brick whose values cannot beat the extreme so far changes neither the
+          // value nor its depth (MIP keeps the first maximum: ties do not replace it).
+          float bound = windowValue(params, uintBitsToFloat(kMode == kModeMip ? entry.y : entry.z));
+          bool cannotBeat = kMode == kModeMip ? bound <= state.value : bound >= state.value;
+          kEnd = cannotBeat ? kBegin : kEnd;
         }
       }
       // Pre-integration: skipped samples break the chain of slabs.

@@ -1,6 +1,7 @@
 #include "volume/empty_space.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 
@@ -45,6 +46,9 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
   plan.occupancyLo.assign(count, 0);
   plan.occupancyHi.assign(count, 0);
   plan.aboveIso.assign(count, 0);
+  plan.valueMin.assign(count, 0.0f);
+  plan.valueMax.assign(count, 0.0f);
+  plan.rule = skipping ? criteria.rule : SkipRule::kNever;
   const int cellsPerBrick = layout.brickSize / cells.cellSize;
   const int fullBrick = 2 * layout.brickSize;
 
@@ -68,6 +72,10 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
         }
       }
     }
+    // Rounded outwards to float, then one unorm16 step further (atlas quantisation).
+    constexpr double kAtlasStep = 1.0 / 65535.0;
+    plan.valueMin[b] = std::nextafter(float(brickMin - kAtlasStep), -INFINITY);
+    plan.valueMax[b] = std::nextafter(float(brickMax + kAtlasStep), INFINITY);
     if (skipping && criteria.rule == SkipRule::kIsoRange) {
       // Cells may each miss the iso value while the brick straddles it (one cell above,
       // its neighbour below): the brick is only skipped when it lies on one side.

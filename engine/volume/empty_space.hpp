@@ -33,10 +33,16 @@ struct SkipCriteria {
 };
 
 struct BrickPlan {
+  SkipRule rule = SkipRule::kNever;    // what `skipping` was planned for (kNever when off)
   std::vector<uint8_t> resident;       // per brick: must be in the atlas
   std::vector<uint32_t> occupancyLo;   // per brick: box in half voxels from the brick origin,
   std::vector<uint32_t> occupancyHi;   //   10 bits per axis (x low)
   std::vector<uint8_t> aboveIso;       // per skipped brick (isosurface): values above iso
+  // Per brick, apron included: bounds of its stored values (storage units, as the atlas
+  // holds them), widened by a unorm16 step so that quantised atlas texels stay inside.
+  // MIP and MinIP rays skip a brick that cannot beat their current extreme.
+  std::vector<float> valueMin;
+  std::vector<float> valueMax;
   std::size_t residentCount = 0;
 };
 

@@ -53,7 +53,9 @@ VOLTRA_CONST(uint, kSpecEarlyTermination, 19)
 //     coordinates in the atlas grid, 10 bits per axis (x lowest). Packed coordinates
 //     rather than a slot index: unpacking an index takes integer divisions, which 8-wide
 //     CPU code does lane by lane (measured on lavapipe: 15% of an unshaded frame);
-//  y, z: occupancy box (lo, hi) in voxels relative to the brick origin, 10 bits per axis;
+//  y, z: composite: occupancy box (lo, hi) in half voxels relative to the brick origin, 10
+//     bits per axis; MIP and MinIP: the brick's largest and smallest stored value (float
+//     bits), for skipping bricks that cannot beat a ray's current extreme;
 //  w: bit 0 set when a skipped brick lies above the iso value (isosurface mode).
 VOLTRA_CONST(uint, kPageNotResident, 0u)
 VOLTRA_CONST(uint, kPageResident, 0x80000000u)

@@ -187,6 +187,71 @@ TEST_F(GpuTest, OrthographicMipIsTheColumnMaximum) {
   }
 }
 
+// MIP (MinIP) rays skip bricks whose values cannot beat the extreme they have seen: a bright
+// (dark) slab at the front leaves the bricks behind it unsampled, and the image, depths
+// included, is still the column's extreme and where it first occurs.
+TEST_F(GpuTest, ExtremeRaysSkipBricksThatCannotBeatThem) {
+  for (const char* mode : {"mip", "minip"}) {
+    const bool mip = std::string(mode) == "mip";
+    auto scene = [&](bool skipping) {
+      return buildScene({{"volume", {{"generate", "constant"}, {"size", {16, 16, 32}}, {"type", "uint8"}}},
+                         {"mode", mode},
+                         {"window", {0, 255}},
+                         {"interpolation", "nearest"},
+                         {"step", 0.5},
+                         {"brick_size", 8},
+                         {"empty_space_skipping", skipping},
+                         {"transfer_function", {{"points", {{0, 0, 0, 0, 1}, {1, 1, 1, 1, 1}}}}},
+                         {"camera", {{"projection", "orthographic"}, {"eye", {8, 8, 500}}, {"target", {8, 8, 0}},
+                                     {"ortho_height", 16}}},
+                         {"image", {{"width", 16}, {"height", 16}}}});
+    };
+    // A slab of 200 (MinIP: 20) at the front of the left half (x < 8), z in [26, 30);
+    // everywhere else values strictly inside (20, 200) that vary per voxel, so that the
+    // right half's extremes lie in bricks further back.
+    auto fill = [&](Volume& volume) {
+      auto v = volume.as<uint8_t>();
+      for (int z = 0; z < 32; ++z) {
+        for (int y = 0; y < 16; ++y) {
+          for (int x = 0; x < 16; ++x) {
+            const bool slab = x < 8 && z >= 26 && z < 30;
+            v[volume.index(x, y, z)] = uint8_t(slab ? (mip ? 200 : 20) : 40 + (x * 7 + y * 13 + z * 29) % 150);
+          }
+        }
+      }
+    };
+    TestScene skipped = scene(true), full = scene(false);
+    fill(skipped.volume.volume);
+    fill(full.volume.volume);
+    const Volume& volume = skipped.volume.volume;
+    render::Renderer skipping(context(), skipped.scene, volume), plain(context(), full.scene, full.volume.volume);
+    const render::Frame a = skipping.render(), b = plain.render();
+    for (int y = 0; y < 16; ++y) {
+      for (int x = 0; x < 16; ++x) {
+        int extreme = mip ? 0 : 255, firstZ = -1;
+        for (int z = 31; z >= 0; --z) {  // front to back: the eye is on +z
+          const int value = volume.as<uint8_t>()[volume.index(x, 15 - y, z)];
+          if (mip ? value > extreme : value < extreme) {
+            extreme = value;
+            firstZ = z;
+          }
+        }
+        const std::size_t p = 4 * std::size_t(y * 16 + x);
+        ASSERT_NEAR(a.rgba[p], extreme / 255.0, 1e-6) << mode << " pixel " << x << "," << y;
+        // Depth from the eye at z = 500 to the first sample in that voxel (samples at
+        // z = 32 - 0.25 - 0.5 k, two per voxel).
+        EXPECT_NEAR(a.rayInfo[p], 500.0 - (firstZ + 0.75), 1e-3) << mode << " pixel " << x << "," << y;
+        EXPECT_EQ(a.rayInfo[p], b.rayInfo[p]) << mode << " pixel " << x << "," << y;
+        // Without skipping every ray takes all 64 samples. With it, a ray through the slab
+        // takes the 16 of the front brick (z 24..31) and, of the bricks behind, only its
+        // last sample (the shorter final segment is read outside the brick walk).
+        EXPECT_EQ(b.rayInfo[p + 1], 64.0f) << mode << " pixel " << x << "," << y;
+        if (x < 8) EXPECT_EQ(a.rayInfo[p + 1], 17.0f) << mode << " pixel " << x << "," << y;
+      }
+    }
+  }
+}
+
 TEST_F(GpuTest, AdditiveIntegratesPerVoxelLength) {
   json document = constantMedium(12, 1.0, 0.5);
   document["mode"] = "additive";
