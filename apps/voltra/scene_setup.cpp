@@ -38,7 +38,7 @@ PreparedScene prepareScene(const std::optional<std::string>& sceneFile, const st
   const double loadMs = load.elapsedMs();
   io::adoptFileDefaults(scene.volume, volume);  // a CT header selects the CT window, LPS the front view
   resolveDefaults(scene, volume.volume);
-  return {std::move(scene), std::move(volume), loadMs};
+  return {std::move(document), std::move(scene), std::move(volume), loadMs};
 }
 
 }  // namespace voltra::app

@@ -6,12 +6,15 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "io/volume_source.hpp"
 #include "scene/scene.hpp"
 
 namespace voltra::app {
 
 struct PreparedScene {
+  nlohmann::json document;  // the scene as JSON, overrides applied (what `scene` was parsed from)
   Scene scene;
   io::LoadedVolume volume;
   double loadMs = 0.0;

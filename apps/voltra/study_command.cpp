@@ -43,11 +43,6 @@ std::string utcNow() {
   return text;
 }
 
-nlohmann::json sceneDocument(const StudyOptions& options) {
-  nlohmann::json document = options.scene ? loadSceneDocument(*options.scene) : demoSceneDocument();
-  for (const auto& assignment : options.overrides) applyOverride(document, assignment);
-  return document;
-}
 
 std::vector<plot::ChartPoint> parseTargets(const std::vector<std::string>& texts) {
   std::vector<plot::ChartPoint> targets;
@@ -90,6 +85,10 @@ std::vector<PlannedConfiguration> planConfigurations(const Design& design, const
     } catch (const Error& error) {
       fail("--sweep configuration ", i + 1, " (", label, "): ", error.what());
     }
+    // What the base scene took from the file's header (CT window, patient view) holds for
+    // every configuration: the file is loaded once.
+    if (scene.volume.modality.empty()) scene.volume.modality = baseScene.volume.modality;
+    if (!scene.volume.patientFrame) scene.volume.patientFrame = baseScene.volume.patientFrame;
     resolveDefaults(scene, volume);
     if (sceneToJson(scene)["volume"] != baseVolume) fail("--sweep configuration ", i + 1, " changes the volume; a study renders one volume");
     planned.push_back({configuration, methodLabel(configuration), std::move(scene)});
@@ -281,9 +280,9 @@ int runStudy(const StudyOptions& options, const GpuOptions& gpu) {
   const std::vector<plot::ChartPoint> targets = parseTargets(options.targets);
   const PlotMetric metric = options.plotMetric == "rmse" ? PlotMetric::kRmse : PlotMetric::kRmseRgb;
 
-  const nlohmann::json document = sceneDocument(options);
   const fs::path base = options.scene ? fs::path(*options.scene).parent_path() : fs::path(".");
   PreparedScene prepared = prepareScene(options.scene, options.overrides);
+  const nlohmann::json& document = prepared.document;
   const Scene& baseScene = prepared.scene;
   const Volume& volume = prepared.volume.volume;
   const Design design = sweeps.empty() ? defaultDesign(baseScene, steps) : cartesianDesign(sweeps);

@@ -124,6 +124,22 @@ TEST_F(StudyCommand, WritesTablesAndPlotWithErrorsFallingWithTheStep) {
   EXPECT_NE(again.output.find("reused"), std::string::npos) << again.output;
 }
 
+// A volume file in place of a scene, as `voltra render` takes it: every configuration
+// keeps what the base scene took from the header (the CT window, the patient's front view).
+TEST_F(StudyCommand, StudiesAVolumeFileWithItsHeaderDefaults) {
+  const std::string ct = std::string(VOLTRA_SHARED_DATA_DIR) + "/shear.nii.gz";
+  const CommandResult run = voltra("study " + ct + " --set image.width=16 --set image.height=16 --sweep step=2,1 --frames 2 -o " +
+                                   out().string() + " --validation");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto study = nlohmann::json::parse(std::ifstream(out() / "study.json"));
+  EXPECT_EQ(study["rows"].size(), 2u);
+  const auto& settings = study["settings"];
+  EXPECT_EQ(settings["window"], nlohmann::json::array({-100.0, 1500.0}));
+  EXPECT_EQ(settings["volume"]["patient_frame"], true);
+  EXPECT_LT(settings["camera"]["eye"][1].get<double>(), settings["camera"]["target"][1].get<double>());  // anterior
+  EXPECT_EQ(settings["camera"]["up"], nlohmann::json::array({0.0, 0.0, 1.0}));
+}
+
 TEST_F(StudyCommand, MethodsAreConfigurationsWithoutTheStep) {
   const CommandResult run = voltra("study " + tinyScene().string() + " --sweep interpolation=trilinear,nearest --sweep step=1,0.5 " +
                          "--frames 1 --plot-metric rmse --target 1:1e-3 -o " + out().string() + " --validation");
