@@ -193,7 +193,17 @@ def reading(shaded, unshaded, nospec=None):
     if b50:
         out.append(f"- **At 50 ms** the best is {b50['rmse_rgb']:.2e} ({describe(b50)}).")
     if b8:
-        out.append(f"- **At 8 ms** the best is {b8['rmse_rgb']:.2e} ({describe(b8)}); the target was 5e-3.")
+        t5 = fastest_below(rows, 5.0e-3)
+        reach = ""
+        if t5 and t5["gpu_ms"] > 8.0:
+            reach = (f" RMSE 5e-3 is first reached at {fmt_ms(t5['gpu_ms'])} ms ({describe(t5)}), "
+                     f"{t5['gpu_ms'] / 8:.2f}× the 8 ms asked for; much of a frame at those steps is the fixed "
+                     f"cost of running the shader's straight-line code for every subgroup of 8 rays on lavapipe "
+                     f"(an `if` only masks lanes, a loop's body runs at least once): a view of 65 536 rays that "
+                     f"all miss the volume costs about 4 ms.")
+        met = b8["rmse_rgb"] <= 5e-3
+        out.append(f"- **At 8 ms** the best is {b8['rmse_rgb']:.2e} ({describe(b8)}); the target was 5e-3, "
+                   + ("so it is met." if met else "so it is missed.") + reach)
     else:
         base = sorted((r for r in rows if is_baseline(r)), key=lambda r: -step_of(r))
         coarse = ""

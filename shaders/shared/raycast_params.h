@@ -84,7 +84,8 @@ struct RaycastParams {
   ivec4 imageSize;      // xy: pixels
   ivec4 volumeDims;     // xyz: voxels
   ivec4 brickGrid;      // xyz: bricks per axis; w: brick size in voxels
-  ivec4 atlasSlots;     // xyz: slots per atlas axis; w: slot size in voxels (brick + 2 aprons)
+  ivec4 atlasSlots;     // xyz: slots per atlas axis (for debugging: page entries carry slot
+                        // coordinates); w: slot size in voxels (brick + 2 aprons)
   vec4 atlasInvSize;    // xyz: 1 / atlas extent in texels; w: apron in voxels
   vec4 window;          // x, y: stored s -> windowed clamp((s - y) * x); z: gradient decode scale, w: decode bias
   vec4 sampling;        // x: step (world), y: voxel unit (world length of one voxel), z: early
