@@ -109,11 +109,11 @@ void DeviceVolume::uploadPageTable(const BrickPlan& plan) {
                                  .name = "page table"});
   }
   std::vector<uint32_t> texels(layout_.brickCount() * 4, 0);
+  // MIP and MinIP read the brick's value bounds where composite reads its occupancy box.
+  const bool extremes = plan.rule == SkipRule::kTransparentBelowMax || plan.rule == SkipRule::kTransparentAboveMin;
   for (std::size_t b = 0; b < layout_.brickCount(); ++b) {
     texels[4 * b + 0] = slotOfBrick_[b] >= 0 ? residentPageEntry(atlasLayout_.slotCoord(std::size_t(slotOfBrick_[b])))
                                             : shader::kPageNotResident;
-    // MIP and MinIP read the brick's value bounds where composite reads its occupancy box.
-    const bool extremes = plan.rule == SkipRule::kTransparentBelowMax || plan.rule == SkipRule::kTransparentAboveMin;
     texels[4 * b + 1] = extremes ? std::bit_cast<uint32_t>(plan.valueMax[b]) : plan.occupancyLo[b];
     texels[4 * b + 2] = extremes ? std::bit_cast<uint32_t>(plan.valueMin[b]) : plan.occupancyHi[b];
     texels[4 * b + 3] = plan.aboveIso[b];
