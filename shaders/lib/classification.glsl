@@ -2,7 +2,7 @@
 // The table holds colour and the opacity of one step (already corrected for the step
 // length, see engine/volume/transfer_function.cpp), at N entries for windowed values
 // i/(N-1), linearly interpolated; it is a 1D image (a 2D N x 1 image costs twice as much on
-// lavapipe, whose bilinear filter reads four texels: measured 15% of an unshaded frame).
+// lavapipe, whose bilinear filter reads four texels: measured 13% of the bench's unshaded frame).
 // Pre-integrated, it is N x N over (back, front) values of a slab
 // (engine/volume/preintegration.cpp), bilinear.
 // C++ twins: TransferLut::lookup and PreintegrationTable::lookup.

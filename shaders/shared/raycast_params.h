@@ -52,7 +52,7 @@ VOLTRA_CONST(uint, kSpecEarlyTermination, 19)
 //  x: 0 for a brick that is not resident (skipped), else kPageResident | the slot's
 //     coordinates in the atlas grid, 10 bits per axis (x lowest). Packed coordinates
 //     rather than a slot index: unpacking an index takes integer divisions, which 8-wide
-//     CPU code does lane by lane (measured on lavapipe: 15% of an unshaded frame);
+//     CPU code does lane by lane (measured on lavapipe: 10% of the bench's unshaded frame);
 //  y, z: composite: occupancy box (lo, hi) in half voxels relative to the brick origin, 10
 //     bits per axis; MIP and MinIP: the brick's largest and smallest stored value (float
 //     bits), for skipping bricks that cannot beat a ray's current extreme;
