@@ -246,7 +246,9 @@ TEST_F(GpuTest, ExtremeRaysSkipBricksThatCannotBeatThem) {
         // takes the 16 of the front brick (z 24..31) and, of the bricks behind, only its
         // last sample (the shorter final segment is read outside the brick walk).
         EXPECT_EQ(b.rayInfo[p + 1], 64.0f) << mode << " pixel " << x << "," << y;
-        if (x < 8) EXPECT_EQ(a.rayInfo[p + 1], 17.0f) << mode << " pixel " << x << "," << y;
+        if (x < 8) {
+          EXPECT_EQ(a.rayInfo[p + 1], 17.0f) << mode << " pixel " << x << "," << y;
+        }
       }
     }
   }
