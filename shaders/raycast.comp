@@ -37,6 +37,7 @@ layout(binding = kBindingColor, rgba32f) uniform writeonly image2D colorImage;
 layout(binding = kBindingRayInfo, rg32f) uniform writeonly image2D rayInfoImage;
 layout(binding = kBindingGradientAtlas) uniform sampler3D gradientAtlas;
 layout(binding = kBindingPreintegrationTable) uniform sampler2D preintegrationTable;
+layout(binding = kBindingTiles, std430) readonly buffer Tiles { uint tiles[]; };
 
 const int kBisectionSteps = 12;
 const int kBatch = 4;
@@ -61,18 +62,29 @@ struct RayState {
   bool haveFront;
 };
 
+// Each workgroup runs one tile of the list (the tiles whose rays can meet contributing
+// bricks; the others were cleared to the background). The dispatch is 2D only when the
+// list is longer than a dispatch row; groups past its end fall outside the image.
+uvec2 tileOrigin() {
+  uint index = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+  uint count = uint(params.imageSize.z);
+  uint packed = tiles[min(index, max(count, 1u) - 1u)];
+  uvec2 tile = index < count ? uvec2(packed & 0xffffu, packed >> 16u) : uvec2(0xffffu);
+  return tile * gl_WorkGroupSize.xy;
+}
+
 // Lanes of a subgroup of 8 take 2x4 pixel blocks: rays that close together cross brick
 // faces at nearly the same sample, which keeps the per-brick loops of a subgroup aligned
 // (measured: +24% instead of +44% over an unbricked loop on lavapipe, 32^3 bricks).
 ivec2 pixelOfInvocation() {
   uvec2 tile = gl_WorkGroupSize.xy;
-  if (tile.x % 2u != 0u || tile.y % 4u != 0u) return ivec2(gl_GlobalInvocationID.xy);
+  if (tile.x % 2u != 0u || tile.y % 4u != 0u) return ivec2(tileOrigin() + gl_LocalInvocationID.xy);
   uint index = gl_LocalInvocationIndex;
   uint block = index / 8u;
   uint lane = index % 8u;
   uint blocksPerRow = tile.x / 2u;
   uvec2 local = uvec2((block % blocksPerRow) * 2u + lane % 2u, (block / blocksPerRow) * 4u + lane / 2u);
-  return ivec2(gl_WorkGroupID.xy * tile + local);
+  return ivec2(tileOrigin() + local);
 }
 
 vec3 inverseAtlasSize() { return params.atlasInvSize.xyz; }

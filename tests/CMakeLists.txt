@@ -17,7 +17,8 @@ target_compile_definitions(voltra_test_support PUBLIC
   VOLTRA_BINARY="$<TARGET_FILE:voltra>")
 target_precompile_headers(voltra_test_support REUSE_FROM voltra_gpu)
 
-add_executable(voltra_gpu_tests gpu/closed_form_test.cpp gpu/raycaster_reference_test.cpp gpu/reclassify_test.cpp gpu/variant_test.cpp gpu/error_estimate_test.cpp gpu/extreme_cases_test.cpp)
+add_executable(voltra_gpu_tests gpu/closed_form_test.cpp gpu/raycaster_reference_test.cpp gpu/reclassify_test.cpp gpu/variant_test.cpp
+  gpu/error_estimate_test.cpp gpu/extreme_cases_test.cpp gpu/screen_tiles_test.cpp)
 target_link_libraries(voltra_gpu_tests PRIVATE voltra_test_support GTest::gtest_main)
 target_precompile_headers(voltra_gpu_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -55,6 +55,8 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
   std::vector<double> frameMs;
   std::vector<render::Frame> first;
   uint64_t firstSamples = 0;
+  std::size_t firstTilesRun = 0;
+  std::size_t tilesTotal = 0;
   double firstFrameMs = 0.0;
   for (int i = 0; i < options.frames; ++i) {
     Stopwatch frameTime;
@@ -63,6 +65,8 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
     if (i == 0) {
       firstFrameMs = frameTime.elapsedMs();
       firstSamples = frame.samples;
+      firstTilesRun = frame.tilesRun;
+      tilesTotal = frame.tilesTotal;
       if (!finiteImage(frame.rgba)) fail("the rendered image has non-finite pixels (a renderer bug; please report it)");
       first.push_back(std::move(frame));
     }
@@ -86,6 +90,8 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
         {"samples", firstSamples},
         {"bricks_total", stats.bricksTotal},
         {"bricks_skipped", stats.bricksTotal - stats.bricksResident},
+        {"tiles_run", firstTilesRun},
+        {"tiles_total", tilesTotal},
         {"device_memory_bytes", stats.deviceBytes},
         {"non_finite_voxels", prepared.volume.nonFiniteVoxels},
         {"settings", sceneToJson(scene)},

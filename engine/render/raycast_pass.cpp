@@ -1,5 +1,7 @@
 #include "render/raycast_pass.hpp"
 
+#include <algorithm>
+
 #include "core/error.hpp"
 #include "render/device_volume.hpp"
 #include "render/transfer_table.hpp"
@@ -47,7 +49,8 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                                                              {shader::kBindingColor, DescriptorType::eStorageImage, 1, stage},
                                                              {shader::kBindingRayInfo, DescriptorType::eStorageImage, 1, stage},
                                                              {shader::kBindingGradientAtlas, DescriptorType::eCombinedImageSampler, 1, stage},
-                                                             {shader::kBindingPreintegrationTable, DescriptorType::eCombinedImageSampler, 1, stage}},
+                                                             {shader::kBindingPreintegrationTable, DescriptorType::eCombinedImageSampler, 1, stage},
+                                                             {shader::kBindingTiles, DescriptorType::eStorageBuffer, 1, stage}},
                                                 .localSize = {uint32_t(variant.tile.x), uint32_t(variant.tile.y), 1}};
                   auto& c = desc.constants;
                   c.setInt(shader::kSpecMode, variant.mode);
@@ -64,9 +67,15 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                 }()),
       descriptors_(context, pipeline_),
       params_(context, sizeof(shader::RaycastParams), vk::BufferUsageFlagBits::eUniformBuffer, gpu::MemoryUsage::kUpload,
-              "raycast parameters") {
+              "raycast parameters"),
+      tiles_(context, [&] {
+               const vk::Extent3D extent = inputs.color->extent();
+               const glm::ivec2 grid = tileGrid({int(extent.width), int(extent.height)}, variant.tile);
+               return vk::DeviceSize(std::max(grid.x * grid.y, 1)) * sizeof(uint32_t);
+             }(), vk::BufferUsageFlagBits::eStorageBuffer, gpu::MemoryUsage::kUpload, "raycast tile list") {
   static_assert(sizeof(shader::RaycastParams) % 16 == 0, "std140 block of vec4s");
   descriptors_.bindUniformBuffer(shader::kBindingParams, params_.handle());
+  descriptors_.bindStorageBuffer(shader::kBindingTiles, tiles_.handle());
   descriptors_.bindSampledImage(shader::kBindingTransferLut, inputs.transfer->image().view(), inputs.lutSampler->handle());
   descriptors_.bindSampledImage(shader::kBindingPreintegrationTable, inputs.preintegration->image().view(),
                                 inputs.lutSampler->handle());
@@ -84,23 +93,36 @@ void RaycastPass::bindVolume(const DeviceVolume& volume) {
   descriptors_.bindSampledImage(shader::kBindingGradientAtlas, gradientAtlas.view(), volumeSampler);
 }
 
-void RaycastPass::setParams(const shader::RaycastParams& params) {
+void RaycastPass::setFrame(shader::RaycastParams params, const TileSet& tiles) {
+  if (tiles.tiles.size() * sizeof(uint32_t) > tiles_.size() || tiles.tileSize != variant_.tile) {
+    fail("tile list of ", tiles.tiles.size(), " tiles of ", tiles.tileSize.x, "x", tiles.tileSize.y,
+         " does not fit the pass's image (tiles of ", variant_.tile.x, "x", variant_.tile.y, ")");
+  }
+  tileCount_ = uint32_t(tiles.tiles.size());
+  params.imageSize.z = int(tileCount_);
   params_.write(std::span<const shader::RaycastParams>(&params, 1));
+  tiles_.write(std::span<const uint32_t>(tiles.tiles));
 }
 
-void RaycastPass::record(const vk::raii::CommandBuffer& cmd, glm::ivec2 imageSize) const {
-  gpu::dispatch(cmd, pipeline_, descriptors_.handle(), {uint32_t(imageSize.x), uint32_t(imageSize.y), 1});
+void RaycastPass::record(const vk::raii::CommandBuffer& cmd) const {
+  // A row of at most 65535 groups (the smallest maxComputeWorkGroupCount Vulkan allows).
+  constexpr uint32_t kRow = 65535;
+  const uint32_t columns = std::min(tileCount_, kRow);
+  const uint32_t rows = (tileCount_ + kRow - 1) / kRow;
+  gpu::dispatch(cmd, pipeline_, descriptors_.handle(),
+                {columns * uint32_t(variant_.tile.x), rows * uint32_t(variant_.tile.y), 1});
 }
 
 void RaycastPass::warmUp(gpu::CommandSubmitter& submitter) {
   shader::RaycastParams empty{};  // imageSize 0: every invocation returns at its bounds check
-  setParams(empty);
+  TileSet one{.tileSize = variant_.tile, .grid = {1, 1}, .tiles = {packTile({0, 0})}};
+  setFrame(empty, one);
   submitter.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
     for (const gpu::Image* image : {inputs_.color, inputs_.rayInfo}) {
       gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, gpu::access::kNone,
                         gpu::access::kComputeWrite);
     }
-    record(cmd, {1, 1});
+    record(cmd);
   });
 }
 

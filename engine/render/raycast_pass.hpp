@@ -12,6 +12,7 @@
 #include "gpu/image.hpp"
 #include "gpu/sampler.hpp"
 #include "scene/ray_geometry.hpp"
+#include "render/screen_tiles.hpp"
 #include "scene/scene.hpp"
 #include "shared/raycast_params.h"
 #include "volume/bricking.hpp"
@@ -57,9 +58,10 @@ class RaycastPass {
   // Points the descriptors at the volume's current atlases and page table (they are new
   // images after the device volume re-packs).
   void bindVolume(const DeviceVolume& volume);
-  void setParams(const shader::RaycastParams& params);
+  // The frame's parameters and the tiles it runs (one workgroup each).
+  void setFrame(shader::RaycastParams params, const TileSet& tiles);
   // The dispatch; the output images must be in eGeneral.
-  void record(const vk::raii::CommandBuffer& cmd, glm::ivec2 imageSize) const;
+  void record(const vk::raii::CommandBuffer& cmd) const;
   // LLVM-based drivers compile at the first dispatch: one empty dispatch at load time keeps
   // that out of the first frame.
   void warmUp(gpu::CommandSubmitter& submitter);
@@ -70,6 +72,8 @@ class RaycastPass {
   gpu::ComputePipeline pipeline_;
   gpu::DescriptorSet descriptors_;
   gpu::Buffer params_;
+  gpu::Buffer tiles_;
+  uint32_t tileCount_ = 0;
 };
 
 struct ParamsInputs {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -18,7 +19,8 @@ gpu::ImageDesc targetDesc(const Scene& scene, const char* name) {
   return {.type = vk::ImageType::e2D,
           .format = vk::Format::eR32G32B32A32Sfloat,
           .extent = {uint32_t(scene.image.width), uint32_t(scene.image.height), 1},
-          .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc,
+          .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferSrc |
+                   vk::ImageUsageFlagBits::eTransferDst,
           .name = name};
 }
 
@@ -59,7 +61,27 @@ int cellMargin(const Scene& scene) {
   return scene.classification == Classification::kPreintegrated ? 1 + int(std::ceil(scene.step)) : 1;
 }
 
+// Where a ray that crosses no resident brick ends exactly like one that misses the volume
+// (no samples, no colour, infinite depth), tiles are planned by resident bricks; average,
+// additive and isosurface rays produce a result from skipped bricks too (a mean, the
+// table's colour at 0, a crossing at a brick face), so they use the volume's box.
+bool tilesByBricks(const RaycastVariant& variant) {
+  return variant.skipping && (variant.mode == shader::kModeComposite || variant.mode == shader::kModeMip ||
+                              variant.mode == shader::kModeMinip);
+}
+
+const gpu::Access kClearWrite{vk::PipelineStageFlagBits2::eClear, vk::AccessFlagBits2::eTransferWrite};
+
 }  // namespace
+
+void Renderer::planTiles(const BrickPlan& plan) {
+  const RaycastVariant variant = raycastVariant(scene_);
+  if (tilesByBricks(variant)) {
+    contributingBoxes_ = residentBrickBoxes(bricks_, plan, variant.mode == shader::kModeComposite);
+  } else {
+    contributingBoxes_ = {IndexBox{glm::dvec3(0.0), glm::dvec3(volume_.dims())}};
+  }
+}
 
 void Renderer::bakeTables() {
   if (scene_.classification == Classification::kPreintegrated) {
@@ -103,6 +125,7 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   bakeTables();
   cells_ = computeCellRanges(volume_, std::min(8, bricks_.brickSize), cellMargin(scene_));
   const BrickPlan plan = planBricks(bricks_, cells_, skipCriteria(), variant.skipping);
+  planTiles(plan);
 
   // The atlases this variant reads: value (+gradient when stored), or pre-classified
   // colour plus a value(+gradient) atlas when shading needs a gradient.
@@ -164,6 +187,7 @@ void Renderer::setWindow(glm::dvec2 window) {
 void Renderer::reclassify() {
   Stopwatch time;
   const BrickPlan plan = planBricks(bricks_, cells_, skipCriteria(), raycast_->variant().skipping);
+  planTiles(plan);
   deviceVolume_->update(plan, Preclassification{&lut_, window_},
                         raycast_->variant().classification == shader::kClassificationPre);
   transferTable_->update(lut_);
@@ -186,28 +210,45 @@ SkipCriteria Renderer::skipCriteria() const {
 Frame Renderer::render(const CameraSettings& camera) {
   const RayGeometry geometry = makeRayGeometry(scene_, volume_, camera);
   const AtlasEncoding gradientSource = stats_.encodings.back();
-  raycast_->setParams(makeRaycastParams({.scene = &scene_,
-                                         .geometry = &geometry,
-                                         .bricks = &deviceVolume_->brickLayout(),
-                                         .atlas = &deviceVolume_->atlasLayout(),
-                                         .window = window_,
-                                         .gradientDecode = gradientDecode(gradientSource),
-                                         .lutCoordinates = tableCoordinates(lut_.size),
-                                         .preintegrationCoordinates =
-                                             tableCoordinates(preintegration_ ? preintegration_->size : 1)}));
   const glm::ivec2 size(scene_.image.width, scene_.image.height);
+  const TileSet tiles = visibleTiles(geometry, size, raycast_->variant().tile, contributingBoxes_);
+  raycast_->setFrame(makeRaycastParams({.scene = &scene_,
+                                        .geometry = &geometry,
+                                        .bricks = &deviceVolume_->brickLayout(),
+                                        .atlas = &deviceVolume_->atlasLayout(),
+                                        .window = window_,
+                                        .gradientDecode = gradientDecode(gradientSource),
+                                        .lutCoordinates = tableCoordinates(lut_.size),
+                                        .preintegrationCoordinates =
+                                            tableCoordinates(preintegration_ ? preintegration_->size : 1)}),
+                     tiles);
   timer_.reset();
   submitter_.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
     // Whatever the last frame (or the warm-up) left is discarded, after its writes and
     // read-back copies are done.
     const gpu::Access lastUse{vk::PipelineStageFlagBits2::eComputeShader | vk::PipelineStageFlagBits2::eCopy,
                               vk::AccessFlagBits2::eShaderWrite};
+    const gpu::Access firstUse{vk::PipelineStageFlagBits2::eComputeShader | vk::PipelineStageFlagBits2::eClear,
+                               vk::AccessFlagBits2::eShaderWrite | vk::AccessFlagBits2::eTransferWrite};
     for (const gpu::Image* image : {&color_, &rayInfo_}) {
-      gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, lastUse,
-                        gpu::access::kComputeWrite);
+      gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, lastUse, firstUse);
     }
     timer_.begin(cmd, 0);
-    raycast_->record(cmd, size);
+    if (!tiles.complete()) {
+      // What the raycaster writes for a ray that misses: the background, premultiplied;
+      // infinite depth, no samples.
+      const glm::vec4 background(scene_.image.background);
+      const vk::ClearColorValue missColor(std::array<float, 4>{background.r * background.a, background.g * background.a,
+                                                               background.b * background.a, background.a});
+      const vk::ClearColorValue missInfo(std::array<float, 4>{std::numeric_limits<float>::infinity(), 0.0f, 0.0f, 0.0f});
+      cmd.clearColorImage(color_.handle(), vk::ImageLayout::eGeneral, missColor, gpu::Image::wholeColorRange());
+      cmd.clearColorImage(rayInfo_.handle(), vk::ImageLayout::eGeneral, missInfo, gpu::Image::wholeColorRange());
+      for (const gpu::Image* image : {&color_, &rayInfo_}) {
+        gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eGeneral, vk::ImageLayout::eGeneral, kClearWrite,
+                          gpu::access::kComputeWrite);
+      }
+    }
+    raycast_->record(cmd);
     timer_.end(cmd, 0);
     const vk::BufferImageCopy copy{.imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor, .layerCount = 1},
                                    .imageExtent = {uint32_t(size.x), uint32_t(size.y), 1}};
@@ -223,6 +264,8 @@ Frame Renderer::render(const CameraSettings& camera) {
   frame.width = size.x;
   frame.height = size.y;
   frame.gpuMs = timer_.milliseconds(0);
+  frame.tilesRun = tiles.tiles.size();
+  frame.tilesTotal = tiles.total();
   const std::size_t floats = std::size_t(size.x) * size.y * 4;
   frame.rgba.resize(floats);
   frame.rayInfo.resize(floats);

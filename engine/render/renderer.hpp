@@ -1,6 +1,7 @@
 // The renderer of one scene: builds what the scene needs (device volume with the atlas
 // encodings its variant reads, transfer table, raycast pipeline), then renders frames.
-// A frame is: clear targets -> raycast (timed) -> copy to host. Later passes (splats,
+// A frame is: clear targets -> raycast (timed, over the tiles whose rays can meet the
+// volume) -> copy to host. Later passes (splats,
 // lines) compose after the raycast, reading its termination depth.
 #pragma once
 
@@ -32,6 +33,8 @@ struct Frame {
   std::vector<float> rayInfo;  // per pixel: termination depth, samples taken, 0, 0
   double gpuMs = 0.0;
   uint64_t samples = 0;
+  std::size_t tilesRun = 0;    // workgroups dispatched (tiles whose rays can meet the volume)
+  std::size_t tilesTotal = 0;  // tiles of the image
 };
 
 struct RendererStats {
@@ -66,6 +69,7 @@ class Renderer {
   SkipCriteria skipCriteria() const;
   void reclassify();
   void bakeTables();
+  void planTiles(const BrickPlan& plan);
 
   gpu::Context& context_;
   Scene scene_;
@@ -89,6 +93,7 @@ class Renderer {
   gpu::Buffer rayInfoReadback_;
   gpu::GpuTimer timer_;
   std::unique_ptr<RaycastPass> raycast_;
+  std::vector<IndexBox> contributingBoxes_;  // where rays can take samples (screen_tiles.hpp)
 };
 
 }  // namespace voltra::render

@@ -35,6 +35,7 @@ VOLTRA_CONST(uint, kBindingColor, 4)
 VOLTRA_CONST(uint, kBindingRayInfo, 5)      // per pixel: termination depth, samples taken
 VOLTRA_CONST(uint, kBindingGradientAtlas, 6)  // value+gradient when the atlas is pre-classified
 VOLTRA_CONST(uint, kBindingPreintegrationTable, 7)  // 2D, N x N over (back, front) values
+VOLTRA_CONST(uint, kBindingTiles, 8)        // the image tiles to run, x | y << 16 each (screen_tiles.hpp)
 
 // Specialization constant ids (0..2 are the local size).
 VOLTRA_CONST(uint, kSpecMode, 10)
@@ -81,7 +82,7 @@ struct RaycastParams {
   vec4 projection;      // x, y: pixel pitch on the image plane (2 x half extent / pixels; the half
                         // extent is tan(fov/2) for perspective, world units for orthographic);
                         // z, w: width / 2, height / 2
-  ivec4 imageSize;      // xy: pixels
+  ivec4 imageSize;      // xy: pixels; z: tiles in the tile list (one workgroup each)
   ivec4 volumeDims;     // xyz: voxels
   ivec4 brickGrid;      // xyz: bricks per axis; w: brick size in voxels
   ivec4 atlasSlots;     // xyz: slots per atlas axis (for debugging: page entries carry slot
