@@ -5,7 +5,7 @@ include(GoogleTest)
 
 add_executable(voltra_unit_tests
   unit/bricking_test.cpp unit/reconstruction_test.cpp unit/scene_json_test.cpp unit/transfer_function_test.cpp
-  unit/volume_test.cpp unit/preintegration_order_test.cpp)
+  unit/volume_test.cpp unit/preintegration_order_test.cpp unit/sparse_volume_test.cpp)
 target_link_libraries(voltra_unit_tests PRIVATE voltra_reference voltra_scene voltra_volume GTest::gtest_main)
 gtest_discover_tests(voltra_unit_tests DISCOVERY_TIMEOUT 60)
 
@@ -18,7 +18,7 @@ target_compile_definitions(voltra_test_support PUBLIC
 target_precompile_headers(voltra_test_support REUSE_FROM voltra_gpu)
 
 add_executable(voltra_gpu_tests gpu/closed_form_test.cpp gpu/raycaster_reference_test.cpp gpu/reclassify_test.cpp gpu/variant_test.cpp
-  gpu/error_estimate_test.cpp gpu/extreme_cases_test.cpp gpu/screen_tiles_test.cpp)
+  gpu/error_estimate_test.cpp gpu/extreme_cases_test.cpp gpu/screen_tiles_test.cpp gpu/sparse_render_test.cpp)
 target_link_libraries(voltra_gpu_tests PRIVATE voltra_test_support GTest::gtest_main)
 target_precompile_headers(voltra_gpu_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -30,13 +30,10 @@ Histogram histogramOf(const Volume& volume) {
   std::vector<std::uint64_t> fine(kFine, 0);
   const double width = range.max > range.min ? range.max - range.min : 1.0;
   std::uint64_t total = 0;
-  volume.visit([&](auto values) {
-    for (const auto v : values) {
-      const double x = double(v);
-      if (!std::isfinite(x)) continue;
-      fine[std::min(kFine - 1, std::size_t((x - range.min) / width * kFine))]++;
-      ++total;
-    }
+  volume.forEachValue([&](double x, std::uint64_t count) {
+    if (!std::isfinite(x)) return;
+    fine[std::min(kFine - 1, std::size_t((x - range.min) / width * kFine))] += count;
+    total += count;
   });
   Histogram h;
   h.counts.assign(kSparkBins, 0);
@@ -126,7 +123,7 @@ int runInfo(const InfoOptions& options) {
     percentileText += (percentileText.empty() ? "" : " ") + std::string("p") + number(fraction * 100) + " " + number(value);
   }
   const std::string summary = "|" + sparkline(histogram.counts) + "| " + percentileText;
-  const std::size_t memory = volume.bytes().size();
+  const std::size_t memory = volume.storageBytes();
   const glm::ivec3 d = volume.dims();
 
   if (options.json) {
@@ -147,6 +144,7 @@ int runInfo(const InfoOptions& options) {
         {"value_range", {range.min, range.max}},
         {"non_finite_voxels", loaded.nonFiniteVoxels},
         {"memory_bytes", memory},
+        {"storage", volume.isSparse() ? "sparse" : "dense"},
         {"histogram", {{"bins", histogram.counts}, {"summary", summary}}},
         {"default_window", {scene.window->x, scene.window->y}},
         {"modality", loaded.info.modality},
@@ -181,7 +179,10 @@ int runInfo(const InfoOptions& options) {
   std::printf("bounds       %s .. %s\n", triple(lo).c_str(), triple(hi).c_str());
   std::printf("values       %s .. %s\n", number(range.min).c_str(), number(range.max).c_str());
   std::printf("non-finite   %zu NaN/Inf voxels%s\n", loaded.nonFiniteVoxels, loaded.nonFiniteVoxels ? " (treated as empty)" : "");
-  std::printf("memory       %s\n", bytesText(double(memory)).c_str());
+  std::printf("memory       %s%s\n", bytesText(double(memory)).c_str(),
+              volume.isSparse() ? concat(" (sparse: ", volume.storedBlockCount(), " blocks of ", Volume::kSparseBlock, "^3 stored, ",
+                                         "the rest constant)").c_str()
+                                : "");
   std::printf("histogram    %s\n", summary.c_str());
   std::printf("window       %s .. %s (default for rendering)\n", number(scene.window->x).c_str(), number(scene.window->y).c_str());
   std::printf("load         %.1f ms, peak memory +%s\n", loaded.info.loadMs, bytesText(double(loaded.info.peakRssDeltaBytes)).c_str());

@@ -1,6 +1,8 @@
 #include "io/vdb_reader.hpp"
 
+#include <algorithm>
 #include <mutex>
+#include <vector>
 
 #include <openvdb/openvdb.h>
 
@@ -15,31 +17,38 @@ void initialize() {
   std::call_once(once, [] { openvdb::initialize(); });
 }
 
+// Active voxels and tiles of the grid, over its active bounding box, into a sparse
+// volume: inactive space stays constant blocks (the background) and costs no voxel storage.
 template <typename Grid>
-void densify(const Grid& grid, const openvdb::CoordBBox& box, Volume& volume) {
-  auto out = volume.as<float>();
+void copyActive(const Grid& grid, const openvdb::CoordBBox& box, Volume& volume) {
   const openvdb::Coord lo = box.min();
-  const glm::ivec3 dims = volume.dims();
-  std::fill(out.begin(), out.end(), static_cast<float>(grid.background()));
   for (auto it = grid.cbeginValueOn(); it; ++it) {
     const float value = static_cast<float>(*it);
     if (it.isVoxelValue()) {
       const openvdb::Coord c = it.getCoord() - lo;
-      out[volume.index(c.x(), c.y(), c.z())] = value;
+      volume.setSparseValue({c.x(), c.y(), c.z()}, value);
       continue;
     }
     openvdb::CoordBBox tile;
     it.getBoundingBox(tile);
     tile.intersect(box);
-    for (int z = tile.min().z(); z <= tile.max().z(); ++z) {
-      for (int y = tile.min().y(); y <= tile.max().y(); ++y) {
-        for (int x = tile.min().x(); x <= tile.max().x(); ++x) {
-          out[volume.index(x - lo.x(), y - lo.y(), z - lo.z())] = value;
-        }
-      }
-    }
+    if (tile.empty()) continue;
+    const openvdb::Coord first = tile.min() - lo;
+    const openvdb::Coord last = tile.max() - lo;
+    volume.fillSparseBox({first.x(), first.y(), first.z()}, {last.x() + 1, last.y() + 1, last.z() + 1}, value);
   }
-  (void)dims;
+}
+
+// The block table is what a sparse volume costs before any voxel is stored.
+void checkBlockTable(const std::filesystem::path& file, const openvdb::Coord& size) {
+  const std::uint64_t blocks = std::uint64_t((size.x() + Volume::kSparseBlock - 1) / Volume::kSparseBlock) *
+                               std::uint64_t((size.y() + Volume::kSparseBlock - 1) / Volume::kSparseBlock) *
+                               std::uint64_t((size.z() + Volume::kSparseBlock - 1) / Volume::kSparseBlock);
+  const std::uint64_t bytes = blocks * (sizeof(int32_t) + sizeof(float));
+  if (bytes > availableMemoryBytes() / 2) {
+    fail("OpenVDB file ", quoted(file), ": its active voxels span ", size.x(), "x", size.y(), "x", size.z(), " voxels, whose table of ",
+         Volume::kSparseBlock, "^3 blocks alone needs ", bytes >> 20, " MiB, more than half the memory available");
+  }
 }
 
 LoadedVolume read(const std::filesystem::path& file, const ReadOptions& options) {
@@ -73,11 +82,15 @@ LoadedVolume read(const std::filesystem::path& file, const ReadOptions& options)
   const openvdb::CoordBBox box = base->evalActiveVoxelBoundingBox();
   if (box.empty()) fail(where, "grid \"", name, "\" has no active voxels");
   const openvdb::Coord size = box.dim();
-  Volume volume = allocateVolume(file, {size.x(), size.y(), size.z()}, VoxelType::kFloat32);
-  if (auto grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base)) {
-    densify(*grid, box, volume);
+  checkBlockTable(file, size);
+  const auto floatGrid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
+  const auto doubleGrid = openvdb::gridPtrCast<openvdb::DoubleGrid>(base);
+  const float background = floatGrid ? floatGrid->background() : static_cast<float>(doubleGrid->background());
+  Volume volume = Volume::sparse({size.x(), size.y(), size.z()}, background);
+  if (floatGrid) {
+    copyActive(*floatGrid, box, volume);
   } else {
-    densify(*openvdb::gridPtrCast<openvdb::DoubleGrid>(base), box, volume);
+    copyActive(*doubleGrid, box, volume);
   }
   // Index -> world: VDB voxel centres sit at integer coordinates.
   const openvdb::Vec3d zero = transform.indexToWorld(openvdb::Vec3d(box.min().x(), box.min().y(), box.min().z()));
@@ -97,7 +110,8 @@ LoadedVolume read(const std::filesystem::path& file, const ReadOptions& options)
   loaded.info.fileType = base->isType<openvdb::FloatGrid>() ? "float32" : "float64";
   loaded.info.components = int(names.size());
   loaded.info.component = int(std::find(names.begin(), names.end(), name) - names.begin());
-  loaded.info.notes.push_back(concat("grid \"", name, "\", ", base->activeVoxelCount(), " active voxels, densified over their bounding box [",
+  loaded.info.notes.push_back(concat("grid \"", name, "\", ", base->activeVoxelCount(), " active voxels, read sparsely (",
+                                     loaded.volume.storedBlockCount(), " blocks stored) over their bounding box [",
                                      box.min().x(), " ", box.min().y(), " ", box.min().z(), "]..[", box.max().x(), " ", box.max().y(),
                                      " ", box.max().z(), "]"));
   return loaded;
@@ -126,12 +140,34 @@ void writeVdb(const Volume& volume, const std::filesystem::path& file, float bac
   grid->setGridClass(openvdb::GRID_FOG_VOLUME);
   auto accessor = grid->getAccessor();
   const glm::ivec3 dims = volume.dims();
-  const auto values = volume.as<float>();
-  for (int z = 0; z < dims.z; ++z) {
-    for (int y = 0; y < dims.y; ++y) {
-      for (int x = 0; x < dims.x; ++x) {
-        const float v = values[volume.index(x, y, z)];
-        if (v != background) accessor.setValue(openvdb::Coord(x, y, z), v);
+  // A sparse volume visits only its non-constant blocks, voxel by voxel, and fills its
+  // constant blocks that differ from the background as boxes; a dense one every voxel.
+  const int block = volume.isSparse() ? Volume::kSparseBlock : std::max({dims.x, dims.y, dims.z});
+  std::vector<float> values;
+  for (int bz = 0; bz < dims.z; bz += block) {
+    for (int by = 0; by < dims.y; by += block) {
+      for (int bx = 0; bx < dims.x; bx += block) {
+        const glm::ivec3 lo(bx, by, bz);
+        const glm::ivec3 size = glm::min(lo + block, dims) - lo;
+        const ValueRange range = volume.rawRangeOfBox(lo, lo + size - 1);
+        if (volume.isSparse() && range.min == range.max) {
+          if (float(range.min) != background) {
+            grid->fill(openvdb::CoordBBox(openvdb::Coord(lo.x, lo.y, lo.z),
+                                          openvdb::Coord(lo.x + size.x - 1, lo.y + size.y - 1, lo.z + size.z - 1)),
+                       float(range.min), true);
+          }
+          continue;
+        }
+        values.resize(std::size_t(size.x) * size.y * size.z);
+        volume.readRawBox(lo, size, values);
+        std::size_t i = 0;
+        for (int z = 0; z < size.z; ++z) {
+          for (int y = 0; y < size.y; ++y) {
+            for (int x = 0; x < size.x; ++x, ++i) {
+              if (values[i] != background) accessor.setValue(openvdb::Coord(lo.x + x, lo.y + y, lo.z + z), values[i]);
+            }
+          }
+        }
       }
     }
   }

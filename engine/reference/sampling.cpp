@@ -6,7 +6,14 @@ namespace voltra::reference {
 
 VolumeSampler::VolumeSampler(const Volume& volume, Interpolation interpolation, GradientMethod gradient)
     : dims_(volume.dims()), interpolation_(interpolation), gradient_(gradient), storage_(volume.voxelCount()) {
-  for (std::size_t i = 0; i < storage_.size(); ++i) storage_[i] = volume.storageValue(i);
+  if (!volume.isSparse()) {
+    for (std::size_t i = 0; i < storage_.size(); ++i) storage_[i] = volume.storageValue(i);
+    return;
+  }
+  std::size_t i = 0;
+  for (int z = 0; z < dims_.z; ++z)
+    for (int y = 0; y < dims_.y; ++y)
+      for (int x = 0; x < dims_.x; ++x) storage_[i++] = volume.storageValueAt({x, y, z});
 }
 
 template <typename T, typename VoxelFn>

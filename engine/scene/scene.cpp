@@ -26,19 +26,19 @@ bool isCt(const std::string& modality) {
 
 // The kLowPercentile and kHighPercentile values of the finite voxels, from a histogram:
 // exact bins for integer types (one per value), 4096 bins over the range for float32.
+// A sparse volume counts the voxels that differ from its background: its inactive space
+// (most of a sparse grid's box) would otherwise put both percentiles on the background.
 glm::dvec2 percentileWindow(const Volume& volume, ValueRange range) {
   const bool exact = isInteger(volume.type()) && range.max - range.min < 65536.0;
   const std::size_t bins = exact ? std::size_t(range.max - range.min) + 1 : 4096;
   const double scale = exact ? 1.0 : double(bins) / (range.max - range.min);
   std::vector<std::uint64_t> histogram(bins, 0);
   std::uint64_t total = 0;
-  volume.visit([&](auto values) {
-    for (const auto v : values) {
-      const double x = double(v);
-      if (!std::isfinite(x)) continue;
-      histogram[std::min(bins - 1, std::size_t((x - range.min) * scale))]++;
-      ++total;
-    }
+  const std::optional<float> background = volume.sparseBackground();
+  volume.forEachValue([&](double x, std::uint64_t count) {
+    if (!std::isfinite(x) || (background && x == double(*background))) return;
+    histogram[std::min(bins - 1, std::size_t((x - range.min) * scale))] += count;
+    total += count;
   });
   auto valueAt = [&](double fraction) {
     const double target = fraction * double(total);

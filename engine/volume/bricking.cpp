@@ -46,6 +46,24 @@ CellRanges computeCellRanges(const Volume& volume, int cellSize, int margin) {
 
   const double offset = volume.storageOffset();
   const double inverseScale = 1.0 / volume.storageScale();
+  if (volume.isSparse()) {
+    // Whole constant blocks answer at once; cells are independent.
+#pragma omp parallel for schedule(dynamic)
+    for (int cz = 0; cz < ranges.grid.z; ++cz) {
+      for (int cy = 0; cy < ranges.grid.y; ++cy) {
+        for (int cx = 0; cx < ranges.grid.x; ++cx) {
+          const glm::ivec3 c(cx, cy, cz);
+          const glm::ivec3 lo = glm::max(c * cellSize - margin, glm::ivec3(0));
+          const glm::ivec3 hi = glm::min((c + 1) * cellSize - 1 + margin, dims - 1);
+          const ValueRange r = volume.rawRangeOfBox(lo, hi);
+          const std::size_t i = ranges.cellIndex(c);
+          ranges.min[i] = static_cast<float>((r.min - offset) * inverseScale);
+          ranges.max[i] = static_cast<float>((r.max - offset) * inverseScale);
+        }
+      }
+    }
+    return ranges;
+  }
   volume.visit([&]<typename T>(std::span<const T> voxels) {
   // Each cell scans its widened footprint [c*C - margin, (c+1)*C - 1 + margin]; cells are
   // independent.
@@ -125,17 +143,28 @@ namespace {
 
 // One slot of one encoding from typed voxels. Clamped index tables per axis turn the
 // apron's clamp-to-edge into plain lookups, so the inner loop has no branches.
+// The voxels a slot reads: all of a dense volume, or a box of a sparse one read into a
+// dense buffer (boxLo: the box's first voxel, boxDims: its extent).
+template <typename T>
+struct VoxelWindow {
+  std::span<const T> voxels;
+  glm::ivec3 boxLo{0};
+  glm::ivec3 boxDims{0};
+};
+
 template <AtlasEncoding kEncoding, typename T>
-void fillSlotTyped(std::span<const T> voxels, glm::ivec3 dims, glm::ivec3 first, int slot, double offset,
+void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 first, int slot, double offset,
                    double inverseScale, std::byte* out, const Preclassification& classification) {
   std::vector<std::size_t> index[3], below[3], above[3];
-  const std::size_t stride[3] = {1, std::size_t(dims.x), std::size_t(dims.x) * dims.y};
+  const std::span<const T> voxels = window.voxels;
+  const std::size_t stride[3] = {1, std::size_t(window.boxDims.x), std::size_t(window.boxDims.x) * window.boxDims.y};
   for (int axis = 0; axis < 3; ++axis) {
+    const int lo = window.boxLo[axis];
     for (int t = 0; t < slot; ++t) {
       const int i = std::clamp(first[axis] + t, 0, dims[axis] - 1);
-      index[axis].push_back(std::size_t(i) * stride[axis]);
-      below[axis].push_back(std::size_t(std::max(i - 1, 0)) * stride[axis]);
-      above[axis].push_back(std::size_t(std::min(i + 1, dims[axis] - 1)) * stride[axis]);
+      index[axis].push_back(std::size_t(i - lo) * stride[axis]);
+      below[axis].push_back(std::size_t(std::max(i - 1, 0) - lo) * stride[axis]);
+      above[axis].push_back(std::size_t(std::min(i + 1, dims[axis] - 1) - lo) * stride[axis]);
     }
   }
   auto storage = [&](std::size_t i) { return (double(voxels[i]) - offset) * inverseScale; };
@@ -193,9 +222,9 @@ void fillSlot(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick,
   const glm::ivec3 first = brick * layout.brickSize - layout.apron;
   const double offset = volume.storageOffset();
   const double inverseScale = 1.0 / volume.storageScale();
-  volume.visit([&]<typename T>(std::span<const T> voxels) {
+  auto fill = [&]<typename T>(const VoxelWindow<T>& window) {
     auto run = [&]<AtlasEncoding kEncoding>() {
-      fillSlotTyped<kEncoding, T>(voxels, volume.dims(), first, slot, offset, inverseScale, out.data(), classification);
+      fillSlotTyped<kEncoding, T>(window, volume.dims(), first, slot, offset, inverseScale, out.data(), classification);
     };
     switch (encoding) {
       case AtlasEncoding::kValue16: run.template operator()<AtlasEncoding::kValue16>(); break;
@@ -204,7 +233,19 @@ void fillSlot(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick,
       case AtlasEncoding::kValueGradientFloat: run.template operator()<AtlasEncoding::kValueGradientFloat>(); break;
       case AtlasEncoding::kClassified16: run.template operator()<AtlasEncoding::kClassified16>(); break;
     }
-  });
+  };
+  if (volume.isSparse()) {
+    // Every voxel the slot and its central differences read: the slot's box widened by
+    // one voxel, clamped to the volume (the same clamping the tables above apply).
+    const glm::ivec3 lo = glm::clamp(first - 1, glm::ivec3(0), volume.dims() - 1);
+    const glm::ivec3 hi = glm::clamp(first + slot, glm::ivec3(0), volume.dims() - 1);
+    const glm::ivec3 size = hi - lo + 1;
+    std::vector<float> box(std::size_t(size.x) * size.y * size.z);
+    volume.readRawBox(lo, size, box);
+    fill(VoxelWindow<float>{box, lo, size});
+    return;
+  }
+  volume.visit([&]<typename T>(std::span<const T> voxels) { fill(VoxelWindow<T>{voxels, glm::ivec3(0), volume.dims()}); });
 }
 
 }  // namespace voltra

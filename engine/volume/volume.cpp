@@ -42,6 +42,189 @@ Volume::Volume(glm::ivec3 dims, VoxelType type) : dims_(dims), type_(type) {
   }
 }
 
+Volume Volume::sparse(glm::ivec3 dims, float background) {
+  Volume volume(glm::ivec3(1), VoxelType::kFloat32);  // validates nothing about dims yet
+  if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0) {
+    fail("volume dimensions must be positive, got ", dims.x, "x", dims.y, "x", dims.z);
+  }
+  volume.dims_ = dims;
+  volume.voxelCount_ = std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
+  volume.data_.clear();
+  volume.data_.shrink_to_fit();
+  SparseBlocks blocks;
+  blocks.background = background;
+  blocks.grid = (dims + kSparseBlock - 1) / kSparseBlock;
+  const std::size_t count = std::size_t(blocks.grid.x) * std::size_t(blocks.grid.y) * std::size_t(blocks.grid.z);
+  try {
+    blocks.stored.assign(count, -1);
+    blocks.constant.assign(count, background);
+  } catch (const std::bad_alloc&) {
+    fail("cannot allocate the block table of a sparse ", dims.x, "x", dims.y, "x", dims.z, " volume (", count, " blocks)");
+  }
+  volume.sparse_ = std::move(blocks);
+  return volume;
+}
+
+void Volume::requireDense(const char* what) const {
+  if (sparse_) fail("Volume::", what, ": a sparse volume has no dense voxel array (a voltra bug; please report it)");
+}
+
+std::vector<float>& Volume::storedBlock(glm::ivec3 block) {
+  SparseBlocks& s = *sparse_;
+  const std::size_t index = s.blockIndex(block);
+  if (s.stored[index] < 0) {
+    s.stored[index] = int32_t(s.blocks.size());
+    s.blocks.emplace_back(std::size_t(kSparseBlock) * kSparseBlock * kSparseBlock, s.constant[index]);
+  }
+  return s.blocks[std::size_t(s.stored[index])];
+}
+
+template <typename F>
+void Volume::forEachBlockIn(glm::ivec3 lo, glm::ivec3 hi, F&& f) const {
+  const glm::ivec3 first = lo / kSparseBlock;
+  const glm::ivec3 last = hi / kSparseBlock;
+  for (int bz = first.z; bz <= last.z; ++bz) {
+    for (int by = first.y; by <= last.y; ++by) {
+      for (int bx = first.x; bx <= last.x; ++bx) {
+        const glm::ivec3 b(bx, by, bz);
+        f(b, glm::max(lo, b * kSparseBlock), glm::min(hi, b * kSparseBlock + (kSparseBlock - 1)));
+      }
+    }
+  }
+}
+
+double Volume::rawValueAt(glm::ivec3 i) const {
+  if (!sparse_) return rawValue(index(i.x, i.y, i.z));
+  const SparseBlocks& s = *sparse_;
+  const glm::ivec3 b = i / kSparseBlock;
+  const std::size_t block = s.blockIndex(b);
+  if (s.stored[block] < 0) return s.constant[block];
+  const glm::ivec3 o = i - b * kSparseBlock;
+  return s.blocks[std::size_t(s.stored[block])][std::size_t(o.x) + kSparseBlock * (std::size_t(o.y) + kSparseBlock * std::size_t(o.z))];
+}
+
+void Volume::readRawBox(glm::ivec3 lo, glm::ivec3 size, std::span<float> out) const {
+  const glm::ivec3 hi = lo + size - 1;
+  if (glm::any(glm::lessThan(lo, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(hi, dims_)) ||
+      out.size() != std::size_t(size.x) * std::size_t(size.y) * std::size_t(size.z)) {
+    fail("readRawBox: box outside the volume or wrong buffer size");
+  }
+  auto at = [&](glm::ivec3 i) -> float& {
+    const glm::ivec3 o = i - lo;
+    return out[std::size_t(o.x) + std::size_t(size.x) * (std::size_t(o.y) + std::size_t(size.y) * std::size_t(o.z))];
+  };
+  if (!sparse_) {
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y)
+        for (int x = lo.x; x <= hi.x; ++x) at({x, y, z}) = float(rawValue(index(x, y, z)));
+    return;
+  }
+  const SparseBlocks& s = *sparse_;
+  forEachBlockIn(lo, hi, [&](glm::ivec3 b, glm::ivec3 from, glm::ivec3 to) {
+    const std::size_t block = s.blockIndex(b);
+    const float* values = s.stored[block] < 0 ? nullptr : s.blocks[std::size_t(s.stored[block])].data();
+    for (int z = from.z; z <= to.z; ++z) {
+      for (int y = from.y; y <= to.y; ++y) {
+        for (int x = from.x; x <= to.x; ++x) {
+          const glm::ivec3 o = glm::ivec3(x, y, z) - b * kSparseBlock;
+          at({x, y, z}) = values ? values[std::size_t(o.x) + kSparseBlock * (std::size_t(o.y) + kSparseBlock * std::size_t(o.z))]
+                                 : s.constant[block];
+        }
+      }
+    }
+  });
+}
+
+ValueRange Volume::rawRangeOfBox(glm::ivec3 lo, glm::ivec3 hi) const {
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
+  auto add = [&](double v) {
+    if (!std::isfinite(v)) return;
+    low = std::min(low, v);
+    high = std::max(high, v);
+  };
+  if (!sparse_) {
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y)
+        for (int x = lo.x; x <= hi.x; ++x) add(rawValue(index(x, y, z)));
+  } else {
+    const SparseBlocks& s = *sparse_;
+    // Constant blocks first, in a tight loop: in a sparse grid most boxes touch nothing else.
+    const glm::ivec3 first = lo / kSparseBlock;
+    const glm::ivec3 last = hi / kSparseBlock;
+    bool anyStored = false;
+    for (int bz = first.z; bz <= last.z; ++bz) {
+      for (int by = first.y; by <= last.y; ++by) {
+        const std::size_t row = s.blockIndex({0, by, bz});
+        for (int bx = first.x; bx <= last.x; ++bx) {
+          if (s.stored[row + std::size_t(bx)] < 0) {
+            add(s.constant[row + std::size_t(bx)]);
+          } else {
+            anyStored = true;
+          }
+        }
+      }
+    }
+    if (!anyStored) {
+      if (low > high) low = high = 0.0;
+      return {low, high};
+    }
+    forEachBlockIn(lo, hi, [&](glm::ivec3 b, glm::ivec3 from, glm::ivec3 to) {
+      const std::size_t block = s.blockIndex(b);
+      if (s.stored[block] < 0) return;  // counted above
+      const std::vector<float>& values = s.blocks[std::size_t(s.stored[block])];
+      for (int z = from.z; z <= to.z; ++z)
+        for (int y = from.y; y <= to.y; ++y)
+          for (int x = from.x; x <= to.x; ++x) {
+            const glm::ivec3 o = glm::ivec3(x, y, z) - b * kSparseBlock;
+            add(values[std::size_t(o.x) + kSparseBlock * (std::size_t(o.y) + kSparseBlock * std::size_t(o.z))]);
+          }
+    });
+  }
+  if (low > high) low = high = 0.0;
+  return {low, high};
+}
+
+std::size_t Volume::storageBytes() const {
+  if (!sparse_) return data_.size();
+  const SparseBlocks& s = *sparse_;
+  return s.stored.size() * (sizeof(int32_t) + sizeof(float)) +
+         s.blocks.size() * std::size_t(kSparseBlock) * kSparseBlock * kSparseBlock * sizeof(float);
+}
+
+void Volume::setSparseValue(glm::ivec3 i, float value) {
+  if (!sparse_) fail("Volume::setSparseValue on a dense volume");
+  const glm::ivec3 b = i / kSparseBlock;
+  const glm::ivec3 o = i - b * kSparseBlock;
+  storedBlock(b)[std::size_t(o.x) + kSparseBlock * (std::size_t(o.y) + kSparseBlock * std::size_t(o.z))] = value;
+  rangeValid_ = false;
+}
+
+void Volume::fillSparseBox(glm::ivec3 lo, glm::ivec3 hi, float value) {
+  if (!sparse_) fail("Volume::fillSparseBox on a dense volume");
+  lo = glm::max(lo, glm::ivec3(0));
+  hi = glm::min(hi, dims_);
+  if (glm::any(glm::greaterThanEqual(lo, hi))) return;
+  SparseBlocks& s = *sparse_;
+  forEachBlockIn(lo, hi - 1, [&](glm::ivec3 b, glm::ivec3 from, glm::ivec3 to) {
+    const glm::ivec3 blockLo = b * kSparseBlock;
+    const glm::ivec3 blockHi = glm::min(blockLo + kSparseBlock, dims_) - 1;
+    const std::size_t block = s.blockIndex(b);
+    if (from == blockLo && to == blockHi && s.stored[block] < 0) {
+      s.constant[block] = value;  // the whole block: it stays a constant
+      return;
+    }
+    std::vector<float>& values = storedBlock(b);
+    for (int z = from.z; z <= to.z; ++z)
+      for (int y = from.y; y <= to.y; ++y)
+        for (int x = from.x; x <= to.x; ++x) {
+          const glm::ivec3 o = glm::ivec3(x, y, z) - blockLo;
+          values[std::size_t(o.x) + kSparseBlock * (std::size_t(o.y) + kSparseBlock * std::size_t(o.z))] = value;
+        }
+  });
+  rangeValid_ = false;
+}
+
 double Volume::rawValue(std::size_t i) const {
   switch (type_) {
     case VoxelType::kUint8: return as<uint8_t>()[i];
@@ -65,6 +248,17 @@ ValueRange Volume::range() const {
   if (rangeValid_) return range_;
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
+  if (sparse_) {
+    forEachValue([&](double v, std::uint64_t) {
+      if (!std::isfinite(v)) return;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    });
+    if (lo > hi) lo = hi = 0.0;
+    range_ = {lo, hi};
+    rangeValid_ = true;
+    return range_;
+  }
   auto scan = [&](auto values) {
 #pragma omp parallel for reduction(min : lo) reduction(max : hi)
     for (std::size_t i = 0; i < values.size(); ++i) {
@@ -90,6 +284,15 @@ std::size_t Volume::sanitizeNonFinite() {
   if (type_ != VoxelType::kFloat32) return 0;
   const double replacement = range().min;
   std::size_t replaced = 0;
+  if (sparse_) {
+    std::uint64_t count = 0;
+    forEachValue([&](double v, std::uint64_t n) { count += std::isfinite(v) ? 0 : n; });
+    for (float& c : sparse_->constant) c = std::isfinite(c) ? c : float(replacement);
+    for (auto& block : sparse_->blocks) {
+      for (float& v : block) v = std::isfinite(v) ? v : float(replacement);
+    }
+    return std::size_t(count);  // the range stays: non-finite values never counted in it
+  }
   auto values = as<float>();
   for (float& v : values) {
     if (!std::isfinite(v)) {

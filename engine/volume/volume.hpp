@@ -3,10 +3,15 @@
 // [k, k+1) of index space, sampled at its centre (i + 0.5, ...). World position of index
 // point p is origin + direction * (p * spacing): `origin` is the corner of voxel 0, and
 // the box is [0, dims] in index space. Data is x fastest, then y, then z.
+// Storage is dense (every voxel in one array) or sparse (float32 only, for sparse grids
+// such as OpenVDB's: blocks of kSparseBlock^3 voxels, each a single constant until one of
+// its voxels is written). The typed dense accessors (as, bytes, visit, rawValue(i)) fail on
+// a sparse volume; the accessors by voxel, by box and by value below serve both.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -26,7 +31,11 @@ T saturateTo(double value);
 
 class Volume {
  public:
+  static constexpr int kSparseBlock = 8;  // OpenVDB's leaf size
+
   Volume(glm::ivec3 dims, VoxelType type);
+  // A sparse float32 volume whose every voxel is `background`.
+  static Volume sparse(glm::ivec3 dims, float background);
 
   glm::ivec3 dims() const { return dims_; }
   VoxelType type() const { return type_; }
@@ -39,19 +48,51 @@ class Volume {
   glm::dvec3 origin{0.0};
   glm::dmat3 direction{1.0};  // columns: world directions of the index axes (orthonormal or sheared)
 
-  // Mutable access forgets the cached range; do not call range() while writing.
+  bool isSparse() const { return sparse_.has_value(); }
+
+  // Dense storage only. Mutable access forgets the cached range; do not call range() while writing.
   std::span<std::byte> bytes() {
+    requireDense("bytes");
     rangeValid_ = false;
     return data_;
   }
-  std::span<const std::byte> bytes() const { return data_; }
+  std::span<const std::byte> bytes() const {
+    requireDense("bytes");
+    return data_;
+  }
   template <typename T>
   std::span<T> as() {
+    requireDense("as");
     rangeValid_ = false;
     return {reinterpret_cast<T*>(data_.data()), voxelCount_};
   }
   template <typename T>
-  std::span<const T> as() const { return {reinterpret_cast<const T*>(data_.data()), voxelCount_}; }
+  std::span<const T> as() const {
+    requireDense("as");
+    return {reinterpret_cast<const T*>(data_.data()), voxelCount_};
+  }
+
+  // Any storage. `i` inside the volume.
+  double rawValueAt(glm::ivec3 i) const;
+  double storageValueAt(glm::ivec3 i) const { return (rawValueAt(i) - storageOffset()) / storageScale(); }
+  // Raw values of the box [lo, lo + size), inside the volume, as float, x fastest.
+  void readRawBox(glm::ivec3 lo, glm::ivec3 size, std::span<float> out) const;
+  // Finite raw range of the box [lo, hi] (inclusive), inside the volume.
+  ValueRange rawRangeOfBox(glm::ivec3 lo, glm::ivec3 hi) const;
+  // Calls f(value, count) for the voxels' raw values: each voxel once (dense), or each
+  // stored voxel once and each constant block once with its voxel count (sparse).
+  template <typename F>
+  void forEachValue(F&& f) const;
+  // Bytes held for voxel values (a sparse volume: its stored blocks and block table).
+  std::size_t storageBytes() const;
+
+  // Sparse storage only, not thread-safe.
+  void setSparseValue(glm::ivec3 i, float value);
+  // Sets the voxels of [lo, hi) (clamped to the volume): whole blocks become constants.
+  void fillSparseBox(glm::ivec3 lo, glm::ivec3 hi, float value);
+  std::size_t storedBlockCount() const { return sparse_ ? sparse_->blocks.size() : 0; }
+  // The value a sparse volume was created with (its inactive space); none when dense.
+  std::optional<float> sparseBackground() const { return sparse_ ? std::optional<float>(sparse_->background) : std::nullopt; }
 
   double rawValue(std::size_t i) const;
   // Rounds and saturates for integer types. Not thread-safe: parallel writers use as<T>()
@@ -79,6 +120,7 @@ class Volume {
   // not switch on the type per voxel.
   template <typename F>
   decltype(auto) visit(F&& f) const {
+    requireDense("visit");
     switch (type_) {
       case VoxelType::kUint8: return f(as<uint8_t>());
       case VoxelType::kUint16: return f(as<uint16_t>());
@@ -92,12 +134,66 @@ class Volume {
   double voxelUnit() const;
 
  private:
+  struct SparseBlocks {
+    glm::ivec3 grid{0};               // blocks per axis
+    float background = 0.0f;
+    std::vector<int32_t> stored;      // per block: index into `blocks`, or -1 (constant)
+    std::vector<float> constant;      // per block: its value while not stored
+    std::vector<std::vector<float>> blocks;  // kSparseBlock^3 values each, x fastest
+    std::size_t blockIndex(glm::ivec3 b) const {
+      return std::size_t(b.x) + std::size_t(grid.x) * (std::size_t(b.y) + std::size_t(grid.y) * std::size_t(b.z));
+    }
+  };
+
+  void requireDense(const char* what) const;
+  std::vector<float>& storedBlock(glm::ivec3 block);
+  // Calls f(blockCoord, lo, hi) for the blocks meeting [lo, hi] (inclusive voxel box), with
+  // the part of the box inside each block.
+  template <typename F>
+  void forEachBlockIn(glm::ivec3 lo, glm::ivec3 hi, F&& f) const;
+
   glm::ivec3 dims_;
   VoxelType type_;
   std::size_t voxelCount_;
   std::vector<std::byte> data_;
+  std::optional<SparseBlocks> sparse_;
   mutable bool rangeValid_ = false;
   mutable ValueRange range_;
 };
+
+template <typename F>
+void Volume::forEachValue(F&& f) const {
+  if (!sparse_) {
+    visit([&](auto values) {
+      for (const auto v : values) f(double(v), std::uint64_t(1));
+    });
+    return;
+  }
+  const SparseBlocks& s = *sparse_;
+  for (int bz = 0; bz < s.grid.z; ++bz) {
+    for (int by = 0; by < s.grid.y; ++by) {
+      for (int bx = 0; bx < s.grid.x; ++bx) {
+        const glm::ivec3 b(bx, by, bz);
+        const glm::ivec3 lo = b * kSparseBlock;
+        const glm::ivec3 hi = glm::min(lo + kSparseBlock, dims_);  // exclusive
+        const std::size_t index = s.blockIndex(b);
+        if (s.stored[index] < 0) {
+          const glm::ivec3 extent = hi - lo;
+          f(double(s.constant[index]), std::uint64_t(extent.x) * std::uint64_t(extent.y) * std::uint64_t(extent.z));
+          continue;
+        }
+        const std::vector<float>& values = s.blocks[std::size_t(s.stored[index])];
+        for (int z = lo.z; z < hi.z; ++z) {
+          for (int y = lo.y; y < hi.y; ++y) {
+            for (int x = lo.x; x < hi.x; ++x) {
+              f(double(values[std::size_t(x - lo.x) + kSparseBlock * (std::size_t(y - lo.y) + kSparseBlock * std::size_t(z - lo.z))]),
+                std::uint64_t(1));
+            }
+          }
+        }
+      }
+    }
+  }
+}
 
 }  // namespace voltra

@@ -151,7 +151,7 @@ TEST_F(Formats, Nifti2WithShearAndRescale) {
   expectFileError(writeBytes("short.nii", bytes), {"ends after", "needs"});
 }
 
-TEST_F(Formats, OpenVdbDensifiesTheActiveBoundingBox) {
+TEST_F(Formats, OpenVdbReadsTheActiveBoundingBoxSparsely) {
   Volume dense(glm::ivec3(20, 16, 12), VoxelType::kFloat32);
   auto v = dense.as<float>();
   for (int z = 3; z < 9; ++z) {
@@ -165,11 +165,12 @@ TEST_F(Formats, OpenVdbDensifiesTheActiveBoundingBox) {
   io::writeVdb(dense, file);
   const io::LoadedVolume loaded = loadFile(file);
   EXPECT_EQ(loaded.info.format, "OpenVDB");
+  EXPECT_TRUE(loaded.volume.isSparse());
   ASSERT_EQ(loaded.volume.dims(), glm::ivec3(10, 8, 6));  // the active box only
   for (int z = 0; z < 6; ++z) {
     for (int y = 0; y < 8; ++y) {
       for (int x = 0; x < 10; ++x) {
-        ASSERT_EQ(loaded.volume.as<float>()[loaded.volume.index(x, y, z)], float(x + 5 + 10 * (y + 2) + 100 * (z + 3)));
+        ASSERT_EQ(loaded.volume.rawValueAt({x, y, z}), float(x + 5 + 10 * (y + 2) + 100 * (z + 3)));
       }
     }
   }
@@ -177,6 +178,35 @@ TEST_F(Formats, OpenVdbDensifiesTheActiveBoundingBox) {
   // Voxel (5, 2, 3) of the dense volume is voxel 0 of the box: same world position.
   const glm::dvec3 expected = dense.origin + dense.indexToWorld() * glm::dvec3(5, 2, 3);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(loaded.volume.origin[i], expected[i], 1e-9);
+}
+
+// Two small blobs at opposite corners of a box of a billion voxels, and a constant region
+// stored by OpenVDB as tiles: the volume costs its block table and a few blocks, not the
+// 4 GiB of the dense box.
+TEST_F(Formats, OpenVdbSparseGridCostsItsActiveBlocksOnly) {
+  const glm::ivec3 dims(1024, 768, 1280);
+  Volume sparse = Volume::sparse(dims, 0.0f);
+  for (int z = 0; z < 12; ++z)
+    for (int y = 0; y < 12; ++y)
+      for (int x = 0; x < 12; ++x) {
+        sparse.setSparseValue({x + 3, y + 5, z + 7}, 1.0f + float(x));
+        sparse.setSparseValue({dims.x - 12 + x, dims.y - 12 + y, dims.z - 12 + z}, 2.0f + float(y));
+      }
+  sparse.fillSparseBox({512, 256, 384}, {640, 384, 512}, 0.5f);
+  const fs::path file = this->file("sparse.vdb");
+  io::writeVdb(sparse, file);
+  const io::LoadedVolume loaded = loadFile(file);
+  const Volume& volume = loaded.volume;
+  ASSERT_TRUE(volume.isSparse());
+  ASSERT_EQ(volume.dims(), glm::ivec3(dims.x - 3, dims.y - 5, dims.z - 7));  // from the first blob's corner
+  EXPECT_LT(volume.storageBytes(), std::size_t(48) << 20) << "a sparse grid was stored densely";
+  EXPECT_EQ(volume.rawValueAt({0, 0, 0}), 1.0);
+  EXPECT_EQ(volume.rawValueAt({11, 0, 0}), 12.0);
+  EXPECT_EQ(volume.rawValueAt(volume.dims() - 1), 2.0f + 11.0f);
+  EXPECT_EQ(volume.rawValueAt({600 - 3, 300 - 5, 400 - 7}), 0.5);
+  EXPECT_EQ(volume.rawValueAt({100, 100, 100}), 0.0);
+  EXPECT_EQ(volume.range().min, 0.0);
+  EXPECT_EQ(volume.range().max, 13.0);
 }
 
 void writeImage(const fs::path& path, int width, int height, const std::vector<uint16_t>& pixels) {
