@@ -43,14 +43,9 @@ Volume::Volume(glm::ivec3 dims, VoxelType type) : dims_(dims), type_(type) {
 }
 
 Volume Volume::sparse(glm::ivec3 dims, float background) {
-  Volume volume(glm::ivec3(1), VoxelType::kFloat32);  // validates nothing about dims yet
   if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0) {
     fail("volume dimensions must be positive, got ", dims.x, "x", dims.y, "x", dims.z);
   }
-  volume.dims_ = dims;
-  volume.voxelCount_ = std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z);
-  volume.data_.clear();
-  volume.data_.shrink_to_fit();
   SparseBlocks blocks;
   blocks.background = background;
   blocks.grid = (dims + kSparseBlock - 1) / kSparseBlock;
@@ -61,9 +56,14 @@ Volume Volume::sparse(glm::ivec3 dims, float background) {
   } catch (const std::bad_alloc&) {
     fail("cannot allocate the block table of a sparse ", dims.x, "x", dims.y, "x", dims.z, " volume (", count, " blocks)");
   }
-  volume.sparse_ = std::move(blocks);
-  return volume;
+  return Volume(dims, std::move(blocks));
 }
+
+Volume::Volume(glm::ivec3 dims, SparseBlocks blocks)
+    : dims_(dims),
+      type_(VoxelType::kFloat32),
+      voxelCount_(std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z)),
+      sparse_(std::move(blocks)) {}
 
 void Volume::requireDense(const char* what) const {
   if (sparse_) fail("Volume::", what, ": a sparse volume has no dense voxel array (a voltra bug; please report it)");

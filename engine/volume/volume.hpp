@@ -145,6 +145,7 @@ class Volume {
     }
   };
 
+  Volume(glm::ivec3 dims, SparseBlocks blocks);
   void requireDense(const char* what) const;
   std::vector<float>& storedBlock(glm::ivec3 block);
   // Calls f(blockCoord, lo, hi) for the blocks meeting [lo, hi] (inclusive voxel box), with
