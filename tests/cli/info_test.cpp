@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "io/vdb_reader.hpp"
 #include "run_voltra.hpp"
+#include "volume/volume.hpp"
 
 namespace voltra::test {
 namespace {
@@ -48,6 +50,29 @@ TEST(InfoCommand, JsonHasEveryField) {
   EXPECT_GT(info["load_ms"].get<double>(), 0.0);
   EXPECT_EQ(info["histogram"]["bins"].size(), 32u);
   EXPECT_TRUE(info["histogram"]["percentiles"].contains("p50"));
+}
+
+// A sparse OpenVDB grid is described by what it stores, not by its box (1.6e9 voxels,
+// 6 GiB dense): memory in MiB, storage "sparse", and a window from its active values.
+TEST(InfoCommand, SparseGridReportsItsStoredMemory) {
+  const fs::path file = fs::temp_directory_path() / ("voltra-info-" + std::to_string(::getpid()) + ".vdb");
+  Volume grid = Volume::sparse({1280, 1024, 1280}, 0.0f);
+  for (int z = 0; z < 16; ++z)
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) {
+        grid.setSparseValue({x, y, z}, 0.5f + float(x) / 32.0f);
+        grid.setSparseValue({1279 - x, 1023 - y, 1279 - z}, 1.0f);
+      }
+  io::writeVdb(grid, file);
+  const CommandResult run = voltra("info --json " + file.string());
+  fs::remove(file);
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto info = nlohmann::json::parse(run.output);
+  EXPECT_EQ(info["dims"], nlohmann::json({1280, 1024, 1280}));
+  EXPECT_EQ(info["storage"], "sparse");
+  EXPECT_LT(info["memory_bytes"].get<double>(), 64.0 * (1 << 20));
+  EXPECT_LT(info["peak_rss_growth_bytes"].get<double>(), 256.0 * (1 << 20));
+  EXPECT_GE(info["default_window"][0].get<double>(), 0.5);
 }
 
 TEST(InfoCommand, RawNeedsItsDimensionsWhichSetGives) {
