@@ -46,6 +46,10 @@ Volume Volume::sparse(glm::ivec3 dims, float background) {
   if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0) {
     fail("volume dimensions must be positive, got ", dims.x, "x", dims.y, "x", dims.z);
   }
+  const uint64_t plane = uint64_t(dims.x) * uint64_t(dims.y);  // < 2^62
+  if (plane > (uint64_t(1) << 62) / uint64_t(dims.z)) {
+    fail("volume of ", dims.x, "x", dims.y, "x", dims.z, " voxels is too large to address");
+  }
   SparseBlocks blocks;
   blocks.background = background;
   blocks.grid = (dims + kSparseBlock - 1) / kSparseBlock;

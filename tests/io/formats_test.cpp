@@ -209,6 +209,25 @@ TEST_F(Formats, OpenVdbSparseGridCostsItsActiveBlocksOnly) {
   EXPECT_EQ(volume.range().max, 13.0);
 }
 
+// Broken OpenVDB files: one line naming the file, never a crash or a half-read grid.
+TEST_F(Formats, BrokenOpenVdbFilesAreRefusedCleanly) {
+  Volume blob = Volume::sparse({40, 40, 40}, 0.0f);
+  for (int z = 10; z < 30; ++z)
+    for (int y = 10; y < 30; ++y)
+      for (int x = 10; x < 30; ++x) blob.setSparseValue({x, y, z}, float(x + y + z));
+  const fs::path good = this->file("good.vdb");
+  io::writeVdb(blob, good);
+  std::vector<char> bytes = readBytes(good);
+  ASSERT_GT(bytes.size(), 1000u);
+  std::vector<char> half(bytes.begin(), bytes.begin() + std::ptrdiff_t(bytes.size() / 2));
+  expectFileError(writeBytes("half.vdb", half), {"OpenVDB file", "half.vdb"});
+  std::vector<char> header(bytes.begin(), bytes.begin() + 16);
+  expectFileError(writeBytes("header.vdb", header), {"OpenVDB file", "header.vdb"});
+  const fs::path empty = this->file("empty.vdb");
+  io::writeVdb(Volume::sparse({8, 8, 8}, 0.0f), empty);
+  expectFileError(empty, {"OpenVDB file", "no active voxels"});
+}
+
 void writeImage(const fs::path& path, int width, int height, const std::vector<uint16_t>& pixels) {
   auto out = OIIO::ImageOutput::create(path.string());
   ASSERT_TRUE(out);

@@ -131,6 +131,7 @@ TEST(SparseVolume, DenseAccessorsRefuseIt) {
   EXPECT_THROW(v.as<float>(), Error);
   EXPECT_THROW(v.bytes(), Error);
   EXPECT_THROW(Volume::sparse({0, 4, 4}, 0.0f), Error);
+  EXPECT_THROW(Volume::sparse({2000000000, 2000000000, 2000000000}, 0.0f), Error);  // 8e27 voxels
 }
 
 }  // namespace
