@@ -199,8 +199,9 @@ def reading(shaded, unshaded, nospec=None):
             reach = (f" RMSE 5e-3 is first reached at {fmt_ms(t5['gpu_ms'])} ms ({describe(t5)}), "
                      f"{t5['gpu_ms'] / 8:.2f}× the 8 ms asked for; much of a frame at those steps is the fixed "
                      f"cost of running the shader's straight-line code for every subgroup of 8 rays on lavapipe "
-                     f"(an `if` only masks lanes, a loop's body runs at least once): a view of 65 536 rays that "
-                     f"all miss the volume costs about 4 ms.")
+                     f"(an `if` only masks lanes, a loop's body runs at least once), for the rays that meet the "
+                     f"volume: tiles whose rays all miss are no longer run (a view of 65 536 rays that all miss "
+                     f"took 4 ms before that, 0.4 ms now).")
         met = b8["rmse_rgb"] <= 5e-3
         out.append(f"- **At 8 ms** the best is {b8['rmse_rgb']:.2e} ({describe(b8)}); the target was 5e-3, "
                    + ("so it is met." if met else "so it is missed.") + reach)
@@ -213,8 +214,9 @@ def reading(shaded, unshaded, nospec=None):
                       f"{b['samples'] / a['samples']:.1f}× but its time only {b['gpu_ms'] / a['gpu_ms']:.1f}× "
                       f"({fmt_ms(b['gpu_ms'])} to {fmt_ms(a['gpu_ms'])} ms): a cost per frame that does not depend on "
                       f"the step dominates there. On lavapipe it is the shader's straight-line code, which runs in "
-                      f"full for every subgroup of 8 rays (an `if` only masks lanes, a loop's body runs at least "
-                      f"once): a view of 65 536 rays that all miss the volume costs about 4 ms.")
+                      f"full for every subgroup of 8 rays that meet the volume (an `if` only masks lanes, a loop's "
+                      f"body runs at least once); tiles whose rays all miss are no longer run (a view of 65 536 "
+                      f"rays that all miss took 4 ms before that, 0.4 ms now).")
         t5 = fastest_below(rows, 5.0e-3)
         reach = (f" RMSE 5e-3 is first reached at {fmt_ms(t5['gpu_ms'])} ms ({describe(t5)}), "
                  f"{t5['gpu_ms'] / 8:.1f}× the 8 ms asked for." if t5 else "")

@@ -27,6 +27,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHARED = os.path.join(os.path.dirname(ROOT), "shared", "bench")
@@ -107,9 +108,17 @@ def write_scenes(work):
 
 
 def render_vtk(scene, out, frames, passes, mappers, steps, convention):
-    run(["xvfb-run", "-a", "-s", "-screen 0 640x480x24", "/usr/bin/python3", os.path.join(ROOT, "scripts", "peers_vtk.py"),
-         scene, "-o", out, "--mapper", mappers, "--steps", steps, "--frames", str(frames), "--passes", str(passes),
-         "--convention", convention])
+    command = ["xvfb-run", "-a", "-s", "-screen 0 640x480x24", "/usr/bin/python3", os.path.join(ROOT, "scripts", "peers_vtk.py"),
+               scene, "-o", out, "--mapper", mappers, "--steps", steps, "--frames", str(frames), "--passes", str(passes),
+               "--convention", convention]
+    # On a loaded machine Xvfb is sometimes not accepting connections yet when VTK opens
+    # its window ("bad X server connection"): one retry, after a pause.
+    try:
+        run(command)
+    except subprocess.CalledProcessError:
+        log("VTK's run failed; retrying once")
+        time.sleep(5)
+        run(command)
     with open(os.path.join(out, "peers.json")) as f:
         measured = json.load(f)
     for p in measured["points"]:
