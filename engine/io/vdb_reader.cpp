@@ -41,9 +41,7 @@ void copyActive(const Grid& grid, const openvdb::CoordBBox& box, Volume& volume)
 
 // The block table is what a sparse volume costs before any voxel is stored.
 void checkBlockTable(const std::filesystem::path& file, const openvdb::Coord& size) {
-  // In double: three block counts of up to 2^28 each overflow 64 bits.
-  auto blocksAlong = [](int voxels) { return double((std::int64_t(voxels) + Volume::kSparseBlock - 1) / Volume::kSparseBlock); };
-  const double bytes = blocksAlong(size.x()) * blocksAlong(size.y()) * blocksAlong(size.z()) * double(sizeof(int32_t) + sizeof(float));
+  const double bytes = Volume::sparseTableBytes({size.x(), size.y(), size.z()});
   if (bytes > double(availableMemoryBytes()) / 2.0) {
     fail("OpenVDB file ", quoted(file), ": its active voxels span ", size.x(), "x", size.y(), "x", size.z(), " voxels, whose table of ",
          Volume::kSparseBlock, "^3 blocks alone needs ", bytes / double(1 << 20), " MiB, more than half the memory available");

@@ -74,8 +74,7 @@ const gpu::Access kClearWrite{vk::PipelineStageFlagBits2::eClear, vk::AccessFlag
 
 }  // namespace
 
-void Renderer::planTiles(const BrickPlan& plan) {
-  const RaycastVariant variant = raycastVariant(scene_);
+void Renderer::planTiles(const BrickPlan& plan, const RaycastVariant& variant) {
   if (tilesByBricks(variant)) {
     contributingBoxes_ = residentBrickBoxes(bricks_, plan, variant.mode == shader::kModeComposite);
   } else {
@@ -125,7 +124,7 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   bakeTables();
   cells_ = computeCellRanges(volume_, std::min(8, bricks_.brickSize), cellMargin(scene_));
   const BrickPlan plan = planBricks(bricks_, cells_, skipCriteria(), variant.skipping);
-  planTiles(plan);
+  planTiles(plan, variant);
 
   // The atlases this variant reads: value (+gradient when stored), or pre-classified
   // colour plus a value(+gradient) atlas when shading needs a gradient.
@@ -187,7 +186,7 @@ void Renderer::setWindow(glm::dvec2 window) {
 void Renderer::reclassify() {
   Stopwatch time;
   const BrickPlan plan = planBricks(bricks_, cells_, skipCriteria(), raycast_->variant().skipping);
-  planTiles(plan);
+  planTiles(plan, raycast_->variant());
   deviceVolume_->update(plan, Preclassification{&lut_, window_},
                         raycast_->variant().classification == shader::kClassificationPre);
   transferTable_->update(lut_);

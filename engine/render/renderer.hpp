@@ -69,7 +69,7 @@ class Renderer {
   SkipCriteria skipCriteria() const;
   void reclassify();
   void bakeTables();
-  void planTiles(const BrickPlan& plan);
+  void planTiles(const BrickPlan& plan, const RaycastVariant& variant);
 
   gpu::Context& context_;
   Scene scene_;

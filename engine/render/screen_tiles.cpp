@@ -72,10 +72,12 @@ namespace {
 
 double cross(glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
 
-// Convex hull, counter-clockwise in a y-up sense (monotone chain); collinear points dropped.
-std::vector<glm::dvec2> convexHull(std::vector<glm::dvec2> points) {
+// Convex hull of `points` (sorted in place) into `hull`, counter-clockwise in a y-up sense
+// (monotone chain); collinear points dropped. Buffers are the caller's: this runs per box
+// per frame.
+void convexHull(std::vector<glm::dvec2>& points, std::vector<glm::dvec2>& hull) {
   std::sort(points.begin(), points.end(), [](glm::dvec2 a, glm::dvec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  std::vector<glm::dvec2> hull(2 * points.size());
+  hull.resize(2 * points.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
@@ -86,7 +88,6 @@ std::vector<glm::dvec2> convexHull(std::vector<glm::dvec2> points) {
     hull[k++] = points[i];
   }
   hull.resize(k > 1 ? k - 1 : k);
-  return hull;
 }
 
 // Does the rectangle [lo, hi] meet the convex polygon? Separating axes: the rectangle's
@@ -114,11 +115,15 @@ TileSet visibleTiles(const RayGeometry& g, glm::ivec2 imageSize, glm::ivec2 tile
   // Tiles whose pixel centres, widened by one pixel, meet the projected box (the convex hull
   // of its corners, in pixel index coordinates: pixel i's centre at i). The margin: the GPU
   // traces float rays, which may graze a box edge the double projection misses.
-  const auto markHull = [&](const std::vector<glm::dvec2>& corners, glm::dvec2 lo, glm::dvec2 hi) {
+  std::vector<glm::dvec2> corners;
+  std::vector<glm::dvec2> hull;
+  corners.reserve(8);
+  hull.reserve(16);
+  const auto markHull = [&](glm::dvec2 lo, glm::dvec2 hi) {
     const glm::dvec2 first = glm::max(glm::floor(lo) - 1.0, glm::dvec2(0.0));
     const glm::dvec2 last = glm::min(glm::ceil(hi) + 1.0, glm::dvec2(imageSize - 1));
     if (last.x < first.x || last.y < first.y) return;
-    const std::vector<glm::dvec2> hull = convexHull(corners);
+    convexHull(corners, hull);
     const glm::ivec2 firstTile = glm::ivec2(first) / tileSize;
     const glm::ivec2 lastTile = glm::ivec2(last) / tileSize;
     for (int ty = firstTile.y; ty <= lastTile.y; ++ty) {
@@ -141,7 +146,7 @@ TileSet visibleTiles(const RayGeometry& g, glm::ivec2 imageSize, glm::ivec2 tile
     glm::dvec2 hi(-std::numeric_limits<double>::infinity());
     int behind = 0;
     int atEye = 0;
-    std::vector<glm::dvec2> corners;
+    corners.clear();
     for (int corner = 0; corner < 8; ++corner) {
       const glm::dvec3 p((corner & 1) ? box.hi.x : box.lo.x, (corner & 2) ? box.hi.y : box.lo.y,
                          (corner & 4) ? box.hi.z : box.lo.z);
@@ -167,7 +172,7 @@ TileSet visibleTiles(const RayGeometry& g, glm::ivec2 imageSize, glm::ivec2 tile
       everything = true;
       break;
     }
-    markHull(corners, lo, hi);
+    markHull(lo, hi);
   }
   if (everything) std::fill(marked.begin(), marked.end(), uint8_t(1));
   set.tiles.reserve(marked.size());

@@ -104,7 +104,7 @@ double Volume::rawValueAt(glm::ivec3 i) const {
   const std::size_t block = s.blockIndex(b);
   if (s.stored[block] < 0) return s.constant[block];
   const glm::ivec3 o = i - b * kSparseBlock;
-  return s.blocks[std::size_t(s.stored[block])][std::size_t(o.x) + kSparseBlock * (std::size_t(o.y) + kSparseBlock * std::size_t(o.z))];
+  return s.blocks[std::size_t(s.stored[block])][SparseBlocks::voxelInBlock(o)];
 }
 
 void Volume::readRawBox(glm::ivec3 lo, glm::ivec3 size, std::span<float> out) const {
@@ -131,7 +131,7 @@ void Volume::readRawBox(glm::ivec3 lo, glm::ivec3 size, std::span<float> out) co
       for (int y = from.y; y <= to.y; ++y) {
         for (int x = from.x; x <= to.x; ++x) {
           const glm::ivec3 o = glm::ivec3(x, y, z) - b * kSparseBlock;
-          at({x, y, z}) = values ? values[std::size_t(o.x) + kSparseBlock * (std::size_t(o.y) + kSparseBlock * std::size_t(o.z))]
+          at({x, y, z}) = values ? values[SparseBlocks::voxelInBlock(o)]
                                  : s.constant[block];
         }
       }
@@ -181,7 +181,7 @@ ValueRange Volume::rawRangeOfBox(glm::ivec3 lo, glm::ivec3 hi) const {
         for (int y = from.y; y <= to.y; ++y)
           for (int x = from.x; x <= to.x; ++x) {
             const glm::ivec3 o = glm::ivec3(x, y, z) - b * kSparseBlock;
-            add(values[std::size_t(o.x) + kSparseBlock * (std::size_t(o.y) + kSparseBlock * std::size_t(o.z))]);
+            add(values[SparseBlocks::voxelInBlock(o)]);
           }
     });
   }
@@ -189,10 +189,15 @@ ValueRange Volume::rawRangeOfBox(glm::ivec3 lo, glm::ivec3 hi) const {
   return {low, high};
 }
 
+double Volume::sparseTableBytes(glm::ivec3 dims) {
+  const glm::dvec3 blocks = glm::floor((glm::dvec3(dims) + double(kSparseBlock - 1)) / double(kSparseBlock));
+  return blocks.x * blocks.y * blocks.z * double(sizeof(int32_t) + sizeof(float));
+}
+
 std::size_t Volume::storageBytes() const {
   if (!sparse_) return data_.size();
   const SparseBlocks& s = *sparse_;
-  return s.stored.size() * (sizeof(int32_t) + sizeof(float)) +
+  return std::size_t(sparseTableBytes(dims_)) +
          s.blocks.size() * std::size_t(kSparseBlock) * kSparseBlock * kSparseBlock * sizeof(float);
 }
 
@@ -200,7 +205,7 @@ void Volume::setSparseValue(glm::ivec3 i, float value) {
   if (!sparse_) fail("Volume::setSparseValue on a dense volume");
   const glm::ivec3 b = i / kSparseBlock;
   const glm::ivec3 o = i - b * kSparseBlock;
-  storedBlock(b)[std::size_t(o.x) + kSparseBlock * (std::size_t(o.y) + kSparseBlock * std::size_t(o.z))] = value;
+  storedBlock(b)[SparseBlocks::voxelInBlock(o)] = value;
   rangeValid_ = false;
 }
 
@@ -223,7 +228,7 @@ void Volume::fillSparseBox(glm::ivec3 lo, glm::ivec3 hi, float value) {
       for (int y = from.y; y <= to.y; ++y)
         for (int x = from.x; x <= to.x; ++x) {
           const glm::ivec3 o = glm::ivec3(x, y, z) - blockLo;
-          values[std::size_t(o.x) + kSparseBlock * (std::size_t(o.y) + kSparseBlock * std::size_t(o.z))] = value;
+          values[SparseBlocks::voxelInBlock(o)] = value;
         }
   });
   rangeValid_ = false;

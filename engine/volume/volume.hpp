@@ -92,6 +92,9 @@ class Volume {
   void fillSparseBox(glm::ivec3 lo, glm::ivec3 hi, float value);
   std::size_t storedBlockCount() const { return sparse_ ? sparse_->blocks.size() : 0; }
   // The value a sparse volume was created with (its inactive space); none when dense.
+  // Bytes of the block table of a sparse volume of `dims` (what it costs before any voxel is
+  // stored); a double, since the block count of a huge box overflows 64 bits.
+  static double sparseTableBytes(glm::ivec3 dims);
   std::optional<float> sparseBackground() const { return sparse_ ? std::optional<float>(sparse_->background) : std::nullopt; }
 
   double rawValue(std::size_t i) const;
@@ -143,6 +146,10 @@ class Volume {
     std::size_t blockIndex(glm::ivec3 b) const {
       return std::size_t(b.x) + std::size_t(grid.x) * (std::size_t(b.y) + std::size_t(grid.y) * std::size_t(b.z));
     }
+    // Index of the voxel at offset o (each in [0, kSparseBlock)) inside a stored block.
+    static std::size_t voxelInBlock(glm::ivec3 o) {
+      return std::size_t(o.x) + kSparseBlock * (std::size_t(o.y) + kSparseBlock * std::size_t(o.z));
+    }
   };
 
   Volume(glm::ivec3 dims, SparseBlocks blocks);
@@ -187,7 +194,7 @@ void Volume::forEachValue(F&& f) const {
         for (int z = lo.z; z < hi.z; ++z) {
           for (int y = lo.y; y < hi.y; ++y) {
             for (int x = lo.x; x < hi.x; ++x) {
-              f(double(values[std::size_t(x - lo.x) + kSparseBlock * (std::size_t(y - lo.y) + kSparseBlock * std::size_t(z - lo.z))]),
+              f(double(values[SparseBlocks::voxelInBlock(glm::ivec3(x, y, z) - lo)]),
                 std::uint64_t(1));
             }
           }
