@@ -80,6 +80,8 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
 
   if (options.report) {
     const auto& stats = renderer.stats();
+    Scene used = scene;
+    used.brickSize = renderer.scene().brickSize;  // "auto" resolved
     nlohmann::json report = {
         {"device", context.driverDescription()},
         {"gpu_ms", frameMs[0]},
@@ -94,7 +96,7 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
         {"tiles_total", tilesTotal},
         {"device_memory_bytes", stats.deviceBytes},
         {"non_finite_voxels", prepared.volume.nonFiniteVoxels},
-        {"settings", sceneToJson(scene)},
+        {"settings", sceneToJson(used)},
     };
     if (options.frames > 1) {
       report["frames"] = frameMs;

@@ -8,6 +8,7 @@
 #include "core/log.hpp"
 #include "core/stopwatch.hpp"
 #include "scene/ray_geometry.hpp"
+#include "volume/brick_size.hpp"
 
 namespace voltra::render {
 namespace {
@@ -103,9 +104,6 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
       scene_(scene),
       volume_(volume),
       submitter_(context),
-      bricks_(makeBrickLayout(volume.dims(), scene.brickSize,
-                              scene.gradient == GradientMethod::kOnTheFly && (scene.shading.enabled || scene.gradientOpacity > 0) ? 2 : 1)),
-      cells_(),
       window_(makeWindowMap(volume, scene.window->x, scene.window->y)),
       volumeSampler_(context, scene.interpolation == Interpolation::kNearest ? vk::Filter::eNearest : vk::Filter::eLinear,
                      "volume sampler"),
@@ -122,7 +120,11 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   const RaycastVariant variant = raycastVariant(scene_);
   Stopwatch upload;
   bakeTables();
-  cells_ = computeCellRanges(volume_, std::min(8, bricks_.brickSize), cellMargin(scene_));
+  const int apron =
+      scene_.gradient == GradientMethod::kOnTheFly && (scene_.shading.enabled || scene_.gradientOpacity > 0) ? 2 : 1;
+  cells_ = computeCellRanges(volume_, std::min(8, scene_.brickSize.value_or(32)), cellMargin(scene_));
+  if (!scene_.brickSize) scene_.brickSize = autoBrickSize(variant, apron);
+  bricks_ = makeBrickLayout(volume_.dims(), *scene_.brickSize, apron);
   const BrickPlan plan = planBricks(bricks_, cells_, skipCriteria(), variant.skipping);
   planTiles(plan, variant);
 
@@ -160,6 +162,22 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   stats_.warmUpMs = warmUp.elapsedMs();
   log::info("bricks: ", stats_.bricksResident, " of ", stats_.bricksTotal, " resident; device memory ",
             stats_.deviceBytes >> 20, " MiB; upload ", stats_.uploadMs, " ms; pipeline warm-up ", stats_.warmUpMs, " ms");
+}
+
+// Composite rays clip to occupancy boxes, whose cost the model of brick_size.hpp predicts;
+// MIP and MinIP skip bricks by the ray's running extreme, which favours small bricks in a
+// way no static count captures, and the other modes are rarely limited by the walk: they
+// keep 32^3.
+int Renderer::autoBrickSize(const RaycastVariant& variant, int apron) const {
+  if (variant.mode != shader::kModeComposite) return 32;
+  const BrickSizeChoice choice =
+      chooseBrickSize(volume_.dims(), apron, cells_, skipCriteria(), variant.skipping, scene_.step);
+  for (const auto& c : choice.candidates) {
+    log::debug("brick size ", c.brickSize, ": samples ", c.sampleVolume / scene_.step, ", crossings ", c.crossingArea,
+               ", cost ", c.cost, c.withinMemory ? "" : " (over the memory limit)");
+  }
+  log::info("brick size ", choice.brickSize, " (auto)");
+  return choice.brickSize;
 }
 
 void Renderer::setTransferFunction(const TransferFunction& function) {

@@ -48,7 +48,8 @@ struct RendererStats {
 
 class Renderer {
  public:
-  // `scene` must have its defaults resolved; `volume` must outlive the renderer.
+  // `scene` must have its defaults resolved; `volume` must outlive the renderer. An
+  // "auto" brick size is chosen here (scene() then holds the size chosen).
   Renderer(gpu::Context& context, const Scene& scene, const Volume& volume);
 
   Frame render(const CameraSettings& camera);
@@ -70,6 +71,7 @@ class Renderer {
   void reclassify();
   void bakeTables();
   void planTiles(const BrickPlan& plan, const RaycastVariant& variant);
+  int autoBrickSize(const RaycastVariant& variant, int apron) const;
 
   gpu::Context& context_;
   Scene scene_;

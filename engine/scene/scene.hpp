@@ -92,7 +92,7 @@ struct Scene {
   Classification classification = Classification::kPost;
   GradientMethod gradient = GradientMethod::kStored;
   double gradientOpacity = 0.0;      // 0: off; else opacity scale per windowed gradient unit
-  int brickSize = 32;
+  std::optional<int> brickSize;     // empty: "auto", chosen per scene (volume/brick_size.hpp)
   bool emptySpaceSkipping = true;
   glm::ivec2 tile{8, 8};
   int lutSize = 4096;

@@ -381,9 +381,18 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   scene.gradient = static_cast<GradientMethod>(root.choice("gradient", {"stored", "on_the_fly"}, 0));
   scene.gradientOpacity = root.number("gradient_opacity", 0.0);
   require(scene.gradientOpacity >= 0.0, "gradient_opacity", "must be >= 0 (0 turns it off)");
-  scene.brickSize = root.integer("brick_size", scene.brickSize);
-  require(scene.brickSize >= 8 && scene.brickSize <= 256 && (scene.brickSize & (scene.brickSize - 1)) == 0,
-          "brick_size", "must be a power of two in [8, 256]");
+  if (root.has("brick_size")) {
+    const json& size = root.raw("brick_size");
+    if (size.is_string()) {
+      require(size.get<std::string>() == "auto", "brick_size", "must be \"auto\" or a power of two in [8, 256]");
+      scene.brickSize.reset();
+    } else {
+      const int bricks = root.integer("brick_size", 32);
+      require(bricks >= 8 && bricks <= 256 && (bricks & (bricks - 1)) == 0, "brick_size",
+              "must be \"auto\" or a power of two in [8, 256]");
+      scene.brickSize = bricks;
+    }
+  }
   scene.emptySpaceSkipping = root.boolean("empty_space_skipping", scene.emptySpaceSkipping);
   if (root.has("tile")) {
     const glm::dvec2 tile = ObjectReader::vectorValue<2>(root.raw("tile"), "tile");
@@ -456,7 +465,7 @@ nlohmann::json sceneToJson(const Scene& scene) {
       {"classification", classificationName(scene.classification)},
       {"gradient", scene.gradient == GradientMethod::kStored ? "stored" : "on_the_fly"},
       {"gradient_opacity", scene.gradientOpacity},
-      {"brick_size", scene.brickSize},
+      {"brick_size", scene.brickSize ? json(*scene.brickSize) : json("auto")},
       {"empty_space_skipping", scene.emptySpaceSkipping},
       {"tile", vec(scene.tile)},
       {"lut_size", scene.lutSize},

@@ -80,6 +80,12 @@ TEST_F(Cli, RendersTheDemoWithAReport) {
   EXPECT_GT(report["gpu_ms"].get<double>(), 0.0);
   EXPECT_GT(report["samples"].get<double>(), 0.0);
   EXPECT_EQ(report["settings"]["image"]["width"], 64);
+  // "auto" is reported as the size chosen, and the brick count follows it.
+  ASSERT_TRUE(report["settings"]["brick_size"].is_number_integer()) << report["settings"]["brick_size"];
+  const int bricks = report["settings"]["brick_size"].get<int>();
+  const int dims = 128;  // the demo volume
+  const int perAxis = (dims + bricks - 1) / bricks;
+  EXPECT_EQ(report["bricks_total"].get<int>(), perAxis * perAxis * perAxis);
 }
 
 TEST_F(Cli, FramesReportPerFrameTimesAndTheirMedian) {

@@ -38,5 +38,32 @@ TEST_F(GpuTest, ScenesBuildOnlyWhatTheyUse) {
   }
 }
 
+// "brick_size": "auto" resolves when the renderer is built: composite scenes take the
+// size the cost model of volume/brick_size.hpp picks, other modes 32^3, a given size stays.
+TEST_F(GpuTest, AutoBrickSizeResolvesPerScene) {
+  struct Expectation {
+    std::string json;
+    int brickSize;
+    std::size_t bricks;
+  };
+  // A constant volume has nothing to skip, so the fewest crossings win: one 128^3 brick
+  // holds all 96^3 voxels.
+  const std::string constant =
+      R"({"volume": {"generate": "constant", "size": [96, 96, 96], "value": 0.5}, "window": [0, 1])";
+  const Expectation expectations[] = {
+      {constant + "}", 128, 1},
+      {constant + R"(, "mode": "mip"})", 32, 27},
+      {constant + R"(, "brick_size": 16})", 16, 216},
+      {constant + R"(, "brick_size": "auto", "shading": true, "step": 4})", 128, 1},
+  };
+  for (const auto& expectation : expectations) {
+    TestScene test = buildScene(nlohmann::json::parse(expectation.json));
+    const render::Renderer renderer(context(), test.scene, test.volume.volume);
+    ASSERT_TRUE(renderer.scene().brickSize.has_value()) << expectation.json;
+    EXPECT_EQ(*renderer.scene().brickSize, expectation.brickSize) << expectation.json;
+    EXPECT_EQ(renderer.stats().bricksTotal, expectation.bricks) << expectation.json;
+  }
+}
+
 }  // namespace
 }  // namespace voltra::test

@@ -54,6 +54,21 @@ TEST(SceneJson, ParsesEveryKey) {
   const Scene again = parseScene(sceneToJson(scene), "/");
   EXPECT_EQ(again.step, scene.step);
   EXPECT_EQ(again.transferFunction.points().size(), 2u);
+  EXPECT_EQ(again.brickSize, 16);
+}
+
+TEST(SceneJson, BrickSizeIsAutoUnlessGiven) {
+  EXPECT_FALSE(parseScene(minimal(), ".").brickSize.has_value());
+  json automatic = minimal();
+  automatic["brick_size"] = "auto";
+  const Scene scene = parseScene(automatic, ".");
+  EXPECT_FALSE(scene.brickSize.has_value());
+  EXPECT_EQ(sceneToJson(scene)["brick_size"], "auto");
+  for (const json& bad : {json("large"), json(24), json(512), json(4), json(32.5)}) {
+    json wrong = minimal();
+    wrong["brick_size"] = bad;
+    EXPECT_NE(errorOf(wrong).find("brick_size"), std::string::npos) << bad << ": " << errorOf(wrong);
+  }
 }
 
 TEST(SceneJson, ErrorsNameTheKey) {
