@@ -79,16 +79,25 @@ void DeviceVolume::uploadBricks(const std::vector<std::size_t>& bricks, const Pr
   const int slot = layout_.slotSize();
   for (std::size_t a = 0; a < atlases_.size(); ++a) {
     if (onlyAtlas != SIZE_MAX && a != onlyAtlas) continue;
+    const AtlasEncoding encoding = encodings_[a];
+    // Slots of large bricks go up in slabs of about kSlabBytes: a region is filled by one
+    // thread and must fit the reused staging buffer (a 130^3 RGBA16 slot is 17 MiB).
+    constexpr std::size_t kSlabBytes = 1 << 20;
+    const std::size_t layerBytes = std::size_t(slot) * slot * texelBytes(encoding);
+    const int layersPerSlab = int(std::clamp<std::size_t>(kSlabBytes / layerBytes, 1, std::size_t(slot)));
     std::vector<gpu::ImageRegionUpload> regions;
-    regions.reserve(bricks.size());
+    regions.reserve(bricks.size() * std::size_t((slot + layersPerSlab - 1) / layersPerSlab));
     for (std::size_t brick : bricks) {
       const glm::ivec3 origin = atlasLayout_.slotCoord(std::size_t(slotOfBrick_[brick])) * slot;
-      const AtlasEncoding encoding = encodings_[a];
-      regions.push_back({.offset = {origin.x, origin.y, origin.z},
-                         .extent = {uint32_t(slot), uint32_t(slot), uint32_t(slot)},
-                         .fill = [this, brick, encoding, &classification](std::span<std::byte> out) {
-                           fillSlot(volume_, layout_, layout_.brickCoord(brick), encoding, out, classification);
-                         }});
+      for (int begin = 0; begin < slot; begin += layersPerSlab) {
+        const SlotLayers layers{begin, std::min(begin + layersPerSlab, slot)};
+        regions.push_back({.offset = {origin.x, origin.y, origin.z + layers.begin},
+                           .extent = {uint32_t(slot), uint32_t(slot), uint32_t(layers.end - layers.begin)},
+                           .fill = [this, brick, encoding, layers, &classification](std::span<std::byte> out) {
+                             fillSlotLayers(volume_, layout_, layout_.brickCoord(brick), encoding, layers, out,
+                                            classification);
+                           }});
+      }
     }
     // An atlas nobody wrote yet starts undefined; later uploads keep what is there.
     const gpu::ImageState before = firstUse ? gpu::ImageState{vk::ImageLayout::eUndefined, gpu::access::kNone}

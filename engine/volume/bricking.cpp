@@ -153,8 +153,8 @@ struct VoxelWindow {
 };
 
 template <AtlasEncoding kEncoding, typename T>
-void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 first, int slot, double offset,
-                   double inverseScale, std::byte* out, const Preclassification& classification) {
+void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 first, int slot, SlotLayers layers,
+                   double offset, double inverseScale, std::byte* out, const Preclassification& classification) {
   std::vector<std::size_t> index[3], below[3], above[3];
   const std::span<const T> voxels = window.voxels;
   const std::size_t stride[3] = {1, std::size_t(window.boxDims.x), std::size_t(window.boxDims.x) * window.boxDims.y};
@@ -177,7 +177,7 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
   constexpr std::size_t kTexel = kEncoding == AtlasEncoding::kValue16 ? 2
                                  : kEncoding == AtlasEncoding::kValueFloat ? 4
                                  : kEncoding == AtlasEncoding::kValueGradientFloat ? 16 : 8;
-  for (int tz = 0; tz < slot; ++tz) {
+  for (int tz = layers.begin; tz < layers.end; ++tz) {
     for (int ty = 0; ty < slot; ++ty) {
       const std::size_t yz = index[1][ty] + index[2][tz];
       for (int tx = 0; tx < slot; ++tx, out += kTexel) {
@@ -216,15 +216,26 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
 
 void fillSlot(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick, AtlasEncoding encoding,
               std::span<std::byte> out, const Preclassification& classification) {
+  fillSlotLayers(volume, layout, brick, encoding, {0, layout.slotSize()}, out, classification);
+}
+
+void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick, AtlasEncoding encoding,
+                    SlotLayers layers, std::span<std::byte> out, const Preclassification& classification) {
   const int slot = layout.slotSize();
-  if (out.size() != std::size_t(slot) * slot * slot * texelBytes(encoding)) fail("fillSlot: wrong slot buffer size");
+  if (layers.begin < 0 || layers.end > slot || layers.begin >= layers.end) {
+    fail("fillSlot: layers [", layers.begin, ", ", layers.end, ") outside the slot of ", slot);
+  }
+  if (out.size() != std::size_t(slot) * slot * std::size_t(layers.end - layers.begin) * texelBytes(encoding)) {
+    fail("fillSlot: wrong slot buffer size");
+  }
   if (encoding == AtlasEncoding::kClassified16 && !classification.lut) fail("fillSlot: pre-classification without a table");
   const glm::ivec3 first = brick * layout.brickSize - layout.apron;
   const double offset = volume.storageOffset();
   const double inverseScale = 1.0 / volume.storageScale();
   auto fill = [&]<typename T>(const VoxelWindow<T>& window) {
     auto run = [&]<AtlasEncoding kEncoding>() {
-      fillSlotTyped<kEncoding, T>(window, volume.dims(), first, slot, offset, inverseScale, out.data(), classification);
+      fillSlotTyped<kEncoding, T>(window, volume.dims(), first, slot, layers, offset, inverseScale, out.data(),
+                                  classification);
     };
     switch (encoding) {
       case AtlasEncoding::kValue16: run.template operator()<AtlasEncoding::kValue16>(); break;
@@ -235,10 +246,14 @@ void fillSlot(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick,
     }
   };
   if (volume.isSparse()) {
-    // Every voxel the slot and its central differences read: the slot's box widened by
-    // one voxel, clamped to the volume (the same clamping the tables above apply).
-    const glm::ivec3 lo = glm::clamp(first - 1, glm::ivec3(0), volume.dims() - 1);
-    const glm::ivec3 hi = glm::clamp(first + slot, glm::ivec3(0), volume.dims() - 1);
+    // Every voxel the layers and their central differences read: the voxels of their first
+    // and last texels (clamped to the volume, as the tables above clamp them), one further
+    // out for the differences, clamped again.
+    const glm::ivec3 last = volume.dims() - 1;
+    const glm::ivec3 firstVoxel = glm::clamp(first + glm::ivec3(0, 0, layers.begin), glm::ivec3(0), last);
+    const glm::ivec3 lastVoxel = glm::clamp(first + glm::ivec3(slot - 1, slot - 1, layers.end - 1), glm::ivec3(0), last);
+    const glm::ivec3 lo = glm::clamp(firstVoxel - 1, glm::ivec3(0), last);
+    const glm::ivec3 hi = glm::clamp(lastVoxel + 1, glm::ivec3(0), last);
     const glm::ivec3 size = hi - lo + 1;
     std::vector<float> box(std::size_t(size.x) * size.y * size.z);
     volume.readRawBox(lo, size, box);

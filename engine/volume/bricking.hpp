@@ -98,8 +98,18 @@ struct Preclassification {
   WindowMap window;
 };
 
+// Texel layers [begin, end) of a slot along z.
+struct SlotLayers {
+  int begin = 0;
+  int end = 0;
+};
+
 // Writes the slot of `brick` (slotSize^3 texels, x fastest) into `out`.
 void fillSlot(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick, AtlasEncoding encoding,
               std::span<std::byte> out, const Preclassification& classification = {});
+// Writes only the given z layers of the slot (slotSize^2 texels each): large bricks are
+// filled in slabs, on several threads and through a small staging buffer.
+void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick, AtlasEncoding encoding,
+                    SlotLayers layers, std::span<std::byte> out, const Preclassification& classification = {});
 
 }  // namespace voltra

@@ -51,7 +51,9 @@ TEST(BrickSize, IntegralsOfAFullVolumeHaveClosedForms) {
   for (const auto& c : choice.candidates) {
     SCOPED_TRACE(c.brickSize);
     EXPECT_DOUBLE_EQ(c.sampleVolume, 128.0 * 128 * 64);
-    if (c.brickSize <= 64) EXPECT_DOUBLE_EQ(c.crossingArea, 1.5 * 128.0 * 128 * 64 / c.brickSize);
+    if (c.brickSize <= 64) {
+      EXPECT_DOUBLE_EQ(c.crossingArea, 1.5 * 128.0 * 128 * 64 / c.brickSize);
+    }
     EXPECT_TRUE(c.withinMemory);
   }
   // One 128^3 brick is clipped to 128 x 128 x 64: mean projected area (128^2 + 2 * 128 * 64) / 2.
@@ -87,7 +89,9 @@ TEST(BrickSize, MemoryBoundsTheBricksAroundSmallObjects) {
     EXPECT_DOUBLE_EQ(c.sampleVolume, 8 * 16.0 * 16 * 16);
     EXPECT_DOUBLE_EQ(c.residentTexels, 8 * std::pow(c.brickSize + 2.0, 3.0));
     EXPECT_EQ(c.withinMemory, c.brickSize <= 64);
-    if (c.brickSize > 32) EXPECT_LT(c.cost, choice.candidates.front().cost);
+    if (c.brickSize > 32) {
+      EXPECT_LT(c.cost, choice.candidates.front().cost);
+    }
   }
   EXPECT_EQ(choice.brickSize, 64);
 }

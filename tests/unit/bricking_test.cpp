@@ -89,6 +89,45 @@ TEST(FillSlot, EncodesCentralDifferencesSoThatZeroIsExact) {
   EXPECT_EQ(inner.w * decode.x + decode.y, 0.0);
 }
 
+TEST(FillSlot, LayersPutTogetherAreTheWholeSlot) {
+  // Large bricks go up in slabs of z layers; each slab must hold exactly its layers of the
+  // whole slot, central differences across the slab's faces included, dense and sparse.
+  const Volume dense = generateVolume("marschner-lobb", {21, 18, 13});
+  Volume sparse = Volume::sparse(dense.dims(), 0.0f);
+  for (int z = 0; z < 13; ++z)
+    for (int y = 0; y < 18; ++y)
+      for (int x = 0; x < 21; ++x) sparse.setSparseValue({x, y, z}, float(dense.rawValueAt({x, y, z})));
+  const TransferLut lut = bakeTransferLut(TransferFunction::ramp(), 64, 1.0);
+  const Preclassification classification{&lut, makeWindowMap(dense, 0.0, 1.0)};
+  for (const Volume* volume : {static_cast<const Volume*>(&dense), static_cast<const Volume*>(&sparse)}) {
+    const BrickLayout layout = makeBrickLayout(volume->dims(), 16, 1);
+    const int slot = layout.slotSize();
+    for (AtlasEncoding encoding : {AtlasEncoding::kValue16, AtlasEncoding::kValueFloat, AtlasEncoding::kValueGradient16,
+                                   AtlasEncoding::kValueGradientFloat, AtlasEncoding::kClassified16}) {
+      const std::size_t layer = std::size_t(slot) * slot * texelBytes(encoding);
+      for (glm::ivec3 brick : {glm::ivec3(0), glm::ivec3(1, 1, 0)}) {
+        std::vector<std::byte> whole(layer * slot);
+        fillSlot(*volume, layout, brick, encoding, whole, classification);
+        for (int thickness : {1, 5, 7}) {
+          std::vector<std::byte> slabs(whole.size());
+          for (int begin = 0; begin < slot; begin += thickness) {
+            const SlotLayers layers{begin, std::min(begin + thickness, slot)};
+            fillSlotLayers(*volume, layout, brick, encoding, layers,
+                           std::span(slabs).subspan(layer * begin, layer * (layers.end - layers.begin)), classification);
+          }
+          ASSERT_TRUE(slabs == whole) << (volume->isSparse() ? "sparse" : "dense") << ", encoding " << int(encoding)
+                                      << ", slabs of " << thickness;
+        }
+      }
+    }
+  }
+  std::vector<std::byte> bytes(18 * 18 * 2 * 2);
+  const BrickLayout layout = makeBrickLayout(dense.dims(), 16, 1);
+  EXPECT_THROW(fillSlotLayers(dense, layout, {0, 0, 0}, AtlasEncoding::kValue16, {17, 19}, bytes), Error);
+  EXPECT_THROW(fillSlotLayers(dense, layout, {0, 0, 0}, AtlasEncoding::kValue16, {3, 3}, bytes), Error);
+  EXPECT_THROW(fillSlotLayers(dense, layout, {0, 0, 0}, AtlasEncoding::kValue16, {0, 3}, bytes), Error);  // size
+}
+
 TEST(CellRanges, CoverEveryVoxelATrilinearSampleInTheCellReads) {
   const Volume volume = generateVolume("marschner-lobb", {21, 18, 13});
   const CellRanges cells = computeCellRanges(volume, 4);
