@@ -170,13 +170,14 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
 // keep 32^3.
 int Renderer::autoBrickSize(const RaycastVariant& variant, int apron) const {
   if (variant.mode != shader::kModeComposite) return 32;
+  Stopwatch time;
   const BrickSizeChoice choice =
       chooseBrickSize(volume_.dims(), apron, cells_, skipCriteria(), variant.skipping, scene_.step);
   for (const auto& c : choice.candidates) {
     log::debug("brick size ", c.brickSize, ": samples ", c.sampleVolume / scene_.step, ", crossings ", c.crossingArea,
                ", cost ", c.cost, c.withinMemory ? "" : " (over the memory limit)");
   }
-  log::info("brick size ", choice.brickSize, " (auto)");
+  log::info("brick size ", choice.brickSize, " (auto, chosen in ", time.elapsedMs(), " ms)");
   return choice.brickSize;
 }
 

@@ -27,26 +27,60 @@ constexpr int kLargestCandidate = 256;
 
 double meanProjectedArea(glm::dvec3 e) { return 0.5 * (e.x * e.y + e.y * e.z + e.z * e.x); }
 
-BrickSizeEstimate estimate(glm::ivec3 volumeDims, int brickSize, int apron, const CellRanges& cells,
-                           const SkipCriteria& criteria, bool skipping, double step) {
-  const BrickLayout layout = makeBrickLayout(volumeDims, brickSize, apron);
-  const BrickPlan plan = planBricks(layout, cells, criteria, skipping);
+// Per brick: the occupancy box in voxels (clipped to the volume), or none when the brick
+// is not resident.
+struct BrickBoxes {
+  BrickLayout layout;
+  std::vector<uint8_t> resident;
+  std::vector<glm::dvec3> lo;
+  std::vector<glm::dvec3> hi;
+};
+
+BrickBoxes boxesOfPlan(const BrickLayout& layout, const BrickPlan& plan) {
+  BrickBoxes boxes{layout, plan.resident, std::vector<glm::dvec3>(layout.brickCount()),
+                   std::vector<glm::dvec3>(layout.brickCount())};
+  const glm::dvec3 dims(layout.volumeDims);
+  const auto unpack = [](uint32_t packed) {
+    return 0.5 * glm::dvec3(packed & 1023u, (packed >> 10) & 1023u, (packed >> 20) & 1023u);
+  };
+  for (std::size_t b = 0; b < layout.brickCount(); ++b) {
+    const glm::dvec3 origin = glm::dvec3(layout.brickCoord(b) * layout.brickSize);
+    boxes.lo[b] = glm::min(origin + unpack(plan.occupancyLo[b]), dims);
+    boxes.hi[b] = glm::min(origin + unpack(plan.occupancyHi[b]), dims);
+  }
+  return boxes;
+}
+
+// The boxes of bricks twice as large: a brick's occupied cells are those of its eight
+// children, so its box is the bounding box of theirs (what planBricks would find, without
+// another pass over the cells).
+BrickBoxes mergeChildren(const BrickBoxes& children, int apron) {
+  const BrickLayout layout = makeBrickLayout(children.layout.volumeDims, 2 * children.layout.brickSize, apron);
+  BrickBoxes parents{layout, std::vector<uint8_t>(layout.brickCount(), 0),
+                     std::vector<glm::dvec3>(layout.brickCount(), glm::dvec3(1e300)),
+                     std::vector<glm::dvec3>(layout.brickCount(), glm::dvec3(-1e300))};
+  for (std::size_t b = 0; b < children.layout.brickCount(); ++b) {
+    if (!children.resident[b]) continue;
+    const std::size_t parent = layout.brickIndex(children.layout.brickCoord(b) / 2);
+    parents.resident[parent] = 1;
+    parents.lo[parent] = glm::min(parents.lo[parent], children.lo[b]);
+    parents.hi[parent] = glm::max(parents.hi[parent], children.hi[b]);
+  }
+  return parents;
+}
+
+BrickSizeEstimate estimate(const BrickBoxes& boxes, double step) {
+  const BrickLayout& layout = boxes.layout;
   BrickSizeEstimate e;
-  e.brickSize = brickSize;
-  const glm::dvec3 dims(volumeDims);
+  e.brickSize = layout.brickSize;
+  const glm::dvec3 dims(layout.volumeDims);
   const double slotTexels = std::pow(double(layout.slotSize()), 3.0);
   for (std::size_t b = 0; b < layout.brickCount(); ++b) {
-    const glm::dvec3 origin = glm::dvec3(layout.brickCoord(b) * brickSize);
-    const glm::dvec3 extent = glm::min(origin + double(brickSize), dims) - origin;
-    e.crossingArea += meanProjectedArea(extent);
-    if (!plan.resident[b]) continue;
+    const glm::dvec3 origin = glm::dvec3(layout.brickCoord(b) * layout.brickSize);
+    e.crossingArea += meanProjectedArea(glm::min(origin + double(layout.brickSize), dims) - origin);
+    if (!boxes.resident[b]) continue;
     e.residentTexels += slotTexels;
-    const auto unpack = [](uint32_t packed) {
-      return 0.5 * glm::dvec3(packed & 1023u, (packed >> 10) & 1023u, (packed >> 20) & 1023u);
-    };
-    const glm::dvec3 lo = glm::min(origin + unpack(plan.occupancyLo[b]), dims);
-    const glm::dvec3 hi = glm::min(origin + unpack(plan.occupancyHi[b]), dims);
-    const glm::dvec3 size = glm::max(hi - lo, glm::dvec3(0.0));
+    const glm::dvec3 size = glm::max(boxes.hi[b] - boxes.lo[b], glm::dvec3(0.0));
     e.sampleVolume += size.x * size.y * size.z;
   }
   e.cost = e.sampleVolume / step + kCrossingCost * e.crossingArea;
@@ -63,9 +97,12 @@ BrickSizeChoice chooseBrickSize(glm::ivec3 volumeDims, int apron, const CellRang
   }
   const int longest = std::max({volumeDims.x, volumeDims.y, volumeDims.z});
   BrickSizeChoice choice;
-  for (int size = kSmallestCandidate; size <= kLargestCandidate; size *= 2) {
-    choice.candidates.push_back(estimate(volumeDims, size, apron, cells, criteria, skipping, step));
-    if (size >= longest) break;  // one brick per axis already
+  const BrickLayout smallest = makeBrickLayout(volumeDims, kSmallestCandidate, apron);
+  BrickBoxes boxes = boxesOfPlan(smallest, planBricks(smallest, cells, criteria, skipping));
+  for (int size = kSmallestCandidate;; size *= 2) {
+    choice.candidates.push_back(estimate(boxes, step));
+    if (size >= longest || size >= kLargestCandidate) break;  // one brick per axis already
+    boxes = mergeChildren(boxes, apron);
   }
   const double memoryLimit = std::max(kMemoryFactor * choice.candidates.front().residentTexels, kFreeTexels);
   const BrickSizeEstimate* best = &choice.candidates.front();

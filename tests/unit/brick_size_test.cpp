@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "volume/brick_size.hpp"
+#include "volume/generate.hpp"
 
 namespace voltra {
 namespace {
@@ -115,6 +116,42 @@ TEST(BrickSize, CoarseStepsTradeSkippingForFewerCrossings) {
   for (const auto& c : fine.candidates) EXPECT_TRUE(c.withinMemory);
   EXPECT_EQ(fine.brickSize, 32);
   EXPECT_EQ(coarse.brickSize, 64);
+}
+
+TEST(BrickSize, MergedBoxesAreThoseOfPlanningEachSize) {
+  // The larger candidates' boxes are merged from the 32^3 plan's; planning each size from
+  // the cells must give the same sample volumes and resident counts.
+  const Volume volume = generateVolume("marschner-lobb", {150, 97, 70});
+  const TransferLut lut = bakeTransferLut(
+      TransferFunction({{0.0, {1, 1, 1, 0}}, {0.62, {1, 1, 1, 0}}, {0.7, {1, 1, 1, 0.5}}, {1.0, {1, 1, 1, 0.5}}}), 256, 1.0);
+  const SkipCriteria criteria{.rule = SkipRule::kTransparent, .lut = &lut, .window = makeWindowMap(volume, 0.0, 1.0)};
+  const CellRanges cells = computeCellRanges(volume, 8);
+  for (bool skipping : {true, false}) {
+    const BrickSizeChoice choice = chooseBrickSize(volume.dims(), 1, cells, criteria, skipping, 1.0);
+    ASSERT_EQ(choice.candidates.size(), 4u);  // 32 .. 256 (150 voxels)
+    for (const auto& c : choice.candidates) {
+      const BrickLayout layout = makeBrickLayout(volume.dims(), c.brickSize, 1);
+      const BrickPlan plan = planBricks(layout, cells, criteria, skipping);
+      double sampleVolume = 0.0;
+      for (std::size_t b = 0; b < layout.brickCount(); ++b) {
+        if (!plan.resident[b]) continue;
+        double v = 1.0;
+        for (int axis = 0; axis < 3; ++axis) {
+          const double origin = layout.brickCoord(b)[axis] * c.brickSize;
+          const double lo = std::min(origin + 0.5 * ((plan.occupancyLo[b] >> (10 * axis)) & 1023u), double(volume.dims()[axis]));
+          const double hi = std::min(origin + 0.5 * ((plan.occupancyHi[b] >> (10 * axis)) & 1023u), double(volume.dims()[axis]));
+          v *= hi - lo;
+        }
+        sampleVolume += v;
+      }
+      SCOPED_TRACE(c.brickSize);
+      EXPECT_DOUBLE_EQ(c.sampleVolume, sampleVolume);
+      EXPECT_DOUBLE_EQ(c.residentTexels, double(plan.residentCount) * std::pow(c.brickSize + 2.0, 3.0));
+      if (skipping && c.brickSize == 32) {
+        EXPECT_LT(plan.residentCount, layout.brickCount()) << "the test must skip something";
+      }
+    }
+  }
 }
 
 TEST(BrickSize, SkippingOffSamplesEverythingAndRefusesBadInput) {
