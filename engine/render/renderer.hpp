@@ -59,7 +59,8 @@ class Renderer {
   // the bricks that became visible, refreshes the table. The pipeline stays.
   void setTransferFunction(const TransferFunction& function);
   void setWindow(glm::dvec2 window);
-  // A new step re-bakes the step-dependent tables (and pre-classified bricks).
+  // A new step re-bakes the step-dependent tables (and pre-classified bricks); the bricks
+  // keep the size chosen for the scene's step.
   void setStep(double step);
   void setJitterSeed(uint32_t seed) { scene_.jitterSeed = seed; }
   const Scene& scene() const { return scene_; }

@@ -19,14 +19,12 @@ double LogAxis::fraction(double value) const {
 }
 
 std::string decadeLabel(int exponent) {
-  std::string label;
-  if (exponent >= 0 && exponent <= 3) {
-    label.assign("1").append(std::size_t(exponent), '0');
-  } else if (exponent < 0 && exponent >= -2) {
-    label.assign("0.").append(std::size_t(-exponent - 1), '0').append("1");
-  } else {
-    label.assign("1e").append(std::to_string(exponent));
-  }
+  // Plain decimals near 1, powers of ten elsewhere. A table rather than string appends,
+  // which g++ 12 warns about wrongly (a known false positive of its -Wrestrict).
+  constexpr const char* kPlain[] = {"0.01", "0.1", "1", "10", "100", "1000"};
+  if (exponent >= -2 && exponent <= 3) return kPlain[exponent + 2];
+  std::string label = "1e";
+  label += std::to_string(exponent);
   return label;
 }
 
