@@ -14,6 +14,12 @@ namespace {
 // 9.7 ms, 2.3 to 3.2 samples' worth of time per crossing saved. Half of it is the batch of
 // four fetches cut short at a brick face.
 constexpr double kCrossingCost = 3.0;
+// Crossing a brick that is not resident costs the lookup and the walk's arithmetic but no
+// batch cut short: half as much. Counting such crossings at the full cost picked 64^3 bricks
+// for brainmask.mgz (70% of its 32^3 bricks empty), which then took 2.54 M samples instead
+// of 1.88 M and 25-27 ms instead of 20-21 ms: rays that terminate early spend their samples
+// in front of the surface, where larger boxes add the most.
+constexpr double kEmptyCrossingCost = 1.5;
 
 // Larger bricks waste atlas memory on the empty parts of resident bricks (and on the
 // padding of bricks that stick out of the volume): a candidate may take at most this many
@@ -77,13 +83,18 @@ BrickSizeEstimate estimate(const BrickBoxes& boxes, double step) {
   const double slotTexels = std::pow(double(layout.slotSize()), 3.0);
   for (std::size_t b = 0; b < layout.brickCount(); ++b) {
     const glm::dvec3 origin = glm::dvec3(layout.brickCoord(b) * layout.brickSize);
-    e.crossingArea += meanProjectedArea(glm::min(origin + double(layout.brickSize), dims) - origin);
-    if (!boxes.resident[b]) continue;
+    const double area = meanProjectedArea(glm::min(origin + double(layout.brickSize), dims) - origin);
+    e.crossingArea += area;
+    if (!boxes.resident[b]) {
+      e.emptyCrossingArea += area;
+      continue;
+    }
     e.residentTexels += slotTexels;
     const glm::dvec3 size = glm::max(boxes.hi[b] - boxes.lo[b], glm::dvec3(0.0));
     e.sampleVolume += size.x * size.y * size.z;
   }
-  e.cost = e.sampleVolume / step + kCrossingCost * e.crossingArea;
+  e.cost = e.sampleVolume / step + kCrossingCost * (e.crossingArea - e.emptyCrossingArea) +
+           kEmptyCrossingCost * e.emptyCrossingArea;
   return e;
 }
 

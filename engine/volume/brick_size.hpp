@@ -7,8 +7,9 @@
 // box, averaged over view directions, are its mean projected area, (ab + bc + ca) / 2 for
 // an a x b x c box. The choice minimises
 //   cost(B) = sum over resident bricks of occupied volume / step
-//           + kCrossingCost * sum over all bricks of mean projected area,
-// with the crossing cost measured in samples (see brick_size.cpp).
+//           + kCrossingCost * sum over resident bricks of mean projected area
+//           + kEmptyCrossingCost * the same over the other bricks,
+// with the crossing costs measured in samples (see brick_size.cpp).
 #pragma once
 
 #include <vector>
@@ -24,6 +25,7 @@ struct BrickSizeEstimate {
   int brickSize = 32;
   double sampleVolume = 0.0;  // voxels^3 of resident occupancy boxes, clipped to the volume
   double crossingArea = 0.0;  // voxels^2: mean projected area summed over every brick
+  double emptyCrossingArea = 0.0;  // the part of crossingArea over bricks that are not resident
   double residentTexels = 0.0;  // atlas texels of the resident slots, aprons included
   double cost = 0.0;          // in samples per unit of image area
   bool withinMemory = true;   // residentTexels within the limit of brick_size.cpp

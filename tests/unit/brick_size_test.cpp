@@ -90,6 +90,11 @@ TEST(BrickSize, MemoryBoundsTheBricksAroundSmallObjects) {
     EXPECT_DOUBLE_EQ(c.sampleVolume, 8 * 16.0 * 16 * 16);
     EXPECT_DOUBLE_EQ(c.residentTexels, 8 * std::pow(c.brickSize + 2.0, 3.0));
     EXPECT_EQ(c.withinMemory, c.brickSize <= 64);
+    // Eight resident bricks, each wholly inside the volume; every other crossing is empty,
+    // and costs half as much as a resident one (brick_size.cpp).
+    const double residentArea = 8 * 1.5 * c.brickSize * c.brickSize;
+    EXPECT_DOUBLE_EQ(c.emptyCrossingArea, c.crossingArea - residentArea);
+    EXPECT_DOUBLE_EQ(c.cost, c.sampleVolume / 0.5 + 3.0 * residentArea + 1.5 * c.emptyCrossingArea);
     if (c.brickSize > 32) {
       EXPECT_LT(c.cost, choice.candidates.front().cost);
     }
