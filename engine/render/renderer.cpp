@@ -123,9 +123,10 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   const int apron =
       scene_.gradient == GradientMethod::kOnTheFly && (scene_.shading.enabled || scene_.gradientOpacity > 0) ? 2 : 1;
   cells_ = computeCellRanges(volume_, std::min(8, scene_.brickSize.value_or(32)), cellMargin(scene_));
-  if (!scene_.brickSize) scene_.brickSize = autoBrickSize(variant, apron);
+  std::optional<BrickPlan> planned;  // the choice's plan of 32^3 bricks, when that is the size chosen
+  if (!scene_.brickSize) scene_.brickSize = autoBrickSize(variant, apron, planned);
   bricks_ = makeBrickLayout(volume_.dims(), *scene_.brickSize, apron);
-  const BrickPlan plan = planBricks(bricks_, cells_, skipCriteria(), variant.skipping);
+  const BrickPlan plan = planned ? std::move(*planned) : planBricks(bricks_, cells_, skipCriteria(), variant.skipping);
   planTiles(plan, variant);
 
   // The atlases this variant reads: value (+gradient when stored), or pre-classified
@@ -168,11 +169,11 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
 // MIP and MinIP skip bricks by the ray's running extreme, which favours small bricks in a
 // way no static count captures, and the other modes are rarely limited by the walk: they
 // keep 32^3.
-int Renderer::autoBrickSize(const RaycastVariant& variant, int apron) const {
+int Renderer::autoBrickSize(const RaycastVariant& variant, int apron, std::optional<BrickPlan>& plan) const {
   if (variant.mode != shader::kModeComposite) return 32;
   Stopwatch time;
-  const BrickSizeChoice choice =
-      chooseBrickSize(volume_.dims(), apron, cells_, skipCriteria(), variant.skipping, scene_.step);
+  BrickSizeChoice choice = chooseBrickSize(volume_.dims(), apron, cells_, skipCriteria(), variant.skipping, scene_.step);
+  if (choice.brickSize == choice.candidates.front().brickSize) plan = std::move(choice.smallestPlan);
   for (const auto& c : choice.candidates) {
     log::debug("brick size ", c.brickSize, ": samples ", c.sampleVolume / scene_.step, ", crossings ", c.crossingArea,
                ", cost ", c.cost, c.withinMemory ? "" : " (over the memory limit)");

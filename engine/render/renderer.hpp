@@ -72,7 +72,7 @@ class Renderer {
   void reclassify();
   void bakeTables();
   void planTiles(const BrickPlan& plan, const RaycastVariant& variant);
-  int autoBrickSize(const RaycastVariant& variant, int apron) const;
+  int autoBrickSize(const RaycastVariant& variant, int apron, std::optional<BrickPlan>& plan) const;
 
   gpu::Context& context_;
   Scene scene_;

@@ -109,7 +109,8 @@ BrickSizeChoice chooseBrickSize(glm::ivec3 volumeDims, int apron, const CellRang
   const int longest = std::max({volumeDims.x, volumeDims.y, volumeDims.z});
   BrickSizeChoice choice;
   const BrickLayout smallest = makeBrickLayout(volumeDims, kSmallestCandidate, apron);
-  BrickBoxes boxes = boxesOfPlan(smallest, planBricks(smallest, cells, criteria, skipping));
+  choice.smallestPlan = planBricks(smallest, cells, criteria, skipping);
+  BrickBoxes boxes = boxesOfPlan(smallest, choice.smallestPlan);
   for (int size = kSmallestCandidate;; size *= 2) {
     choice.candidates.push_back(estimate(boxes, step));
     if (size >= longest || size >= kLargestCandidate) break;  // one brick per axis already

@@ -34,6 +34,7 @@ struct BrickSizeEstimate {
 struct BrickSizeChoice {
   int brickSize = 32;
   std::vector<BrickSizeEstimate> candidates;  // smallest first
+  BrickPlan smallestPlan;  // the plan of 32^3 bricks, the caller's when it is the choice
 };
 
 // Candidates are the powers of two from 32 up to the first that holds the volume's
