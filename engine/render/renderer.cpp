@@ -165,10 +165,10 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
             stats_.deviceBytes >> 20, " MiB; upload ", stats_.uploadMs, " ms; pipeline warm-up ", stats_.warmUpMs, " ms");
 }
 
-// Composite rays clip to occupancy boxes, whose cost the model of brick_size.hpp predicts;
-// MIP and MinIP skip bricks by the ray's running extreme, which favours small bricks in a
-// way no static count captures, and the other modes are rarely limited by the walk: they
-// keep 32^3.
+// Composite rays clip to occupancy boxes, whose cost the model of brick_size.hpp predicts
+// (measured on composite scenes only). MIP and MinIP skip bricks by the ray's running
+// extreme, which favours small bricks in a way no static count captures; average, additive
+// and isosurface rays were not measured against brick sizes. They all keep 32^3.
 int Renderer::autoBrickSize(const RaycastVariant& variant, int apron, std::optional<BrickPlan>& plan) const {
   if (variant.mode != shader::kModeComposite) return 32;
   Stopwatch time;
