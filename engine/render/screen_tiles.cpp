@@ -9,10 +9,6 @@
 namespace voltra::render {
 namespace {
 
-glm::dvec3 unpackHalfVoxels(uint32_t packed) {
-  return 0.5 * glm::dvec3(packed & 1023u, (packed >> 10) & 1023u, (packed >> 20) & 1023u);
-}
-
 std::vector<IndexBox> mergeIntoBlocks(const BrickLayout& layout, const std::vector<IndexBox>& boxOfBrick,
                                       const std::vector<uint8_t>& present, int blockBricks) {
   const glm::ivec3 blocks = (layout.grid + blockBricks - 1) / blockBricks;

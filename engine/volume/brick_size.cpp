@@ -46,13 +46,10 @@ BrickBoxes boxesOfPlan(const BrickLayout& layout, const BrickPlan& plan) {
   BrickBoxes boxes{layout, plan.resident, std::vector<glm::dvec3>(layout.brickCount()),
                    std::vector<glm::dvec3>(layout.brickCount())};
   const glm::dvec3 dims(layout.volumeDims);
-  const auto unpack = [](uint32_t packed) {
-    return 0.5 * glm::dvec3(packed & 1023u, (packed >> 10) & 1023u, (packed >> 20) & 1023u);
-  };
   for (std::size_t b = 0; b < layout.brickCount(); ++b) {
     const glm::dvec3 origin = glm::dvec3(layout.brickCoord(b) * layout.brickSize);
-    boxes.lo[b] = glm::min(origin + unpack(plan.occupancyLo[b]), dims);
-    boxes.hi[b] = glm::min(origin + unpack(plan.occupancyHi[b]), dims);
+    boxes.lo[b] = glm::min(origin + unpackHalfVoxels(plan.occupancyLo[b]), dims);
+    boxes.hi[b] = glm::min(origin + unpackHalfVoxels(plan.occupancyHi[b]), dims);
   }
   return boxes;
 }

@@ -32,6 +32,10 @@ uint32_t packHalfVoxels(glm::ivec3 h) {
   return uint32_t(h.x) | (uint32_t(h.y) << 10) | (uint32_t(h.z) << 20);
 }
 
+glm::dvec3 unpackHalfVoxels(uint32_t packed) {
+  return 0.5 * glm::dvec3(packed & 1023u, (packed >> 10) & 1023u, (packed >> 20) & 1023u);
+}
+
 BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const SkipCriteria& criteria, bool skipping) {
   if (layout.brickSize % cells.cellSize != 0) fail("cell size ", cells.cellSize, " must divide brick size ", layout.brickSize);
   const bool needsLut = criteria.rule == SkipRule::kTransparent || criteria.rule == SkipRule::kTransparentBelowMax ||

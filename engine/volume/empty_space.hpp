@@ -47,6 +47,8 @@ struct BrickPlan {
 };
 
 uint32_t packHalfVoxels(glm::ivec3 halfVoxels);
+// The packed offset back in voxels (half-voxel units halved).
+glm::dvec3 unpackHalfVoxels(uint32_t packed);
 
 // With `skipping` off every brick is resident and its box is the whole brick.
 BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const SkipCriteria& criteria, bool skipping);
