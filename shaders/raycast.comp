@@ -273,9 +273,14 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
       vec3 p = p0 + ((float(k) + xi) * step) * direction;
       ivec3 brick = brickOfPoint(params, p);
       float tBrickExit = brickExit(params, p0, inverseDirection, brick);
-      // First sample at or past the exit; at least one step of progress even when rounding
-      // puts sample k on the face itself (it is then read from this brick's apron).
-      kExit = max(firstSampleAtOrAfter(tBrickExit, step, xi, regularCount), k + 1);
+      int kPastExit = firstSampleAtOrAfter(tBrickExit, step, xi, regularCount);
+      // Rounding can put sample k on the face this brick is left by: its t at or past the
+      // exit, its position not. It is then the run's one sample, read from this brick's
+      // apron, whatever the occupancy box says: the box's clip (in t, like the exit) would
+      // drop it, and the walk moves past it. The first sample past the exit is at least one
+      // step on.
+      bool onExitFace = kPastExit <= k;
+      kExit = max(kPastExit, k + 1);
       uvec4 entry = texelFetch(pageTable, brick, 0);
       int kBegin = k;
       kEnd = min(kExit, regularCount);
@@ -283,7 +288,7 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
         if (entry.x == kPageNotResident) {
           if (kMode == kModeIsosurface) crossSkippedBrick(state, entry, (float(k) + xi) * step, tBrickExit);
           kEnd = kBegin;
-        } else if (kMode == kModeComposite) {
+        } else if (kMode == kModeComposite && !onExitFace) {
           vec3 lo, hi;
           occupancyBox(params, entry, brick, lo, hi);
           vec2 span = intersectBox(p0 - lo, direction, inverseDirection, hi - lo);

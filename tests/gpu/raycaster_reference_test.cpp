@@ -88,6 +88,13 @@ const std::vector<Case> kCases = {
                                     "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
                                     "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5], "fov_deg": 35},
                                     "shading": true})"},
+    // Opacity in a band of values only: occupancy boxes tightened on both sides of it.
+    {"small_bricks_band_jitter", R"({"brick_size": 8, "step": 0.4, "jitter": true,
+                                     "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
+                                     "transfer_function": {"points": [[0, 1, 0.5, 0.2, 0], [0.4, 1, 0.5, 0.2, 0],
+                                                                      [0.5, 1, 0.9, 0.6, 0.4], [0.6, 0.3, 0.5, 1, 0],
+                                                                      [1, 0.3, 0.5, 1, 0]]},
+                                     "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}})"},
     {"small_bricks_mip", R"({"brick_size": 8, "mode": "mip", "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
     {"small_bricks_odd_dims", R"({"brick_size": 8, "volume": {"generate": "marschner-lobb", "size": [37, 29, 23]},
                                   "camera": {"eye": [70, 50, 60], "target": [18.5, 14.5, 11.5]}, "shading": true})"},
