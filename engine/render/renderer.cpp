@@ -126,7 +126,7 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   std::optional<BrickPlan> planned;  // the choice's plan of 32^3 bricks, when that is the size chosen
   if (!scene_.brickSize) scene_.brickSize = autoBrickSize(variant, apron, planned);
   bricks_ = makeBrickLayout(volume_.dims(), *scene_.brickSize, apron);
-  const BrickPlan plan = planned ? std::move(*planned) : planBricks(bricks_, cells_, skipCriteria(), variant.skipping);
+  const BrickPlan plan = planned ? refineBoxes(std::move(*planned)) : makePlan(variant.skipping);
   planTiles(plan, variant);
 
   // The atlases this variant reads: value (+gradient when stored), or pre-classified
@@ -205,7 +205,7 @@ void Renderer::setWindow(glm::dvec2 window) {
 
 void Renderer::reclassify() {
   Stopwatch time;
-  const BrickPlan plan = planBricks(bricks_, cells_, skipCriteria(), raycast_->variant().skipping);
+  const BrickPlan plan = makePlan(raycast_->variant().skipping);
   planTiles(plan, raycast_->variant());
   deviceVolume_->update(plan, Preclassification{&lut_, window_},
                         raycast_->variant().classification == shader::kClassificationPre);
@@ -216,6 +216,17 @@ void Renderer::reclassify() {
   stats_.deviceBytes = deviceVolume_->deviceBytes();
   log::info("reclassified in ", time.elapsedMs(), " ms: ", stats_.bricksResident, " of ", stats_.bricksTotal,
             " bricks resident");
+}
+
+BrickPlan Renderer::makePlan(bool skipping) const {
+  return refineBoxes(planBricks(bricks_, cells_, skipCriteria(), skipping));
+}
+
+BrickPlan Renderer::refineBoxes(BrickPlan plan) const {
+  Stopwatch time;
+  tightenOccupancyBoxes(volume_, bricks_, cells_, skipCriteria(), plan);
+  log::debug("occupancy boxes tightened to dual cells in ", time.elapsedMs(), " ms");
+  return plan;
 }
 
 SkipCriteria Renderer::skipCriteria() const {

@@ -69,6 +69,9 @@ class Renderer {
 
  private:
   SkipCriteria skipCriteria() const;
+  // The bricks' plan for the current tables, occupancy boxes tightened to dual cells.
+  BrickPlan makePlan(bool skipping) const;
+  BrickPlan refineBoxes(BrickPlan plan) const;
   void reclassify();
   void bakeTables();
   void planTiles(const BrickPlan& plan, const RaycastVariant& variant);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include "core/error.hpp"
 
@@ -21,6 +23,113 @@ bool cellContributes(const SkipCriteria& criteria, double storageMin, double sto
     case SkipRule::kPreintegrated: return criteria.preintegration->maxOpacity(lo, hi) > 0.0;
   }
   return true;
+}
+
+// Whether any table entry in a range has non-zero opacity, in constant time: the count of
+// such entries up to each index.
+class OpacitySupport {
+ public:
+  OpacitySupport(const TransferLut& lut, WindowMap window) : lut_(lut), window_(window), prefix_(lut.size + 1, 0) {
+    for (int i = 0; i < lut.size; ++i) prefix_[i + 1] = prefix_[i] + (lut.rgba[4 * i + 3] > 0.0f ? 1 : 0);
+  }
+  // Same decision as cellContributes with SkipRule::kTransparent, for storage values.
+  bool contributes(double storageMin, double storageMax) const {
+    const auto [first, last] = lut_.entriesSpanned(window_.apply(storageMin), window_.apply(storageMax));
+    return prefix_[last + 1] > prefix_[first];
+  }
+
+ private:
+  const TransferLut& lut_;
+  WindowMap window_;
+  std::vector<int> prefix_;
+};
+
+// Dual cells by their lower corner voxel i (per axis -1 ... dims - 1; corners outside the
+// volume are clamped to its border voxels, as the sampler's clamp-to-edge does). `RawAt`
+// reads a voxel's raw value: typed array access for dense volumes, the block table for
+// sparse ones.
+template <typename RawAt>
+class DualCells {
+ public:
+  DualCells(const Volume& volume, const CellRanges& cells, const std::vector<uint8_t>& cellContributes,
+            const OpacitySupport& support, RawAt rawAt)
+      : last_(volume.dims() - 1),
+        offset_(volume.storageOffset()),
+        inverseScale_(1.0 / volume.storageScale()),
+        cells_(cells),
+        cellContributes_(cellContributes),
+        support_(support),
+        rawAt_(rawAt) {}
+
+  bool contributes(glm::ivec3 i) const {
+    // Both corners of dual cell i lie in the footprint of cell (i + 1) / size, whose range
+    // holds theirs: a cell that cannot contribute answers for its dual cells.
+    const glm::ivec3 cell = glm::clamp((i + 1) / cells_.cellSize, glm::ivec3(0), cells_.grid - 1);
+    if (!cellContributes_[cells_.cellIndex(cell)]) return false;
+    const glm::ivec3 a = glm::clamp(i, glm::ivec3(0), last_), b = glm::clamp(i + 1, glm::ivec3(0), last_);
+    double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
+    for (int corner = 0; corner < 8; ++corner) {
+      const double raw = rawAt_({(corner & 1) ? b.x : a.x, (corner & 2) ? b.y : a.y, (corner & 4) ? b.z : a.z});
+      lo = std::min(lo, raw);
+      hi = std::max(hi, raw);
+    }
+    return support_.contributes((lo - offset_) * inverseScale_, (hi - offset_) * inverseScale_);
+  }
+
+  // The first slab along `axis`, from `from` towards `to` (inclusive, either direction),
+  // whose dual cells within `lo`..`hi` on the other axes hold one that contributes.
+  std::optional<int> firstContributingSlab(int axis, int from, int to, glm::ivec3 lo, glm::ivec3 hi) const {
+    const int direction = to >= from ? 1 : -1;
+    for (int slab = from;; slab += direction) {
+      glm::ivec3 a = lo, b = hi;
+      a[axis] = b[axis] = slab;
+      for (int z = a.z; z <= b.z; ++z)
+        for (int y = a.y; y <= b.y; ++y)
+          for (int x = a.x; x <= b.x; ++x)
+            if (contributes({x, y, z})) return slab;
+      if (slab == to) return std::nullopt;
+    }
+  }
+
+ private:
+  glm::ivec3 last_;
+  double offset_;
+  double inverseScale_;
+  const CellRanges& cells_;
+  const std::vector<uint8_t>& cellContributes_;
+  const OpacitySupport& support_;
+  RawAt rawAt_;
+};
+
+template <typename RawAt>
+void tightenBoxes(const DualCells<RawAt>& dual, const Volume& volume, const BrickLayout& layout, BrickPlan& plan) {
+  const std::ptrdiff_t count = std::ptrdiff_t(layout.brickCount());
+#pragma omp parallel for schedule(dynamic)
+  for (std::ptrdiff_t b = 0; b < count; ++b) {
+    if (!plan.resident[b]) continue;
+    const glm::ivec3 origin = layout.brickCoord(std::size_t(b)) * layout.brickSize;
+    // The cell box in half voxels from the brick origin, and the dual cells that meet it:
+    // dual cell i spans half voxels [2 i + 1, 2 i + 3).
+    const glm::ivec3 cellLo = glm::ivec3(unpackHalfVoxels(plan.occupancyLo[b]) * 2.0);
+    const glm::ivec3 cellHi = glm::ivec3(unpackHalfVoxels(plan.occupancyHi[b]) * 2.0);
+    glm::ivec3 lo = origin + glm::ivec3(glm::floor(glm::dvec3(cellLo - 1) / 2.0));
+    glm::ivec3 hi = glm::min(origin + (cellHi - 2) / 2, volume.dims() - 1);
+    if (glm::any(glm::lessThan(hi, lo))) continue;
+    bool found = true;
+    for (int axis = 0; axis < 3; ++axis) {
+      const std::optional<int> first = dual.firstContributingSlab(axis, lo[axis], hi[axis], lo, hi);
+      if (!first) {
+        found = false;  // no dual cell contributes although a cell did: keep the cell box
+        break;
+      }
+      lo[axis] = *first;
+      hi[axis] = *dual.firstContributingSlab(axis, hi[axis], lo[axis], lo, hi);
+    }
+    if (!found) continue;
+    // Clipped to the cells' box (the brick, at most) and to the volume.
+    plan.occupancyLo[b] = packHalfVoxels(glm::max(2 * (lo - origin) + 1, cellLo));
+    plan.occupancyHi[b] = packHalfVoxels(glm::min(glm::min(2 * (hi - origin) + 3, cellHi), 2 * (volume.dims() - origin)));
+  }
 }
 
 }  // namespace
@@ -100,6 +209,29 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
     ++plan.residentCount;
   }
   return plan;
+}
+
+void tightenOccupancyBoxes(const Volume& volume, const BrickLayout& layout, const CellRanges& cells,
+                           const SkipCriteria& criteria, BrickPlan& plan) {
+  if (plan.rule != SkipRule::kTransparent) return;
+  if (!criteria.lut) fail("tightenOccupancyBoxes: skip rule needs a transfer function table");
+  if (plan.resident.size() != layout.brickCount()) {
+    fail("brick plan of ", plan.resident.size(), " bricks for a layout of ", layout.brickCount());
+  }
+  std::vector<uint8_t> cellContributesFlags(cells.min.size());
+  for (std::size_t c = 0; c < cells.min.size(); ++c) {
+    cellContributesFlags[c] = cellContributes(criteria, cells.min[c], cells.max[c]) ? 1 : 0;
+  }
+  const OpacitySupport support(*criteria.lut, criteria.window);
+  if (volume.isSparse()) {
+    auto rawAt = [&](glm::ivec3 v) { return volume.rawValueAt(v); };
+    tightenBoxes(DualCells(volume, cells, cellContributesFlags, support, rawAt), volume, layout, plan);
+    return;
+  }
+  volume.visit([&]<typename T>(std::span<const T> voxels) {
+    auto rawAt = [&](glm::ivec3 v) { return double(voxels[volume.index(v.x, v.y, v.z)]); };
+    tightenBoxes(DualCells(volume, cells, cellContributesFlags, support, rawAt), volume, layout, plan);
+  });
 }
 
 }  // namespace voltra

@@ -10,6 +10,7 @@
 #include "volume/bricking.hpp"
 #include "volume/preintegration.hpp"
 #include "volume/transfer_function.hpp"
+#include "volume/volume.hpp"
 
 namespace voltra {
 
@@ -52,5 +53,16 @@ glm::dvec3 unpackHalfVoxels(uint32_t packed);
 
 // With `skipping` off every brick is resident and its box is the whole brick.
 BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const SkipCriteria& criteria, bool skipping);
+
+// Composite (kTransparent) plans: shrinks each resident brick's box from whole cells to
+// the dual cells that can contribute. A dual cell is the unit cube between eight voxel
+// centres, [i + 1/2, i + 3/2) per axis; every trilinear sample in it lies between its
+// eight corners' values (so does every nearest sample: the voxel cell [i, i + 1) lies in
+// the two dual cells that have voxel i as a corner). The box stays in half voxels, the
+// dual cells' grid. Each face moves inwards slab by slab until a slab holds a dual cell
+// whose corners' range has non-zero opacity, so a brick full of contributing voxels costs
+// six tests. Other rules, and plans made with skipping off, are left as they are.
+void tightenOccupancyBoxes(const Volume& volume, const BrickLayout& layout, const CellRanges& cells,
+                           const SkipCriteria& criteria, BrickPlan& plan);
 
 }  // namespace voltra

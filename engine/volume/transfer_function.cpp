@@ -49,11 +49,15 @@ glm::dvec4 TransferLut::lookup(double windowed) const {
   return a + f * (b - a);
 }
 
-double TransferLut::maxOpacity(double lo, double hi) const {
+std::pair<int, int> TransferLut::entriesSpanned(double lo, double hi) const {
   lo = std::clamp(lo, 0.0, 1.0);
   hi = std::clamp(hi, 0.0, 1.0);
-  const int first = std::clamp(static_cast<int>(std::floor(lo * (size - 1))), 0, size - 1);
-  const int last = std::clamp(static_cast<int>(std::ceil(hi * (size - 1))), 0, size - 1);
+  return {std::clamp(static_cast<int>(std::floor(lo * (size - 1))), 0, size - 1),
+          std::clamp(static_cast<int>(std::ceil(hi * (size - 1))), 0, size - 1)};
+}
+
+double TransferLut::maxOpacity(double lo, double hi) const {
+  const auto [first, last] = entriesSpanned(lo, hi);
   double result = 0.0;
   for (int i = first; i <= last; ++i) result = std::max(result, double(rgba[4 * i + 3]));
   return result;

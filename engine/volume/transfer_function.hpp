@@ -4,6 +4,7 @@
 // colour and the opacity of one step, linearly interpolated between entries.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -41,6 +42,8 @@ struct TransferLut {
   // Largest step opacity the lookup can return for a windowed value in [lo, hi]
   // (exact: interpolation never exceeds the entries it interpolates).
   double maxOpacity(double lo, double hi) const;
+  // The entries [first, last] whose interpolation gives the lookups of [lo, hi].
+  std::pair<int, int> entriesSpanned(double lo, double hi) const;
   // (scale, offset) mapping a windowed value to the normalized texture coordinate.
   glm::dvec2 textureCoordinateMap() const { return {double(size - 1) / size, 0.5 / size}; }
 };
