@@ -51,13 +51,11 @@ class OpacitySupport {
 template <typename RawAt>
 class DualCells {
  public:
-  DualCells(const Volume& volume, const CellRanges& cells, const std::vector<uint8_t>& cellContributes,
-            const OpacitySupport& support, RawAt rawAt)
+  DualCells(const Volume& volume, const CellRanges& cells, const OpacitySupport& support, RawAt rawAt)
       : last_(volume.dims() - 1),
         offset_(volume.storageOffset()),
         inverseScale_(1.0 / volume.storageScale()),
         cells_(cells),
-        cellContributes_(cellContributes),
         support_(support),
         rawAt_(rawAt) {}
 
@@ -65,7 +63,8 @@ class DualCells {
     // Both corners of dual cell i lie in the footprint of cell (i + 1) / size, whose range
     // holds theirs: a cell that cannot contribute answers for its dual cells.
     const glm::ivec3 cell = glm::clamp((i + 1) / cells_.cellSize, glm::ivec3(0), cells_.grid - 1);
-    if (!cellContributes_[cells_.cellIndex(cell)]) return false;
+    const std::size_t c = cells_.cellIndex(cell);
+    if (!support_.contributes(cells_.min[c], cells_.max[c])) return false;
     const glm::ivec3 a = glm::clamp(i, glm::ivec3(0), last_), b = glm::clamp(i + 1, glm::ivec3(0), last_);
     double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
     for (int corner = 0; corner < 8; ++corner) {
@@ -96,7 +95,6 @@ class DualCells {
   double offset_;
   double inverseScale_;
   const CellRanges& cells_;
-  const std::vector<uint8_t>& cellContributes_;
   const OpacitySupport& support_;
   RawAt rawAt_;
 };
@@ -218,19 +216,15 @@ void tightenOccupancyBoxes(const Volume& volume, const BrickLayout& layout, cons
   if (plan.resident.size() != layout.brickCount()) {
     fail("brick plan of ", plan.resident.size(), " bricks for a layout of ", layout.brickCount());
   }
-  std::vector<uint8_t> cellContributesFlags(cells.min.size());
-  for (std::size_t c = 0; c < cells.min.size(); ++c) {
-    cellContributesFlags[c] = cellContributes(criteria, cells.min[c], cells.max[c]) ? 1 : 0;
-  }
   const OpacitySupport support(*criteria.lut, criteria.window);
   if (volume.isSparse()) {
     auto rawAt = [&](glm::ivec3 v) { return volume.rawValueAt(v); };
-    tightenBoxes(DualCells(volume, cells, cellContributesFlags, support, rawAt), volume, layout, plan);
+    tightenBoxes(DualCells(volume, cells, support, rawAt), volume, layout, plan);
     return;
   }
   volume.visit([&]<typename T>(std::span<const T> voxels) {
     auto rawAt = [&](glm::ivec3 v) { return double(voxels[volume.index(v.x, v.y, v.z)]); };
-    tightenBoxes(DualCells(volume, cells, cellContributesFlags, support, rawAt), volume, layout, plan);
+    tightenBoxes(DualCells(volume, cells, support, rawAt), volume, layout, plan);
   });
 }
 
