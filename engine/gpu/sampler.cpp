@@ -4,15 +4,16 @@
 
 namespace voltra::gpu {
 
-Sampler::Sampler(Context& context, vk::Filter filter, const char* name) {
+Sampler::Sampler(Context& context, vk::Filter filter, const char* name, vk::SamplerAddressMode addressMode) {
   sampler_ = vk::raii::Sampler(context.device(),
                                vk::SamplerCreateInfo{.magFilter = filter,
                                                      .minFilter = filter,
                                                      .mipmapMode = vk::SamplerMipmapMode::eNearest,
-                                                     .addressModeU = vk::SamplerAddressMode::eClampToEdge,
-                                                     .addressModeV = vk::SamplerAddressMode::eClampToEdge,
-                                                     .addressModeW = vk::SamplerAddressMode::eClampToEdge,
-                                                     .maxLod = 0.0f});
+                                                     .addressModeU = addressMode,
+                                                     .addressModeV = addressMode,
+                                                     .addressModeW = addressMode,
+                                                     .maxLod = 0.0f,
+                                                     .borderColor = vk::BorderColor::eFloatTransparentBlack});
   context.setName(*sampler_, name);
 }
 

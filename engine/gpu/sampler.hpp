@@ -10,7 +10,8 @@ class Context;
 
 class Sampler {
  public:
-  Sampler(Context& context, vk::Filter filter, const char* name);
+  Sampler(Context& context, vk::Filter filter, const char* name,
+          vk::SamplerAddressMode addressMode = vk::SamplerAddressMode::eClampToEdge);
   vk::Sampler handle() const { return *sampler_; }
 
  private:

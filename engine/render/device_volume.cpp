@@ -23,6 +23,7 @@ uint32_t residentPageEntry(glm::ivec3 slotCoord) {
 
 vk::Format atlasFormat(AtlasEncoding encoding) {
   switch (encoding) {
+    case AtlasEncoding::kValue8: return vk::Format::eR8Unorm;
     case AtlasEncoding::kValue16: return vk::Format::eR16Unorm;
     case AtlasEncoding::kValueFloat: return vk::Format::eR32Sfloat;
     case AtlasEncoding::kValueGradient16: case AtlasEncoding::kClassified16: return vk::Format::eR16G16B16A16Unorm;

@@ -1,5 +1,6 @@
 #include "render/renderer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -105,8 +106,6 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
       volume_(volume),
       submitter_(context),
       window_(makeWindowMap(volume, scene.window->x, scene.window->y)),
-      volumeSampler_(context, scene.interpolation == Interpolation::kNearest ? vk::Filter::eNearest : vk::Filter::eLinear,
-                     "volume sampler"),
       linearSampler_(context, vk::Filter::eLinear, "linear sampler"),
       nearestSampler_(context, vk::Filter::eNearest, "nearest sampler"),
       color_(context, targetDesc(scene, "colour target")),
@@ -139,6 +138,15 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   } else {
     stats_.encodings.push_back(valueAtlas);
   }
+  // Rays never read past a slot's apron, so the border is never sampled. With clamp-to-edge
+  // lavapipe filters an 8-bit atlas with 8-bit weights (up to 9/255 off in a composite);
+  // clamp-to-border keeps it on its float path, as for R16, at 2-3% of the frame (measured
+  // on the bench workload), so only R8 atlases get it.
+  const bool eightBit = std::find(stats_.encodings.begin(), stats_.encodings.end(), AtlasEncoding::kValue8) !=
+                        stats_.encodings.end();
+  volumeSampler_.emplace(context_, scene_.interpolation == Interpolation::kNearest ? vk::Filter::eNearest : vk::Filter::eLinear,
+                         "volume sampler",
+                         eightBit ? vk::SamplerAddressMode::eClampToBorder : vk::SamplerAddressMode::eClampToEdge);
   const Preclassification classification{&lut_, window_};
   deviceVolume_ = std::make_unique<DeviceVolume>(context_, submitter_, volume_, bricks_, stats_.encodings, plan, classification);
   transferTable_ = std::make_unique<TransferTable>(context_, submitter_, lut_);
@@ -154,7 +162,7 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
                                            RaycastInputs{.volume = deviceVolume_.get(),
                                                          .transfer = transferTable_.get(),
                                                          .preintegration = preintegrationTable_.get(),
-                                                         .volumeSampler = &volumeSampler_,
+                                                         .volumeSampler = &*volumeSampler_,
                                                          .lutSampler = &linearSampler_,
                                                          .nearestSampler = &nearestSampler_,
                                                          .color = &color_,

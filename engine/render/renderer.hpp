@@ -90,7 +90,7 @@ class Renderer {
   std::unique_ptr<DeviceVolume> deviceVolume_;
   std::unique_ptr<TransferTable> transferTable_;
   std::unique_ptr<TransferTable> preintegrationTable_;
-  gpu::Sampler volumeSampler_;
+  std::optional<gpu::Sampler> volumeSampler_;  // its addressing depends on the atlas format
   gpu::Sampler linearSampler_;
   gpu::Sampler nearestSampler_;
   gpu::Image color_;

@@ -114,6 +114,7 @@ AtlasLayout makeAtlasLayout(std::size_t slotCount, int slotSize, int maxDimensio
 
 std::size_t texelBytes(AtlasEncoding encoding) {
   switch (encoding) {
+    case AtlasEncoding::kValue8: return 1;
     case AtlasEncoding::kValue16: return 2;
     case AtlasEncoding::kValueFloat: return 4;
     case AtlasEncoding::kValueGradient16: case AtlasEncoding::kClassified16: return 8;
@@ -124,6 +125,9 @@ std::size_t texelBytes(AtlasEncoding encoding) {
 
 AtlasEncoding valueEncoding(VoxelType type, bool withGradient) {
   if (type == VoxelType::kFloat32) return withGradient ? AtlasEncoding::kValueGradientFloat : AtlasEncoding::kValueFloat;
+  // Half the memory of R16 for the same filtered values: the volume sampler addresses with
+  // clamp-to-border (see Renderer), which keeps lavapipe on its float filtering path.
+  if (type == VoxelType::kUint8 && !withGradient) return AtlasEncoding::kValue8;
   return withGradient ? AtlasEncoding::kValueGradient16 : AtlasEncoding::kValue16;
 }
 
@@ -174,7 +178,8 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
     else if constexpr (std::is_same_v<T, int16_t>) return static_cast<uint16_t>(int(voxels[i]) + 32768);
     else return unorm16(storage(i));
   };
-  constexpr std::size_t kTexel = kEncoding == AtlasEncoding::kValue16 ? 2
+  constexpr std::size_t kTexel = kEncoding == AtlasEncoding::kValue8 ? 1
+                                 : kEncoding == AtlasEncoding::kValue16 ? 2
                                  : kEncoding == AtlasEncoding::kValueFloat ? 4
                                  : kEncoding == AtlasEncoding::kValueGradientFloat ? 16 : 8;
   for (int tz = layers.begin; tz < layers.end; ++tz) {
@@ -182,7 +187,10 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
       const std::size_t yz = index[1][ty] + index[2][tz];
       for (int tx = 0; tx < slot; ++tx, out += kTexel) {
         const std::size_t i = index[0][tx] + yz;
-        if constexpr (kEncoding == AtlasEncoding::kValue16) {
+        if constexpr (kEncoding == AtlasEncoding::kValue8) {
+          const uint8_t code = static_cast<uint8_t>(code16(i) >> 8);  // v * 257 >> 8 == v
+          std::memcpy(out, &code, 1);
+        } else if constexpr (kEncoding == AtlasEncoding::kValue16) {
           const uint16_t code = code16(i);
           std::memcpy(out, &code, 2);
         } else if constexpr (kEncoding == AtlasEncoding::kValueFloat) {
@@ -238,6 +246,10 @@ void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 
                                   classification);
     };
     switch (encoding) {
+      case AtlasEncoding::kValue8:
+        if (volume.type() != VoxelType::kUint8) fail("fillSlot: an R8 atlas holds uint8 volumes only");
+        run.template operator()<AtlasEncoding::kValue8>();
+        break;
       case AtlasEncoding::kValue16: run.template operator()<AtlasEncoding::kValue16>(); break;
       case AtlasEncoding::kValueFloat: run.template operator()<AtlasEncoding::kValueFloat>(); break;
       case AtlasEncoding::kValueGradient16: run.template operator()<AtlasEncoding::kValueGradient16>(); break;

@@ -68,6 +68,7 @@ AtlasLayout makeAtlasLayout(std::size_t slotCount, int slotSize, int maxDimensio
 
 // What an atlas texel holds.
 enum class AtlasEncoding {
+  kValue8,             // R8 unorm: storage value of a uint8 volume (exact)
   kValue16,            // R16 unorm: storage value
   kValueFloat,         // R32 float: storage value
   kValueGradient16,    // RGBA16 unorm: value and central differences, 0 at 32767

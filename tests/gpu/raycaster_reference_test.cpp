@@ -4,6 +4,9 @@
 // that do not divide the volume. Tolerances: max abs error 2/255 and RMSE 0.5/255 per
 // channel (float32 on the GPU against double on the CPU; the sampler's weights on
 // lavapipe are float).
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "reference/reference_renderer.hpp"
@@ -110,6 +113,9 @@ const std::vector<Case> kCases = {
     {"wider_than_max_image_dimension", R"({"volume": {"generate": "marschner-lobb", "size": [4200, 8, 8]},
                                            "window": [0, 1], "shading": true,
                                            "camera": {"eye": [2160, 30, 40], "target": [2112, 4, 4], "fov_deg": 40}})"},
+    // uint8: an R8 atlas, filtered in float like R16 (clamp-to-border addressing).
+    {"uint8_dataset_like", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                               "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})"},
     {"uint16_dataset_like", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint16"},
                                 "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}, "shading": true})"},
 };
@@ -129,6 +135,37 @@ TEST_F(GpuTest, NucleonDatasetMatchesReference) {
   const std::string failure =
       checkImages("nucleon", renderer.render(), reference::renderReference(test.scene, test.volume.volume), kMaxAbs, kRmse);
   EXPECT_TRUE(failure.empty()) << failure;
+}
+
+// An R8 atlas holds v / 255, an R16 atlas of the same volume times 257 the same values:
+// filtered in float, as the volume sampler's clamp-to-border keeps lavapipe doing, the two
+// images agree to float rounding. Lavapipe's 8-bit filter (clamp-to-edge) is ~1e-3 off.
+TEST_F(GpuTest, EightBitAtlasFiltersLikeSixteenBit) {
+  for (const bool nearest : {false, true}) {
+    nlohmann::json document = {{"volume", {{"generate", "blobs"}, {"size", {40, 40, 40}}, {"type", "uint8"}}},
+                               {"window", {0, 255}},
+                               {"transfer_function", nlohmann::json::parse(kWarmTransfer)},
+                               {"interpolation", nearest ? "nearest" : "trilinear"},
+                               {"camera", {{"eye", {90, 70, 100}}, {"target", {20, 20, 20}}}}};
+    TestScene narrow = buildScene(document);
+    const Volume& bytes = narrow.volume.volume;
+    Volume wide(bytes.dims(), VoxelType::kUint16);
+    for (std::size_t i = 0; i < bytes.voxelCount(); ++i) wide.as<uint16_t>()[i] = uint16_t(bytes.as<uint8_t>()[i] * 257u);
+    Scene wideScene = narrow.scene;
+    wideScene.window = glm::dvec2(0.0, 65535.0);
+    render::Renderer r8(context(), narrow.scene, bytes);
+    render::Renderer r16(context(), wideScene, wide);
+    ASSERT_EQ(r8.stats().encodings, std::vector<AtlasEncoding>{AtlasEncoding::kValue8});
+    ASSERT_EQ(r16.stats().encodings, std::vector<AtlasEncoding>{AtlasEncoding::kValue16});
+    const render::Frame a = r8.render(), b = r16.render();
+    double largest = 0.0, coverage = 0.0;
+    for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+      largest = std::max(largest, double(std::abs(a.rgba[i] - b.rgba[i])));
+      coverage += b.rgba[i];
+    }
+    EXPECT_LT(largest, 1e-5) << (nearest ? "nearest" : "trilinear");
+    EXPECT_GT(coverage, 0.1 * a.rgba.size());
+  }
 }
 
 }  // namespace

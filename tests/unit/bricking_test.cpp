@@ -89,6 +89,33 @@ TEST(FillSlot, EncodesCentralDifferencesSoThatZeroIsExact) {
   EXPECT_EQ(inner.w * decode.x + decode.y, 0.0);
 }
 
+TEST(FillSlot, EightBitAtlasHoldsUint8VoxelsExactly) {
+  // R8 texels of a uint8 volume are its voxels, aprons clamped as in R16 (whose codes are
+  // v * 257, the same unorm value v / 255), in half the bytes; other types are refused.
+  Volume volume({19, 11, 7}, VoxelType::kUint8);
+  auto v = volume.as<uint8_t>();
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = uint8_t((i * 7919u) % 256u);
+  const BrickLayout layout = makeBrickLayout(volume.dims(), 8, 1);
+  const std::size_t texels = std::size_t(layout.slotSize()) * layout.slotSize() * layout.slotSize();
+  EXPECT_EQ(valueEncoding(VoxelType::kUint8, false), AtlasEncoding::kValue8);
+  EXPECT_EQ(valueEncoding(VoxelType::kUint8, true), AtlasEncoding::kValueGradient16);
+  EXPECT_EQ(valueEncoding(VoxelType::kUint16, false), AtlasEncoding::kValue16);
+  for (std::size_t b = 0; b < layout.brickCount(); ++b) {
+    std::vector<std::byte> r8(texels * texelBytes(AtlasEncoding::kValue8)), r16(texels * 2);
+    ASSERT_EQ(r8.size(), texels);
+    fillSlot(volume, layout, layout.brickCoord(b), AtlasEncoding::kValue8, r8);
+    fillSlot(volume, layout, layout.brickCoord(b), AtlasEncoding::kValue16, r16);
+    for (std::size_t t = 0; t < texels; ++t) {
+      uint16_t code16;
+      std::memcpy(&code16, &r16[2 * t], 2);
+      ASSERT_EQ(uint32_t(r8[t]) * 257u, code16) << "brick " << b << ", texel " << t;
+    }
+  }
+  const Volume wide = countingVolume({19, 11, 7});
+  std::vector<std::byte> bytes(texels);
+  EXPECT_THROW(fillSlot(wide, layout, {0, 0, 0}, AtlasEncoding::kValue8, bytes), Error);
+}
+
 TEST(FillSlot, LayersPutTogetherAreTheWholeSlot) {
   // Large bricks go up in slabs of z layers; each slab must hold exactly its layers of the
   // whole slot, central differences across the slab's faces included, dense and sparse.

@@ -163,7 +163,7 @@ TEST_P(TightBoxes, HoldEverySampleWithOpacity) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Types, TightBoxes, ::testing::Values("uint8", "int16", "float32", "sparse"),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& test) { return test.param; });
 
 TEST(TightBoxesRule, LeaveOtherRulesAndSkippingOffAlone) {
   const BlobScene s("uint8");
