@@ -112,17 +112,6 @@ AtlasLayout makeAtlasLayout(std::size_t slotCount, int slotSize, int maxDimensio
   return layout;
 }
 
-std::size_t texelBytes(AtlasEncoding encoding) {
-  switch (encoding) {
-    case AtlasEncoding::kValue8: return 1;
-    case AtlasEncoding::kValue16: return 2;
-    case AtlasEncoding::kValueFloat: return 4;
-    case AtlasEncoding::kValueGradient16: case AtlasEncoding::kClassified16: return 8;
-    case AtlasEncoding::kValueGradientFloat: return 16;
-  }
-  return 0;
-}
-
 AtlasEncoding valueEncoding(VoxelType type, bool withGradient) {
   if (type == VoxelType::kFloat32) return withGradient ? AtlasEncoding::kValueGradientFloat : AtlasEncoding::kValueFloat;
   // Half the memory of R16 for the same filtered values: the volume sampler addresses with
@@ -178,10 +167,7 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
     else if constexpr (std::is_same_v<T, int16_t>) return static_cast<uint16_t>(int(voxels[i]) + 32768);
     else return unorm16(storage(i));
   };
-  constexpr std::size_t kTexel = kEncoding == AtlasEncoding::kValue8 ? 1
-                                 : kEncoding == AtlasEncoding::kValue16 ? 2
-                                 : kEncoding == AtlasEncoding::kValueFloat ? 4
-                                 : kEncoding == AtlasEncoding::kValueGradientFloat ? 16 : 8;
+  constexpr std::size_t kTexel = texelBytes(kEncoding);
   for (int tz = layers.begin; tz < layers.end; ++tz) {
     for (int ty = 0; ty < slot; ++ty) {
       const std::size_t yz = index[1][ty] + index[2][tz];

@@ -75,7 +75,16 @@ enum class AtlasEncoding {
   kValueGradientFloat, // RGBA32 float: value and central differences
   kClassified16,       // RGBA16 unorm: premultiplied colour and step opacity (pre-classification)
 };
-std::size_t texelBytes(AtlasEncoding encoding);
+constexpr std::size_t texelBytes(AtlasEncoding encoding) {
+  switch (encoding) {
+    case AtlasEncoding::kValue8: return 1;
+    case AtlasEncoding::kValue16: return 2;
+    case AtlasEncoding::kValueFloat: return 4;
+    case AtlasEncoding::kValueGradient16: case AtlasEncoding::kClassified16: return 8;
+    case AtlasEncoding::kValueGradientFloat: return 16;
+  }
+  return 0;
+}
 AtlasEncoding valueEncoding(VoxelType type, bool withGradient);
 
 // Gradient decoding for the shader: g = encoded * scale + bias.
