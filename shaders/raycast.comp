@@ -28,6 +28,10 @@ layout(constant_id = kSpecGradientOpacity) const bool kGradientOpacity = false;
 layout(constant_id = kSpecPerspective) const bool kPerspective = false;
 layout(constant_id = kSpecHeadlight) const bool kHeadlight = true;
 layout(constant_id = kSpecEarlyTermination) const bool kEarlyTermination = true;
+layout(constant_id = kSpecExactTransfer) const bool kExactTransfer = false;
+layout(constant_id = kSpecAlphaRamps) const int kAlphaRamps = 0;
+layout(constant_id = kSpecColorRamps) const int kColorRamps = 0;
+layout(constant_id = kSpecStepExponent) const int kStepExponent = 0;
 
 layout(binding = kBindingParams, std140) uniform Params { RaycastParams params; };
 layout(binding = kBindingAtlas) uniform sampler3D atlas;
@@ -143,7 +147,9 @@ vec4 classifiedSample(vec4 atlasSample, vec3 coord, Lighting lighting, float len
     vec2 slabTerms = constantSlab ? terms : 0.5 * (frontTerms + terms);
     if (kShading) premultiplied.rgb = shadePremultiplied(premultiplied.rgb, premultiplied.a, slabTerms);
   } else {
-    vec4 c = lookupTransfer(params, transferLut, windowValue(params, atlasSample.r));
+    float w = windowValue(params, atlasSample.r);
+    vec4 c = kExactTransfer ? classifyExact(params, w, kAlphaRamps, kColorRamps, kStepExponent)
+                            : lookupTransfer(params, transferLut, w);
     vec3 color = kShading ? shadeColor(c.rgb, terms) : c.rgb;
     premultiplied = vec4(color * c.a, c.a);
   }

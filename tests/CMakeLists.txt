@@ -6,7 +6,7 @@ include(GoogleTest)
 add_executable(voltra_unit_tests
   unit/brick_size_test.cpp unit/bricking_test.cpp unit/reconstruction_test.cpp unit/scene_json_test.cpp unit/transfer_function_test.cpp
   unit/volume_test.cpp unit/preintegration_order_test.cpp unit/sparse_volume_test.cpp
-  unit/occupancy_box_test.cpp)
+  unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp)
 target_link_libraries(voltra_unit_tests PRIVATE voltra_reference voltra_scene voltra_volume GTest::gtest_main)
 gtest_discover_tests(voltra_unit_tests DISCOVERY_TIMEOUT 60)
 

@@ -95,6 +95,7 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
         {"tiles_run", firstTilesRun},
         {"tiles_total", tilesTotal},
         {"device_memory_bytes", stats.deviceBytes},
+        {"transfer_function_read", renderer.variant().exactTransfer ? "exact" : "table"},
         {"non_finite_voxels", prepared.volume.nonFiniteVoxels},
         {"settings", sceneToJson(used)},
     };

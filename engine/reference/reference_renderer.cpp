@@ -45,6 +45,7 @@ class Tracer {
         sampler_(volume, scene.interpolation, scene.gradient),
         preintegrated_(scene.classification == Classification::kPreintegrated),
         lut_(bakeTransferLut(scene.transferFunction, scene.lutSize, preintegrated_ ? 1.0 : lutStepRatio(scene))),
+        ramps_(exactTransfer(scene)),
         window_(makeWindowMap(volume, scene.window->x, scene.window->y)),
         needsGradient_(scene.shading.enabled || scene.gradientOpacity > 0.0) {
     if (preintegrated_) preintegration_ = bakePreintegrationTable(lut_, scene.preintegrationSize, scene.step);
@@ -125,7 +126,8 @@ class Tracer {
                                    premultiplied.a);
       }
     } else {
-      const glm::dvec4 c = lut_.lookup(windowed(p));
+      const double w = windowed(p);
+      const glm::dvec4 c = ramps_ ? ramps_->classify(w) : lut_.lookup(w);
       const glm::dvec3 color = scene_.shading.enabled ? shadeColor(glm::dvec3(c), terms) : glm::dvec3(c);
       premultiplied = glm::dvec4(color * c.a, c.a);
     }
@@ -230,6 +232,7 @@ class Tracer {
   VolumeSampler sampler_;
   bool preintegrated_;
   TransferLut lut_;
+  std::optional<TransferRamps> ramps_;  // composite post-classification evaluated exactly, as the GPU does
   std::optional<PreintegrationTable> preintegration_;
   WindowMap window_;
   bool needsGradient_;

@@ -14,7 +14,7 @@ glm::vec4 toVec4(glm::dvec3 v, double w = 0.0) { return glm::vec4(glm::dvec4(v, 
 
 }  // namespace
 
-RaycastVariant raycastVariant(const Scene& scene) {
+RaycastVariant raycastVariant(const Scene& scene, const TransferRamps* ramps) {
   RaycastVariant variant;
   variant.mode = static_cast<int>(scene.mode);
   const bool surfaceModes = scene.mode == BlendMode::kComposite || scene.mode == BlendMode::kIsosurface;
@@ -30,6 +30,12 @@ RaycastVariant raycastVariant(const Scene& scene) {
   variant.headlight = scene.light.headlight;
   variant.earlyTermination = scene.earlyTermination.has_value();
   variant.tile = scene.tile;
+  if (ramps) {
+    variant.exactTransfer = true;
+    variant.alphaRamps = rampCapacity(int(ramps->alpha.size()));
+    variant.colorRamps = rampCapacity(int(ramps->color.size()));
+    variant.stepExponent = ramps->stepExponent;
+  }
   return variant;
 }
 
@@ -63,6 +69,10 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                   c.setBool(shader::kSpecPerspective, variant.perspective);
                   c.setBool(shader::kSpecHeadlight, variant.headlight);
                   c.setBool(shader::kSpecEarlyTermination, variant.earlyTermination);
+                  c.setBool(shader::kSpecExactTransfer, variant.exactTransfer);
+                  c.setInt(shader::kSpecAlphaRamps, variant.alphaRamps);
+                  c.setInt(shader::kSpecColorRamps, variant.colorRamps);
+                  c.setInt(shader::kSpecStepExponent, variant.stepExponent);
                   return desc;
                 }()),
       descriptors_(context, pipeline_),
@@ -74,6 +84,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                return vk::DeviceSize(std::max(grid.x * grid.y, 1)) * sizeof(uint32_t);
              }(), vk::BufferUsageFlagBits::eStorageBuffer, gpu::MemoryUsage::kUpload, "raycast tile list") {
   static_assert(sizeof(shader::RaycastParams) % 16 == 0, "std140 block of vec4s");
+  static_assert(shader::kMaxRamps == kMaxTransferRamps, "the shader unrolls up to kMaxTransferRamps ramps");
   descriptors_.bindUniformBuffer(shader::kBindingParams, params_.handle());
   descriptors_.bindStorageBuffer(shader::kBindingTiles, tiles_.handle());
   descriptors_.bindSampledImage(shader::kBindingTransferLut, inputs.transfer->image().view(), inputs.lutSampler->handle());
@@ -158,6 +169,23 @@ shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
   p.lut = glm::vec4(glm::dvec4(in.lutCoordinates, in.preintegrationCoordinates));
   p.modulation = glm::vec4(float(scene.gradientOpacity), 0.0f, 0.0f, 0.0f);
   p.seed = glm::uvec4(scene.jitterSeed, 0, 0, 0);
+  if (in.ramps) {
+    const TransferRamps& ramps = *in.ramps;
+    if (std::max(ramps.alpha.size(), ramps.color.size()) > std::size_t(shader::kMaxRamps)) {
+      fail("transfer function of ", std::max(ramps.alpha.size(), ramps.color.size()), " ramps; the shader takes ",
+           shader::kMaxRamps);
+    }
+    p.transferBase = glm::vec4(ramps.base);
+    for (std::size_t i = 0; i < ramps.alpha.size(); ++i) {
+      const TransferRamp& r = ramps.alpha[i];
+      p.alphaRamps[i] = glm::vec4(glm::dvec4(r.start, r.rate, r.bias, r.delta.a));
+    }
+    for (std::size_t i = 0; i < ramps.color.size(); ++i) {
+      const TransferRamp& r = ramps.color[i];
+      p.colorRamps[i] = glm::vec4(glm::dvec4(r.start, r.rate, r.bias, 0.0));
+      p.colorDeltas[i] = glm::vec4(glm::dvec4(glm::dvec3(r.delta), 0.0));
+    }
+  }
   return p;
 }
 

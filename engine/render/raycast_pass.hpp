@@ -16,6 +16,7 @@
 #include "scene/scene.hpp"
 #include "shared/raycast_params.h"
 #include "volume/bricking.hpp"
+#include "volume/transfer_ramps.hpp"
 
 namespace voltra::render {
 
@@ -33,11 +34,19 @@ struct RaycastVariant {
   bool perspective = true;
   bool headlight = true;
   bool earlyTermination = true;
+  // Exact transfer function: ramp capacities and the step exponent (transfer_ramps.hpp).
+  bool exactTransfer = false;
+  int alphaRamps = 0;
+  int colorRamps = 0;
+  int stepExponent = 0;
   glm::ivec2 tile{8, 8};
+
+  bool operator==(const RaycastVariant&) const = default;
 };
 
-// What the scene needs, and nothing more: a MIP scene has no gradient code.
-RaycastVariant raycastVariant(const Scene& scene);
+// What the scene needs, and nothing more: a MIP scene has no gradient code. `ramps`:
+// the exact transfer function (exactTransfer(scene)), or null for the table.
+RaycastVariant raycastVariant(const Scene& scene, const TransferRamps* ramps);
 
 struct RaycastInputs {
   const DeviceVolume* volume = nullptr;
@@ -85,6 +94,7 @@ struct ParamsInputs {
   glm::dvec2 gradientDecode{1.0, 0.0};
   glm::dvec2 lutCoordinates{1.0, 0.0};             // transfer table
   glm::dvec2 preintegrationCoordinates{1.0, 0.0};  // pre-integration table
+  const TransferRamps* ramps = nullptr;            // exact transfer function, if used
 };
 
 shader::RaycastParams makeRaycastParams(const ParamsInputs& inputs);

@@ -16,6 +16,7 @@ namespace {
 
 // Sample indices are floats in the shader: exact up to 2^24 per ray.
 constexpr double kMaxSamplesPerRay = 16777216.0;
+constexpr std::size_t kSparePasses = 3;
 
 gpu::ImageDesc targetDesc(const Scene& scene, const char* name) {
   return {.type = vk::ImageType::e2D,
@@ -91,6 +92,8 @@ void Renderer::bakeTables() {
   } else {
     lut_ = bakeTransferLut(scene_.transferFunction, scene_.lutSize, lutStepRatio(scene_));
   }
+  ramps_ = exactTransfer(scene_);
+  if (ramps_) boundOpacityForSkipping(lut_, scene_.transferFunction);
 }
 
 namespace {
@@ -116,9 +119,9 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
                        "ray info readback"),
       timer_(context, 1) {
   validateScene(scene_, volume_);
-  const RaycastVariant variant = raycastVariant(scene_);
   Stopwatch upload;
   bakeTables();
+  const RaycastVariant variant = raycastVariant(scene_, ramps());
   const int apron =
       scene_.gradient == GradientMethod::kOnTheFly && (scene_.shading.enabled || scene_.gradientOpacity > 0) ? 2 : 1;
   cells_ = computeCellRanges(volume_, std::min(8, scene_.brickSize.value_or(32)), cellMargin(scene_));
@@ -157,6 +160,26 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   stats_.bricksResident = deviceVolume_->residentCount();
   stats_.deviceBytes = deviceVolume_->deviceBytes();
 
+  useRaycastPass(variant);
+  log::info("bricks: ", stats_.bricksResident, " of ", stats_.bricksTotal, " resident; device memory ",
+            stats_.deviceBytes >> 20, " MiB; upload ", stats_.uploadMs, " ms; pipeline warm-up ", stats_.warmUpMs, " ms");
+}
+
+void Renderer::useRaycastPass(const RaycastVariant& variant) {
+  if (raycast_ && raycast_->variant() == variant) {
+    raycast_->bindVolume(*deviceVolume_);
+    return;
+  }
+  if (raycast_) sparePasses_.push_back(std::move(raycast_));
+  const auto spare = std::find_if(sparePasses_.begin(), sparePasses_.end(),
+                                  [&](const auto& pass) { return pass->variant() == variant; });
+  if (spare != sparePasses_.end()) {
+    raycast_ = std::move(*spare);
+    sparePasses_.erase(spare);
+    raycast_->bindVolume(*deviceVolume_);
+    return;
+  }
+  if (sparePasses_.size() > kSparePasses) sparePasses_.erase(sparePasses_.begin());
   Stopwatch warmUp;
   raycast_ = std::make_unique<RaycastPass>(context_, variant,
                                            RaycastInputs{.volume = deviceVolume_.get(),
@@ -169,8 +192,6 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
                                                          .rayInfo = &rayInfo_});
   raycast_->warmUp(submitter_);
   stats_.warmUpMs = warmUp.elapsedMs();
-  log::info("bricks: ", stats_.bricksResident, " of ", stats_.bricksTotal, " resident; device memory ",
-            stats_.deviceBytes >> 20, " MiB; upload ", stats_.uploadMs, " ms; pipeline warm-up ", stats_.warmUpMs, " ms");
 }
 
 // Composite rays clip to occupancy boxes, whose cost the model of brick_size.hpp predicts
@@ -191,6 +212,9 @@ int Renderer::autoBrickSize(const RaycastVariant& variant, int apron, std::optio
 }
 
 void Renderer::setTransferFunction(const TransferFunction& function) {
+  Scene next = scene_;
+  next.transferFunction = function;
+  exactTransfer(next);  // throws, before anything changes, where "exact" is not possible
   scene_.transferFunction = function;
   bakeTables();
   reclassify();
@@ -198,6 +222,9 @@ void Renderer::setTransferFunction(const TransferFunction& function) {
 
 void Renderer::setStep(double step) {
   validateStep(step, volume_);
+  Scene next = scene_;
+  next.step = step;
+  exactTransfer(next);
   const int margin = cellMargin(scene_);
   scene_.step = step;
   bakeTables();
@@ -219,7 +246,7 @@ void Renderer::reclassify() {
                         raycast_->variant().classification == shader::kClassificationPre);
   transferTable_->update(lut_);
   if (preintegration_) preintegrationTable_->update(*preintegration_);
-  raycast_->bindVolume(*deviceVolume_);
+  useRaycastPass(raycastVariant(scene_, ramps()));
   stats_.bricksResident = deviceVolume_->residentCount();
   stats_.deviceBytes = deviceVolume_->deviceBytes();
   log::info("reclassified in ", time.elapsedMs(), " ms: ", stats_.bricksResident, " of ", stats_.bricksTotal,
@@ -258,7 +285,8 @@ Frame Renderer::render(const CameraSettings& camera) {
                                         .gradientDecode = gradientDecode(gradientSource),
                                         .lutCoordinates = tableCoordinates(lut_.size),
                                         .preintegrationCoordinates =
-                                            tableCoordinates(preintegration_ ? preintegration_->size : 1)}),
+                                            tableCoordinates(preintegration_ ? preintegration_->size : 1),
+                                        .ramps = ramps()}),
                      tiles);
   timer_.reset();
   submitter_.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {

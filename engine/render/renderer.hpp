@@ -56,7 +56,11 @@ class Renderer {
   Frame render() { return render(scene_.camera); }
 
   // Classification changes (an interactive viewer's edits): re-plans empty space, uploads
-  // the bricks that became visible, refreshes the table. The pipeline stays.
+  // the bricks that became visible, refreshes the table. The pipeline stays, unless the
+  // exact transfer function's variant changes (its ramp capacities or step exponent, or
+  // a switch to or from the table): then it is rebuilt (compiled at its warm-up).
+  // A change that is not possible (transfer_evaluation "exact" with a step that is not a
+  // power of two) throws and leaves the renderer as it was.
   void setTransferFunction(const TransferFunction& function);
   void setWindow(glm::dvec2 window);
   // A new step re-bakes the step-dependent tables (and pre-classified bricks); the bricks
@@ -75,6 +79,10 @@ class Renderer {
   void reclassify();
   void bakeTables();
   void planTiles(const BrickPlan& plan, const RaycastVariant& variant);
+  // Makes `variant` the current pass: a spare one of that variant if there is one (a
+  // rebuilt pipeline compiles again), else a new one.
+  void useRaycastPass(const RaycastVariant& variant);
+  const TransferRamps* ramps() const { return ramps_ ? &*ramps_ : nullptr; }
   int autoBrickSize(const RaycastVariant& variant, int apron, std::optional<BrickPlan>& plan) const;
 
   gpu::Context& context_;
@@ -83,7 +91,10 @@ class Renderer {
   gpu::CommandSubmitter submitter_;
   BrickLayout bricks_;
   CellRanges cells_;
+  // The table; when the shader evaluates the transfer function exactly (ramps_), only
+  // skipping reads it, its opacities raised to bound the exact function's.
   TransferLut lut_;
+  std::optional<TransferRamps> ramps_;
   std::optional<PreintegrationTable> preintegration_;
   WindowMap window_;
   RendererStats stats_;
@@ -99,6 +110,9 @@ class Renderer {
   gpu::Buffer rayInfoReadback_;
   gpu::GpuTimer timer_;
   std::unique_ptr<RaycastPass> raycast_;
+  // Passes of variants used before (the error estimate's half step switches to and back),
+  // most recent last; at most kSparePasses.
+  std::vector<std::unique_ptr<RaycastPass>> sparePasses_;
   std::vector<IndexBox> contributingBoxes_;  // where rays can take samples (screen_tiles.hpp)
 };
 

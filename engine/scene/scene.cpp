@@ -88,6 +88,23 @@ PatientView patientView(glm::dvec3 extent) {
 
 }  // namespace
 
+std::optional<TransferRamps> exactTransfer(const Scene& scene) {
+  if (scene.transferEvaluation == TransferEvaluation::kTable) return std::nullopt;
+  std::string whyNot;
+  std::optional<TransferRamps> ramps;
+  if (scene.mode != BlendMode::kComposite) {
+    whyNot = "mode " + blendModeName(scene.mode) + " reads the table (once per ray)";
+  } else if (scene.classification != Classification::kPost) {
+    whyNot = "classification " + classificationName(scene.classification) + " reads its own tables";
+  } else {
+    ramps = exactTransferRamps(scene.transferFunction, lutStepRatio(scene), &whyNot);
+  }
+  if (!ramps && scene.transferEvaluation == TransferEvaluation::kExact) {
+    fail("transfer_evaluation \"exact\" is not possible here: ", whyNot);
+  }
+  return ramps;
+}
+
 void resolveDefaults(Scene& scene, const Volume& volume) {
   if (!scene.window) scene.window = defaultWindow(scene, volume);
   const glm::dmat3 a = volume.indexToWorld();

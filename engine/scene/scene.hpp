@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "volume/transfer_function.hpp"
+#include "volume/transfer_ramps.hpp"
 #include "volume/voxel_type.hpp"
 
 namespace voltra {
@@ -48,6 +49,10 @@ enum class Interpolation { kNearest, kTrilinear };
 enum class Classification { kPost, kPre, kPreintegrated };
 enum class GradientMethod { kStored, kOnTheFly };
 enum class Projection { kPerspective, kOrthographic };
+// How post-classified composite samples read the transfer function: "auto" evaluates it
+// exactly where the shader can (see exactTransfer), "table" always reads the baked table,
+// "exact" requires the exact evaluation and is an error where it is not possible.
+enum class TransferEvaluation { kAuto, kTable, kExact };
 
 struct CameraSettings {
   Projection projection = Projection::kPerspective;
@@ -96,6 +101,7 @@ struct Scene {
   bool emptySpaceSkipping = true;
   glm::ivec2 tile{8, 8};
   int lutSize = 4096;
+  TransferEvaluation transferEvaluation = TransferEvaluation::kAuto;
   int preintegrationSize = 256;      // entries per axis of the pre-integration table
 };
 
@@ -105,6 +111,11 @@ std::string classificationName(Classification classification);
 // The opacity exponent the transfer function table is baked with: composite integrates
 // step opacities (one step = `step` voxels), the other modes read per-voxel opacity.
 inline double lutStepRatio(const Scene& scene) { return scene.mode == BlendMode::kComposite ? scene.step : 1.0; }
+
+// The transfer function as ramps when composite post-classified samples evaluate it exactly
+// (volume/transfer_ramps.hpp: a power-of-two step, at most 8 pieces per channel group);
+// nullopt when they read the table. Throws for "exact" where that is not possible.
+std::optional<TransferRamps> exactTransfer(const Scene& scene);
 
 // Fills the defaults that depend on the volume: window, camera target, eye, up, ortho height.
 void resolveDefaults(Scene& scene, const Volume& volume);

@@ -1,5 +1,6 @@
 #include "scene/scene_json.hpp"
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -402,6 +403,8 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   }
   scene.lutSize = root.integer("lut_size", scene.lutSize);
   require(scene.lutSize >= 2 && scene.lutSize <= 16384, "lut_size", "must be in [2, 16384]");
+  scene.transferEvaluation =
+      static_cast<TransferEvaluation>(root.choice("transfer_evaluation", {"auto", "table", "exact"}, 0));
   scene.preintegrationSize = root.integer("preintegration_size", scene.preintegrationSize);
   require(scene.preintegrationSize >= 16 && scene.preintegrationSize <= 1024, "preintegration_size",
           "must be in [16, 1024]");
@@ -469,6 +472,7 @@ nlohmann::json sceneToJson(const Scene& scene) {
       {"empty_space_skipping", scene.emptySpaceSkipping},
       {"tile", vec(scene.tile)},
       {"lut_size", scene.lutSize},
+      {"transfer_evaluation", std::array{"auto", "table", "exact"}[static_cast<int>(scene.transferEvaluation)]},
       {"preintegration_size", scene.preintegrationSize},
   };
   if (scene.window) out["window"] = vec(*scene.window);

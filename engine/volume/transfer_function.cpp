@@ -40,6 +40,14 @@ glm::dvec4 TransferFunction::evaluate(double windowed) const {
   return a.rgba + t * (b.rgba - a.rgba);
 }
 
+double TransferFunction::maxAlpha(double lo, double hi) const {
+  double result = std::max(evaluate(lo).a, evaluate(hi).a);
+  for (const ControlPoint& p : points_) {
+    if (p.value >= lo && p.value <= hi) result = std::max(result, p.rgba.a);
+  }
+  return result;
+}
+
 glm::dvec4 TransferLut::lookup(double windowed) const {
   const double x = std::clamp(windowed, 0.0, 1.0) * (size - 1);
   const int i = std::min(static_cast<int>(x), size - 2);

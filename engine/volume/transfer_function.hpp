@@ -25,6 +25,8 @@ class TransferFunction {
   static TransferFunction ramp();
 
   glm::dvec4 evaluate(double windowed) const;
+  // Largest alpha over the windowed values [lo, hi] (at its ends or at a point inside).
+  double maxAlpha(double lo, double hi) const;
   const std::vector<ControlPoint>& points() const { return points_; }
 
  private:

@@ -34,4 +34,33 @@ float opacityForLength(float alpha, float ratio) {
   return -expm1Accurate(ratio * log1pAccurate(-max(alpha, 0.0)));
 }
 
+// The same for ratio = 2^exponent, by square roots and products instead of a logarithm
+// and an exponential (which cost about a third of a sample on lavapipe), without
+// cancellation (b = 1 - alpha, and 1 - x^2 = (1 - x)(1 + x)):
+//   exponent < 0:  alpha / prod_{j=1..-exponent} (1 + b^(2^-j))
+//   exponent > 0:  alpha * prod_{j=0..exponent-1} (1 + b^(2^j))
+// `exponent` is a specialization constant, so the loops unroll. C++ twin:
+// opacityForPowerOfTwo in engine/volume/opacity.hpp.
+float opacityForPowerOfTwo(float alpha, int exponent) {
+  alpha = clamp(alpha, 0.0, 1.0);
+  float remaining = 1.0 - alpha;
+  float result = alpha;
+  if (exponent < 0) {
+    float root = remaining;
+    float denominator = 1.0;
+    for (int j = 0; j < -exponent; ++j) {
+      root = sqrt(root);
+      denominator *= 1.0 + root;
+    }
+    result = alpha / denominator;
+  } else {
+    float power = remaining;
+    for (int j = 0; j < exponent; ++j) {
+      result *= 1.0 + power;
+      power *= power;
+    }
+  }
+  return result;
+}
+
 #endif

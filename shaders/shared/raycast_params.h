@@ -48,6 +48,13 @@ VOLTRA_CONST(uint, kSpecGradientOpacity, 16)
 VOLTRA_CONST(uint, kSpecPerspective, 17)
 VOLTRA_CONST(uint, kSpecHeadlight, 18)
 VOLTRA_CONST(uint, kSpecEarlyTermination, 19)
+VOLTRA_CONST(uint, kSpecExactTransfer, 20)   // composite, post: ramps instead of the table
+VOLTRA_CONST(uint, kSpecAlphaRamps, 21)      // unrolled ramp counts (capacities: 0, 1, 2, 4, 8)
+VOLTRA_CONST(uint, kSpecColorRamps, 22)
+VOLTRA_CONST(uint, kSpecStepExponent, 23)    // step ratio 2^e of the exact step opacity
+
+// Ramps of the exact transfer function (engine/volume/transfer_ramps.hpp).
+VOLTRA_CONST(int, kMaxRamps, 8)
 
 // Page table entry (RGBA32UI texel per brick):
 //  x: 0 for a brick that is not resident (skipped), else kPageResident | the slot's
@@ -97,6 +104,11 @@ struct RaycastParams {
                         // table, z, w for the pre-integration table
   vec4 modulation;      // x: gradient-magnitude opacity scale
   uvec4 seed;           // x: jitter seed
+  // Exact transfer function: f(w) = transferBase + sum of delta * clamp((w - start) * rate + bias, 0, 1)
+  vec4 transferBase;             // rgba at and below the first point, alpha per unit voxel length
+  vec4 alphaRamps[kMaxRamps];    // start, rate, bias, delta alpha (unused ones all 0)
+  vec4 colorRamps[kMaxRamps];    // start, rate, bias, -
+  vec4 colorDeltas[kMaxRamps];   // delta rgb, -
 };
 
 VOLTRA_SHARED_END

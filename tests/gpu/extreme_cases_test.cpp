@@ -70,7 +70,7 @@ json constantMedium(glm::ivec3 dims, double alpha, double step) {
 TEST_F(Extreme, OpacityAtTheLimitsOfFloat) {
   // Opacity 1 saturates within any step (extinction 1e4 per voxel has 1 - e^-1e4 = 1 in
   // double); 1 - 1e-6 and 1e-6 are where (1 - alpha)^step loses digits when computed naively.
-  for (double alpha : {1.0, 1.0 - 1e-6, 0.5, 1e-6, 0.0}) {
+  for (double alpha : {1.0, 1.0 - 1e-6, 0.5, 0.05, 1e-6, 0.0}) {
     for (double step : {1e-3, 0.25, 1.0, 8.0}) {
       TestScene test = buildScene(constantMedium({4, 4, 16}, alpha, step));
       render::Renderer renderer(context(), test.scene, test.volume.volume);
@@ -85,6 +85,41 @@ TEST_F(Extreme, OpacityAtTheLimitsOfFloat) {
       EXPECT_NEAR(frame.rgba[0], expected, samples * 0x1p-24 + 2e-7) << "alpha " << alpha << " step " << step;
     }
   }
+}
+
+// A spike of opacity narrower than the table's spacing, between two of its entries: the
+// exact evaluation renders it, and skipping (planned on the table, raised to bound the
+// exact function) keeps its bricks; read through the table it is not there at all.
+TEST_F(Extreme, SpikeNarrowerThanTheTable) {
+  const double spacing = 1.0 / 4095.0;
+  const double centre = 2000.5 * spacing;
+  json document = columnView({4, 4, 8}, 8);
+  document["volume"] = {{"generate", "constant"}, {"size", {4, 4, 8}}, {"value", centre}};
+  document["window"] = {0.0, 1.0};
+  document["early_termination"] = false;
+  document["transfer_function"] = {{"points", {{centre - 0.3 * spacing, 0.8, 0.4, 0.2, 0.0}, {centre, 0.8, 0.4, 0.2, 0.1},
+                                               {centre + 0.3 * spacing, 0.8, 0.4, 0.2, 0.0}}}};
+  const render::Frame frame = renderAndCompare("spike", document);
+  // Float windowed values are 3e-8 apart near 0.49, 4e-4 of the spike's half width: the
+  // peak's opacity may be that much lower.
+  EXPECT_NEAR(frame.rgba[0], 0.8 * (1.0 - std::pow(0.9, 8.0)), 1e-3);
+  document["transfer_evaluation"] = "table";
+  TestScene test = buildScene(document);
+  render::Renderer table(context(), test.scene, test.volume.volume);
+  EXPECT_EQ(table.stats().bricksResident, 0u) << "the table's entries around the spike are all 0";
+}
+
+// A jump (two points at one value) takes the value above it at the jump itself, as
+// TransferFunction::evaluate does: a volume exactly at the jump is the upper side's colour.
+TEST_F(Extreme, JumpTakesTheValueAboveIt) {
+  json document = columnView({4, 4, 8}, 8);
+  document["volume"] = {{"generate", "constant"}, {"size", {4, 4, 8}}, {"value", 0.5}};
+  document["window"] = {0.0, 1.0};
+  document["early_termination"] = false;
+  document["transfer_function"] = {{"points", {{0.0, 0.1, 0.1, 0.1, 0.0}, {0.5, 0.1, 0.1, 0.1, 0.0},
+                                               {0.5, 0.8, 0.4, 0.2, 0.1}, {1.0, 0.8, 0.4, 0.2, 0.1}}}};
+  const render::Frame frame = renderAndCompare("jump", document);
+  EXPECT_NEAR(frame.rgba[0], 0.8 * (1.0 - std::pow(0.9, 8.0)), 1e-5);
 }
 
 TEST_F(Extreme, TransferFunctionsAllTransparentOrAllOpaque) {

@@ -116,6 +116,17 @@ const std::vector<Case> kCases = {
     // uint8: an R8 atlas, filtered in float like R16 (clamp-to-border addressing).
     {"uint8_dataset_like", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
                                "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})"},
+    // Composite post-classification evaluates the transfer function exactly at
+    // power-of-two steps (volume/transfer_ramps.hpp): a jump, a quarter and a double step
+    // (both branches of the step opacity), and the table at the default step.
+    {"exact_jump_quarter_step", R"({"step": 0.25, "shading": true,
+                                    "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
+                                    "transfer_function": {"points": [[0.3, 1, 0.5, 0.2, 0], [0.45, 1, 0.5, 0.2, 0.1],
+                                                                     [0.45, 0.3, 0.9, 0.6, 0.6], [0.7, 0.3, 0.5, 1, 0.2]]},
+                                    "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}})"},
+    {"exact_double_step", R"({"step": 2.0, "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
+    {"table_shaded", R"({"transfer_evaluation": "table", "shading": true,
+                         "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
     {"uint16_dataset_like", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint16"},
                                 "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}, "shading": true})"},
 };

@@ -3,6 +3,7 @@
 // uploaded (re-packing the atlas when it is full) and bricks that became empty leave it.
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "reference/reference_renderer.hpp"
 #include "render/renderer.hpp"
 #include "support/gpu_fixture.hpp"
@@ -55,6 +56,60 @@ TEST_F(GpuTest, WindowChangesMatchTheReference) {
   const std::string failure = checkImages("rewindow", renderer.render(), reference::renderReference(expectedScene, test.volume.volume),
                                           2.0 / 255, 0.5 / 255);
   EXPECT_TRUE(failure.empty()) << failure;
+}
+
+// The exact transfer function's variant follows the classification: a step that is not a
+// power of two reads the table, a function with more pieces unrolls more ramps; each
+// switch matches the reference, and switching back reuses the earlier pipeline.
+TEST_F(GpuTest, StepAndTransferChangesSwitchBetweenExactAndTable) {
+  TestScene test = buildScene({{"volume", {{"generate", "marschner-lobb"}, {"size", {33, 33, 33}}}},
+                               {"shading", true},
+                               {"camera", {{"eye", {70, 50, 80}}, {"target", {16.5, 16.5, 16.5}}}}});
+  render::Renderer renderer(context(), test.scene, test.volume.volume);
+  ASSERT_TRUE(renderer.variant().exactTransfer);
+  EXPECT_EQ(renderer.variant().stepExponent, -1);
+  auto matches = [&](const char* name) {
+    const std::string failure = checkImages(name, renderer.render(), reference::renderReference(renderer.scene(), test.volume.volume),
+                                            2.0 / 255, 0.5 / 255);
+    EXPECT_TRUE(failure.empty()) << failure;
+  };
+  const render::Frame first = renderer.render();
+  renderer.setStep(0.3);
+  EXPECT_FALSE(renderer.variant().exactTransfer);
+  matches("step_0.3_table");
+  renderer.setStep(0.25);
+  EXPECT_TRUE(renderer.variant().exactTransfer);
+  EXPECT_EQ(renderer.variant().stepExponent, -2);
+  matches("step_0.25_exact");
+  renderer.setStep(0.5);
+  const render::Frame again = renderer.render();
+  EXPECT_EQ(again.rgba, first.rgba) << "the same variant renders the same image";
+  renderer.setTransferFunction(opaqueAbove(0.3));
+  EXPECT_EQ(renderer.variant().alphaRamps, 1);
+  matches("one_ramp");
+  std::vector<ControlPoint> saw;
+  for (int i = 0; i <= 6; ++i) saw.push_back({i / 6.0, {0.9, 0.5 + 0.05 * i, 0.2, i % 2 ? 0.5 : 0.05}});
+  renderer.setTransferFunction(TransferFunction(saw));
+  EXPECT_EQ(renderer.variant().alphaRamps, 8);
+  EXPECT_EQ(renderer.variant().colorRamps, 1);
+  matches("six_ramps");
+}
+
+// "exact" where it is not possible is refused, and the renderer keeps what it had.
+TEST_F(GpuTest, ExactTransferRefusesAStepItCannotCorrect) {
+  TestScene test = buildScene({{"volume", {{"generate", "sphere"}, {"size", {16, 16, 16}}}},
+                               {"transfer_evaluation", "exact"}});
+  render::Renderer renderer(context(), test.scene, test.volume.volume);
+  EXPECT_THROW(renderer.setStep(0.3), Error);
+  EXPECT_EQ(renderer.scene().step, 0.5);
+  EXPECT_TRUE(renderer.variant().exactTransfer);
+  test.scene.step = 0.3;
+  try {
+    render::Renderer refused(context(), test.scene, test.volume.volume);
+    FAIL() << "a step of 0.3 voxels cannot be corrected exactly";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("power of two"), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace

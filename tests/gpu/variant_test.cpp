@@ -38,6 +38,36 @@ TEST_F(GpuTest, ScenesBuildOnlyWhatTheyUse) {
   }
 }
 
+// Composite post-classified samples evaluate the transfer function exactly where they can:
+// the unrolled ramp counts and the step's exponent are specialization constants.
+TEST_F(GpuTest, ExactTransferVariantFollowsTheScene) {
+  struct Expectation {
+    const char* json;
+    bool exact;
+    int alphaRamps, colorRamps, stepExponent;
+  };
+  const Expectation expectations[] = {
+      {R"({})", true, 1, 1, -1},  // the grey ramp: one ramp each
+      {R"({"step": 4, "shading": true})", true, 1, 1, 2},
+      {R"({"transfer_function": {"points": [[0, 0, 0, 0, 0], [0.2, 1, 0, 0, 0], [0.4, 1, 1, 0, 0.5], [0.6, 0, 1, 1, 0.5],
+                                            [1, 1, 1, 1, 1]]}})",
+       true, 2, 4, -1},
+      {R"({"step": 0.3})", false, 0, 0, 0},
+      {R"({"transfer_evaluation": "table"})", false, 0, 0, 0},
+      {R"({"mode": "mip"})", false, 0, 0, 0},
+      {R"({"classification": "pre"})", false, 0, 0, 0},
+      {R"({"classification": "preintegrated"})", false, 0, 0, 0},
+  };
+  for (const auto& expectation : expectations) {
+    TestScene test = buildScene(nlohmann::json::parse(expectation.json));
+    const render::Renderer renderer(context(), test.scene, test.volume.volume);
+    EXPECT_EQ(renderer.variant().exactTransfer, expectation.exact) << expectation.json;
+    EXPECT_EQ(renderer.variant().alphaRamps, expectation.alphaRamps) << expectation.json;
+    EXPECT_EQ(renderer.variant().colorRamps, expectation.colorRamps) << expectation.json;
+    EXPECT_EQ(renderer.variant().stepExponent, expectation.stepExponent) << expectation.json;
+  }
+}
+
 // "brick_size": "auto" resolves when the renderer is built: composite scenes take the
 // size the cost model of volume/brick_size.hpp picks, other modes 32^3, a given size stays.
 TEST_F(GpuTest, AutoBrickSizeResolvesPerScene) {

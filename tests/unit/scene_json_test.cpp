@@ -35,7 +35,7 @@ TEST(SceneJson, ParsesEveryKey) {
     "shading": {"ka": 0.1, "kd": 0.8, "ks": 0.2, "shininess": 5},
     "image": {"width": 32, "height": 16, "background": [0.1, 0.2, 0.3, 1]},
     "classification": "post", "gradient": "on_the_fly", "gradient_opacity": 2, "brick_size": 16,
-    "empty_space_skipping": false, "tile": [16, 4], "lut_size": 256})");
+    "empty_space_skipping": false, "tile": [16, 4], "lut_size": 256, "transfer_evaluation": "table"})");
   const Scene scene = parseScene(document, "/scenes");
   EXPECT_EQ(scene.volume.file, std::filesystem::path("/scenes/data.raw"));
   EXPECT_EQ(scene.volume.dims, glm::ivec3(4, 5, 6));
@@ -50,11 +50,13 @@ TEST(SceneJson, ParsesEveryKey) {
   EXPECT_EQ(scene.gradient, GradientMethod::kOnTheFly);
   EXPECT_EQ(scene.tile, glm::ivec2(16, 4));
   EXPECT_FALSE(scene.emptySpaceSkipping);
+  EXPECT_EQ(scene.transferEvaluation, TransferEvaluation::kTable);
   // The report's settings parse back to the same scene.
   const Scene again = parseScene(sceneToJson(scene), "/");
   EXPECT_EQ(again.step, scene.step);
   EXPECT_EQ(again.transferFunction.points().size(), 2u);
   EXPECT_EQ(again.brickSize, 16);
+  EXPECT_EQ(again.transferEvaluation, TransferEvaluation::kTable);
 }
 
 TEST(SceneJson, BrickSizeIsAutoUnlessGiven) {
@@ -97,6 +99,32 @@ TEST(SceneJson, ErrorsNameTheKey) {
   json badTf = minimal();
   badTf["transfer_function"] = {{"points", {{0, 0, 0, 0}}}};
   EXPECT_NE(errorOf(badTf).find("transfer_function.points[0]"), std::string::npos);
+  json badEvaluation = minimal();
+  badEvaluation["transfer_evaluation"] = "analytic";
+  EXPECT_NE(errorOf(badEvaluation).find("transfer_evaluation: \"analytic\" is not one of"), std::string::npos)
+      << errorOf(badEvaluation);
+}
+
+// "exact" is an error where the shader cannot evaluate the function exactly, naming why.
+TEST(SceneJson, ExactTransferSaysWhyItIsNotPossible) {
+  Scene scene = parseScene(minimal(), ".");
+  EXPECT_TRUE(exactTransfer(scene).has_value()) << "auto: a power-of-two step";
+  scene.transferEvaluation = TransferEvaluation::kExact;
+  for (const auto& [change, reason] : std::vector<std::pair<std::string, std::string>>{
+           {"step", "power of two"}, {"mode", "mode mip"}, {"classification", "classification pre"}}) {
+    Scene changed = scene;
+    if (change == "step") changed.step = 0.3;
+    if (change == "mode") changed.mode = BlendMode::kMip;
+    if (change == "classification") changed.classification = Classification::kPre;
+    try {
+      exactTransfer(changed);
+      ADD_FAILURE() << change << ": expected an error";
+    } catch (const Error& error) {
+      EXPECT_NE(std::string(error.what()).find(reason), std::string::npos) << error.what();
+    }
+    changed.transferEvaluation = TransferEvaluation::kAuto;
+    EXPECT_FALSE(exactTransfer(changed).has_value()) << change << ": auto falls back to the table";
+  }
 }
 
 TEST(SceneJson, OverridesSetNestedKeys) {
