@@ -32,6 +32,7 @@ layout(constant_id = kSpecExactTransfer) const bool kExactTransfer = false;
 layout(constant_id = kSpecAlphaRamps) const int kAlphaRamps = 0;
 layout(constant_id = kSpecColorRamps) const int kColorRamps = 0;
 layout(constant_id = kSpecStepExponent) const int kStepExponent = 0;
+layout(constant_id = kSpecShininessPower) const int kShininessPower = 0;
 
 layout(binding = kBindingParams, std140) uniform Params { RaycastParams params; };
 layout(binding = kBindingAtlas) uniform sampler3D atlas;
@@ -135,7 +136,7 @@ vec4 classifiedSample(vec4 atlasSample, vec3 coord, Lighting lighting, float len
   terms = vec2(1.0, 0.0);
   if (kShading) {
     terms = blinnPhongTerms(gWorld, length(g) > kZeroGradient, lighting.view, lighting.light, lighting.halfway,
-                            params.shading);
+                            params.shading, kShininessPower);
   }
   vec4 premultiplied;
   if (kPreclassified) {
@@ -350,7 +351,7 @@ vec4 shadeIsoHit(vec3 p, Lighting lighting) {
   fetchAt(p, s, coord, entry);
   vec3 g = sampleGradient(s, coord);
   vec2 terms = blinnPhongTerms(gradientToWorld(params, g), length(g) > kZeroGradient, lighting.view, lighting.light,
-                               lighting.halfway, params.shading);
+                               lighting.halfway, params.shading, kShininessPower);
   return vec4(shadeColor(c.rgb, terms), 1.0);
 }
 

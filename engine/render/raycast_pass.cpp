@@ -1,6 +1,7 @@
 #include "render/raycast_pass.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 #include "render/device_volume.hpp"
@@ -22,6 +23,10 @@ RaycastVariant raycastVariant(const Scene& scene, const TransferRamps* ramps) {
   variant.gradientOpacity = scene.mode == BlendMode::kComposite && scene.gradientOpacity > 0.0;
   if (variant.shading || variant.gradientOpacity) {
     variant.gradientSource = scene.gradient == GradientMethod::kStored ? shader::kGradientStored : shader::kGradientOnTheFly;
+  }
+  const double shininess = scene.shading.shininess;
+  if (variant.shading && shininess >= 1.0 && shininess <= 255.0 && shininess == std::floor(shininess)) {
+    variant.shininessPower = int(shininess);
   }
   variant.jitter = scene.jitter;
   variant.skipping = scene.emptySpaceSkipping;
@@ -73,6 +78,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                   c.setInt(shader::kSpecAlphaRamps, variant.alphaRamps);
                   c.setInt(shader::kSpecColorRamps, variant.colorRamps);
                   c.setInt(shader::kSpecStepExponent, variant.stepExponent);
+                  c.setInt(shader::kSpecShininessPower, variant.shininessPower);
                   return desc;
                 }()),
       descriptors_(context, pipeline_),

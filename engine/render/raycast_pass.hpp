@@ -39,6 +39,7 @@ struct RaycastVariant {
   int alphaRamps = 0;
   int colorRamps = 0;
   int stepExponent = 0;
+  int shininessPower = 0;  // shading with an integer shininess in [1, 255]: x^n by squaring
   glm::ivec2 tile{8, 8};
 
   bool operator==(const RaycastVariant&) const = default;

@@ -52,6 +52,7 @@ VOLTRA_CONST(uint, kSpecExactTransfer, 20)   // composite, post: ramps instead o
 VOLTRA_CONST(uint, kSpecAlphaRamps, 21)      // unrolled ramp counts (capacities: 0, 1, 2, 4, 8)
 VOLTRA_CONST(uint, kSpecColorRamps, 22)
 VOLTRA_CONST(uint, kSpecStepExponent, 23)    // step ratio 2^e of the exact step opacity
+VOLTRA_CONST(uint, kSpecShininessPower, 24)  // integer shininess in [1, 255], or 0 (pow)
 
 // Ramps of the exact transfer function (engine/volume/transfer_ramps.hpp).
 VOLTRA_CONST(int, kMaxRamps, 8)

@@ -125,6 +125,10 @@ const std::vector<Case> kCases = {
                                                                      [0.45, 0.3, 0.9, 0.6, 0.6], [0.7, 0.3, 0.5, 1, 0.2]]},
                                     "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}})"},
     {"exact_double_step", R"({"step": 2.0, "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
+    // A shininess that is not an integer takes pow(); the others are powers by squaring.
+    {"shininess_not_integer", R"({"shading": {"ka": 0.2, "kd": 0.6, "ks": 0.6, "shininess": 6.5},
+                                  "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
+                                  "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}})"},
     {"table_shaded", R"({"transfer_evaluation": "table", "shading": true,
                          "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
     {"uint16_dataset_like", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint16"},

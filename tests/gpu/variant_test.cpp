@@ -68,6 +68,23 @@ TEST_F(GpuTest, ExactTransferVariantFollowsTheScene) {
   }
 }
 
+// An integer shininess is a specialization constant (x^n by squaring), any other takes pow().
+TEST_F(GpuTest, IntegerShininessIsASpecializationConstant) {
+  const std::pair<const char*, int> expectations[] = {
+      {R"({"shading": true})", 10},
+      {R"({"shading": {"shininess": 255}})", 255},
+      {R"({"shading": {"shininess": 12.5}})", 0},
+      {R"({"shading": {"shininess": 300}})", 0},
+      {R"({"shading": {"shininess": 0.5}})", 0},
+      {R"({"shading": false})", 0},
+  };
+  for (const auto& [json, power] : expectations) {
+    TestScene test = buildScene(nlohmann::json::parse(json));
+    const render::Renderer renderer(context(), test.scene, test.volume.volume);
+    EXPECT_EQ(renderer.variant().shininessPower, power) << json;
+  }
+}
+
 // "brick_size": "auto" resolves when the renderer is built: composite scenes take the
 // size the cost model of volume/brick_size.hpp picks, other modes 32^3, a given size stays.
 TEST_F(GpuTest, AutoBrickSizeResolvesPerScene) {
