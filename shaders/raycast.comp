@@ -45,10 +45,15 @@ layout(binding = kBindingPreintegrationTable) uniform sampler2D preintegrationTa
 layout(binding = kBindingTiles, std430) readonly buffer Tiles { uint tiles[]; };
 
 const int kBisectionSteps = 12;
-const int kBatch = 4;
 const bool kNeedsGradient = kShading || kGradientOpacity;
 const bool kPreclassified = kClassification == kClassificationPre;
 const bool kPreintegrated = kClassification == kClassificationPreintegrated;
+// Samples fetched together before their results are used. Eight when a sample is one
+// value (measured on the bench's unshaded frame: about 5% faster than four); four when it
+// is four channels with shading or a slab's state, where eight cost 30-40% (the shaded
+// frame: registers spill).
+const int kMaxBatch = 8;
+const int kBatch = kNeedsGradient || kPreclassified || kPreintegrated ? 4 : kMaxBatch;
 
 struct RayState {
   vec4 color;       // premultiplied, composite and isosurface
@@ -317,10 +322,11 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
       kEnd = kEnd <= kBegin ? kExit : kEnd;
     }
     if (k >= regularCount) break;
-    // Four fetches issued together before their results are used (measured 13% faster on
-    // lavapipe than one sample per iteration); those past the run are discarded.
+    // A batch of fetches issued together before their results are used (measured: four
+    // were 13% faster on lavapipe than one sample per iteration); those past the run are
+    // discarded.
     vec3 coord0 = base + (float(k) + xi) * atlasStep;
-    vec4 s[kBatch];
+    vec4 s[kMaxBatch];
     for (int i = 0; i < kBatch; ++i) s[i] = textureLod(atlas, coord0 + float(i) * atlasStep, 0.0);
     float t0 = (float(k) + xi) * step;
     accumulate(state, s[0], coord0, t0, lighting, 1.0, true, false);
