@@ -50,8 +50,8 @@ const bool kPreclassified = kClassification == kClassificationPre;
 const bool kPreintegrated = kClassification == kClassificationPreintegrated;
 // Samples fetched together before their results are used. Eight when a sample is one
 // value (measured on the bench's unshaded frame: about 5% faster than four); four when it
-// is four channels with shading or a slab's state, where eight cost 30-40% (the shaded
-// frame: registers spill).
+// is four channels with shading or a slab's state (eight made the bench's shaded frame
+// 30-40% slower).
 const int kMaxBatch = 8;
 const int kBatch = kNeedsGradient || kPreclassified || kPreintegrated ? 4 : kMaxBatch;
 

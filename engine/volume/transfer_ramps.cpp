@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "volume/opacity.hpp"
 
@@ -84,8 +85,10 @@ std::optional<TransferRamps> exactTransferRamps(const TransferFunction& function
   };
   const std::optional<int> exponent = powerOfTwoExponent(stepRatio);
   if (!exponent) {
-    return fail("the step (" + std::to_string(stepRatio) + " voxels) is not a power of two from 2^" +
-                std::to_string(kMinStepExponent) + " to 2^" + std::to_string(kMaxStepExponent));
+    std::ostringstream reason;
+    reason << "the step (" << stepRatio << " voxels) is not a power of two from 2^" << kMinStepExponent << " to 2^"
+           << kMaxStepExponent;
+    return fail(reason.str());
   }
   TransferRamps ramps = makeTransferRamps(function, *exponent);
   const std::size_t most = std::max(ramps.alpha.size(), ramps.color.size());

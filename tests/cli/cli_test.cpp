@@ -80,6 +80,7 @@ TEST_F(Cli, RendersTheDemoWithAReport) {
   EXPECT_GT(report["gpu_ms"].get<double>(), 0.0);
   EXPECT_GT(report["samples"].get<double>(), 0.0);
   EXPECT_EQ(report["settings"]["image"]["width"], 64);
+  EXPECT_EQ(report["transfer_function_read"], "exact") << "the demo's composite at step 0.5";
   // "auto" is reported as the size chosen, and the brick count follows it.
   ASSERT_TRUE(report["settings"]["brick_size"].is_number_integer()) << report["settings"]["brick_size"];
   const int bricks = report["settings"]["brick_size"].get<int>();
@@ -133,6 +134,7 @@ TEST_F(Cli, RefusesMissingAndBrokenSceneFiles) {
   expectRefused("render --set window=[2,2]", "window");
   expectRefused("render --set step=1e-9", "samples");
   expectRefused("render --set mode=xray", "mode");
+  expectRefused("render --set transfer_evaluation=exact --set step=0.3", "not a power of two");
 }
 
 TEST_F(Cli, RefusesBadRawVolumes) {
