@@ -18,7 +18,7 @@ namespace voltra::app {
 namespace {
 
 // Bumped whenever what a reference means changes, so old caches are not reused.
-constexpr const char* kCacheVersion = "voltra-study-reference-1";
+constexpr const char* kCacheVersion = "voltra-study-reference-2";  // 2: exact transfer function
 
 std::uint64_t fnv1a(std::string_view text) {
   std::uint64_t hash = 1469598103934665603ull;
@@ -45,7 +45,9 @@ std::string describe(const Scene& reference, const ReferenceOptions& options) {
   return concat(options.kind == ReferenceKind::kCpu ? "CPU double-precision renderer" : "GPU renderer", ", step ",
                 stepText(reference.step), " voxel, ", reference.interpolation == Interpolation::kNearest ? "nearest" : "trilinear",
                 ", ", options.model == ReferenceModel::kTrilinearPost ? "post-classification" : "classification as configured",
-                ", no early termination, no jitter, ", reference.lutSize, "-entry transfer table");
+                ", no early termination, no jitter, ",
+                exactTransfer(reference) ? std::string("the exact transfer function (no table)")
+                                         : concat(reference.lutSize, "-entry transfer table"));
 }
 
 }  // namespace
@@ -73,6 +75,8 @@ Scene referenceScene(const Scene& configured, const ReferenceOptions& options) {
   scene.jitter = false;
   scene.jitterSeed = 0;
   scene.earlyTermination.reset();
+  // The exact piecewise-linear function where the model allows it, else the finest table.
+  scene.transferEvaluation = TransferEvaluation::kAuto;
   scene.lutSize = kReferenceLutSize;
   if (options.model == ReferenceModel::kTrilinearPost) {
     scene.interpolation = Interpolation::kTrilinear;

@@ -1,8 +1,8 @@
 // The converged reference a study measures against, one per distinct reference scene.
 // A reference scene is the configured scene with the method's knobs set to the model's
 // ground truth: a fine step (1/32 voxel by default), no early termination, no jitter,
-// the largest transfer table (16384 entries, close to the exact piecewise-linear
-// function), and by default trilinear post-classification, the continuous model voltra
+// the exact piecewise-linear transfer function (volume/transfer_ramps.hpp; the largest
+// table, 16384 entries, where the model cannot evaluate it exactly), and by default trilinear post-classification, the continuous model voltra
 // discretises, so nearest and pre-classification show their bias against it. Bricking,
 // tiles and skipping do not change the image and are reset to their defaults.
 // CPU references come from the double-precision renderer; a GPU reference is the GPU at
