@@ -1,6 +1,7 @@
 #include "volume/transfer_ramps.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -99,11 +100,7 @@ std::optional<TransferRamps> exactTransferRamps(const TransferFunction& function
   return ramps;
 }
 
-int rampCapacity(int count) {
-  int capacity = 0;
-  while (capacity < count) capacity = capacity == 0 ? 1 : 2 * capacity;
-  return capacity;
-}
+int rampCapacity(int count) { return count <= 0 ? 0 : int(std::bit_ceil(unsigned(count))); }
 
 void boundOpacityForSkipping(TransferLut& lut, const TransferFunction& function) {
   // A value range [lo, hi] reads the entries from floor(lo M) to ceil(hi M) (M = size - 1),
