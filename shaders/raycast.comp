@@ -277,7 +277,7 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
   // an empty mask, so a while loop pays one wasted iteration (a batch of fetches) per ray.
   do {
     while (k >= kEnd && k < regularCount) {
-      // An occupancy box ended the run before the brick's exit: the rest is empty.
+      // The occupied run ended before the brick's exit: the rest is empty.
       if (k < kExit) {
         state.haveFront = false;
         k = kExit;
@@ -288,7 +288,7 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
       int kPastExit = firstSampleAtOrAfter(tBrickExit, step, xi, regularCount);
       // Rounding can put sample k on the face this brick is left by: its t at or past the
       // exit, its position not. It is then the run's one sample, read from this brick's
-      // apron, whatever the occupancy box says: the box's clip (in t, like the exit) would
+      // apron, whatever the occupancy parts say: their clip (in t, like the exit) would
       // drop it, and the walk moves past it. The first sample past the exit is at least one
       // step on.
       bool onExitFace = kPastExit <= k;
@@ -301,9 +301,7 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
           if (kMode == kModeIsosurface) crossSkippedBrick(state, entry, (float(k) + xi) * step, tBrickExit);
           kEnd = kBegin;
         } else if (kMode == kModeComposite && !onExitFace) {
-          vec3 lo, hi;
-          occupancyBox(params, entry, brick, lo, hi);
-          vec2 span = intersectBox(p0 - lo, direction, inverseDirection, hi - lo);
+          vec2 span = occupancySpan(params, entry, brick, p0, direction, inverseDirection);
           kBegin = max(kBegin, firstSampleAtOrAfter(span.x, step, xi, regularCount));
           kEnd = min(kEnd, firstSampleAtOrAfter(span.y, step, xi, regularCount));
         } else if (kMode == kModeMip || kMode == kModeMinip) {

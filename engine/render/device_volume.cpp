@@ -119,14 +119,23 @@ void DeviceVolume::uploadPageTable(const BrickPlan& plan) {
                                  .name = "page table"});
   }
   std::vector<uint32_t> texels(layout_.brickCount() * 4, 0);
-  // MIP and MinIP read the brick's value bounds where composite reads its occupancy box.
+  // MIP and MinIP read the brick's value bounds, isosurface its side of the iso value, and
+  // composite its occupancy parts.
   const bool extremes = plan.rule == SkipRule::kTransparentBelowMax || plan.rule == SkipRule::kTransparentAboveMin;
+  const bool iso = plan.rule == SkipRule::kIsoRange;
   for (std::size_t b = 0; b < layout_.brickCount(); ++b) {
-    texels[4 * b + 0] = slotOfBrick_[b] >= 0 ? residentPageEntry(atlasLayout_.slotCoord(std::size_t(slotOfBrick_[b])))
-                                            : shader::kPageNotResident;
-    texels[4 * b + 1] = extremes ? std::bit_cast<uint32_t>(plan.valueMax[b]) : plan.occupancyLo[b];
-    texels[4 * b + 2] = extremes ? std::bit_cast<uint32_t>(plan.valueMin[b]) : plan.occupancyHi[b];
-    texels[4 * b + 3] = plan.aboveIso[b];
+    uint32_t* texel = &texels[4 * b];
+    texel[0] = slotOfBrick_[b] >= 0 ? residentPageEntry(atlasLayout_.slotCoord(std::size_t(slotOfBrick_[b])))
+                                    : shader::kPageNotResident;
+    if (extremes) {
+      texel[1] = std::bit_cast<uint32_t>(plan.valueMax[b]);
+      texel[2] = std::bit_cast<uint32_t>(plan.valueMin[b]);
+    } else if (iso) {
+      texel[3] = plan.aboveIso[b];
+    } else {
+      const std::array<uint32_t, 3> parts = packOccupancyParts(plan.occupancyParts[b], layout_.brickSize);
+      std::copy(parts.begin(), parts.end(), texel + 1);
+    }
   }
   const bool firstUse = !pageTableWritten_;
   pageTableWritten_ = true;

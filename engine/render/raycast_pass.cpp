@@ -166,6 +166,7 @@ shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
   p.imageSize = glm::ivec4(scene.image.width, scene.image.height, 0, 0);
   p.volumeDims = glm::ivec4(in.bricks->volumeDims, 0);
   p.brickGrid = glm::ivec4(in.bricks->grid, in.bricks->brickSize);
+  p.occupancy = glm::vec4(0.5f * float(occupancyUnitHalfVoxels(in.bricks->brickSize)), 0.0f, 0.0f, 0.0f);
   p.atlasSlots = glm::ivec4(in.atlas->slots, in.atlas->slotSize);
   p.atlasInvSize = glm::vec4(glm::dvec4(1.0 / glm::dvec3(in.atlas->extent()), double(in.bricks->apron)));
   p.window = glm::vec4(glm::dvec4(in.window.scale, in.window.lo, in.gradientDecode.x, in.gradientDecode.y));

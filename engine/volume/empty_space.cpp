@@ -99,6 +99,26 @@ class DualCells {
   RawAt rawAt_;
 };
 
+// The part of `cellBox` (half voxels from the brick origin at `origin`) that the dual
+// cells contributing inside it span, or `cellBox` itself if none does (the cells' ranges
+// are wider than their dual cells').
+template <typename RawAt>
+HalfVoxelBox tightenBox(const DualCells<RawAt>& dual, const Volume& volume, glm::ivec3 origin, HalfVoxelBox cellBox) {
+  // Dual cell i spans half voxels [2 i + 1, 2 i + 3): those that meet the cell box.
+  glm::ivec3 lo = origin + glm::ivec3(glm::floor(glm::dvec3(cellBox.lo - 1) / 2.0));
+  glm::ivec3 hi = glm::min(origin + (cellBox.hi - 2) / 2, volume.dims() - 1);
+  if (glm::any(glm::lessThan(hi, lo))) return cellBox;
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::optional<int> first = dual.firstContributingSlab(axis, lo[axis], hi[axis], lo, hi);
+    if (!first) return cellBox;
+    lo[axis] = *first;
+    hi[axis] = *dual.firstContributingSlab(axis, hi[axis], lo[axis], lo, hi);
+  }
+  // Clipped to the cell box (the brick, at most) and to the volume.
+  return {glm::max(2 * (lo - origin) + 1, cellBox.lo),
+          glm::min(glm::min(2 * (hi - origin) + 3, cellBox.hi), 2 * (volume.dims() - origin))};
+}
+
 template <typename RawAt>
 void tightenBoxes(const DualCells<RawAt>& dual, const Volume& volume, const BrickLayout& layout, BrickPlan& plan) {
   const std::ptrdiff_t count = std::ptrdiff_t(layout.brickCount());
@@ -106,28 +126,71 @@ void tightenBoxes(const DualCells<RawAt>& dual, const Volume& volume, const Bric
   for (std::ptrdiff_t b = 0; b < count; ++b) {
     if (!plan.resident[b]) continue;
     const glm::ivec3 origin = layout.brickCoord(std::size_t(b)) * layout.brickSize;
-    // The cell box in half voxels from the brick origin, and the dual cells that meet it:
-    // dual cell i spans half voxels [2 i + 1, 2 i + 3).
-    const glm::ivec3 cellLo = glm::ivec3(unpackHalfVoxels(plan.occupancyLo[b]) * 2.0);
-    const glm::ivec3 cellHi = glm::ivec3(unpackHalfVoxels(plan.occupancyHi[b]) * 2.0);
-    glm::ivec3 lo = origin + glm::ivec3(glm::floor(glm::dvec3(cellLo - 1) / 2.0));
-    glm::ivec3 hi = glm::min(origin + (cellHi - 2) / 2, volume.dims() - 1);
-    if (glm::any(glm::lessThan(hi, lo))) continue;
-    bool found = true;
-    for (int axis = 0; axis < 3; ++axis) {
-      const std::optional<int> first = dual.firstContributingSlab(axis, lo[axis], hi[axis], lo, hi);
-      if (!first) {
-        found = false;  // no dual cell contributes although a cell did: keep the cell box
-        break;
-      }
-      lo[axis] = *first;
-      hi[axis] = *dual.firstContributingSlab(axis, hi[axis], lo[axis], lo, hi);
-    }
-    if (!found) continue;
-    // Clipped to the cells' box (the brick, at most) and to the volume.
-    plan.occupancyLo[b] = packHalfVoxels(glm::max(2 * (lo - origin) + 1, cellLo));
-    plan.occupancyHi[b] = packHalfVoxels(glm::min(glm::min(2 * (hi - origin) + 3, cellHi), 2 * (volume.dims() - origin)));
+    OccupancyParts& parts = plan.occupancyParts[b];
+    const bool split = parts[0] != parts[1];
+    parts[0] = tightenBox(dual, volume, origin, parts[0]);
+    parts[1] = split ? tightenBox(dual, volume, origin, parts[1]) : parts[0];
+    plan.occupancyLo[b] = packHalfVoxels(glm::min(parts[0].lo, parts[1].lo));
+    plan.occupancyHi[b] = packHalfVoxels(glm::max(parts[0].hi, parts[1].hi));
   }
+}
+
+// Bounding box of cells, in cells, [lo, hi).
+struct CellBox {
+  glm::ivec3 lo{std::numeric_limits<int>::max()};
+  glm::ivec3 hi{std::numeric_limits<int>::min()};
+  bool empty() const { return hi.x <= lo.x; }
+  void add(glm::ivec3 cell) {
+    lo = glm::min(lo, cell);
+    hi = glm::max(hi, cell + 1);
+  }
+  void add(const CellBox& other) {
+    if (other.empty()) return;
+    lo = glm::min(lo, other.lo);
+    hi = glm::max(hi, other.hi);
+  }
+  long long volume() const {
+    if (empty()) return 0;
+    const glm::ivec3 e = hi - lo;
+    return (long long)e.x * e.y * e.z;
+  }
+};
+
+// The contributing cells of a brick (`contributes`, n^3 of them, x fastest) as the
+// bounding boxes of the two sides of the cell plane that leaves the least volume in them,
+// or their bounding box twice where no plane leaves less. Each axis in one pass: the box
+// of each slab, then the boxes of all slabs before and after each plane.
+std::array<CellBox, 2> splitContributingCells(const std::vector<uint8_t>& contributes, int n) {
+  std::array<std::vector<CellBox>, 3> slabs;
+  for (auto& axisSlabs : slabs) axisSlabs.assign(std::size_t(n), CellBox{});
+  CellBox whole;
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        if (!contributes[std::size_t(x) + std::size_t(n) * (std::size_t(y) + std::size_t(n) * z)]) continue;
+        const glm::ivec3 cell(x, y, z);
+        whole.add(cell);
+        for (int axis = 0; axis < 3; ++axis) slabs[axis][std::size_t(cell[axis])].add(cell);
+      }
+  std::array<CellBox, 2> best{whole, whole};
+  long long bestVolume = whole.volume();
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<CellBox> after(std::size_t(n) + 1);  // after[s]: slabs s ... n - 1
+    for (int s = n - 1; s >= 0; --s) {
+      after[s] = after[s + 1];
+      after[s].add(slabs[axis][s]);
+    }
+    CellBox before;  // slabs 0 ... s - 1
+    for (int s = 1; s < n; ++s) {
+      before.add(slabs[axis][s - 1]);
+      const long long volume = before.volume() + after[s].volume();
+      if (volume < bestVolume) {
+        bestVolume = volume;
+        best = {before, after[s]};
+      }
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -143,6 +206,38 @@ glm::dvec3 unpackHalfVoxels(uint32_t packed) {
   return 0.5 * glm::dvec3(packed & 1023u, (packed >> 10) & 1023u, (packed >> 20) & 1023u);
 }
 
+int occupancyUnitHalfVoxels(int brickSize) { return std::max(1, brickSize / 64); }
+
+std::array<uint32_t, 3> packOccupancyParts(const OccupancyParts& parts, int brickSize) {
+  const int unit = occupancyUnitHalfVoxels(brickSize);
+  std::array<uint32_t, 12> bytes{};
+  for (int i = 0; i < 2; ++i) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const int lo = parts[i].lo[axis] / unit;                 // rounded down
+      const int hi = (parts[i].hi[axis] + unit - 1) / unit;    // rounded up
+      if (parts[i].lo[axis] < 0 || lo > hi || hi > 255) fail("occupancy part out of range for bricks of ", brickSize);
+      bytes[6 * i + axis] = uint32_t(lo);
+      bytes[6 * i + 3 + axis] = uint32_t(hi);
+    }
+  }
+  std::array<uint32_t, 3> words{};
+  for (int k = 0; k < 12; ++k) words[k / 4] |= bytes[k] << (8 * (k % 4));
+  return words;
+}
+
+std::array<VoxelBox, 2> unpackOccupancyParts(const std::array<uint32_t, 3>& words, int brickSize) {
+  const double unit = 0.5 * occupancyUnitHalfVoxels(brickSize);
+  auto byte = [&](int k) { return double((words[k / 4] >> (8 * (k % 4))) & 255u); };
+  std::array<VoxelBox, 2> parts;
+  for (int i = 0; i < 2; ++i) {
+    for (int axis = 0; axis < 3; ++axis) {
+      parts[i].lo[axis] = unit * byte(6 * i + axis);
+      parts[i].hi[axis] = unit * byte(6 * i + 3 + axis);
+    }
+  }
+  return parts;
+}
+
 BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const SkipCriteria& criteria, bool skipping) {
   if (layout.brickSize % cells.cellSize != 0) fail("cell size ", cells.cellSize, " must divide brick size ", layout.brickSize);
   const bool needsLut = criteria.rule == SkipRule::kTransparent || criteria.rule == SkipRule::kTransparentBelowMax ||
@@ -156,18 +251,20 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
   plan.resident.assign(count, 0);
   plan.occupancyLo.assign(count, 0);
   plan.occupancyHi.assign(count, 0);
+  plan.occupancyParts.assign(count, OccupancyParts{});
   plan.aboveIso.assign(count, 0);
   plan.valueMin.assign(count, 0.0f);
   plan.valueMax.assign(count, 0.0f);
   plan.rule = skipping ? criteria.rule : SkipRule::kNever;
   const int cellsPerBrick = layout.brickSize / cells.cellSize;
   const int fullBrick = 2 * layout.brickSize;
+  std::vector<uint8_t> contributes(std::size_t(cellsPerBrick) * cellsPerBrick * cellsPerBrick);
 
   for (std::size_t b = 0; b < count; ++b) {
     const glm::ivec3 brick = layout.brickCoord(b);
-    glm::ivec3 lo(fullBrick), hi(0);
     double brickMin = 1e300, brickMax = -1e300;
     bool any = false;
+    std::fill(contributes.begin(), contributes.end(), uint8_t(0));
     for (int z = 0; z < cellsPerBrick; ++z) {
       for (int y = 0; y < cellsPerBrick; ++y) {
         for (int x = 0; x < cellsPerBrick; ++x) {
@@ -178,8 +275,7 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
           brickMax = std::max(brickMax, double(cells.max[c]));
           if (skipping && !cellContributes(criteria, cells.min[c], cells.max[c])) continue;
           any = true;
-          lo = glm::min(lo, 2 * cells.cellSize * glm::ivec3(x, y, z));
-          hi = glm::max(hi, 2 * cells.cellSize * glm::ivec3(x + 1, y + 1, z + 1));
+          contributes[std::size_t(x) + std::size_t(cellsPerBrick) * (std::size_t(y) + std::size_t(cellsPerBrick) * z)] = 1;
         }
       }
     }
@@ -191,19 +287,22 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
       // Cells may each miss the iso value while the brick straddles it (one cell above,
       // its neighbour below): the brick is only skipped when it lies on one side.
       any = cellContributes(criteria, brickMin, brickMax);
-      lo = glm::ivec3(0);
-      hi = glm::ivec3(fullBrick);
       plan.aboveIso[b] = criteria.window.apply(brickMin) >= criteria.iso ? 1 : 0;
     }
     if (!any) continue;
     const bool clipsRays = criteria.rule == SkipRule::kTransparent || criteria.rule == SkipRule::kPreintegrated;
-    if (!clipsRays || !skipping) {
-      lo = glm::ivec3(0);  // only composite clips rays to the occupied cells
-      hi = glm::ivec3(fullBrick);
+    OccupancyParts& parts = plan.occupancyParts[b];
+    if (clipsRays && skipping) {
+      const std::array<CellBox, 2> split = splitContributingCells(contributes, cellsPerBrick);
+      for (int i = 0; i < 2; ++i) {
+        parts[i] = {2 * cells.cellSize * split[i].lo, glm::min(2 * cells.cellSize * split[i].hi, glm::ivec3(fullBrick))};
+      }
+    } else {
+      parts.fill({glm::ivec3(0), glm::ivec3(fullBrick)});  // only composite clips rays to the occupied cells
     }
     plan.resident[b] = 1;
-    plan.occupancyLo[b] = packHalfVoxels(lo);
-    plan.occupancyHi[b] = packHalfVoxels(glm::min(hi, glm::ivec3(fullBrick)));
+    plan.occupancyLo[b] = packHalfVoxels(glm::min(parts[0].lo, parts[1].lo));
+    plan.occupancyHi[b] = packHalfVoxels(glm::max(parts[0].hi, parts[1].hi));
     ++plan.residentCount;
   }
   return plan;

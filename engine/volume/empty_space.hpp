@@ -4,6 +4,7 @@
 // samples can contribute. Each blend mode has its own notion of "contributes nothing".
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -33,11 +34,27 @@ struct SkipCriteria {
   double iso = 0.5;
 };
 
+// A box in half voxels from a brick's origin, [lo, hi) per axis.
+struct HalfVoxelBox {
+  glm::ivec3 lo{0};
+  glm::ivec3 hi{0};
+  bool operator==(const HalfVoxelBox&) const = default;
+};
+
+// Where in a resident brick samples can contribute, as two boxes: the occupied cells on
+// either side of the cell plane that leaves the least volume in their two bounding boxes,
+// or the one bounding box twice where no plane does better. A ray takes the samples from
+// its first entry into either box to its last exit (one run per brick, as with one box):
+// on the bench workload this leaves out 11% more samples than the one box, at the cost of
+// a second ray-box test per brick.
+using OccupancyParts = std::array<HalfVoxelBox, 2>;
+
 struct BrickPlan {
   SkipRule rule = SkipRule::kNever;    // what `skipping` was planned for (kNever when off)
   std::vector<uint8_t> resident;       // per brick: must be in the atlas
-  std::vector<uint32_t> occupancyLo;   // per brick: box in half voxels from the brick origin,
-  std::vector<uint32_t> occupancyHi;   //   10 bits per axis (x low)
+  std::vector<uint32_t> occupancyLo;   // per brick: bounding box of its occupancy parts in half
+  std::vector<uint32_t> occupancyHi;   //   voxels from the brick origin, 10 bits per axis (x low)
+  std::vector<OccupancyParts> occupancyParts;  // per brick (whole brick when not clipped)
   std::vector<uint8_t> aboveIso;       // per skipped brick (isosurface): values above iso
   // Per brick, apron included: bounds of its stored values (storage units, as the atlas
   // holds them), widened by a unorm16 step so that quantised atlas texels stay inside.
@@ -51,6 +68,20 @@ uint32_t packHalfVoxels(glm::ivec3 halfVoxels);
 // The packed offset back in voxels (half-voxel units halved).
 glm::dvec3 unpackHalfVoxels(uint32_t packed);
 
+// The page table's form of a brick's occupancy parts (shaders/shared/raycast_params.h):
+// twelve bytes, lo and hi of the first part then of the second, in units of
+// occupancyUnitHalfVoxels(brickSize) half voxels, rounded outwards.
+int occupancyUnitHalfVoxels(int brickSize);
+std::array<uint32_t, 3> packOccupancyParts(const OccupancyParts& parts, int brickSize);
+
+// What the raycaster reads back from those words (occupancySpan in
+// shaders/lib/brick_sampling.glsl): the two parts in voxels from the brick origin.
+struct VoxelBox {
+  glm::dvec3 lo{0.0};
+  glm::dvec3 hi{0.0};
+};
+std::array<VoxelBox, 2> unpackOccupancyParts(const std::array<uint32_t, 3>& words, int brickSize);
+
 // With `skipping` off every brick is resident and its box is the whole brick.
 BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const SkipCriteria& criteria, bool skipping);
 
@@ -61,7 +92,8 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
 // the two dual cells that have voxel i as a corner). The box stays in half voxels, the
 // dual cells' grid. Each face moves inwards slab by slab until a slab holds a dual cell
 // whose corners' range has non-zero opacity, so a brick full of contributing voxels costs
-// six tests. Other rules, and plans made with skipping off, are left as they are.
+// six tests. Each occupancy part is shrunk on its side of the split, and the bounding box
+// follows. Other rules, and plans made with skipping off, are left as they are.
 void tightenOccupancyBoxes(const Volume& volume, const BrickLayout& layout, const CellRanges& cells,
                            const SkipCriteria& criteria, BrickPlan& plan);
 

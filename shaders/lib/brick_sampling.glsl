@@ -7,6 +7,7 @@
 #define VOLTRA_LIB_BRICK_SAMPLING_GLSL
 
 #include "shared/raycast_params.h"
+#include "lib/ray.glsl"
 
 // The brick containing p; points on the far faces belong to the last brick.
 ivec3 brickOfPoint(RaycastParams params, vec3 p) {
@@ -26,12 +27,25 @@ vec3 atlasOffset(RaycastParams params, uvec4 entry, ivec3 brick) {
   return vec3(slotCoord) * float(params.atlasSlots.w) + params.atlasInvSize.w - vec3(brick * params.brickGrid.w);
 }
 
-// Occupancy box of a resident brick in index space: the region where samples can have
-// non-zero opacity, stored in half-voxel units relative to the brick origin.
-void occupancyBox(RaycastParams params, uvec4 entry, ivec3 brick, out vec3 lo, out vec3 hi) {
+// Ray parameters (from p0, like brickExit) of a resident brick's occupied run: from the
+// first entry into either of its two occupancy parts to the last exit (x > y: the ray
+// misses both). The parts are twelve bytes of the page entry (shared/raycast_params.h).
+vec2 occupancySpan(RaycastParams params, uvec4 entry, ivec3 brick, vec3 p0, vec3 direction, vec3 inverseDirection) {
+  const uvec4 shifts = uvec4(0u, 8u, 16u, 24u);
+  uvec4 b0 = (uvec4(entry.y) >> shifts) & 255u;
+  uvec4 b1 = (uvec4(entry.z) >> shifts) & 255u;
+  uvec4 b2 = (uvec4(entry.w) >> shifts) & 255u;
   vec3 origin = vec3(brick * params.brickGrid.w);
-  lo = origin + 0.5 * vec3(uvec3(entry.y, entry.y >> 10u, entry.y >> 20u) & 1023u);
-  hi = origin + 0.5 * vec3(uvec3(entry.z, entry.z >> 10u, entry.z >> 20u) & 1023u);
+  float unit = params.occupancy.x;
+  vec3 loA = origin + unit * vec3(b0.xyz);
+  vec3 hiA = origin + unit * vec3(b0.w, b1.xy);
+  vec3 loB = origin + unit * vec3(b1.zw, b2.x);
+  vec3 hiB = origin + unit * vec3(b2.yzw);
+  vec2 a = intersectBox(p0 - loA, direction, inverseDirection, hiA - loA);
+  vec2 b = intersectBox(p0 - loB, direction, inverseDirection, hiB - loB);
+  bool hitA = a.x <= a.y;
+  bool hitB = b.x <= b.y;
+  return hitA && hitB ? vec2(min(a.x, b.x), max(a.y, b.y)) : (hitA ? a : b);
 }
 
 #endif

@@ -254,6 +254,56 @@ TEST_F(GpuTest, ExtremeRaysSkipBricksThatCannotBeatThem) {
   }
 }
 
+// Composite rays sample a resident brick only from their first entry into either of its
+// two occupancy parts to their last exit. One 32^3 brick holds two small cubes at opposite
+// corners: the parts are the dual cells around each, [1.5, 6.5] and [25.5, 30.5] voxels
+// per axis, where one box around both would be the whole brick. A ray down -z through a
+// cube takes the 10 samples of step 0.5 in its part; every ray also takes its last sample,
+// read outside the brick walk. The image is the one rendered without skipping.
+TEST_F(GpuTest, CompositeRaysSampleOnlyTheOccupancyParts) {
+  auto scene = [&](bool skipping) {
+    TestScene test = buildScene({{"volume", {{"generate", "constant"}, {"size", {32, 32, 32}}, {"type", "uint8"}}},
+                                 {"window", {0, 255}},
+                                 {"step", 0.5},
+                                 {"brick_size", 32},
+                                 {"early_termination", false},
+                                 {"empty_space_skipping", skipping},
+                                 {"transfer_function", {{"points", {{0, 1, 0.5, 0.2, 0}, {1, 1, 0.5, 0.2, 0.5}}}}},
+                                 {"camera", {{"projection", "orthographic"}, {"eye", {16, 16, 500}}, {"target", {16, 16, 0}},
+                                             {"ortho_height", 32}}},
+                                 {"image", {{"width", 32}, {"height", 32}}}});
+    Volume& volume = test.volume.volume;
+    auto v = volume.as<uint8_t>();
+    for (int z = 0; z < 32; ++z)
+      for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) {
+          const bool low = x >= 2 && x < 6 && y >= 2 && y < 6 && z >= 2 && z < 6;
+          const bool high = x >= 26 && x < 30 && y >= 26 && y < 30 && z >= 26 && z < 30;
+          v[volume.index(x, y, z)] = uint8_t(low || high ? 255 : 0);
+        }
+    return test;
+  };
+  TestScene skipped = scene(true), full = scene(false);
+  render::Renderer skipping(context(), skipped.scene, skipped.volume.volume);
+  render::Renderer plain(context(), full.scene, full.volume.volume);
+  const render::Frame a = skipping.render(), b = plain.render();
+  auto inPart = [](int column, double lo, double hi) { return column + 0.5 >= lo && column + 0.5 <= hi; };
+  int throughCubes = 0;
+  for (int row = 0; row < 32; ++row) {
+    for (int x = 0; x < 32; ++x) {
+      const int y = 31 - row;  // image row 0 is the top of the view
+      const bool low = inPart(x, 1.5, 6.5) && inPart(y, 1.5, 6.5), high = inPart(x, 25.5, 30.5) && inPart(y, 25.5, 30.5);
+      const std::size_t p = 4 * std::size_t(row * 32 + x);
+      throughCubes += low || high;
+      EXPECT_EQ(a.rayInfo[p + 1], low || high ? 11.0f : 1.0f) << "pixel " << x << "," << row;
+      EXPECT_EQ(b.rayInfo[p + 1], 64.0f) << "pixel " << x << "," << row;
+      for (int c = 0; c < 4; ++c) ASSERT_NEAR(a.rgba[p + c], b.rgba[p + c], 1e-6) << "pixel " << x << "," << row;
+    }
+  }
+  EXPECT_EQ(throughCubes, 2 * 36);
+  EXPECT_GT(a.rgba[4 * std::size_t(28 * 32 + 3)], 0.5);  // the near cube is visible
+}
+
 TEST_F(GpuTest, AdditiveIntegratesPerVoxelLength) {
   json document = constantMedium(12, 1.0, 0.5);
   document["mode"] = "additive";

@@ -1,12 +1,16 @@
-// Occupancy boxes tightened to dual cells (tightenOccupancyBoxes): every sample that the
-// reference reconstruction gives a non-zero opacity lies in its brick's box, and each box
-// is exactly the bounding box of the contributing dual cells, found here by brute force.
+// Occupancy boxes (empty_space.hpp): each brick's contributing cells split into two
+// parts at the cell plane that leaves the least volume, found here by trying every plane;
+// the parts tightened to dual cells (tightenOccupancyBoxes) are exactly the bounding boxes
+// of the contributing dual cells on their side, found by brute force; every sample that
+// the reference reconstruction gives a non-zero opacity lies in a part as the raycaster
+// reads it back from the page table.
 #include <cmath>
 #include <random>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "reference/sampling.hpp"
 #include "volume/bricking.hpp"
 #include "volume/empty_space.hpp"
@@ -77,14 +81,19 @@ struct BlobScene {
 };
 
 // Brute force: the bounding box, in half voxels from the brick origin, of the dual cells
-// meeting the brick whose eight corners' range has opacity (none: the box is kept).
-std::pair<glm::ivec3, glm::ivec3> contributingDualCells(const BlobScene& s, glm::ivec3 brick, bool& any) {
+// meeting `region` (half voxels from the brick origin) whose eight corners' range has
+// opacity, clipped to the region and the volume (none: `any` false).
+HalfVoxelBox contributingDualCells(const BlobScene& s, glm::ivec3 brick, HalfVoxelBox region, bool& any) {
   const glm::ivec3 origin = brick * kBrick, last = s.volume.dims() - 1;
   glm::ivec3 lo(1 << 20), hi(-(1 << 20));
   any = false;
   for (int z = origin.z - 1; z <= std::min(origin.z + kBrick - 1, last.z); ++z)
     for (int y = origin.y - 1; y <= std::min(origin.y + kBrick - 1, last.y); ++y)
       for (int x = origin.x - 1; x <= std::min(origin.x + kBrick - 1, last.x); ++x) {
+        const glm::ivec3 i = glm::ivec3(x, y, z) - origin;  // spans half voxels [2 i + 1, 2 i + 3)
+        if (glm::any(glm::lessThanEqual(2 * i + 3, region.lo)) || glm::any(glm::greaterThanEqual(2 * i + 1, region.hi))) {
+          continue;
+        }
         double vmin = 1e300, vmax = -1e300;
         for (int c = 0; c < 8; ++c) {
           const glm::ivec3 v = glm::clamp(glm::ivec3(x + (c & 1), y + ((c >> 1) & 1), z + ((c >> 2) & 1)), glm::ivec3(0), last);
@@ -93,12 +102,11 @@ std::pair<glm::ivec3, glm::ivec3> contributingDualCells(const BlobScene& s, glm:
         }
         if (s.lut.maxOpacity(s.window.apply(vmin), s.window.apply(vmax)) <= 0.0) continue;
         any = true;
-        const glm::ivec3 i = glm::ivec3(x, y, z) - origin;
         lo = glm::min(lo, 2 * i + 1);
         hi = glm::max(hi, 2 * i + 3);
       }
   const glm::ivec3 extent = 2 * glm::min(glm::ivec3(kBrick), s.volume.dims() - origin);  // the brick within the volume
-  return {glm::clamp(lo, glm::ivec3(0), extent), glm::clamp(hi, glm::ivec3(0), extent)};
+  return {glm::max(lo, region.lo), glm::min(glm::min(hi, region.hi), extent)};
 }
 
 glm::ivec3 halfVoxels(uint32_t packed) { return glm::ivec3(unpackHalfVoxels(packed) * 2.0); }
@@ -110,31 +118,43 @@ TEST_P(TightBoxes, AreTheBoundingBoxOfTheContributingDualCells) {
   const BrickPlan cellPlan = planBricks(s.layout, s.cells, s.criteria, true);
   BrickPlan plan = cellPlan;
   tightenOccupancyBoxes(s.volume, s.layout, s.cells, s.criteria, plan);
-  std::size_t shrunk = 0;
+  const HalfVoxelBox wholeBrick{glm::ivec3(0), glm::ivec3(2 * kBrick)};
+  std::size_t shrunk = 0, split = 0;
   for (std::size_t b = 0; b < s.layout.brickCount(); ++b) {
     ASSERT_EQ(plan.resident[b], cellPlan.resident[b]);
     if (!plan.resident[b]) continue;
+    const glm::ivec3 brick = s.layout.brickCoord(b);
     bool any = false;
-    const auto [lo, hi] = contributingDualCells(s, s.layout.brickCoord(b), any);
+    const HalfVoxelBox all = contributingDualCells(s, brick, wholeBrick, any);
     if (!any) {
       EXPECT_EQ(plan.occupancyLo[b], cellPlan.occupancyLo[b]) << "brick " << b;
       EXPECT_EQ(plan.occupancyHi[b], cellPlan.occupancyHi[b]) << "brick " << b;
       continue;
     }
-    EXPECT_EQ(halfVoxels(plan.occupancyLo[b]), lo) << "brick " << b;
-    EXPECT_EQ(halfVoxels(plan.occupancyHi[b]), hi) << "brick " << b;
+    EXPECT_EQ(halfVoxels(plan.occupancyLo[b]), all.lo) << "brick " << b;
+    EXPECT_EQ(halfVoxels(plan.occupancyHi[b]), all.hi) << "brick " << b;
     // Never larger than the cells' box.
     EXPECT_TRUE(glm::all(glm::greaterThanEqual(halfVoxels(plan.occupancyLo[b]), halfVoxels(cellPlan.occupancyLo[b]))));
     EXPECT_TRUE(glm::all(glm::lessThanEqual(halfVoxels(plan.occupancyHi[b]), halfVoxels(cellPlan.occupancyHi[b]))));
     shrunk += plan.occupancyLo[b] != cellPlan.occupancyLo[b] || plan.occupancyHi[b] != cellPlan.occupancyHi[b];
+    // Each part: the contributing dual cells on its side of the split.
+    const OccupancyParts& cellParts = cellPlan.occupancyParts[b];
+    split += cellParts[0] != cellParts[1];
+    for (int i = 0; i < 2; ++i) {
+      bool anyInPart = false;
+      const HalfVoxelBox expected = contributingDualCells(s, brick, cellParts[i], anyInPart);
+      EXPECT_EQ(plan.occupancyParts[b][i], anyInPart ? expected : cellParts[i]) << "brick " << b << " part " << i;
+    }
   }
   EXPECT_GT(cellPlan.residentCount, 0u);
   EXPECT_LT(cellPlan.residentCount, s.layout.brickCount());
   EXPECT_GT(shrunk, cellPlan.residentCount / 2);  // the test must exercise the tightening
+  EXPECT_GT(split, 0u);                           // and the split
 }
 
 // Every point of a quarter-voxel lattice (which holds the dual cells' faces) where the
-// reference reconstruction has opacity lies in the box of its brick, trilinear and nearest.
+// reference reconstruction has opacity lies in a part of its brick as the page table holds
+// it, trilinear and nearest.
 TEST_P(TightBoxes, HoldEverySampleWithOpacity) {
   const BlobScene s(GetParam());
   BrickPlan plan = planBricks(s.layout, s.cells, s.criteria, true);
@@ -152,9 +172,12 @@ TEST_P(TightBoxes, HoldEverySampleWithOpacity) {
           const glm::ivec3 brick = glm::min(glm::ivec3(glm::floor(p / double(kBrick))), s.layout.grid - 1);
           const std::size_t b = s.layout.brickIndex(brick);
           const glm::dvec3 origin(brick * kBrick);
-          const bool inside = plan.resident[b] &&
-                              glm::all(glm::greaterThanEqual(p, origin + unpackHalfVoxels(plan.occupancyLo[b]))) &&
-                              glm::all(glm::lessThanEqual(p, origin + unpackHalfVoxels(plan.occupancyHi[b])));
+          bool inside = false;
+          if (plan.resident[b]) {
+            for (const VoxelBox& part : unpackOccupancyParts(packOccupancyParts(plan.occupancyParts[b], kBrick), kBrick)) {
+              inside = inside || (glm::all(glm::greaterThanEqual(p, origin + part.lo)) && glm::all(glm::lessThanEqual(p, origin + part.hi)));
+            }
+          }
           if (!inside && ++outside <= 5) ADD_FAILURE() << "sample at (" << p.x << ", " << p.y << ", " << p.z << ") outside brick " << b;
         }
     EXPECT_EQ(outside, 0u);
@@ -164,6 +187,97 @@ TEST_P(TightBoxes, HoldEverySampleWithOpacity) {
 
 INSTANTIATE_TEST_SUITE_P(Types, TightBoxes, ::testing::Values("uint8", "int16", "float32", "sparse"),
                          [](const auto& test) { return test.param; });
+
+// Brute force over every cell plane of bricks of 4 x 4 x 4 cells: the split leaves the
+// least volume in the two bounding boxes of contributing cells (the one box where no plane
+// leaves less), and every contributing cell lies in a part.
+TEST(OccupancyParts, SplitAtTheCellPlaneThatLeavesLeastVolume) {
+  BlobScene s("uint8");
+  constexpr int kCellSize = 4, kCells = 4;
+  s.layout = makeBrickLayout(s.volume.dims(), kCellSize * kCells, 1);
+  const BrickPlan plan = planBricks(s.layout, s.cells, s.criteria, true);
+  std::size_t split = 0;
+  for (std::size_t b = 0; b < s.layout.brickCount(); ++b) {
+    if (!plan.resident[b]) continue;
+    const glm::ivec3 firstCell = s.layout.brickCoord(b) * kCells;
+    auto contributes = [&](glm::ivec3 c) {
+      const glm::ivec3 cell = firstCell + c;
+      if (glm::any(glm::greaterThanEqual(cell, s.cells.grid))) return false;
+      const std::size_t i = s.cells.cellIndex(cell);
+      return s.lut.maxOpacity(s.window.apply(s.cells.min[i]), s.window.apply(s.cells.max[i])) > 0.0;
+    };
+    // Volume in cells of the bounding box of the contributing cells with c[axis] in [from, to).
+    auto boxVolume = [&](int axis, int from, int to) {
+      glm::ivec3 lo(kCells), hi(0);
+      for (int z = 0; z < kCells; ++z)
+        for (int y = 0; y < kCells; ++y)
+          for (int x = 0; x < kCells; ++x) {
+            const glm::ivec3 c(x, y, z);
+            if (c[axis] < from || c[axis] >= to || !contributes(c)) continue;
+            lo = glm::min(lo, c);
+            hi = glm::max(hi, c + 1);
+          }
+      const glm::ivec3 e = glm::max(hi - lo, glm::ivec3(0));
+      return e.x * e.y * e.z;
+    };
+    int best = boxVolume(0, 0, kCells);
+    for (int axis = 0; axis < 3; ++axis)
+      for (int plane = 1; plane < kCells; ++plane) best = std::min(best, boxVolume(axis, 0, plane) + boxVolume(axis, plane, kCells));
+    const OccupancyParts& parts = plan.occupancyParts[b];
+    auto cellsOf = [&](const HalfVoxelBox& part) {
+      const glm::ivec3 e = (part.hi - part.lo + 2 * kCellSize - 1) / (2 * kCellSize);  // the last cell may be clipped
+      return e.x * e.y * e.z;
+    };
+    const int volume = parts[0] == parts[1] ? cellsOf(parts[0]) : cellsOf(parts[0]) + cellsOf(parts[1]);
+    EXPECT_EQ(volume, best) << "brick " << b;
+    split += parts[0] != parts[1];
+    for (int z = 0; z < kCells; ++z)
+      for (int y = 0; y < kCells; ++y)
+        for (int x = 0; x < kCells; ++x) {
+          if (!contributes({x, y, z})) continue;
+          const glm::ivec3 centre = 2 * kCellSize * glm::ivec3(x, y, z) + kCellSize;  // half voxels
+          bool inPart = false;
+          for (const HalfVoxelBox& part : parts) {
+            inPart = inPart || (glm::all(glm::greaterThan(centre, part.lo)) && glm::all(glm::lessThan(centre, part.hi)));
+          }
+          EXPECT_TRUE(inPart) << "brick " << b << " cell " << x << "," << y << "," << z;
+        }
+  }
+  EXPECT_GT(split, 2u);
+}
+
+// The page table's bytes hold each part rounded outwards by less than one unit: half a
+// voxel (exact) for bricks up to 64, coarser for 128 and 256 so that 8 bits still reach.
+TEST(OccupancyParts, PackedPartsHoldThePartsAtEveryBrickSize) {
+  std::mt19937 random(3);
+  for (const int brickSize : {8, 16, 32, 64, 128, 256}) {
+    const int unit = occupancyUnitHalfVoxels(brickSize);
+    EXPECT_EQ(unit, brickSize <= 64 ? 1 : brickSize / 64);
+    std::uniform_int_distribution<int> coordinate(0, 2 * brickSize);
+    for (int trial = 0; trial < 200; ++trial) {
+      OccupancyParts parts;
+      for (HalfVoxelBox& part : parts) {
+        for (int axis = 0; axis < 3; ++axis) {
+          const int a = coordinate(random), b = coordinate(random);
+          part.lo[axis] = std::min(a, b);
+          part.hi[axis] = std::max(a, b);
+        }
+      }
+      const std::array<VoxelBox, 2> unpacked = unpackOccupancyParts(packOccupancyParts(parts, brickSize), brickSize);
+      for (int i = 0; i < 2; ++i) {
+        const glm::dvec3 lo = 0.5 * glm::dvec3(parts[i].lo), hi = 0.5 * glm::dvec3(parts[i].hi);
+        for (int axis = 0; axis < 3; ++axis) {
+          EXPECT_LE(unpacked[i].lo[axis], lo[axis]);
+          EXPECT_GT(unpacked[i].lo[axis], lo[axis] - 0.5 * unit);
+          EXPECT_GE(unpacked[i].hi[axis], hi[axis]);
+          EXPECT_LT(unpacked[i].hi[axis], hi[axis] + 0.5 * unit);
+        }
+      }
+    }
+  }
+  EXPECT_THROW(packOccupancyParts({HalfVoxelBox{glm::ivec3(0), glm::ivec3(256, 0, 0)}, HalfVoxelBox{}}, 32), Error);
+  EXPECT_THROW(packOccupancyParts({HalfVoxelBox{glm::ivec3(-1), glm::ivec3(4)}, HalfVoxelBox{}}, 32), Error);
+}
 
 TEST(TightBoxesRule, LeaveOtherRulesAndSkippingOffAlone) {
   const BlobScene s("uint8");
@@ -175,12 +289,16 @@ TEST(TightBoxesRule, LeaveOtherRulesAndSkippingOffAlone) {
     tightenOccupancyBoxes(s.volume, s.layout, s.cells, criteria, after);
     EXPECT_EQ(after.occupancyLo, before.occupancyLo);
     EXPECT_EQ(after.occupancyHi, before.occupancyHi);
+    EXPECT_EQ(after.occupancyParts, before.occupancyParts);
   }
   const BrickPlan off = planBricks(s.layout, s.cells, s.criteria, false);
   BrickPlan after = off;
   tightenOccupancyBoxes(s.volume, s.layout, s.cells, s.criteria, after);
   EXPECT_EQ(after.occupancyLo, off.occupancyLo);
   EXPECT_EQ(after.occupancyHi, off.occupancyHi);
+  for (const OccupancyParts& parts : off.occupancyParts) {
+    EXPECT_EQ(parts[0], parts[1]);
+  }
 }
 
 }  // namespace
