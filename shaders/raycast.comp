@@ -33,6 +33,7 @@ layout(constant_id = kSpecAlphaRamps) const int kAlphaRamps = 0;
 layout(constant_id = kSpecColorRamps) const int kColorRamps = 0;
 layout(constant_id = kSpecStepExponent) const int kStepExponent = 0;
 layout(constant_id = kSpecShininessPower) const int kShininessPower = 0;
+layout(constant_id = kSpecOccupancyParts) const bool kOccupancyParts = true;
 
 layout(binding = kBindingParams, std140) uniform Params { RaycastParams params; };
 layout(binding = kBindingAtlas) uniform sampler3D atlas;
@@ -301,7 +302,7 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
           if (kMode == kModeIsosurface) crossSkippedBrick(state, entry, (float(k) + xi) * step, tBrickExit);
           kEnd = kBegin;
         } else if (kMode == kModeComposite && !onExitFace) {
-          vec2 span = occupancySpan(params, entry, brick, p0, direction, inverseDirection);
+          vec2 span = occupancySpan(entry, brick, params.brickGrid.w, kOccupancyParts, p0, direction, inverseDirection);
           kBegin = max(kBegin, firstSampleAtOrAfter(span.x, step, xi, regularCount));
           kEnd = min(kEnd, firstSampleAtOrAfter(span.y, step, xi, regularCount));
         } else if (kMode == kModeMip || kMode == kModeMinip) {

@@ -120,9 +120,10 @@ void DeviceVolume::uploadPageTable(const BrickPlan& plan) {
   }
   std::vector<uint32_t> texels(layout_.brickCount() * 4, 0);
   // MIP and MinIP read the brick's value bounds, isosurface its side of the iso value, and
-  // composite its occupancy parts.
+  // composite its occupancy parts (or, for large bricks, their bounding box).
   const bool extremes = plan.rule == SkipRule::kTransparentBelowMax || plan.rule == SkipRule::kTransparentAboveMin;
   const bool iso = plan.rule == SkipRule::kIsoRange;
+  const bool parts = pageTableHoldsParts(layout_.brickSize);
   for (std::size_t b = 0; b < layout_.brickCount(); ++b) {
     uint32_t* texel = &texels[4 * b];
     texel[0] = slotOfBrick_[b] >= 0 ? residentPageEntry(atlasLayout_.slotCoord(std::size_t(slotOfBrick_[b])))
@@ -132,9 +133,12 @@ void DeviceVolume::uploadPageTable(const BrickPlan& plan) {
       texel[2] = std::bit_cast<uint32_t>(plan.valueMin[b]);
     } else if (iso) {
       texel[3] = plan.aboveIso[b];
+    } else if (parts) {
+      const std::array<uint32_t, 3> words = packOccupancyParts(plan.occupancyParts[b]);
+      std::copy(words.begin(), words.end(), texel + 1);
     } else {
-      const std::array<uint32_t, 3> parts = packOccupancyParts(plan.occupancyParts[b], layout_.brickSize);
-      std::copy(parts.begin(), parts.end(), texel + 1);
+      texel[1] = plan.occupancyLo[b];
+      texel[2] = plan.occupancyHi[b];
     }
   }
   const bool firstUse = !pageTableWritten_;

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "render/device_volume.hpp"
 #include "render/transfer_table.hpp"
+#include "volume/empty_space.hpp"
 #include "shaders/raycast_comp.spv.h"
 
 namespace voltra::render {
@@ -35,6 +36,7 @@ RaycastVariant raycastVariant(const Scene& scene, const TransferRamps* ramps) {
   variant.headlight = scene.light.headlight;
   variant.earlyTermination = scene.earlyTermination.has_value();
   variant.tile = scene.tile;
+  variant.occupancyParts = pageTableHoldsParts(scene.brickSize.value_or(32));
   if (ramps) {
     variant.exactTransfer = true;
     variant.alphaRamps = rampCapacity(int(ramps->alpha.size()));
@@ -79,6 +81,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                   c.setInt(shader::kSpecColorRamps, variant.colorRamps);
                   c.setInt(shader::kSpecStepExponent, variant.stepExponent);
                   c.setInt(shader::kSpecShininessPower, variant.shininessPower);
+                  c.setBool(shader::kSpecOccupancyParts, variant.occupancyParts);
                   return desc;
                 }()),
       descriptors_(context, pipeline_),
@@ -166,7 +169,6 @@ shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
   p.imageSize = glm::ivec4(scene.image.width, scene.image.height, 0, 0);
   p.volumeDims = glm::ivec4(in.bricks->volumeDims, 0);
   p.brickGrid = glm::ivec4(in.bricks->grid, in.bricks->brickSize);
-  p.occupancy = glm::vec4(0.5f * float(occupancyUnitHalfVoxels(in.bricks->brickSize)), 0.0f, 0.0f, 0.0f);
   p.atlasSlots = glm::ivec4(in.atlas->slots, in.atlas->slotSize);
   p.atlasInvSize = glm::vec4(glm::dvec4(1.0 / glm::dvec3(in.atlas->extent()), double(in.bricks->apron)));
   p.window = glm::vec4(glm::dvec4(in.window.scale, in.window.lo, in.gradientDecode.x, in.gradientDecode.y));

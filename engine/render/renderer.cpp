@@ -160,7 +160,7 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   stats_.bricksResident = deviceVolume_->residentCount();
   stats_.deviceBytes = deviceVolume_->deviceBytes();
 
-  useRaycastPass(variant);
+  useRaycastPass(raycastVariant(scene_, ramps()));  // now with the brick size chosen
   log::info("bricks: ", stats_.bricksResident, " of ", stats_.bricksTotal, " resident; device memory ",
             stats_.deviceBytes >> 20, " MiB; upload ", stats_.uploadMs, " ms; pipeline warm-up ", stats_.warmUpMs, " ms");
 }

@@ -206,33 +206,29 @@ glm::dvec3 unpackHalfVoxels(uint32_t packed) {
   return 0.5 * glm::dvec3(packed & 1023u, (packed >> 10) & 1023u, (packed >> 20) & 1023u);
 }
 
-int occupancyUnitHalfVoxels(int brickSize) { return std::max(1, brickSize / 64); }
+bool pageTableHoldsParts(int brickSize) { return brickSize <= kMaxBrickSizeForOccupancyParts; }
 
-std::array<uint32_t, 3> packOccupancyParts(const OccupancyParts& parts, int brickSize) {
-  const int unit = occupancyUnitHalfVoxels(brickSize);
-  std::array<uint32_t, 12> bytes{};
-  for (int i = 0; i < 2; ++i) {
-    for (int axis = 0; axis < 3; ++axis) {
-      const int lo = parts[i].lo[axis] / unit;                 // rounded down
-      const int hi = (parts[i].hi[axis] + unit - 1) / unit;    // rounded up
-      if (parts[i].lo[axis] < 0 || lo > hi || hi > 255) fail("occupancy part out of range for bricks of ", brickSize);
-      bytes[6 * i + axis] = uint32_t(lo);
-      bytes[6 * i + 3 + axis] = uint32_t(hi);
+std::array<uint32_t, 3> packOccupancyParts(const OccupancyParts& parts) {
+  std::array<uint32_t, 3> words{};
+  int k = 0;
+  for (const HalfVoxelBox& part : parts) {
+    for (const glm::ivec3& corner : {part.lo, part.hi}) {
+      for (int axis = 0; axis < 3; ++axis, ++k) {
+        if (corner[axis] < 0 || corner[axis] > 255) fail("occupancy part out of range: ", corner[axis], " half voxels");
+        words[k / 4] |= uint32_t(corner[axis]) << (8 * (k % 4));
+      }
     }
   }
-  std::array<uint32_t, 3> words{};
-  for (int k = 0; k < 12; ++k) words[k / 4] |= bytes[k] << (8 * (k % 4));
   return words;
 }
 
-std::array<VoxelBox, 2> unpackOccupancyParts(const std::array<uint32_t, 3>& words, int brickSize) {
-  const double unit = 0.5 * occupancyUnitHalfVoxels(brickSize);
+std::array<VoxelBox, 2> unpackOccupancyParts(const std::array<uint32_t, 3>& words) {
   auto byte = [&](int k) { return double((words[k / 4] >> (8 * (k % 4))) & 255u); };
   std::array<VoxelBox, 2> parts;
   for (int i = 0; i < 2; ++i) {
     for (int axis = 0; axis < 3; ++axis) {
-      parts[i].lo[axis] = unit * byte(6 * i + axis);
-      parts[i].hi[axis] = unit * byte(6 * i + 3 + axis);
+      parts[i].lo[axis] = 0.5 * byte(6 * i + axis);
+      parts[i].hi[axis] = 0.5 * byte(6 * i + 3 + axis);
     }
   }
   return parts;

@@ -68,11 +68,15 @@ uint32_t packHalfVoxels(glm::ivec3 halfVoxels);
 // The packed offset back in voxels (half-voxel units halved).
 glm::dvec3 unpackHalfVoxels(uint32_t packed);
 
+// The page table holds both parts, a byte per coordinate in half voxels, for bricks up to
+// this size; larger bricks hold their bounding box (10 bits per coordinate), which at one
+// brick per volume is what skipping has anyway.
+constexpr int kMaxBrickSizeForOccupancyParts = 64;
+bool pageTableHoldsParts(int brickSize);
+
 // The page table's form of a brick's occupancy parts (shaders/shared/raycast_params.h):
-// twelve bytes, lo and hi of the first part then of the second, in units of
-// occupancyUnitHalfVoxels(brickSize) half voxels, rounded outwards.
-int occupancyUnitHalfVoxels(int brickSize);
-std::array<uint32_t, 3> packOccupancyParts(const OccupancyParts& parts, int brickSize);
+// twelve bytes, lo and hi of the first part then of the second.
+std::array<uint32_t, 3> packOccupancyParts(const OccupancyParts& parts);
 
 // What the raycaster reads back from those words (occupancySpan in
 // shaders/lib/brick_sampling.glsl): the two parts in voxels from the brick origin.
@@ -80,7 +84,7 @@ struct VoxelBox {
   glm::dvec3 lo{0.0};
   glm::dvec3 hi{0.0};
 };
-std::array<VoxelBox, 2> unpackOccupancyParts(const std::array<uint32_t, 3>& words, int brickSize);
+std::array<VoxelBox, 2> unpackOccupancyParts(const std::array<uint32_t, 3>& words);
 
 // With `skipping` off every brick is resident and its box is the whole brick.
 BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const SkipCriteria& criteria, bool skipping);

@@ -29,18 +29,23 @@ vec3 atlasOffset(RaycastParams params, uvec4 entry, ivec3 brick) {
 
 // Ray parameters (from p0, like brickExit) of a resident brick's occupied run: from the
 // first entry into either of its two occupancy parts to the last exit (x > y: the ray
-// misses both). The parts are twelve bytes of the page entry (shared/raycast_params.h).
-vec2 occupancySpan(RaycastParams params, uvec4 entry, ivec3 brick, vec3 p0, vec3 direction, vec3 inverseDirection) {
+// misses both). `twoParts` false: the entry holds one box (shared/raycast_params.h).
+vec2 occupancySpan(uvec4 entry, ivec3 brick, int brickSize, bool twoParts, vec3 p0, vec3 direction,
+                   vec3 inverseDirection) {
+  vec3 origin = vec3(brick * brickSize);
+  if (!twoParts) {
+    vec3 lo = origin + 0.5 * vec3(uvec3(entry.y, entry.y >> 10u, entry.y >> 20u) & 1023u);
+    vec3 hi = origin + 0.5 * vec3(uvec3(entry.z, entry.z >> 10u, entry.z >> 20u) & 1023u);
+    return intersectBox(p0 - lo, direction, inverseDirection, hi - lo);
+  }
   const uvec4 shifts = uvec4(0u, 8u, 16u, 24u);
-  uvec4 b0 = (uvec4(entry.y) >> shifts) & 255u;
-  uvec4 b1 = (uvec4(entry.z) >> shifts) & 255u;
-  uvec4 b2 = (uvec4(entry.w) >> shifts) & 255u;
-  vec3 origin = vec3(brick * params.brickGrid.w);
-  float unit = params.occupancy.x;
-  vec3 loA = origin + unit * vec3(b0.xyz);
-  vec3 hiA = origin + unit * vec3(b0.w, b1.xy);
-  vec3 loB = origin + unit * vec3(b1.zw, b2.x);
-  vec3 hiB = origin + unit * vec3(b2.yzw);
+  vec4 b0 = vec4((uvec4(entry.y) >> shifts) & 255u);
+  vec4 b1 = vec4((uvec4(entry.z) >> shifts) & 255u);
+  vec4 b2 = vec4((uvec4(entry.w) >> shifts) & 255u);
+  vec3 loA = origin + 0.5 * b0.xyz;
+  vec3 hiA = origin + 0.5 * vec3(b0.w, b1.xy);
+  vec3 loB = origin + 0.5 * vec3(b1.zw, b2.x);
+  vec3 hiB = origin + 0.5 * b2.yzw;
   vec2 a = intersectBox(p0 - loA, direction, inverseDirection, hiA - loA);
   vec2 b = intersectBox(p0 - loB, direction, inverseDirection, hiB - loB);
   bool hitA = a.x <= a.y;

@@ -53,6 +53,7 @@ VOLTRA_CONST(uint, kSpecAlphaRamps, 21)      // unrolled ramp counts (capacities
 VOLTRA_CONST(uint, kSpecColorRamps, 22)
 VOLTRA_CONST(uint, kSpecStepExponent, 23)    // step ratio 2^e of the exact step opacity
 VOLTRA_CONST(uint, kSpecShininessPower, 24)  // integer shininess in [1, 255], or 0 (pow)
+VOLTRA_CONST(uint, kSpecOccupancyParts, 25)  // page entries hold two occupancy parts, else one box
 
 // Ramps of the exact transfer function (engine/volume/transfer_ramps.hpp).
 VOLTRA_CONST(int, kMaxRamps, 8)
@@ -62,9 +63,11 @@ VOLTRA_CONST(int, kMaxRamps, 8)
 //     coordinates in the atlas grid, 10 bits per axis (x lowest). Packed coordinates
 //     rather than a slot index: unpacking an index takes integer divisions, which 8-wide
 //     CPU code does lane by lane (measured on lavapipe: 10% of the bench's unshaded frame);
-//  y, z, w: composite: the brick's two occupancy parts (engine/volume/empty_space.hpp),
-//     twelve bytes from the low byte of y: lo xyz and hi xyz of the first part, then of the
-//     second, relative to the brick origin in units of occupancy.x voxels;
+//  y, z, w: composite, bricks up to 64 voxels: the brick's two occupancy parts
+//     (engine/volume/empty_space.hpp), twelve bytes from the low byte of y: lo xyz and hi
+//     xyz of the first part, then of the second, in half voxels from the brick origin;
+//  y, z: composite, larger bricks (kOccupancyParts false): the parts' bounding box (lo,
+//     hi) in half voxels from the brick origin, 10 bits per axis;
 //  y, z: MIP and MinIP: the brick's largest and smallest stored value (float bits), for
 //     skipping bricks that cannot beat a ray's current extreme;
 //  w: isosurface: bit 0 set when a skipped brick lies above the iso value.
@@ -107,7 +110,6 @@ struct RaycastParams {
                         // table, z, w for the pre-integration table
   vec4 modulation;      // x: gradient-magnitude opacity scale
   uvec4 seed;           // x: jitter seed
-  vec4 occupancy;       // x: voxels per unit of the page table's occupancy parts
   // Exact transfer function: f(w) = transferBase + sum of delta * clamp((w - start) * rate + bias, 0, 1)
   vec4 transferBase;             // rgba at and below the first point, alpha per unit voxel length
   vec4 alphaRamps[kMaxRamps];    // start, rate, bias, delta alpha (unused ones all 0)

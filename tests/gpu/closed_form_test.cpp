@@ -257,15 +257,16 @@ TEST_F(GpuTest, ExtremeRaysSkipBricksThatCannotBeatThem) {
 // Composite rays sample a resident brick only from their first entry into either of its
 // two occupancy parts to their last exit. One 32^3 brick holds two small cubes at opposite
 // corners: the parts are the dual cells around each, [1.5, 6.5] and [25.5, 30.5] voxels
-// per axis, where one box around both would be the whole brick. A ray down -z through a
-// cube takes the 10 samples of step 0.5 in its part; every ray also takes its last sample,
-// read outside the brick walk. The image is the one rendered without skipping.
+// per axis. A ray down -z through a cube takes the 10 samples of step 0.5 in its part;
+// every ray also takes its last sample, read outside the brick walk. A 128^3 brick (more
+// than 64 voxels: one box in the page table) holds the box around both, [1.5, 30.5], whose
+// rays take 58 samples. The images are the one rendered without skipping.
 TEST_F(GpuTest, CompositeRaysSampleOnlyTheOccupancyParts) {
-  auto scene = [&](bool skipping) {
+  auto scene = [&](bool skipping, int brickSize) {
     TestScene test = buildScene({{"volume", {{"generate", "constant"}, {"size", {32, 32, 32}}, {"type", "uint8"}}},
                                  {"window", {0, 255}},
                                  {"step", 0.5},
-                                 {"brick_size", 32},
+                                 {"brick_size", brickSize},
                                  {"early_termination", false},
                                  {"empty_space_skipping", skipping},
                                  {"transfer_function", {{"points", {{0, 1, 0.5, 0.2, 0}, {1, 1, 0.5, 0.2, 0.5}}}}},
@@ -283,25 +284,32 @@ TEST_F(GpuTest, CompositeRaysSampleOnlyTheOccupancyParts) {
         }
     return test;
   };
-  TestScene skipped = scene(true), full = scene(false);
-  render::Renderer skipping(context(), skipped.scene, skipped.volume.volume);
+  TestScene full = scene(false, 32);
   render::Renderer plain(context(), full.scene, full.volume.volume);
-  const render::Frame a = skipping.render(), b = plain.render();
+  const render::Frame b = plain.render();
   auto inPart = [](int column, double lo, double hi) { return column + 0.5 >= lo && column + 0.5 <= hi; };
-  int throughCubes = 0;
-  for (int row = 0; row < 32; ++row) {
-    for (int x = 0; x < 32; ++x) {
-      const int y = 31 - row;  // image row 0 is the top of the view
-      const bool low = inPart(x, 1.5, 6.5) && inPart(y, 1.5, 6.5), high = inPart(x, 25.5, 30.5) && inPart(y, 25.5, 30.5);
-      const std::size_t p = 4 * std::size_t(row * 32 + x);
-      throughCubes += low || high;
-      EXPECT_EQ(a.rayInfo[p + 1], low || high ? 11.0f : 1.0f) << "pixel " << x << "," << row;
-      EXPECT_EQ(b.rayInfo[p + 1], 64.0f) << "pixel " << x << "," << row;
-      for (int c = 0; c < 4; ++c) ASSERT_NEAR(a.rgba[p + c], b.rgba[p + c], 1e-6) << "pixel " << x << "," << row;
+  for (const int brickSize : {32, 128}) {
+    TestScene skipped = scene(true, brickSize);
+    render::Renderer skipping(context(), skipped.scene, skipped.volume.volume);
+    EXPECT_EQ(skipping.variant().occupancyParts, brickSize == 32);
+    const render::Frame a = skipping.render();
+    int sampled = 0;
+    for (int row = 0; row < 32; ++row) {
+      for (int x = 0; x < 32; ++x) {
+        const int y = 31 - row;  // image row 0 is the top of the view
+        const bool low = inPart(x, 1.5, 6.5) && inPart(y, 1.5, 6.5), high = inPart(x, 25.5, 30.5) && inPart(y, 25.5, 30.5);
+        const bool hull = inPart(x, 1.5, 30.5) && inPart(y, 1.5, 30.5);
+        const float expected = brickSize == 32 ? (low || high ? 11.0f : 1.0f) : (hull ? 59.0f : 1.0f);
+        const std::size_t p = 4 * std::size_t(row * 32 + x);
+        sampled += a.rayInfo[p + 1] > 1.0f;
+        EXPECT_EQ(a.rayInfo[p + 1], expected) << "bricks of " << brickSize << ", pixel " << x << "," << row;
+        EXPECT_EQ(b.rayInfo[p + 1], 64.0f) << "pixel " << x << "," << row;
+        for (int c = 0; c < 4; ++c) ASSERT_NEAR(a.rgba[p + c], b.rgba[p + c], 1e-6) << "pixel " << x << "," << row;
+      }
     }
+    EXPECT_EQ(sampled, brickSize == 32 ? 2 * 36 : 30 * 30);
   }
-  EXPECT_EQ(throughCubes, 2 * 36);
-  EXPECT_GT(a.rgba[4 * std::size_t(28 * 32 + 3)], 0.5);  // the near cube is visible
+  EXPECT_GT(b.rgba[4 * std::size_t(28 * 32 + 3)], 0.5);  // the near cube is visible
 }
 
 TEST_F(GpuTest, AdditiveIntegratesPerVoxelLength) {

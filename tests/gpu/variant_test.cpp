@@ -86,7 +86,8 @@ TEST_F(GpuTest, IntegerShininessIsASpecializationConstant) {
 }
 
 // "brick_size": "auto" resolves when the renderer is built: composite scenes take the
-// size the cost model of volume/brick_size.hpp picks, other modes 32^3, a given size stays.
+// size the cost model of volume/brick_size.hpp picks, other modes 32^3, a given size stays;
+// bricks up to 64 voxels read two occupancy parts, larger ones one box.
 TEST_F(GpuTest, AutoBrickSizeResolvesPerScene) {
   struct Expectation {
     std::string json;
@@ -109,6 +110,8 @@ TEST_F(GpuTest, AutoBrickSizeResolvesPerScene) {
     ASSERT_TRUE(renderer.scene().brickSize.has_value()) << expectation.json;
     EXPECT_EQ(*renderer.scene().brickSize, expectation.brickSize) << expectation.json;
     EXPECT_EQ(renderer.stats().bricksTotal, expectation.bricks) << expectation.json;
+    // The page table's form of the occupancy follows the size chosen.
+    EXPECT_EQ(renderer.variant().occupancyParts, expectation.brickSize <= 64) << expectation.json;
   }
 }
 

@@ -174,7 +174,7 @@ TEST_P(TightBoxes, HoldEverySampleWithOpacity) {
           const glm::dvec3 origin(brick * kBrick);
           bool inside = false;
           if (plan.resident[b]) {
-            for (const VoxelBox& part : unpackOccupancyParts(packOccupancyParts(plan.occupancyParts[b], kBrick), kBrick)) {
+            for (const VoxelBox& part : unpackOccupancyParts(packOccupancyParts(plan.occupancyParts[b]))) {
               inside = inside || (glm::all(glm::greaterThanEqual(p, origin + part.lo)) && glm::all(glm::lessThanEqual(p, origin + part.hi)));
             }
           }
@@ -246,37 +246,31 @@ TEST(OccupancyParts, SplitAtTheCellPlaneThatLeavesLeastVolume) {
   EXPECT_GT(split, 2u);
 }
 
-// The page table's bytes hold each part rounded outwards by less than one unit: half a
-// voxel (exact) for bricks up to 64, coarser for 128 and 256 so that 8 bits still reach.
-TEST(OccupancyParts, PackedPartsHoldThePartsAtEveryBrickSize) {
+// The page table's bytes hold each part exactly, for every box a brick of up to 64 voxels
+// can have; larger bricks keep the one box.
+TEST(OccupancyParts, PackedPartsHoldThePartsExactly) {
+  EXPECT_TRUE(pageTableHoldsParts(8));
+  EXPECT_TRUE(pageTableHoldsParts(64));
+  EXPECT_FALSE(pageTableHoldsParts(128));
   std::mt19937 random(3);
-  for (const int brickSize : {8, 16, 32, 64, 128, 256}) {
-    const int unit = occupancyUnitHalfVoxels(brickSize);
-    EXPECT_EQ(unit, brickSize <= 64 ? 1 : brickSize / 64);
-    std::uniform_int_distribution<int> coordinate(0, 2 * brickSize);
-    for (int trial = 0; trial < 200; ++trial) {
-      OccupancyParts parts;
-      for (HalfVoxelBox& part : parts) {
-        for (int axis = 0; axis < 3; ++axis) {
-          const int a = coordinate(random), b = coordinate(random);
-          part.lo[axis] = std::min(a, b);
-          part.hi[axis] = std::max(a, b);
-        }
-      }
-      const std::array<VoxelBox, 2> unpacked = unpackOccupancyParts(packOccupancyParts(parts, brickSize), brickSize);
-      for (int i = 0; i < 2; ++i) {
-        const glm::dvec3 lo = 0.5 * glm::dvec3(parts[i].lo), hi = 0.5 * glm::dvec3(parts[i].hi);
-        for (int axis = 0; axis < 3; ++axis) {
-          EXPECT_LE(unpacked[i].lo[axis], lo[axis]);
-          EXPECT_GT(unpacked[i].lo[axis], lo[axis] - 0.5 * unit);
-          EXPECT_GE(unpacked[i].hi[axis], hi[axis]);
-          EXPECT_LT(unpacked[i].hi[axis], hi[axis] + 0.5 * unit);
-        }
+  std::uniform_int_distribution<int> coordinate(0, 2 * kMaxBrickSizeForOccupancyParts);
+  for (int trial = 0; trial < 1000; ++trial) {
+    OccupancyParts parts;
+    for (HalfVoxelBox& part : parts) {
+      for (int axis = 0; axis < 3; ++axis) {
+        const int a = coordinate(random), b = coordinate(random);
+        part.lo[axis] = std::min(a, b);
+        part.hi[axis] = std::max(a, b);
       }
     }
+    const std::array<VoxelBox, 2> unpacked = unpackOccupancyParts(packOccupancyParts(parts));
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_EQ(unpacked[i].lo, 0.5 * glm::dvec3(parts[i].lo));
+      EXPECT_EQ(unpacked[i].hi, 0.5 * glm::dvec3(parts[i].hi));
+    }
   }
-  EXPECT_THROW(packOccupancyParts({HalfVoxelBox{glm::ivec3(0), glm::ivec3(256, 0, 0)}, HalfVoxelBox{}}, 32), Error);
-  EXPECT_THROW(packOccupancyParts({HalfVoxelBox{glm::ivec3(-1), glm::ivec3(4)}, HalfVoxelBox{}}, 32), Error);
+  EXPECT_THROW(packOccupancyParts({HalfVoxelBox{glm::ivec3(0), glm::ivec3(256, 0, 0)}, HalfVoxelBox{}}), Error);
+  EXPECT_THROW(packOccupancyParts({HalfVoxelBox{glm::ivec3(-1), glm::ivec3(4)}, HalfVoxelBox{}}), Error);
 }
 
 TEST(TightBoxesRule, LeaveOtherRulesAndSkippingOffAlone) {
