@@ -258,7 +258,7 @@ int firstSampleAtOrAfter(float t, float step, float xi, int count) {
   return int(clamp(ceil(t / step - xi), 0.0, float(count)));
 }
 
-// One flat loop over batches of four samples: the cost is the longest ray's batches, not
+// One flat loop over batches of samples (kBatch): the cost is the longest ray's batches, not
 // the sum over bricks of the longest run in each, as with a loop nested per brick
 // (measured: that was 10-30% slower on the bench workload, 32^3 bricks). A lane that has
 // used up the samples of its brick looks up bricks in an inner loop until it finds samples

@@ -45,8 +45,8 @@ struct HalfVoxelBox {
 // either side of the cell plane that leaves the least volume in their two bounding boxes,
 // or the one bounding box twice where no plane does better. A ray takes the samples from
 // its first entry into either box to its last exit (one run per brick, as with one box):
-// on the bench workload this leaves out 11% more samples than the one box, at the cost of
-// a second ray-box test per brick.
+// on the bench workload rays take 9.5% fewer samples than with the one box, at the cost of
+// a second ray-box test per brick crossing.
 using OccupancyParts = std::array<HalfVoxelBox, 2>;
 
 struct BrickPlan {
