@@ -137,8 +137,9 @@ void DeviceVolume::uploadPageTable(const BrickPlan& plan) {
       const std::array<uint32_t, 3> words = packOccupancyParts(plan.occupancyParts[b]);
       std::copy(words.begin(), words.end(), texel + 1);
     } else {
-      texel[1] = plan.occupancyLo[b];
-      texel[2] = plan.occupancyHi[b];
+      const HalfVoxelBox box = boundingBox(plan.occupancyParts[b]);
+      texel[1] = packHalfVoxels(box.lo);
+      texel[2] = packHalfVoxels(box.hi);
     }
   }
   const bool firstUse = !pageTableWritten_;

@@ -49,8 +49,8 @@ std::vector<IndexBox> residentBrickBoxes(const BrickLayout& layout, const BrickP
     const glm::dvec3 origin = glm::dvec3(layout.brickCoord(b) * layout.brickSize);
     const glm::dvec3 brickEnd = glm::min(origin + double(layout.brickSize), glm::dvec3(layout.volumeDims));
     if (occupancy) {
-      boxOfBrick[b] = {origin + unpackHalfVoxels(plan.occupancyLo[b]),
-                       glm::min(origin + unpackHalfVoxels(plan.occupancyHi[b]), brickEnd)};
+      const HalfVoxelBox box = boundingBox(plan.occupancyParts[b]);
+      boxOfBrick[b] = {origin + 0.5 * glm::dvec3(box.lo), glm::min(origin + 0.5 * glm::dvec3(box.hi), brickEnd)};
     } else {
       boxOfBrick[b] = {origin, brickEnd};
     }

@@ -48,8 +48,9 @@ BrickBoxes boxesOfPlan(const BrickLayout& layout, const BrickPlan& plan) {
   const glm::dvec3 dims(layout.volumeDims);
   for (std::size_t b = 0; b < layout.brickCount(); ++b) {
     const glm::dvec3 origin = glm::dvec3(layout.brickCoord(b) * layout.brickSize);
-    boxes.lo[b] = glm::min(origin + unpackHalfVoxels(plan.occupancyLo[b]), dims);
-    boxes.hi[b] = glm::min(origin + unpackHalfVoxels(plan.occupancyHi[b]), dims);
+    const HalfVoxelBox box = boundingBox(plan.occupancyParts[b]);
+    boxes.lo[b] = glm::min(origin + 0.5 * glm::dvec3(box.lo), dims);
+    boxes.hi[b] = glm::min(origin + 0.5 * glm::dvec3(box.hi), dims);
   }
   return boxes;
 }

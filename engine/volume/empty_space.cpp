@@ -130,8 +130,6 @@ void tightenBoxes(const DualCells<RawAt>& dual, const Volume& volume, const Bric
     const bool split = parts[0] != parts[1];
     parts[0] = tightenBox(dual, volume, origin, parts[0]);
     parts[1] = split ? tightenBox(dual, volume, origin, parts[1]) : parts[0];
-    plan.occupancyLo[b] = packHalfVoxels(glm::min(parts[0].lo, parts[1].lo));
-    plan.occupancyHi[b] = packHalfVoxels(glm::max(parts[0].hi, parts[1].hi));
   }
 }
 
@@ -195,6 +193,10 @@ std::array<CellBox, 2> splitContributingCells(const std::vector<uint8_t>& contri
 
 }  // namespace
 
+HalfVoxelBox boundingBox(const OccupancyParts& parts) {
+  return {glm::min(parts[0].lo, parts[1].lo), glm::max(parts[0].hi, parts[1].hi)};
+}
+
 uint32_t packHalfVoxels(glm::ivec3 h) {
   if (glm::any(glm::lessThan(h, glm::ivec3(0))) || glm::any(glm::greaterThan(h, glm::ivec3(1023)))) {
     fail("occupancy box out of range");
@@ -245,8 +247,6 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
   const std::size_t count = layout.brickCount();
   BrickPlan plan;
   plan.resident.assign(count, 0);
-  plan.occupancyLo.assign(count, 0);
-  plan.occupancyHi.assign(count, 0);
   plan.occupancyParts.assign(count, OccupancyParts{});
   plan.aboveIso.assign(count, 0);
   plan.valueMin.assign(count, 0.0f);
@@ -297,8 +297,6 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
       parts.fill({glm::ivec3(0), glm::ivec3(fullBrick)});  // only composite clips rays to the occupied cells
     }
     plan.resident[b] = 1;
-    plan.occupancyLo[b] = packHalfVoxels(glm::min(parts[0].lo, parts[1].lo));
-    plan.occupancyHi[b] = packHalfVoxels(glm::max(parts[0].hi, parts[1].hi));
     ++plan.residentCount;
   }
   return plan;

@@ -52,8 +52,6 @@ using OccupancyParts = std::array<HalfVoxelBox, 2>;
 struct BrickPlan {
   SkipRule rule = SkipRule::kNever;    // what `skipping` was planned for (kNever when off)
   std::vector<uint8_t> resident;       // per brick: must be in the atlas
-  std::vector<uint32_t> occupancyLo;   // per brick: bounding box of its occupancy parts in half
-  std::vector<uint32_t> occupancyHi;   //   voxels from the brick origin, 10 bits per axis (x low)
   std::vector<OccupancyParts> occupancyParts;  // per brick (whole brick when not clipped)
   std::vector<uint8_t> aboveIso;       // per skipped brick (isosurface): values above iso
   // Per brick, apron included: bounds of its stored values (storage units, as the atlas
@@ -64,8 +62,12 @@ struct BrickPlan {
   std::size_t residentCount = 0;
 };
 
+// The box around both parts.
+HalfVoxelBox boundingBox(const OccupancyParts& parts);
+
+// A corner of a box in the page table's 10 bits per axis (x low), the form of large bricks'
+// entries, and back in voxels (half-voxel units halved).
 uint32_t packHalfVoxels(glm::ivec3 halfVoxels);
-// The packed offset back in voxels (half-voxel units halved).
 glm::dvec3 unpackHalfVoxels(uint32_t packed);
 
 // The page table holds both parts, a byte per coordinate in half voxels, for bricks up to
@@ -96,8 +98,8 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
 // the two dual cells that have voxel i as a corner). The box stays in half voxels, the
 // dual cells' grid. Each face moves inwards slab by slab until a slab holds a dual cell
 // whose corners' range has non-zero opacity, so a brick full of contributing voxels costs
-// six tests. Each occupancy part is shrunk on its side of the split, and the bounding box
-// follows. Other rules, and plans made with skipping off, are left as they are.
+// six tests. Each occupancy part is shrunk on its side of the split. Other rules, and
+// plans made with skipping off, are left as they are.
 void tightenOccupancyBoxes(const Volume& volume, const BrickLayout& layout, const CellRanges& cells,
                            const SkipCriteria& criteria, BrickPlan& plan);
 

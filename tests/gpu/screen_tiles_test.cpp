@@ -85,8 +85,8 @@ TEST(ScreenTilesBoxes, ResidentBricksMergeIntoBlocksBeyondTheLimit) {
   const BrickLayout layout = makeBrickLayout({64, 64, 64}, 8, 1);
   BrickPlan plan;
   plan.resident.assign(layout.brickCount(), 0);
-  plan.occupancyLo.assign(layout.brickCount(), 0);
-  plan.occupancyHi.assign(layout.brickCount(), packHalfVoxels({16, 16, 16}));
+  const HalfVoxelBox wholeBrick{glm::ivec3(0), glm::ivec3(16)};
+  plan.occupancyParts.assign(layout.brickCount(), {wholeBrick, wholeBrick});
   for (std::size_t b = 0; b < layout.brickCount(); b += 3) plan.resident[b] = 1;
   const auto boxes = render::residentBrickBoxes(layout, plan, true);
   EXPECT_EQ(boxes.size(), (layout.brickCount() + 2) / 3);

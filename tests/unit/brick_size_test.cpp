@@ -141,10 +141,11 @@ TEST(BrickSize, MergedBoxesAreThoseOfPlanningEachSize) {
       for (std::size_t b = 0; b < layout.brickCount(); ++b) {
         if (!plan.resident[b]) continue;
         double v = 1.0;
+        const HalfVoxelBox box = boundingBox(plan.occupancyParts[b]);
         for (int axis = 0; axis < 3; ++axis) {
           const double origin = layout.brickCoord(b)[axis] * c.brickSize;
-          const double lo = std::min(origin + 0.5 * ((plan.occupancyLo[b] >> (10 * axis)) & 1023u), double(volume.dims()[axis]));
-          const double hi = std::min(origin + 0.5 * ((plan.occupancyHi[b] >> (10 * axis)) & 1023u), double(volume.dims()[axis]));
+          const double lo = std::min(origin + 0.5 * box.lo[axis], double(volume.dims()[axis]));
+          const double hi = std::min(origin + 0.5 * box.hi[axis], double(volume.dims()[axis]));
           v *= hi - lo;
         }
         sampleVolume += v;

@@ -109,7 +109,6 @@ HalfVoxelBox contributingDualCells(const BlobScene& s, glm::ivec3 brick, HalfVox
   return {glm::max(lo, region.lo), glm::min(glm::min(hi, region.hi), extent)};
 }
 
-glm::ivec3 halfVoxels(uint32_t packed) { return glm::ivec3(unpackHalfVoxels(packed) * 2.0); }
 
 class TightBoxes : public ::testing::TestWithParam<std::string> {};
 
@@ -126,17 +125,16 @@ TEST_P(TightBoxes, AreTheBoundingBoxOfTheContributingDualCells) {
     const glm::ivec3 brick = s.layout.brickCoord(b);
     bool any = false;
     const HalfVoxelBox all = contributingDualCells(s, brick, wholeBrick, any);
+    const HalfVoxelBox box = boundingBox(plan.occupancyParts[b]), cellBox = boundingBox(cellPlan.occupancyParts[b]);
     if (!any) {
-      EXPECT_EQ(plan.occupancyLo[b], cellPlan.occupancyLo[b]) << "brick " << b;
-      EXPECT_EQ(plan.occupancyHi[b], cellPlan.occupancyHi[b]) << "brick " << b;
+      EXPECT_EQ(box, cellBox) << "brick " << b;
       continue;
     }
-    EXPECT_EQ(halfVoxels(plan.occupancyLo[b]), all.lo) << "brick " << b;
-    EXPECT_EQ(halfVoxels(plan.occupancyHi[b]), all.hi) << "brick " << b;
+    EXPECT_EQ(box, all) << "brick " << b;
     // Never larger than the cells' box.
-    EXPECT_TRUE(glm::all(glm::greaterThanEqual(halfVoxels(plan.occupancyLo[b]), halfVoxels(cellPlan.occupancyLo[b]))));
-    EXPECT_TRUE(glm::all(glm::lessThanEqual(halfVoxels(plan.occupancyHi[b]), halfVoxels(cellPlan.occupancyHi[b]))));
-    shrunk += plan.occupancyLo[b] != cellPlan.occupancyLo[b] || plan.occupancyHi[b] != cellPlan.occupancyHi[b];
+    EXPECT_TRUE(glm::all(glm::greaterThanEqual(box.lo, cellBox.lo)));
+    EXPECT_TRUE(glm::all(glm::lessThanEqual(box.hi, cellBox.hi)));
+    shrunk += box != cellBox;
     // Each part: the contributing dual cells on its side of the split.
     const OccupancyParts& cellParts = cellPlan.occupancyParts[b];
     split += cellParts[0] != cellParts[1];
@@ -247,7 +245,7 @@ TEST(OccupancyParts, SplitAtTheCellPlaneThatLeavesLeastVolume) {
 }
 
 // The page table's bytes hold each part exactly, for every box a brick of up to 64 voxels
-// can have; larger bricks keep the one box.
+// can have; larger bricks keep the one box, 10 bits per axis.
 TEST(OccupancyParts, PackedPartsHoldThePartsExactly) {
   EXPECT_TRUE(pageTableHoldsParts(8));
   EXPECT_TRUE(pageTableHoldsParts(64));
@@ -271,6 +269,11 @@ TEST(OccupancyParts, PackedPartsHoldThePartsExactly) {
   }
   EXPECT_THROW(packOccupancyParts({HalfVoxelBox{glm::ivec3(0), glm::ivec3(256, 0, 0)}, HalfVoxelBox{}}), Error);
   EXPECT_THROW(packOccupancyParts({HalfVoxelBox{glm::ivec3(-1), glm::ivec3(4)}, HalfVoxelBox{}}), Error);
+  // Larger bricks' one box: 10 bits per axis.
+  for (const glm::ivec3 corner : {glm::ivec3(0), glm::ivec3(1, 2, 3), glm::ivec3(513, 7, 1023)}) {
+    EXPECT_EQ(unpackHalfVoxels(packHalfVoxels(corner)), 0.5 * glm::dvec3(corner));
+  }
+  EXPECT_THROW(packHalfVoxels(glm::ivec3(1024, 0, 0)), Error);
 }
 
 TEST(TightBoxesRule, LeaveOtherRulesAndSkippingOffAlone) {
@@ -281,15 +284,12 @@ TEST(TightBoxesRule, LeaveOtherRulesAndSkippingOffAlone) {
     const BrickPlan before = planBricks(s.layout, s.cells, criteria, true);
     BrickPlan after = before;
     tightenOccupancyBoxes(s.volume, s.layout, s.cells, criteria, after);
-    EXPECT_EQ(after.occupancyLo, before.occupancyLo);
-    EXPECT_EQ(after.occupancyHi, before.occupancyHi);
     EXPECT_EQ(after.occupancyParts, before.occupancyParts);
   }
   const BrickPlan off = planBricks(s.layout, s.cells, s.criteria, false);
   BrickPlan after = off;
   tightenOccupancyBoxes(s.volume, s.layout, s.cells, s.criteria, after);
-  EXPECT_EQ(after.occupancyLo, off.occupancyLo);
-  EXPECT_EQ(after.occupancyHi, off.occupancyHi);
+  EXPECT_EQ(after.occupancyParts, off.occupancyParts);
   for (const OccupancyParts& parts : off.occupancyParts) {
     EXPECT_EQ(parts[0], parts[1]);
   }
