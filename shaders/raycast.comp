@@ -34,6 +34,7 @@ layout(constant_id = kSpecColorRamps) const int kColorRamps = 0;
 layout(constant_id = kSpecStepExponent) const int kStepExponent = 0;
 layout(constant_id = kSpecShininessPower) const int kShininessPower = 0;
 layout(constant_id = kSpecOccupancyParts) const bool kOccupancyParts = true;
+layout(constant_id = kSpecCornerAtlas) const bool kCornerAtlas = false;
 
 layout(binding = kBindingParams, std140) uniform Params { RaycastParams params; };
 layout(binding = kBindingAtlas) uniform sampler3D atlas;
@@ -44,6 +45,7 @@ layout(binding = kBindingRayInfo, rg32f) uniform writeonly image2D rayInfoImage;
 layout(binding = kBindingGradientAtlas) uniform sampler3D gradientAtlas;
 layout(binding = kBindingPreintegrationTable) uniform sampler2D preintegrationTable;
 layout(binding = kBindingTiles, std430) readonly buffer Tiles { uint tiles[]; };
+layout(binding = kBindingCornerAtlas) uniform usampler3D cornerAtlas;
 
 const int kBisectionSteps = 12;
 const bool kNeedsGradient = kShading || kGradientOpacity;
@@ -99,6 +101,16 @@ ivec2 pixelOfInvocation() {
 }
 
 vec3 inverseAtlasSize() { return params.atlasInvSize.xyz; }
+
+// Atlas coordinates are normalized for the sampler, texels for the corner atlas's fetches.
+vec3 atlasUnit() { return kCornerAtlas ? vec3(1.0) : inverseAtlasSize(); }
+
+// The reconstructed atlas texel at `coord` (in atlasUnit()): value in r, and for four-channel
+// atlases the stored gradient or the pre-classified colour.
+vec4 sampleAtlas(vec3 coord) {
+  if (kCornerAtlas) return vec4(sampleCorners(cornerAtlas, coord), 0.0, 0.0, 0.0);
+  return textureLod(atlas, coord, 0.0);
+}
 
 // Gradient (stored units per voxel) at a normalized atlas coordinate.
 vec3 sampleGradient(vec4 atlasSample, vec3 coord) {
@@ -224,8 +236,8 @@ void accumulate(inout RayState state, vec4 atlasSample, vec3 coord, float t, Lig
 bool fetchAt(vec3 p, out vec4 atlasSample, out vec3 coord, out uvec4 entry) {
   ivec3 brick = brickOfPoint(params, p);
   entry = texelFetch(pageTable, brick, 0);
-  coord = (p + atlasOffset(params, entry, brick)) * inverseAtlasSize();
-  atlasSample = textureLod(atlas, coord, 0.0);
+  coord = (p + atlasOffset(params, entry, brick)) * atlasUnit();
+  atlasSample = sampleAtlas(coord);
   return entry.x != kPageNotResident;
 }
 
@@ -269,7 +281,7 @@ int firstSampleAtOrAfter(float t, float step, float xi, int count) {
 // workload, whose bricks are all resident).
 void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inverseDirection, float step,
                          float xi, int firstSample, int regularCount, Lighting lighting) {
-  vec3 atlasStep = direction * step * inverseAtlasSize();
+  vec3 atlasStep = direction * step * atlasUnit();
   int k = firstSample;
   int kEnd = k;   // end of the run of samples to take in the current brick
   int kExit = k;  // first sample past the current brick
@@ -315,7 +327,7 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
       }
       // Pre-integration: skipped samples break the chain of slabs.
       if (kBegin > k || kEnd <= kBegin) state.haveFront = false;
-      base = (p0 + atlasOffset(params, entry, brick)) * inverseAtlasSize();
+      base = (p0 + atlasOffset(params, entry, brick)) * atlasUnit();
       // An empty run: go on to the next brick.
       k = kEnd <= kBegin ? kExit : kBegin;
       kEnd = kEnd <= kBegin ? kExit : kEnd;
@@ -326,7 +338,7 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
     // discarded.
     vec3 coord0 = base + (float(k) + xi) * atlasStep;
     vec4 s[kMaxBatch];
-    for (int i = 0; i < kBatch; ++i) s[i] = textureLod(atlas, coord0 + float(i) * atlasStep, 0.0);
+    for (int i = 0; i < kBatch; ++i) s[i] = sampleAtlas(coord0 + float(i) * atlasStep);
     float t0 = (float(k) + xi) * step;
     accumulate(state, s[0], coord0, t0, lighting, 1.0, true, false);
     for (int i = 1; i < kBatch; ++i) {

@@ -42,6 +42,7 @@ struct Configuration {
   bool shading;
   bool skipping;
   double step;
+  std::string valueAtlas = "auto";
 };
 
 }  // namespace
@@ -63,6 +64,11 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
       configurations.push_back({"composite unshaded", "composite", false, skipping, step});
       configurations.push_back({"composite shaded", "composite", true, skipping, step});
       configurations.push_back({"mip", "mip", false, skipping, step});
+      if (step == 0.5 && skipping) {
+        // The one-texel-per-voxel atlas beside the corner atlas "auto" picks for these.
+        configurations.push_back({"composite unshaded", "composite", false, skipping, step, "voxels"});
+        configurations.push_back({"mip", "mip", false, skipping, step, "voxels"});
+      }
     }
   }
   if (options.quick) configurations = {{"composite unshaded", "composite", false, true, 0.5},
@@ -75,14 +81,15 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
   gpu::Context context({.validation = gpu.validation, .deviceName = gpu.device});
   std::printf("voltra bench on %s, %s\n", context.driverDescription().c_str(),
               options.volume ? options.volume->c_str() : "generated blobs (not the peers' exact volume)");
-  std::printf("%-20s %-5s %5s %10s %10s %12s %10s %10s\n", "configuration", "skip", "step", "median ms", "first ms",
-              "M samples", "M samp/s", "bricks");
+  std::printf("%-20s %-7s %-5s %5s %10s %10s %12s %10s %10s\n", "configuration", "atlas", "skip", "step", "median ms",
+              "first ms", "M samples", "M samp/s", "bricks");
   nlohmann::json results = nlohmann::json::array();
   for (const Configuration& config : configurations) {
     nlohmann::json document = base;
     document["mode"] = config.mode;
     document["step"] = config.step;
     document["empty_space_skipping"] = config.skipping;
+    document["value_atlas"] = config.valueAtlas;
     if (!config.shading) document["shading"] = false;
     Scene scene = parseScene(document, ".");
     resolveDefaults(scene, loaded.volume);
@@ -99,8 +106,9 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
     }
     const double medianMs = median(ms, 1);
     const auto& stats = renderer.stats();
-    std::printf("%-20s %-5s %5.2f %10.1f %10.1f %12.2f %10.1f %5zu/%zu\n", config.name.c_str(), config.skipping ? "on" : "off",
-                config.step, medianMs, firstMs, samples * 1e-6, samples * 1e-3 / medianMs, stats.bricksResident,
+    const std::string atlas = renderer.scene().valueAtlas == ValueAtlas::kCorners ? "corners" : "voxels";
+    std::printf("%-20s %-7s %-5s %5.2f %10.1f %10.1f %12.2f %10.1f %5zu/%zu\n", config.name.c_str(), atlas.c_str(),
+                config.skipping ? "on" : "off", config.step, medianMs, firstMs, samples * 1e-6, samples * 1e-3 / medianMs, stats.bricksResident,
                 stats.bricksTotal);
     std::fflush(stdout);
     results.push_back({{"configuration", config.name},
@@ -108,6 +116,7 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
                        {"shading", config.shading},
                        {"empty_space_skipping", config.skipping},
                        {"step", config.step},
+                       {"value_atlas", atlas},
                        {"frames_gpu_ms", ms},
                        {"median_gpu_ms", medianMs},
                        {"first_frame_ms", firstMs},

@@ -82,6 +82,7 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
     const auto& stats = renderer.stats();
     Scene used = scene;
     used.brickSize = renderer.scene().brickSize;  // "auto" resolved
+    used.valueAtlas = renderer.scene().valueAtlas;
     nlohmann::json report = {
         {"device", context.driverDescription()},
         {"gpu_ms", frameMs[0]},

@@ -28,6 +28,7 @@ vk::Format atlasFormat(AtlasEncoding encoding) {
     case AtlasEncoding::kValueFloat: return vk::Format::eR32Sfloat;
     case AtlasEncoding::kValueGradient16: case AtlasEncoding::kClassified16: return vk::Format::eR16G16B16A16Unorm;
     case AtlasEncoding::kValueGradientFloat: return vk::Format::eR32G32B32A32Sfloat;
+    case AtlasEncoding::kCorners8: return vk::Format::eR16G16B16A16Uint;
   }
   return vk::Format::eUndefined;
 }
@@ -37,12 +38,31 @@ DeviceVolume::DeviceVolume(gpu::Context& context, gpu::CommandSubmitter& submitt
                            const Preclassification& classification)
     : context_(context), submitter_(submitter), volume_(volume), layout_(layout), encodings_(std::move(encodings)) {
   for (AtlasEncoding encoding : encodings_) {
-    if (!context.supportsLinearFilter(atlasFormat(encoding))) {
+    // A corner atlas is fetched, never filtered.
+    if (encoding != AtlasEncoding::kCorners8 && !context.supportsLinearFilter(atlasFormat(encoding))) {
       fail("device '", context.deviceName(), "' cannot filter ", vk::to_string(atlasFormat(encoding)),
            " linearly, which the brick atlas needs");
     }
   }
   rebuild(plan, classification);
+  if (encodings_.front() == AtlasEncoding::kCorners8) {
+    floatPlaceholder_ = std::make_unique<gpu::Image>(
+        context_, gpu::ImageDesc{.type = vk::ImageType::e3D,
+                                 .format = vk::Format::eR8Unorm,
+                                 .extent = {1, 1, 1},
+                                 .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
+                                 .name = "float atlas placeholder"});
+    const gpu::ImageRegionUpload region{.offset = {0, 0, 0}, .extent = {1, 1, 1},
+                                        .fill = [](std::span<std::byte> out) { out[0] = std::byte{0}; }};
+    gpu::uploadImageRegions(context_, submitter_, *floatPlaceholder_,
+                            {vk::ImageLayout::eUndefined, gpu::access::kNone},
+                            {vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead}, std::span(&region, 1));
+  }
+}
+
+const gpu::Image& DeviceVolume::floatPlaceholder() const {
+  if (!floatPlaceholder_) fail("DeviceVolume: a float placeholder exists only beside a corner atlas");
+  return *floatPlaceholder_;
 }
 
 void DeviceVolume::rebuild(const BrickPlan& plan, const Preclassification& classification) {

@@ -30,6 +30,9 @@ class DeviceVolume {
   const gpu::Image& atlas(std::size_t i) const { return *atlases_.at(i); }
   std::size_t atlasCount() const { return atlases_.size(); }
   const gpu::Image& pageTable() const { return *pageTable_; }
+  // A 1^3 float image for the shader's float atlas bindings when the atlas holds corners
+  // (fails otherwise: then the atlas itself is a float image).
+  const gpu::Image& floatPlaceholder() const;
   const BrickLayout& brickLayout() const { return layout_; }
   const AtlasLayout& atlasLayout() const { return atlasLayout_; }
   std::size_t residentCount() const { return residentCount_; }
@@ -53,6 +56,7 @@ class DeviceVolume {
   std::size_t residentCount_ = 0;
   std::vector<std::unique_ptr<gpu::Image>> atlases_;
   std::unique_ptr<gpu::Image> pageTable_;
+  std::unique_ptr<gpu::Image> floatPlaceholder_;  // only with a corner atlas
   bool pageTableWritten_ = false;
 };
 

@@ -63,7 +63,8 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                                                              {shader::kBindingRayInfo, DescriptorType::eStorageImage, 1, stage},
                                                              {shader::kBindingGradientAtlas, DescriptorType::eCombinedImageSampler, 1, stage},
                                                              {shader::kBindingPreintegrationTable, DescriptorType::eCombinedImageSampler, 1, stage},
-                                                             {shader::kBindingTiles, DescriptorType::eStorageBuffer, 1, stage}},
+                                                             {shader::kBindingTiles, DescriptorType::eStorageBuffer, 1, stage},
+                                                             {shader::kBindingCornerAtlas, DescriptorType::eCombinedImageSampler, 1, stage}},
                                                 .localSize = {uint32_t(variant.tile.x), uint32_t(variant.tile.y), 1}};
                   auto& c = desc.constants;
                   c.setInt(shader::kSpecMode, variant.mode);
@@ -82,6 +83,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                   c.setInt(shader::kSpecStepExponent, variant.stepExponent);
                   c.setInt(shader::kSpecShininessPower, variant.shininessPower);
                   c.setBool(shader::kSpecOccupancyParts, variant.occupancyParts);
+                  c.setBool(shader::kSpecCornerAtlas, variant.cornerAtlas);
                   return desc;
                 }()),
       descriptors_(context, pipeline_),
@@ -106,9 +108,20 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
 
 void RaycastPass::bindVolume(const DeviceVolume& volume) {
   const vk::Sampler volumeSampler = inputs_.volumeSampler->handle();
+  const vk::Sampler nearest = inputs_.nearestSampler->handle();
+  descriptors_.bindSampledImage(shader::kBindingPageTable, volume.pageTable().view(), nearest);
+  // Every binding is statically declared, so always bound, with an image of the type the
+  // shader declares: the float bindings get a placeholder when the atlas holds corners
+  // (integers), the corner binding gets the (integer) page table when it does not.
+  if (variant_.cornerAtlas) {
+    descriptors_.bindSampledImage(shader::kBindingCornerAtlas, volume.atlas(0).view(), nearest);
+    descriptors_.bindSampledImage(shader::kBindingAtlas, volume.floatPlaceholder().view(), volumeSampler);
+    descriptors_.bindSampledImage(shader::kBindingGradientAtlas, volume.floatPlaceholder().view(), volumeSampler);
+    return;
+  }
+  descriptors_.bindSampledImage(shader::kBindingCornerAtlas, volume.pageTable().view(), nearest);
   descriptors_.bindSampledImage(shader::kBindingAtlas, volume.atlas(0).view(), volumeSampler);
-  descriptors_.bindSampledImage(shader::kBindingPageTable, volume.pageTable().view(), inputs_.nearestSampler->handle());
-  // Statically declared, so always bound; only pre-classified shading reads a second atlas.
+  // Only pre-classified shading reads a second atlas.
   const gpu::Image& gradientAtlas = volume.atlasCount() > 1 ? volume.atlas(1) : volume.atlas(0);
   descriptors_.bindSampledImage(shader::kBindingGradientAtlas, gradientAtlas.view(), volumeSampler);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <limits>
 
 #include "core/error.hpp"
@@ -17,6 +18,8 @@ namespace {
 // Sample indices are floats in the shader: exact up to 2^24 per ray.
 constexpr double kMaxSamplesPerRay = 16777216.0;
 constexpr std::size_t kSparePasses = 3;
+// The most device memory a corner atlas may take (all bricks resident).
+constexpr std::size_t kCornerAtlasBudget = std::size_t(1) << 30;
 
 gpu::ImageDesc targetDesc(const Scene& scene, const char* name) {
   return {.type = vk::ImageType::e2D,
@@ -134,7 +137,10 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   // The atlases this variant reads: value (+gradient when stored), or pre-classified
   // colour plus a value(+gradient) atlas when shading needs a gradient.
   const bool storedGradient = variant.gradientSource == shader::kGradientStored;
-  const AtlasEncoding valueAtlas = valueEncoding(volume_.type(), storedGradient);
+  cornerAtlas_ = chooseCornerAtlas(variant);
+  scene_.valueAtlas = cornerAtlas_ ? ValueAtlas::kCorners : ValueAtlas::kVoxels;
+  const AtlasEncoding valueAtlas =
+      cornerAtlas_ ? AtlasEncoding::kCorners8 : valueEncoding(volume_.type(), storedGradient);
   if (variant.classification == shader::kClassificationPre) {
     stats_.encodings.push_back(AtlasEncoding::kClassified16);
     if (variant.gradientSource != shader::kGradientNone) stats_.encodings.push_back(valueAtlas);
@@ -160,7 +166,7 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   stats_.bricksResident = deviceVolume_->residentCount();
   stats_.deviceBytes = deviceVolume_->deviceBytes();
 
-  useRaycastPass(raycastVariant(scene_, ramps()));  // now with the brick size chosen
+  useRaycastPass(currentVariant());  // now with the brick size and the atlas chosen
   log::info("bricks: ", stats_.bricksResident, " of ", stats_.bricksTotal, " resident; device memory ",
             stats_.deviceBytes >> 20, " MiB; upload ", stats_.uploadMs, " ms; pipeline warm-up ", stats_.warmUpMs, " ms");
 }
@@ -238,6 +244,42 @@ void Renderer::setWindow(glm::dvec2 window) {
   reclassify();
 }
 
+RaycastVariant Renderer::currentVariant() const {
+  RaycastVariant variant = raycastVariant(scene_, ramps());
+  variant.cornerAtlas = cornerAtlas_;
+  return variant;
+}
+
+std::string Renderer::cornerAtlasObstacle(const RaycastVariant& variant) const {
+  // Corners serve trilinear values only: gradients need the neighbours' texels, and
+  // pre-classification interpolates colours.
+  if (volume_.type() != VoxelType::kUint8) return "it holds uint8 volumes only (the volume is " + std::string(voxelTypeName(volume_.type())) + ")";
+  if (scene_.interpolation != Interpolation::kTrilinear) return "it serves trilinear interpolation only";
+  if (variant.gradientSource != shader::kGradientNone) return "shading and gradient opacity need gradients, which it does not hold";
+  if (variant.classification == shader::kClassificationPre) return "pre-classification interpolates colours, not values";
+  return {};
+}
+
+bool Renderer::chooseCornerAtlas(const RaycastVariant& variant) const {
+  if (scene_.valueAtlas == ValueAtlas::kVoxels) return false;
+  const std::string obstacle = cornerAtlasObstacle(variant);
+  // Eight times the memory of an R8 atlas, counted with every brick resident, so that no
+  // later transfer function outgrows it.
+  const BrickLayout layout = makeBrickLayout(volume_.dims(), *scene_.brickSize, 1);
+  const double slot = layout.slotSize();
+  const double bytes = double(layout.brickCount()) * slot * slot * slot * double(texelBytes(AtlasEncoding::kCorners8));
+  const double largest = double(context_.limits().maxMemoryAllocationSize);
+  if (scene_.valueAtlas == ValueAtlas::kCorners) {
+    if (!obstacle.empty()) fail("value_atlas \"corners\" does not apply to this scene: ", obstacle);
+    if (bytes > largest) {
+      fail("value_atlas \"corners\" would take ", std::llround(bytes / (1 << 20)), " MiB with every brick resident, more than the ",
+           std::llround(largest / (1 << 20)), " MiB the device allocates at once; use \"voxels\"");
+    }
+    return true;
+  }
+  return obstacle.empty() && bytes <= std::min(double(kCornerAtlasBudget), largest);
+}
+
 void Renderer::reclassify() {
   Stopwatch time;
   const BrickPlan plan = makePlan(raycast_->variant().skipping);
@@ -246,7 +288,7 @@ void Renderer::reclassify() {
                         raycast_->variant().classification == shader::kClassificationPre);
   transferTable_->update(lut_);
   if (preintegration_) preintegrationTable_->update(*preintegration_);
-  useRaycastPass(raycastVariant(scene_, ramps()));
+  useRaycastPass(currentVariant());
   stats_.bricksResident = deviceVolume_->residentCount();
   stats_.deviceBytes = deviceVolume_->deviceBytes();
   log::info("reclassified in ", time.elapsedMs(), " ms: ", stats_.bricksResident, " of ", stats_.bricksTotal,

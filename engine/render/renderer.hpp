@@ -49,7 +49,7 @@ struct RendererStats {
 class Renderer {
  public:
   // `scene` must have its defaults resolved; `volume` must outlive the renderer. An
-  // "auto" brick size is chosen here (scene() then holds the size chosen).
+  // "auto" brick size and value atlas are chosen here (scene() then holds the choices).
   Renderer(gpu::Context& context, const Scene& scene, const Volume& volume);
 
   Frame render(const CameraSettings& camera);
@@ -83,6 +83,11 @@ class Renderer {
   // rebuilt pipeline compiles again), else a new one.
   void useRaycastPass(const RaycastVariant& variant);
   const TransferRamps* ramps() const { return ramps_ ? &*ramps_ : nullptr; }
+  // The scene's variant with the renderer's own choices (the atlas).
+  RaycastVariant currentVariant() const;
+  // Why a corner atlas cannot serve this scene (empty: it can), and whether to use one.
+  std::string cornerAtlasObstacle(const RaycastVariant& variant) const;
+  bool chooseCornerAtlas(const RaycastVariant& variant) const;
   int autoBrickSize(const RaycastVariant& variant, int apron, std::optional<BrickPlan>& plan) const;
 
   gpu::Context& context_;
@@ -98,6 +103,7 @@ class Renderer {
   std::optional<PreintegrationTable> preintegration_;
   WindowMap window_;
   RendererStats stats_;
+  bool cornerAtlas_ = false;
   std::unique_ptr<DeviceVolume> deviceVolume_;
   std::unique_ptr<TransferTable> transferTable_;
   std::unique_ptr<TransferTable> preintegrationTable_;

@@ -53,6 +53,11 @@ enum class Projection { kPerspective, kOrthographic };
 // exactly where the shader can (see exactTransfer), "table" always reads the baked table,
 // "exact" requires the exact evaluation and is an error where it is not possible.
 enum class TransferEvaluation { kAuto, kTable, kExact };
+// What the value atlas holds: "voxels" one texel per voxel, filtered by the sampler;
+// "corners" the eight voxels of each cell per texel, one fetch per trilinear sample at
+// eight times the memory (uint8 volumes, trilinear, no gradients, not pre-classified);
+// "auto" corners where they apply and fit (render/renderer.cpp, useCornerAtlas).
+enum class ValueAtlas { kAuto, kVoxels, kCorners };
 
 struct CameraSettings {
   Projection projection = Projection::kPerspective;
@@ -102,6 +107,7 @@ struct Scene {
   glm::ivec2 tile{8, 8};
   int lutSize = 4096;
   TransferEvaluation transferEvaluation = TransferEvaluation::kAuto;
+  ValueAtlas valueAtlas = ValueAtlas::kAuto;  // the renderer's scene() holds the choice made
   int preintegrationSize = 256;      // entries per axis of the pre-integration table
 };
 

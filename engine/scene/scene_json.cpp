@@ -405,6 +405,7 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   require(scene.lutSize >= 2 && scene.lutSize <= 16384, "lut_size", "must be in [2, 16384]");
   scene.transferEvaluation =
       static_cast<TransferEvaluation>(root.choice("transfer_evaluation", {"auto", "table", "exact"}, 0));
+  scene.valueAtlas = static_cast<ValueAtlas>(root.choice("value_atlas", {"auto", "voxels", "corners"}, 0));
   scene.preintegrationSize = root.integer("preintegration_size", scene.preintegrationSize);
   require(scene.preintegrationSize >= 16 && scene.preintegrationSize <= 1024, "preintegration_size",
           "must be in [16, 1024]");
@@ -473,6 +474,7 @@ nlohmann::json sceneToJson(const Scene& scene) {
       {"tile", vec(scene.tile)},
       {"lut_size", scene.lutSize},
       {"transfer_evaluation", std::array{"auto", "table", "exact"}[static_cast<int>(scene.transferEvaluation)]},
+      {"value_atlas", std::array{"auto", "voxels", "corners"}[static_cast<int>(scene.valueAtlas)]},
       {"preintegration_size", scene.preintegrationSize},
   };
   if (scene.window) out["window"] = vec(*scene.window);

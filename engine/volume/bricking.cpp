@@ -148,7 +148,8 @@ struct VoxelWindow {
 template <AtlasEncoding kEncoding, typename T>
 void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 first, int slot, SlotLayers layers,
                    double offset, double inverseScale, std::byte* out, const Preclassification& classification) {
-  std::vector<std::size_t> index[3], below[3], above[3];
+  // next: the voxel one texel on, clamped like the texel itself (a corner atlas's cells).
+  std::vector<std::size_t> index[3], below[3], above[3], next[3];
   const std::span<const T> voxels = window.voxels;
   const std::size_t stride[3] = {1, std::size_t(window.boxDims.x), std::size_t(window.boxDims.x) * window.boxDims.y};
   for (int axis = 0; axis < 3; ++axis) {
@@ -158,6 +159,7 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
       index[axis].push_back(std::size_t(i - lo) * stride[axis]);
       below[axis].push_back(std::size_t(std::max(i - 1, 0) - lo) * stride[axis]);
       above[axis].push_back(std::size_t(std::min(i + 1, dims[axis] - 1) - lo) * stride[axis]);
+      next[axis].push_back(std::size_t(std::clamp(first[axis] + t + 1, 0, dims[axis] - 1) - lo) * stride[axis]);
     }
   }
   auto storage = [&](std::size_t i) { return (double(voxels[i]) - offset) * inverseScale; };
@@ -176,6 +178,13 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
         if constexpr (kEncoding == AtlasEncoding::kValue8) {
           const uint8_t code = static_cast<uint8_t>(code16(i) >> 8);  // v * 257 >> 8 == v
           std::memcpy(out, &code, 1);
+        } else if constexpr (kEncoding == AtlasEncoding::kCorners8) {
+          const std::size_t xs[2] = {index[0][tx], next[0][tx]};
+          const std::size_t ys[2] = {index[1][ty], next[1][ty]};
+          const std::size_t zs[2] = {index[2][tz], next[2][tz]};
+          uint8_t codes[8];
+          for (int c = 0; c < 8; ++c) codes[c] = static_cast<uint8_t>(code16(xs[c & 1] + ys[c >> 1 & 1] + zs[c >> 2]) >> 8);
+          std::memcpy(out, codes, 8);
         } else if constexpr (kEncoding == AtlasEncoding::kValue16) {
           const uint16_t code = code16(i);
           std::memcpy(out, &code, 2);
@@ -235,6 +244,10 @@ void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 
       case AtlasEncoding::kValue8:
         if (volume.type() != VoxelType::kUint8) fail("fillSlot: an R8 atlas holds uint8 volumes only");
         run.template operator()<AtlasEncoding::kValue8>();
+        break;
+      case AtlasEncoding::kCorners8:
+        if (volume.type() != VoxelType::kUint8) fail("fillSlot: a corner atlas holds uint8 volumes only");
+        run.template operator()<AtlasEncoding::kCorners8>();
         break;
       case AtlasEncoding::kValue16: run.template operator()<AtlasEncoding::kValue16>(); break;
       case AtlasEncoding::kValueFloat: run.template operator()<AtlasEncoding::kValueFloat>(); break;

@@ -74,6 +74,9 @@ enum class AtlasEncoding {
   kValueGradient16,    // RGBA16 unorm: value and central differences, 0 at 32767
   kValueGradientFloat, // RGBA32 float: value and central differences
   kClassified16,       // RGBA16 unorm: premultiplied colour and step opacity (pre-classification)
+  kCorners8,           // RG32 uint: the eight uint8 voxels of the cell whose lowest corner this texel is,
+                       // byte i = voxel (x + (i & 1), y + (i >> 1 & 1), z + (i >> 2)): one fetch per
+                       // trilinear sample (shaders/lib/brick_sampling.glsl, sampleCorners)
 };
 constexpr std::size_t texelBytes(AtlasEncoding encoding) {
   switch (encoding) {
@@ -82,6 +85,7 @@ constexpr std::size_t texelBytes(AtlasEncoding encoding) {
     case AtlasEncoding::kValueFloat: return 4;
     case AtlasEncoding::kValueGradient16: case AtlasEncoding::kClassified16: return 8;
     case AtlasEncoding::kValueGradientFloat: return 16;
+    case AtlasEncoding::kCorners8: return 8;
   }
   return 0;
 }

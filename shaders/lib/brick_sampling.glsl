@@ -53,4 +53,20 @@ vec2 occupancySpan(uvec4 entry, ivec3 brick, int brickSize, bool twoParts, vec3 
   return hitA && hitB ? vec2(min(a.x, b.x), max(a.y, b.y)) : (hitA ? a : b);
 }
 
+// Trilinear reconstruction from a corner atlas (AtlasEncoding::kCorners8): each texel holds
+// the eight voxels of the cell whose lowest corner it is, byte i the voxel at offset
+// (i & 1, i >> 1 & 1, i >> 2), so one fetch serves a sample where the sampler reads eight
+// texels (measured on lavapipe: see README "Reconstruction"). `texel`: unnormalized atlas
+// coordinate; voxel centres sit at half-integers. C++ twin: trilinear in engine/reference.
+float sampleCorners(usampler3D corners, vec3 texel) {
+  vec3 cell = floor(texel - 0.5);
+  vec3 f = texel - 0.5 - cell;
+  uvec4 pairs = texelFetch(corners, ivec3(cell), 0);  // two voxels per 16-bit channel
+  vec4 near = vec4(uvec4(pairs.xy, pairs.xy >> 8u).xzyw & 255u);  // z0: (x0, y0), (x1, y0), (x0, y1), (x1, y1)
+  vec4 far = vec4(uvec4(pairs.zw, pairs.zw >> 8u).xzyw & 255u);   // z1
+  vec4 alongZ = mix(near, far, f.z);
+  vec2 alongY = mix(alongZ.xy, alongZ.zw, f.y);
+  return mix(alongY.x, alongY.y, f.x) * (1.0 / 255.0);
+}
+
 #endif

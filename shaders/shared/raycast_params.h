@@ -36,6 +36,7 @@ VOLTRA_CONST(uint, kBindingRayInfo, 5)      // per pixel: termination depth, sam
 VOLTRA_CONST(uint, kBindingGradientAtlas, 6)  // value+gradient when the atlas is pre-classified
 VOLTRA_CONST(uint, kBindingPreintegrationTable, 7)  // 2D, N x N over (back, front) values
 VOLTRA_CONST(uint, kBindingTiles, 8)        // the image tiles to run, x | y << 16 each (screen_tiles.hpp)
+VOLTRA_CONST(uint, kBindingCornerAtlas, 9)  // the value atlas as cell corners (kSpecCornerAtlas), usampler3D
 
 // Specialization constant ids (0..2 are the local size).
 VOLTRA_CONST(uint, kSpecMode, 10)
@@ -54,6 +55,7 @@ VOLTRA_CONST(uint, kSpecColorRamps, 22)
 VOLTRA_CONST(uint, kSpecStepExponent, 23)    // step ratio 2^e of the exact step opacity
 VOLTRA_CONST(uint, kSpecShininessPower, 24)  // integer shininess in [1, 255], or 0 (pow)
 VOLTRA_CONST(uint, kSpecOccupancyParts, 25)  // page entries hold two occupancy parts, else one box
+VOLTRA_CONST(uint, kSpecCornerAtlas, 26)     // values come from the corner atlas (AtlasEncoding::kCorners8)
 
 // Ramps of the exact transfer function (engine/volume/transfer_ramps.hpp).
 VOLTRA_CONST(int, kMaxRamps, 8)

@@ -27,6 +27,7 @@ const char* kWarmTransfer = R"({"points": [[0.0, 0.1, 0.2, 0.9, 0.0], [0.2, 0.1,
 struct Case {
   std::string name;
   std::string json;
+  bool corners = false;  // the scene must read a corner atlas (render/renderer.cpp, chooseCornerAtlas)
 };
 
 class RaycasterReference : public GpuTest, public ::testing::WithParamInterface<Case> {};
@@ -36,6 +37,7 @@ TEST_P(RaycasterReference, MatchesCpuReference) {
   if (!document.contains("transfer_function")) document["transfer_function"] = nlohmann::json::parse(kWarmTransfer);
   TestScene test = buildScene(document);
   render::Renderer renderer(context(), test.scene, test.volume.volume);
+  if (GetParam().corners) ASSERT_TRUE(renderer.variant().cornerAtlas) << "the case is meant for a corner atlas";
   const render::Frame frame = renderer.render();
   const reference::ReferenceImage expected = reference::renderReference(test.scene, test.volume.volume);
   const std::string failure = checkImages(GetParam().name, frame, expected, kMaxAbs, kRmse);
@@ -113,9 +115,40 @@ const std::vector<Case> kCases = {
     {"wider_than_max_image_dimension", R"({"volume": {"generate": "marschner-lobb", "size": [4200, 8, 8]},
                                            "window": [0, 1], "shading": true,
                                            "camera": {"eye": [2160, 30, 40], "target": [2112, 4, 4], "fov_deg": 40}})"},
-    // uint8: an R8 atlas, filtered in float like R16 (clamp-to-border addressing).
+    // uint8: an R8 atlas, filtered in float like R16 (clamp-to-border addressing), or a
+    // corner atlas (one fetch per trilinear sample, interpolated in the shader): every
+    // mode, bricks that do not divide the volume, a camera inside it.
     {"uint8_dataset_like", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
-                               "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})"},
+                               "value_atlas": "voxels", "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})"},
+    {"uint8_corners", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                          "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
+    {"uint8_corners_small_bricks_odd_dims_jitter", R"({"volume": {"generate": "blobs", "size": [37, 29, 23], "type": "uint8"},
+                                                       "brick_size": 8, "step": 0.3, "jitter": true,
+                                                       "camera": {"eye": [70, 50, 60], "target": [18.5, 14.5, 11.5]}})",
+     true},
+    {"uint8_corners_ortho_no_skipping", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                                            "empty_space_skipping": false, "transfer_evaluation": "table",
+                                            "camera": {"projection": "orthographic", "eye": [20, 20, 90],
+                                                       "target": [20, 20, 20]}})", true},
+    {"uint8_corners_camera_inside", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                                        "camera": {"eye": [20, 22, 18], "target": [20, 22, 0], "fov_deg": 80}})", true},
+    {"uint8_corners_mip", R"({"mode": "mip", "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                              "brick_size": 8, "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
+    {"uint8_corners_minip", R"({"mode": "minip", "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                                "transfer_function": {"points": [[0, 1, 1, 1, 1], [1, 0.2, 0.1, 0.0, 0.5]]},
+                                "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
+    {"uint8_corners_average", R"({"mode": "average", "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                                  "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.5, 1, 0.8, 0.5, 1]]},
+                                  "camera": {"eye": [10, 90, 60], "target": [20, 20, 20]}})", true},
+    {"uint8_corners_additive", R"({"mode": "additive", "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                                   "window": [0, 60], "transfer_function": {"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]},
+                                   "camera": {"eye": [10, 90, 60], "target": [20, 20, 20]}})", true},
+    {"uint8_corners_isosurface", R"({"mode": "isosurface", "iso": 0.35, "brick_size": 8,
+                                     "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                                     "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
+    {"uint8_corners_preintegrated", R"({"classification": "preintegrated", "step": 0.7, "jitter": true,
+                                        "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                                        "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
     // Composite post-classification evaluates the transfer function exactly at
     // power-of-two steps (volume/transfer_ramps.hpp): a jump, a quarter and a double step
     // (both branches of the step opacity), and the table at the default step.
@@ -155,12 +188,21 @@ TEST_F(GpuTest, NucleonDatasetMatchesReference) {
 // An R8 atlas holds v / 255, an R16 atlas of the same volume times 257 the same values:
 // filtered in float, as the volume sampler's clamp-to-border keeps lavapipe doing, the two
 // images agree to float rounding. Lavapipe's 8-bit filter (clamp-to-edge) is ~1e-3 off.
+// A corner atlas (trilinear only) interpolates the same bytes in the shader: the same again.
 TEST_F(GpuTest, EightBitAtlasFiltersLikeSixteenBit) {
-  for (const bool nearest : {false, true}) {
+  struct Variant {
+    const char* interpolation;
+    const char* atlas;
+    AtlasEncoding encoding;
+  };
+  for (const Variant& variant : {Variant{"trilinear", "voxels", AtlasEncoding::kValue8},
+                                 Variant{"trilinear", "corners", AtlasEncoding::kCorners8},
+                                 Variant{"nearest", "auto", AtlasEncoding::kValue8}}) {
     nlohmann::json document = {{"volume", {{"generate", "blobs"}, {"size", {40, 40, 40}}, {"type", "uint8"}}},
                                {"window", {0, 255}},
                                {"transfer_function", nlohmann::json::parse(kWarmTransfer)},
-                               {"interpolation", nearest ? "nearest" : "trilinear"},
+                               {"interpolation", variant.interpolation},
+                               {"value_atlas", variant.atlas},
                                {"camera", {{"eye", {90, 70, 100}}, {"target", {20, 20, 20}}}}};
     TestScene narrow = buildScene(document);
     const Volume& bytes = narrow.volume.volume;
@@ -168,18 +210,20 @@ TEST_F(GpuTest, EightBitAtlasFiltersLikeSixteenBit) {
     for (std::size_t i = 0; i < bytes.voxelCount(); ++i) wide.as<uint16_t>()[i] = uint16_t(bytes.as<uint8_t>()[i] * 257u);
     Scene wideScene = narrow.scene;
     wideScene.window = glm::dvec2(0.0, 65535.0);
+    wideScene.valueAtlas = ValueAtlas::kAuto;
     render::Renderer r8(context(), narrow.scene, bytes);
     render::Renderer r16(context(), wideScene, wide);
-    ASSERT_EQ(r8.stats().encodings, std::vector<AtlasEncoding>{AtlasEncoding::kValue8});
-    ASSERT_EQ(r16.stats().encodings, std::vector<AtlasEncoding>{AtlasEncoding::kValue16});
+    const std::string name = std::string(variant.interpolation) + ", " + variant.atlas;
+    ASSERT_EQ(r8.stats().encodings, std::vector<AtlasEncoding>{variant.encoding}) << name;
+    ASSERT_EQ(r16.stats().encodings, std::vector<AtlasEncoding>{AtlasEncoding::kValue16}) << name;
     const render::Frame a = r8.render(), b = r16.render();
     double largest = 0.0, coverage = 0.0;
     for (std::size_t i = 0; i < a.rgba.size(); ++i) {
       largest = std::max(largest, double(std::abs(a.rgba[i] - b.rgba[i])));
       coverage += b.rgba[i];
     }
-    EXPECT_LT(largest, 1e-5) << (nearest ? "nearest" : "trilinear");
-    EXPECT_GT(coverage, 0.1 * a.rgba.size());
+    EXPECT_LT(largest, 1e-5) << name;
+    EXPECT_GT(coverage, 0.1 * a.rgba.size()) << name;
   }
 }
 

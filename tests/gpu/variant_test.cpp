@@ -2,6 +2,7 @@
 // constants follow the scene (a MIP scene stores no gradients and runs no shading code).
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "render/renderer.hpp"
 #include "support/gpu_fixture.hpp"
 #include "support/scene_builder.hpp"
@@ -35,6 +36,71 @@ TEST_F(GpuTest, ScenesBuildOnlyWhatTheyUse) {
     EXPECT_EQ(renderer.stats().encodings, expectation.encodings) << expectation.json;
     EXPECT_EQ(renderer.variant().gradientSource, expectation.gradientSource) << expectation.json;
     EXPECT_EQ(renderer.variant().shading, expectation.shading) << expectation.json;
+  }
+}
+
+// A uint8 volume read by value at trilinear samples gets a corner atlas: one fetch per
+// sample (AtlasEncoding::kCorners8); every other scene keeps one texel per voxel.
+TEST_F(GpuTest, CornerAtlasWhereItServesTheScene) {
+  const char* bytes = R"("volume": {"generate": "blobs", "size": [24, 24, 24], "type": "uint8"})";
+  const std::pair<std::string, bool> expectations[] = {
+      {"{" + std::string(bytes) + "}", true},
+      {"{" + std::string(bytes) + R"(, "mode": "mip", "shading": true})", true},
+      {"{" + std::string(bytes) + R"(, "mode": "isosurface"})", true},
+      {"{" + std::string(bytes) + R"(, "classification": "preintegrated"})", true},
+      {"{" + std::string(bytes) + R"(, "shading": true})", false},
+      {"{" + std::string(bytes) + R"(, "gradient_opacity": 2})", false},
+      {"{" + std::string(bytes) + R"(, "mode": "isosurface", "shading": true, "gradient": "on_the_fly"})", false},
+      {"{" + std::string(bytes) + R"(, "interpolation": "nearest"})", false},
+      {"{" + std::string(bytes) + R"(, "classification": "pre"})", false},
+      {"{" + std::string(bytes) + R"(, "value_atlas": "voxels"})", false},
+      {R"({"volume": {"generate": "blobs", "size": [24, 24, 24], "type": "uint16"}})", false},
+      {R"({"volume": {"generate": "blobs", "size": [24, 24, 24]}, "value_atlas": "auto"})", false},
+  };
+  for (const auto& [json, corners] : expectations) {
+    TestScene test = buildScene(nlohmann::json::parse(json));
+    const render::Renderer renderer(context(), test.scene, test.volume.volume);
+    EXPECT_EQ(renderer.variant().cornerAtlas, corners) << json;
+    EXPECT_EQ(renderer.stats().encodings.front() == AtlasEncoding::kCorners8, corners) << json;
+    EXPECT_EQ(renderer.scene().valueAtlas, corners ? ValueAtlas::kCorners : ValueAtlas::kVoxels) << json;
+  }
+}
+
+// "corners" asked for where they cannot serve is an error naming why; "auto" leaves them
+// out where all bricks resident would take more than 1 GiB, and "corners" is refused past
+// what the device allocates at once.
+TEST_F(GpuTest, CornerAtlasRefusedWhereItCannotServe) {
+  const std::pair<const char*, const char*> refusals[] = {
+      {R"({"value_atlas": "corners"})", "uint8 volumes only"},
+      {R"({"value_atlas": "corners", "volume": {"generate": "blobs", "size": [16, 16, 16], "type": "uint8"},
+           "shading": true})", "need gradients"},
+      {R"({"value_atlas": "corners", "volume": {"generate": "blobs", "size": [16, 16, 16], "type": "uint8"},
+           "interpolation": "nearest"})", "trilinear"},
+      {R"({"value_atlas": "corners", "volume": {"generate": "blobs", "size": [16, 16, 16], "type": "uint8"},
+           "classification": "pre"})", "pre-classification"},
+  };
+  for (const auto& [json, reason] : refusals) {
+    TestScene test = buildScene(nlohmann::json::parse(json));
+    try {
+      const render::Renderer renderer(context(), test.scene, test.volume.volume);
+      ADD_FAILURE() << "accepted: " << json;
+    } catch (const Error& error) {
+      EXPECT_NE(std::string(error.what()).find(reason), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find("value_atlas"), std::string::npos) << error.what();
+    }
+  }
+  // 512^3 voxels in 32^3 bricks: 4096 slots of 34^3 texels, 1.29 GB of corners. A
+  // constant 0 is transparent, so nothing is resident whatever the atlas.
+  const char* large = R"({"volume": {"generate": "constant", "value": 0, "size": [512, 512, 512], "type": "uint8"},
+                          "brick_size": 32})";
+  TestScene test = buildScene(nlohmann::json::parse(large));
+  EXPECT_FALSE(render::Renderer(context(), test.scene, test.volume.volume).variant().cornerAtlas);
+  test.scene.valueAtlas = ValueAtlas::kCorners;
+  const bool fitsOneAllocation = 4096.0 * 34 * 34 * 34 * 8 <= double(context().limits().maxMemoryAllocationSize);
+  if (fitsOneAllocation) {
+    EXPECT_TRUE(render::Renderer(context(), test.scene, test.volume.volume).variant().cornerAtlas);
+  } else {
+    EXPECT_THROW(render::Renderer(context(), test.scene, test.volume.volume), Error);
   }
 }
 

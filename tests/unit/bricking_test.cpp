@@ -116,6 +116,41 @@ TEST(FillSlot, EightBitAtlasHoldsUint8VoxelsExactly) {
   EXPECT_THROW(fillSlot(wide, layout, {0, 0, 0}, AtlasEncoding::kValue8, bytes), Error);
 }
 
+TEST(FillSlot, CornerAtlasHoldsEachCellsEightVoxels) {
+  // Texel t of a corner slot holds, in byte i, the voxel at t + (i & 1, i >> 1 & 1, i >> 2)
+  // of the slot's voxels, each clamped to the volume on its own (as the R8 slot's apron is):
+  // the eight texels a trilinear sample with lowest corner t reads from an R8 slot.
+  Volume volume({19, 11, 7}, VoxelType::kUint8);
+  auto v = volume.as<uint8_t>();
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = uint8_t((i * 7919u) % 256u);
+  const BrickLayout layout = makeBrickLayout(volume.dims(), 8, 1);
+  const int slot = layout.slotSize();
+  const std::size_t texels = std::size_t(slot) * slot * slot;
+  for (std::size_t b = 0; b < layout.brickCount(); ++b) {
+    const glm::ivec3 brick = layout.brickCoord(b);
+    const glm::ivec3 first = brick * layout.brickSize - layout.apron;
+    std::vector<std::byte> corners(texels * texelBytes(AtlasEncoding::kCorners8));
+    ASSERT_EQ(corners.size(), texels * 8);
+    fillSlot(volume, layout, brick, AtlasEncoding::kCorners8, corners);
+    for (int z = 0; z < slot; ++z) {
+      for (int y = 0; y < slot; ++y) {
+        for (int x = 0; x < slot; ++x) {
+          const std::size_t t = (std::size_t(z) * slot + y) * slot + x;
+          for (int i = 0; i < 8; ++i) {
+            const glm::ivec3 voxel = glm::clamp(first + glm::ivec3(x + (i & 1), y + (i >> 1 & 1), z + (i >> 2)),
+                                                glm::ivec3(0), volume.dims() - 1);
+            const std::size_t index = (std::size_t(voxel.z) * 11 + voxel.y) * 19 + voxel.x;
+            ASSERT_EQ(uint8_t(corners[8 * t + i]), v[index]) << "brick " << b << ", texel " << t << ", corner " << i;
+          }
+        }
+      }
+    }
+  }
+  const Volume wide = countingVolume({19, 11, 7});
+  std::vector<std::byte> bytes(texels * 8);
+  EXPECT_THROW(fillSlot(wide, layout, {0, 0, 0}, AtlasEncoding::kCorners8, bytes), Error);
+}
+
 TEST(FillSlot, LayersPutTogetherAreTheWholeSlot) {
   // Large bricks go up in slabs of z layers; each slab must hold exactly its layers of the
   // whole slot, central differences across the slab's faces included, dense and sparse.
