@@ -34,7 +34,8 @@ layout(constant_id = kSpecColorRamps) const int kColorRamps = 0;
 layout(constant_id = kSpecStepExponent) const int kStepExponent = 0;
 layout(constant_id = kSpecShininessPower) const int kShininessPower = 0;
 layout(constant_id = kSpecOccupancyParts) const bool kOccupancyParts = true;
-layout(constant_id = kSpecCornerAtlas) const bool kCornerAtlas = false;
+layout(constant_id = kSpecCornerBits) const int kCornerBits = 0;
+const bool kCornerAtlas = kCornerBits != 0;
 
 layout(binding = kBindingParams, std140) uniform Params { RaycastParams params; };
 layout(binding = kBindingAtlas) uniform sampler3D atlas;
@@ -108,7 +109,7 @@ vec3 atlasUnit() { return kCornerAtlas ? vec3(1.0) : inverseAtlasSize(); }
 // The reconstructed atlas texel at `coord` (in atlasUnit()): value in r, and for four-channel
 // atlases the stored gradient or the pre-classified colour.
 vec4 sampleAtlas(vec3 coord) {
-  if (kCornerAtlas) return vec4(sampleCorners(cornerAtlas, coord), 0.0, 0.0, 0.0);
+  if (kCornerAtlas) return vec4(sampleCorners(cornerAtlas, coord, kCornerBits), 0.0, 0.0, 0.0);
   return textureLod(atlas, coord, 0.0);
 }
 

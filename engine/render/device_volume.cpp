@@ -29,6 +29,7 @@ vk::Format atlasFormat(AtlasEncoding encoding) {
     case AtlasEncoding::kValueGradient16: case AtlasEncoding::kClassified16: return vk::Format::eR16G16B16A16Unorm;
     case AtlasEncoding::kValueGradientFloat: return vk::Format::eR32G32B32A32Sfloat;
     case AtlasEncoding::kCorners8: return vk::Format::eR16G16B16A16Uint;
+    case AtlasEncoding::kCorners16: return vk::Format::eR32G32B32A32Uint;
   }
   return vk::Format::eUndefined;
 }
@@ -39,13 +40,13 @@ DeviceVolume::DeviceVolume(gpu::Context& context, gpu::CommandSubmitter& submitt
     : context_(context), submitter_(submitter), volume_(volume), layout_(layout), encodings_(std::move(encodings)) {
   for (AtlasEncoding encoding : encodings_) {
     // A corner atlas is fetched, never filtered.
-    if (encoding != AtlasEncoding::kCorners8 && !context.supportsLinearFilter(atlasFormat(encoding))) {
+    if (!isCornerAtlas(encoding) && !context.supportsLinearFilter(atlasFormat(encoding))) {
       fail("device '", context.deviceName(), "' cannot filter ", vk::to_string(atlasFormat(encoding)),
            " linearly, which the brick atlas needs");
     }
   }
   rebuild(plan, classification);
-  if (encodings_.front() == AtlasEncoding::kCorners8) {
+  if (isCornerAtlas(encodings_.front())) {
     floatPlaceholder_ = std::make_unique<gpu::Image>(
         context_, gpu::ImageDesc{.type = vk::ImageType::e3D,
                                  .format = vk::Format::eR8Unorm,

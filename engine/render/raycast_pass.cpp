@@ -83,7 +83,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                   c.setInt(shader::kSpecStepExponent, variant.stepExponent);
                   c.setInt(shader::kSpecShininessPower, variant.shininessPower);
                   c.setBool(shader::kSpecOccupancyParts, variant.occupancyParts);
-                  c.setBool(shader::kSpecCornerAtlas, variant.cornerAtlas);
+                  c.setInt(shader::kSpecCornerBits, variant.cornerBits);
                   return desc;
                 }()),
       descriptors_(context, pipeline_),
@@ -113,7 +113,7 @@ void RaycastPass::bindVolume(const DeviceVolume& volume) {
   // Every binding is statically declared, so always bound, with an image of the type the
   // shader declares: the float bindings get a placeholder when the atlas holds corners
   // (integers), the corner binding gets the (integer) page table when it does not.
-  if (variant_.cornerAtlas) {
+  if (variant_.cornerBits != 0) {
     descriptors_.bindSampledImage(shader::kBindingCornerAtlas, volume.atlas(0).view(), nearest);
     descriptors_.bindSampledImage(shader::kBindingAtlas, volume.floatPlaceholder().view(), volumeSampler);
     descriptors_.bindSampledImage(shader::kBindingGradientAtlas, volume.floatPlaceholder().view(), volumeSampler);

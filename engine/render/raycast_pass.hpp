@@ -41,7 +41,7 @@ struct RaycastVariant {
   int stepExponent = 0;
   int shininessPower = 0;  // shading with an integer shininess in [1, 255]: x^n by squaring
   bool occupancyParts = true;  // the page table's two occupancy parts (bricks up to 64), else one box
-  bool cornerAtlas = false;    // values fetched from a corner atlas (AtlasEncoding::kCorners8)
+  int cornerBits = 0;          // values fetched from a corner atlas of 8- or 16-bit corners; 0: none
   glm::ivec2 tile{8, 8};
 
   bool operator==(const RaycastVariant&) const = default;

@@ -140,7 +140,7 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   cornerAtlas_ = chooseCornerAtlas(variant);
   scene_.valueAtlas = cornerAtlas_ ? ValueAtlas::kCorners : ValueAtlas::kVoxels;
   const AtlasEncoding valueAtlas =
-      cornerAtlas_ ? AtlasEncoding::kCorners8 : valueEncoding(volume_.type(), storedGradient);
+      cornerAtlas_ ? *cornerEncoding(volume_.type()) : valueEncoding(volume_.type(), storedGradient);
   if (variant.classification == shader::kClassificationPre) {
     stats_.encodings.push_back(AtlasEncoding::kClassified16);
     if (variant.gradientSource != shader::kGradientNone) stats_.encodings.push_back(valueAtlas);
@@ -246,14 +246,16 @@ void Renderer::setWindow(glm::dvec2 window) {
 
 RaycastVariant Renderer::currentVariant() const {
   RaycastVariant variant = raycastVariant(scene_, ramps());
-  variant.cornerAtlas = cornerAtlas_;
+  variant.cornerBits = cornerAtlas_ ? (*cornerEncoding(volume_.type()) == AtlasEncoding::kCorners8 ? 8 : 16) : 0;
   return variant;
 }
 
 std::string Renderer::cornerAtlasObstacle(const RaycastVariant& variant) const {
   // Corners serve trilinear values only: gradients need the neighbours' texels, and
   // pre-classification interpolates colours.
-  if (volume_.type() != VoxelType::kUint8) return "it holds uint8 volumes only (the volume is " + std::string(voxelTypeName(volume_.type())) + ")";
+  if (!cornerEncoding(volume_.type())) {
+    return "it holds uint8, uint16 and int16 volumes only (the volume is " + std::string(voxelTypeName(volume_.type())) + ")";
+  }
   if (scene_.interpolation != Interpolation::kTrilinear) return "it serves trilinear interpolation only";
   if (variant.gradientSource != shader::kGradientNone) return "shading and gradient opacity need gradients, which it does not hold";
   if (variant.classification == shader::kClassificationPre) return "pre-classification interpolates colours, not values";
@@ -263,11 +265,12 @@ std::string Renderer::cornerAtlasObstacle(const RaycastVariant& variant) const {
 bool Renderer::chooseCornerAtlas(const RaycastVariant& variant) const {
   if (scene_.valueAtlas == ValueAtlas::kVoxels) return false;
   const std::string obstacle = cornerAtlasObstacle(variant);
-  // Eight times the memory of an R8 atlas, counted with every brick resident, so that no
-  // later transfer function outgrows it.
+  // Eight times the memory of the voxel atlas, counted with every brick resident, so that
+  // no later transfer function outgrows it.
   const BrickLayout layout = makeBrickLayout(volume_.dims(), *scene_.brickSize, 1);
   const double slot = layout.slotSize();
-  const double bytes = double(layout.brickCount()) * slot * slot * slot * double(texelBytes(AtlasEncoding::kCorners8));
+  const double texel = double(texelBytes(cornerEncoding(volume_.type()).value_or(AtlasEncoding::kCorners8)));
+  const double bytes = double(layout.brickCount()) * slot * slot * slot * texel;
   const double largest = double(context_.limits().maxMemoryAllocationSize);
   if (scene_.valueAtlas == ValueAtlas::kCorners) {
     if (!obstacle.empty()) fail("value_atlas \"corners\" does not apply to this scene: ", obstacle);

@@ -120,6 +120,12 @@ AtlasEncoding valueEncoding(VoxelType type, bool withGradient) {
   return withGradient ? AtlasEncoding::kValueGradient16 : AtlasEncoding::kValue16;
 }
 
+std::optional<AtlasEncoding> cornerEncoding(VoxelType type) {
+  if (type == VoxelType::kUint8) return AtlasEncoding::kCorners8;
+  if (type == VoxelType::kUint16 || type == VoxelType::kInt16) return AtlasEncoding::kCorners16;
+  return std::nullopt;
+}
+
 glm::dvec2 gradientDecode(AtlasEncoding encoding) {
   if (encoding == AtlasEncoding::kValueGradient16) return {65535.0 / 65534.0, -32767.0 / 65534.0};
   return {1.0, 0.0};
@@ -185,6 +191,13 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
           uint8_t codes[8];
           for (int c = 0; c < 8; ++c) codes[c] = static_cast<uint8_t>(code16(xs[c & 1] + ys[c >> 1 & 1] + zs[c >> 2]) >> 8);
           std::memcpy(out, codes, 8);
+        } else if constexpr (kEncoding == AtlasEncoding::kCorners16) {
+          const std::size_t xs[2] = {index[0][tx], next[0][tx]};
+          const std::size_t ys[2] = {index[1][ty], next[1][ty]};
+          const std::size_t zs[2] = {index[2][tz], next[2][tz]};
+          uint16_t codes[8];
+          for (int c = 0; c < 8; ++c) codes[c] = code16(xs[c & 1] + ys[c >> 1 & 1] + zs[c >> 2]);
+          std::memcpy(out, codes, 16);
         } else if constexpr (kEncoding == AtlasEncoding::kValue16) {
           const uint16_t code = code16(i);
           std::memcpy(out, &code, 2);
@@ -248,6 +261,12 @@ void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 
       case AtlasEncoding::kCorners8:
         if (volume.type() != VoxelType::kUint8) fail("fillSlot: a corner atlas holds uint8 volumes only");
         run.template operator()<AtlasEncoding::kCorners8>();
+        break;
+      case AtlasEncoding::kCorners16:
+        if (volume.type() != VoxelType::kUint16 && volume.type() != VoxelType::kInt16) {
+          fail("fillSlot: a 16-bit corner atlas holds uint16 and int16 volumes only");
+        }
+        run.template operator()<AtlasEncoding::kCorners16>();
         break;
       case AtlasEncoding::kValue16: run.template operator()<AtlasEncoding::kValue16>(); break;
       case AtlasEncoding::kValueFloat: run.template operator()<AtlasEncoding::kValueFloat>(); break;

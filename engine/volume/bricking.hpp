@@ -5,6 +5,8 @@
 // empty-space skipping. This file knows no Vulkan: it describes layouts and fills bytes.
 #pragma once
 
+#include <optional>
+
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -77,7 +79,11 @@ enum class AtlasEncoding {
   kCorners8,           // RG32 uint: the eight uint8 voxels of the cell whose lowest corner this texel is,
                        // byte i = voxel (x + (i & 1), y + (i >> 1 & 1), z + (i >> 2)): one fetch per
                        // trilinear sample (shaders/lib/brick_sampling.glsl, sampleCorners)
+  kCorners16,          // RGBA32 uint: the same for uint16 and int16 volumes, 16-bit codes as kValue16's
 };
+constexpr bool isCornerAtlas(AtlasEncoding encoding) {
+  return encoding == AtlasEncoding::kCorners8 || encoding == AtlasEncoding::kCorners16;
+}
 constexpr std::size_t texelBytes(AtlasEncoding encoding) {
   switch (encoding) {
     case AtlasEncoding::kValue8: return 1;
@@ -86,10 +92,14 @@ constexpr std::size_t texelBytes(AtlasEncoding encoding) {
     case AtlasEncoding::kValueGradient16: case AtlasEncoding::kClassified16: return 8;
     case AtlasEncoding::kValueGradientFloat: return 16;
     case AtlasEncoding::kCorners8: return 8;
+    case AtlasEncoding::kCorners16: return 16;
   }
   return 0;
 }
 AtlasEncoding valueEncoding(VoxelType type, bool withGradient);
+// The corner atlas of a volume type: kCorners8 for uint8, kCorners16 for uint16 and int16
+// (exact, like their value atlases); none for the others.
+std::optional<AtlasEncoding> cornerEncoding(VoxelType type);
 
 // Gradient decoding for the shader: g = encoded * scale + bias.
 glm::dvec2 gradientDecode(AtlasEncoding encoding);

@@ -53,20 +53,31 @@ vec2 occupancySpan(uvec4 entry, ivec3 brick, int brickSize, bool twoParts, vec3 
   return hitA && hitB ? vec2(min(a.x, b.x), max(a.y, b.y)) : (hitA ? a : b);
 }
 
-// Trilinear reconstruction from a corner atlas (AtlasEncoding::kCorners8): each texel holds
-// the eight voxels of the cell whose lowest corner it is, byte i the voxel at offset
-// (i & 1, i >> 1 & 1, i >> 2), so one fetch serves a sample where the sampler reads eight
-// texels (measured on lavapipe: see README "Reconstruction"). `texel`: unnormalized atlas
-// coordinate; voxel centres sit at half-integers. C++ twin: trilinear in engine/reference.
-float sampleCorners(usampler3D corners, vec3 texel) {
+// Trilinear reconstruction from a corner atlas (AtlasEncoding::kCorners8 and kCorners16):
+// each texel holds the eight voxels of the cell whose lowest corner it is, corner i the
+// voxel at offset (i & 1, i >> 1 & 1, i >> 2), so one fetch serves a sample where the
+// sampler reads eight texels (README, "Corner atlas"). `texel`: unnormalized atlas
+// coordinate, voxel centres at half-integers; `bits`: 8 (RGBA16UI, two corners per channel)
+// or 16 (RGBA32UI). The value is the unorm one of the voxel atlas (v / 255, v / 65535).
+// C++ twin: the reference's trilinear reconstruction (engine/reference).
+float sampleCorners(usampler3D corners, vec3 texel, int bits) {
   vec3 cell = floor(texel - 0.5);
   vec3 f = texel - 0.5 - cell;
-  uvec4 pairs = texelFetch(corners, ivec3(cell), 0);  // two voxels per 16-bit channel
-  vec4 near = vec4(uvec4(pairs.xy, pairs.xy >> 8u).xzyw & 255u);  // z0: (x0, y0), (x1, y0), (x0, y1), (x1, y1)
-  vec4 far = vec4(uvec4(pairs.zw, pairs.zw >> 8u).xzyw & 255u);   // z1
+  uvec4 words = texelFetch(corners, ivec3(cell), 0);
+  vec4 near, far;  // z0 and z1: (x0, y0), (x1, y0), (x0, y1), (x1, y1)
+  float scale;
+  if (bits == 8) {
+    near = vec4(uvec4(words.xy, words.xy >> 8u).xzyw & 255u);
+    far = vec4(uvec4(words.zw, words.zw >> 8u).xzyw & 255u);
+    scale = 1.0 / 255.0;
+  } else {
+    near = vec4(uvec4(words.xy, words.xy >> 16u).xzyw & 65535u);
+    far = vec4(uvec4(words.zw, words.zw >> 16u).xzyw & 65535u);
+    scale = 1.0 / 65535.0;
+  }
   vec4 alongZ = mix(near, far, f.z);
   vec2 alongY = mix(alongZ.xy, alongZ.zw, f.y);
-  return mix(alongY.x, alongY.y, f.x) * (1.0 / 255.0);
+  return mix(alongY.x, alongY.y, f.x) * scale;
 }
 
 #endif

@@ -55,7 +55,7 @@ VOLTRA_CONST(uint, kSpecColorRamps, 22)
 VOLTRA_CONST(uint, kSpecStepExponent, 23)    // step ratio 2^e of the exact step opacity
 VOLTRA_CONST(uint, kSpecShininessPower, 24)  // integer shininess in [1, 255], or 0 (pow)
 VOLTRA_CONST(uint, kSpecOccupancyParts, 25)  // page entries hold two occupancy parts, else one box
-VOLTRA_CONST(uint, kSpecCornerAtlas, 26)     // values come from the corner atlas (AtlasEncoding::kCorners8)
+VOLTRA_CONST(uint, kSpecCornerBits, 26)      // values come from a corner atlas of 8- or 16-bit corners (0: none)
 
 // Ramps of the exact transfer function (engine/volume/transfer_ramps.hpp).
 VOLTRA_CONST(int, kMaxRamps, 8)

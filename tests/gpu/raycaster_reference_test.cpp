@@ -37,7 +37,7 @@ TEST_P(RaycasterReference, MatchesCpuReference) {
   if (!document.contains("transfer_function")) document["transfer_function"] = nlohmann::json::parse(kWarmTransfer);
   TestScene test = buildScene(document);
   render::Renderer renderer(context(), test.scene, test.volume.volume);
-  if (GetParam().corners) ASSERT_TRUE(renderer.variant().cornerAtlas) << "the case is meant for a corner atlas";
+  if (GetParam().corners) ASSERT_NE(renderer.variant().cornerBits, 0) << "the case is meant for a corner atlas";
   const render::Frame frame = renderer.render();
   const reference::ReferenceImage expected = reference::renderReference(test.scene, test.volume.volume);
   const std::string failure = checkImages(GetParam().name, frame, expected, kMaxAbs, kRmse);
@@ -166,6 +166,20 @@ const std::vector<Case> kCases = {
                          "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
     {"uint16_dataset_like", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint16"},
                                 "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}, "shading": true})"},
+    // 16-bit corner atlases (RGBA32UI texels) of uint16 and int16 volumes.
+    {"uint16_corners_small_bricks_odd_dims", R"({"volume": {"generate": "blobs", "size": [37, 29, 23], "type": "uint16"},
+                                                 "brick_size": 8, "step": 0.3, "jitter": true,
+                                                 "camera": {"eye": [70, 50, 60], "target": [18.5, 14.5, 11.5]}})",
+     true},
+    {"int16_corners_mip", R"({"mode": "mip", "volume": {"generate": "marschner-lobb", "size": [41, 41, 41], "type": "int16"},
+                              "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}})", true},
+    {"int16_corners_isosurface", R"({"mode": "isosurface", "iso": 0.45, "brick_size": 8,
+                                     "volume": {"generate": "marschner-lobb", "size": [41, 41, 41], "type": "int16"},
+                                     "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5], "fov_deg": 35}})",
+     true},
+    {"uint16_corners_preintegrated", R"({"classification": "preintegrated", "step": 0.7,
+                                         "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint16"},
+                                         "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
 };
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RaycasterReference, ::testing::ValuesIn(kCases),
@@ -188,7 +202,8 @@ TEST_F(GpuTest, NucleonDatasetMatchesReference) {
 // An R8 atlas holds v / 255, an R16 atlas of the same volume times 257 the same values:
 // filtered in float, as the volume sampler's clamp-to-border keeps lavapipe doing, the two
 // images agree to float rounding. Lavapipe's 8-bit filter (clamp-to-edge) is ~1e-3 off.
-// A corner atlas (trilinear only) interpolates the same bytes in the shader: the same again.
+// A corner atlas (trilinear only) interpolates the same codes in the shader: the same again,
+// for 8-bit corners against the R16 atlas and for 16-bit corners of the uint16 volume.
 TEST_F(GpuTest, EightBitAtlasFiltersLikeSixteenBit) {
   struct Variant {
     const char* interpolation;
@@ -210,7 +225,7 @@ TEST_F(GpuTest, EightBitAtlasFiltersLikeSixteenBit) {
     for (std::size_t i = 0; i < bytes.voxelCount(); ++i) wide.as<uint16_t>()[i] = uint16_t(bytes.as<uint8_t>()[i] * 257u);
     Scene wideScene = narrow.scene;
     wideScene.window = glm::dvec2(0.0, 65535.0);
-    wideScene.valueAtlas = ValueAtlas::kAuto;
+    wideScene.valueAtlas = ValueAtlas::kVoxels;
     render::Renderer r8(context(), narrow.scene, bytes);
     render::Renderer r16(context(), wideScene, wide);
     const std::string name = std::string(variant.interpolation) + ", " + variant.atlas;
@@ -224,6 +239,16 @@ TEST_F(GpuTest, EightBitAtlasFiltersLikeSixteenBit) {
     }
     EXPECT_LT(largest, 1e-5) << name;
     EXPECT_GT(coverage, 0.1 * a.rgba.size()) << name;
+    if (std::string(variant.atlas) == "corners") {
+      Scene wideCorners = wideScene;
+      wideCorners.valueAtlas = ValueAtlas::kCorners;
+      render::Renderer c16(context(), wideCorners, wide);
+      ASSERT_EQ(c16.stats().encodings, std::vector<AtlasEncoding>{AtlasEncoding::kCorners16});
+      const render::Frame c = c16.render();
+      double largest16 = 0.0;
+      for (std::size_t i = 0; i < c.rgba.size(); ++i) largest16 = std::max(largest16, double(std::abs(c.rgba[i] - b.rgba[i])));
+      EXPECT_LT(largest16, 1e-5) << "16-bit corners";
+    }
   }
 }
 

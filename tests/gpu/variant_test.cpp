@@ -54,14 +54,19 @@ TEST_F(GpuTest, CornerAtlasWhereItServesTheScene) {
       {"{" + std::string(bytes) + R"(, "interpolation": "nearest"})", false},
       {"{" + std::string(bytes) + R"(, "classification": "pre"})", false},
       {"{" + std::string(bytes) + R"(, "value_atlas": "voxels"})", false},
-      {R"({"volume": {"generate": "blobs", "size": [24, 24, 24], "type": "uint16"}})", false},
+      {R"({"volume": {"generate": "blobs", "size": [24, 24, 24], "type": "uint16"}})", true},
+      {R"({"volume": {"generate": "blobs", "size": [24, 24, 24], "type": "int16"}, "mode": "minip"})", true},
+      {R"({"volume": {"generate": "blobs", "size": [24, 24, 24], "type": "uint16"}, "shading": true})", false},
       {R"({"volume": {"generate": "blobs", "size": [24, 24, 24]}, "value_atlas": "auto"})", false},
   };
   for (const auto& [json, corners] : expectations) {
     TestScene test = buildScene(nlohmann::json::parse(json));
     const render::Renderer renderer(context(), test.scene, test.volume.volume);
-    EXPECT_EQ(renderer.variant().cornerAtlas, corners) << json;
-    EXPECT_EQ(renderer.stats().encodings.front() == AtlasEncoding::kCorners8, corners) << json;
+    const VoxelType type = test.volume.volume.type();
+    const int bits = type == VoxelType::kUint8 ? 8 : 16;
+    EXPECT_EQ(renderer.variant().cornerBits, corners ? bits : 0) << json;
+    EXPECT_EQ(isCornerAtlas(renderer.stats().encodings.front()), corners) << json;
+    if (corners) EXPECT_EQ(renderer.stats().encodings, std::vector<AtlasEncoding>{*cornerEncoding(type)}) << json;
     EXPECT_EQ(renderer.scene().valueAtlas, corners ? ValueAtlas::kCorners : ValueAtlas::kVoxels) << json;
   }
 }
@@ -71,7 +76,7 @@ TEST_F(GpuTest, CornerAtlasWhereItServesTheScene) {
 // what the device allocates at once.
 TEST_F(GpuTest, CornerAtlasRefusedWhereItCannotServe) {
   const std::pair<const char*, const char*> refusals[] = {
-      {R"({"value_atlas": "corners"})", "uint8 volumes only"},
+      {R"({"value_atlas": "corners"})", "uint8, uint16 and int16 volumes only"},
       {R"({"value_atlas": "corners", "volume": {"generate": "blobs", "size": [16, 16, 16], "type": "uint8"},
            "shading": true})", "need gradients"},
       {R"({"value_atlas": "corners", "volume": {"generate": "blobs", "size": [16, 16, 16], "type": "uint8"},
@@ -94,11 +99,11 @@ TEST_F(GpuTest, CornerAtlasRefusedWhereItCannotServe) {
   const char* large = R"({"volume": {"generate": "constant", "value": 0, "size": [512, 512, 512], "type": "uint8"},
                           "brick_size": 32})";
   TestScene test = buildScene(nlohmann::json::parse(large));
-  EXPECT_FALSE(render::Renderer(context(), test.scene, test.volume.volume).variant().cornerAtlas);
+  EXPECT_FALSE(render::Renderer(context(), test.scene, test.volume.volume).variant().cornerBits != 0);
   test.scene.valueAtlas = ValueAtlas::kCorners;
   const bool fitsOneAllocation = 4096.0 * 34 * 34 * 34 * 8 <= double(context().limits().maxMemoryAllocationSize);
   if (fitsOneAllocation) {
-    EXPECT_TRUE(render::Renderer(context(), test.scene, test.volume.volume).variant().cornerAtlas);
+    EXPECT_TRUE(render::Renderer(context(), test.scene, test.volume.volume).variant().cornerBits != 0);
   } else {
     EXPECT_THROW(render::Renderer(context(), test.scene, test.volume.volume), Error);
   }

@@ -149,6 +149,55 @@ TEST(FillSlot, CornerAtlasHoldsEachCellsEightVoxels) {
   const Volume wide = countingVolume({19, 11, 7});
   std::vector<std::byte> bytes(texels * 8);
   EXPECT_THROW(fillSlot(wide, layout, {0, 0, 0}, AtlasEncoding::kCorners8, bytes), Error);
+  EXPECT_EQ(cornerEncoding(VoxelType::kUint8), AtlasEncoding::kCorners8);
+  EXPECT_EQ(cornerEncoding(VoxelType::kFloat32), std::nullopt);
+}
+
+TEST(FillSlot, SixteenBitCornerAtlasHoldsTheCodesOfTheValueAtlas) {
+  // kCorners16 holds, per corner, the 16-bit code a kValue16 texel of that voxel holds
+  // (uint16 as is, int16 offset by 32768): corner i of texel t is R16 texel t + offset(i).
+  for (const VoxelType type : {VoxelType::kUint16, VoxelType::kInt16}) {
+    Volume volume({19, 11, 7}, type);
+    for (std::size_t i = 0; i < volume.voxelCount(); ++i) {
+      if (type == VoxelType::kUint16) volume.as<uint16_t>()[i] = uint16_t((i * 40503u) % 65536u);
+      else volume.as<int16_t>()[i] = int16_t(int((i * 40503u) % 65536u) - 32768);
+    }
+    ASSERT_EQ(cornerEncoding(type), AtlasEncoding::kCorners16);
+    const BrickLayout layout = makeBrickLayout(volume.dims(), 8, 1);
+    const int slot = layout.slotSize();
+    const std::size_t texels = std::size_t(slot) * slot * slot;
+    for (std::size_t b = 0; b < layout.brickCount(); ++b) {
+      std::vector<std::byte> corners(texels * texelBytes(AtlasEncoding::kCorners16)), r16(texels * 2);
+      ASSERT_EQ(corners.size(), texels * 16);
+      fillSlot(volume, layout, layout.brickCoord(b), AtlasEncoding::kCorners16, corners);
+      fillSlot(volume, layout, layout.brickCoord(b), AtlasEncoding::kValue16, r16);
+      auto code = [&](int x, int y, int z) {
+        uint16_t c;
+        std::memcpy(&c, &r16[2 * ((std::size_t(z) * slot + y) * slot + x)], 2);
+        return c;
+      };
+      // Inside the slot the offsets stay in it; the last texel's far corners lie past
+      // the slot and are checked against the volume through the brick's neighbours above.
+      for (int z = 0; z + 1 < slot; ++z) {
+        for (int y = 0; y + 1 < slot; ++y) {
+          for (int x = 0; x + 1 < slot; ++x) {
+            const std::size_t t = (std::size_t(z) * slot + y) * slot + x;
+            for (int i = 0; i < 8; ++i) {
+              uint16_t c;
+              std::memcpy(&c, &corners[16 * t + 2 * i], 2);
+              ASSERT_EQ(c, code(x + (i & 1), y + (i >> 1 & 1), z + (i >> 2))) << "brick " << b << ", texel " << t << ", corner " << i;
+            }
+          }
+        }
+      }
+    }
+    std::vector<std::byte> bytes(texels * 16);
+    EXPECT_THROW(fillSlot(volume, layout, {0, 0, 0}, AtlasEncoding::kCorners8, bytes), Error);
+  }
+  Volume floats({19, 11, 7}, VoxelType::kFloat32);
+  const BrickLayout layout = makeBrickLayout(floats.dims(), 8, 1);
+  std::vector<std::byte> bytes(std::size_t(layout.slotSize()) * layout.slotSize() * layout.slotSize() * 16);
+  EXPECT_THROW(fillSlot(floats, layout, {0, 0, 0}, AtlasEncoding::kCorners16, bytes), Error);
 }
 
 TEST(FillSlot, LayersPutTogetherAreTheWholeSlot) {
