@@ -46,7 +46,10 @@ layout(binding = kBindingRayInfo, rg32f) uniform writeonly image2D rayInfoImage;
 layout(binding = kBindingGradientAtlas) uniform sampler3D gradientAtlas;
 layout(binding = kBindingPreintegrationTable) uniform sampler2D preintegrationTable;
 layout(binding = kBindingTiles, std430) readonly buffer Tiles { uint tiles[]; };
-layout(binding = kBindingCornerAtlas) uniform usampler3D cornerAtlas;
+// Storage images, not samplers: lavapipe's texelFetch looks up the mip level's offsets
+// lane by lane, an image load does not (measured: the bench's unshaded frame 6% faster).
+layout(binding = kBindingCornerAtlas8, rgba16ui) uniform readonly uimage3D cornerAtlas8;
+layout(binding = kBindingCornerAtlas16, rgba32ui) uniform readonly uimage3D cornerAtlas16;
 
 const int kBisectionSteps = 12;
 const bool kNeedsGradient = kShading || kGradientOpacity;
@@ -109,7 +112,12 @@ vec3 atlasUnit() { return kCornerAtlas ? vec3(1.0) : inverseAtlasSize(); }
 // The reconstructed atlas texel at `coord` (in atlasUnit()): value in r, and for four-channel
 // atlases the stored gradient or the pre-classified colour.
 vec4 sampleAtlas(vec3 coord) {
-  if (kCornerAtlas) return vec4(sampleCorners(cornerAtlas, coord, kCornerBits), 0.0, 0.0, 0.0);
+  if (kCornerAtlas) {
+    vec3 f;
+    ivec3 cell = cornerCell(coord, f);
+    uvec4 corners = kCornerBits == 8 ? imageLoad(cornerAtlas8, cell) : imageLoad(cornerAtlas16, cell);
+    return vec4(cornersTrilinear(corners, f, kCornerBits), 0.0, 0.0, 0.0);
+  }
   return textureLod(atlas, coord, 0.0);
 }
 

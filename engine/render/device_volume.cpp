@@ -46,24 +46,38 @@ DeviceVolume::DeviceVolume(gpu::Context& context, gpu::CommandSubmitter& submitt
     }
   }
   rebuild(plan, classification);
-  if (isCornerAtlas(encodings_.front())) {
-    floatPlaceholder_ = std::make_unique<gpu::Image>(
-        context_, gpu::ImageDesc{.type = vk::ImageType::e3D,
-                                 .format = vk::Format::eR8Unorm,
-                                 .extent = {1, 1, 1},
-                                 .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
-                                 .name = "float atlas placeholder"});
-    const gpu::ImageRegionUpload region{.offset = {0, 0, 0}, .extent = {1, 1, 1},
-                                        .fill = [](std::span<std::byte> out) { out[0] = std::byte{0}; }};
-    gpu::uploadImageRegions(context_, submitter_, *floatPlaceholder_,
-                            {vk::ImageLayout::eUndefined, gpu::access::kNone},
-                            {vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead}, std::span(&region, 1));
-  }
+  createPlaceholders();
 }
 
-const gpu::Image& DeviceVolume::floatPlaceholder() const {
-  if (!floatPlaceholder_) fail("DeviceVolume: a float placeholder exists only beside a corner atlas");
-  return *floatPlaceholder_;
+namespace {
+
+// A corner atlas is read as a storage image (GENERAL layout), the others are sampled.
+gpu::ImageState readState(AtlasEncoding encoding) {
+  return {isCornerAtlas(encoding) ? vk::ImageLayout::eGeneral : vk::ImageLayout::eShaderReadOnlyOptimal,
+          gpu::access::kComputeRead};
+}
+
+}  // namespace
+
+void DeviceVolume::createPlaceholders() {
+  auto make = [&](vk::Format format, std::size_t bytes, bool storage, const char* name) {
+    auto image = std::make_unique<gpu::Image>(
+        context_, gpu::ImageDesc{.type = vk::ImageType::e3D,
+                                 .format = format,
+                                 .extent = {1, 1, 1},
+                                 .usage = (storage ? vk::ImageUsageFlagBits::eStorage : vk::ImageUsageFlagBits::eSampled) |
+                                          vk::ImageUsageFlagBits::eTransferDst,
+                                 .name = name});
+    const gpu::ImageRegionUpload region{.offset = {0, 0, 0}, .extent = {1, 1, 1},
+                                        .fill = [bytes](std::span<std::byte> out) { std::fill_n(out.data(), bytes, std::byte{0}); }};
+    gpu::uploadImageRegions(context_, submitter_, *image, {vk::ImageLayout::eUndefined, gpu::access::kNone},
+                            {storage ? vk::ImageLayout::eGeneral : vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead},
+                            std::span(&region, 1));
+    return image;
+  };
+  placeholders_.sampled = make(vk::Format::eR8Unorm, 1, false, "sampled atlas placeholder");
+  placeholders_.corners8 = make(atlasFormat(AtlasEncoding::kCorners8), 8, true, "8-bit corner atlas placeholder");
+  placeholders_.corners16 = make(atlasFormat(AtlasEncoding::kCorners16), 16, true, "16-bit corner atlas placeholder");
 }
 
 void DeviceVolume::rebuild(const BrickPlan& plan, const Preclassification& classification) {
@@ -91,7 +105,9 @@ void DeviceVolume::createAtlases(std::size_t capacity) {
         context_, gpu::ImageDesc{.type = vk::ImageType::e3D,
                                  .format = atlasFormat(encodings_[i]),
                                  .extent = {uint32_t(extent.x), uint32_t(extent.y), uint32_t(extent.z)},
-                                 .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
+                                 .usage = (isCornerAtlas(encodings_[i]) ? vk::ImageUsageFlagBits::eStorage
+                                                                        : vk::ImageUsageFlagBits::eSampled) |
+                                          vk::ImageUsageFlagBits::eTransferDst,
                                  .name = "brick atlas " + std::to_string(i)}));
   }
 }
@@ -122,10 +138,9 @@ void DeviceVolume::uploadBricks(const std::vector<std::size_t>& bricks, const Pr
       }
     }
     // An atlas nobody wrote yet starts undefined; later uploads keep what is there.
-    const gpu::ImageState before = firstUse ? gpu::ImageState{vk::ImageLayout::eUndefined, gpu::access::kNone}
-                                            : gpu::ImageState{vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead};
-    gpu::uploadImageRegions(context_, submitter_, *atlases_[a], before,
-                            {vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead}, regions);
+    const gpu::ImageState before =
+        firstUse ? gpu::ImageState{vk::ImageLayout::eUndefined, gpu::access::kNone} : readState(encoding);
+    gpu::uploadImageRegions(context_, submitter_, *atlases_[a], before, readState(encoding), regions);
   }
 }
 

@@ -30,9 +30,15 @@ class DeviceVolume {
   const gpu::Image& atlas(std::size_t i) const { return *atlases_.at(i); }
   std::size_t atlasCount() const { return atlases_.size(); }
   const gpu::Image& pageTable() const { return *pageTable_; }
-  // A 1^3 float image for the shader's float atlas bindings when the atlas holds corners
-  // (fails otherwise: then the atlas itself is a float image).
-  const gpu::Image& floatPlaceholder() const;
+  // 1^3 images for the shader's atlas bindings this volume's atlas does not fill: a
+  // sampled float one, and storage images of the two corner formats (in GENERAL layout,
+  // like a corner atlas: the shader loads corners as storage images).
+  struct Placeholders {
+    std::unique_ptr<gpu::Image> sampled;
+    std::unique_ptr<gpu::Image> corners8;
+    std::unique_ptr<gpu::Image> corners16;
+  };
+  const Placeholders& placeholders() const { return placeholders_; }
   const BrickLayout& brickLayout() const { return layout_; }
   const AtlasLayout& atlasLayout() const { return atlasLayout_; }
   std::size_t residentCount() const { return residentCount_; }
@@ -44,6 +50,7 @@ class DeviceVolume {
   void uploadBricks(const std::vector<std::size_t>& bricks, const Preclassification& classification, bool firstUse,
                     std::size_t onlyAtlas = SIZE_MAX);
   void uploadPageTable(const BrickPlan& plan);
+  void createPlaceholders();
 
   gpu::Context& context_;
   gpu::CommandSubmitter& submitter_;
@@ -56,7 +63,7 @@ class DeviceVolume {
   std::size_t residentCount_ = 0;
   std::vector<std::unique_ptr<gpu::Image>> atlases_;
   std::unique_ptr<gpu::Image> pageTable_;
-  std::unique_ptr<gpu::Image> floatPlaceholder_;  // only with a corner atlas
+  Placeholders placeholders_;
   bool pageTableWritten_ = false;
 };
 

@@ -64,7 +64,8 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                                                              {shader::kBindingGradientAtlas, DescriptorType::eCombinedImageSampler, 1, stage},
                                                              {shader::kBindingPreintegrationTable, DescriptorType::eCombinedImageSampler, 1, stage},
                                                              {shader::kBindingTiles, DescriptorType::eStorageBuffer, 1, stage},
-                                                             {shader::kBindingCornerAtlas, DescriptorType::eCombinedImageSampler, 1, stage}},
+                                                             {shader::kBindingCornerAtlas8, DescriptorType::eStorageImage, 1, stage},
+                                                             {shader::kBindingCornerAtlas16, DescriptorType::eStorageImage, 1, stage}},
                                                 .localSize = {uint32_t(variant.tile.x), uint32_t(variant.tile.y), 1}};
                   auto& c = desc.constants;
                   c.setInt(shader::kSpecMode, variant.mode);
@@ -108,21 +109,17 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
 
 void RaycastPass::bindVolume(const DeviceVolume& volume) {
   const vk::Sampler volumeSampler = inputs_.volumeSampler->handle();
-  const vk::Sampler nearest = inputs_.nearestSampler->handle();
-  descriptors_.bindSampledImage(shader::kBindingPageTable, volume.pageTable().view(), nearest);
+  descriptors_.bindSampledImage(shader::kBindingPageTable, volume.pageTable().view(), inputs_.nearestSampler->handle());
   // Every binding is statically declared, so always bound, with an image of the type the
-  // shader declares: the float bindings get a placeholder when the atlas holds corners
-  // (integers), the corner binding gets the (integer) page table when it does not.
-  if (variant_.cornerBits != 0) {
-    descriptors_.bindSampledImage(shader::kBindingCornerAtlas, volume.atlas(0).view(), nearest);
-    descriptors_.bindSampledImage(shader::kBindingAtlas, volume.floatPlaceholder().view(), volumeSampler);
-    descriptors_.bindSampledImage(shader::kBindingGradientAtlas, volume.floatPlaceholder().view(), volumeSampler);
-    return;
-  }
-  descriptors_.bindSampledImage(shader::kBindingCornerAtlas, volume.pageTable().view(), nearest);
-  descriptors_.bindSampledImage(shader::kBindingAtlas, volume.atlas(0).view(), volumeSampler);
+  // shader declares: the volume's placeholders stand in for the atlases it does not have.
+  const DeviceVolume::Placeholders& placeholders = volume.placeholders();
+  const int bits = variant_.cornerBits;
+  descriptors_.bindStorageImage(shader::kBindingCornerAtlas8, (bits == 8 ? volume.atlas(0) : *placeholders.corners8).view());
+  descriptors_.bindStorageImage(shader::kBindingCornerAtlas16, (bits == 16 ? volume.atlas(0) : *placeholders.corners16).view());
+  const gpu::Image& sampled = bits != 0 ? *placeholders.sampled : volume.atlas(0);
+  descriptors_.bindSampledImage(shader::kBindingAtlas, sampled.view(), volumeSampler);
   // Only pre-classified shading reads a second atlas.
-  const gpu::Image& gradientAtlas = volume.atlasCount() > 1 ? volume.atlas(1) : volume.atlas(0);
+  const gpu::Image& gradientAtlas = volume.atlasCount() > 1 ? volume.atlas(1) : sampled;
   descriptors_.bindSampledImage(shader::kBindingGradientAtlas, gradientAtlas.view(), volumeSampler);
 }
 

@@ -55,15 +55,21 @@ vec2 occupancySpan(uvec4 entry, ivec3 brick, int brickSize, bool twoParts, vec3 
 
 // Trilinear reconstruction from a corner atlas (AtlasEncoding::kCorners8 and kCorners16):
 // each texel holds the eight voxels of the cell whose lowest corner it is, corner i the
-// voxel at offset (i & 1, i >> 1 & 1, i >> 2), so one fetch serves a sample where the
-// sampler reads eight texels (README, "Corner atlas"). `texel`: unnormalized atlas
-// coordinate, voxel centres at half-integers; `bits`: 8 (RGBA16UI, two corners per channel)
-// or 16 (RGBA32UI). The value is the unorm one of the voxel atlas (v / 255, v / 65535).
-// C++ twin: the reference's trilinear reconstruction (engine/reference).
-float sampleCorners(usampler3D corners, vec3 texel, int bits) {
+// voxel at offset (i & 1, i >> 1 & 1, i >> 2), so one load serves a sample where the
+// sampler reads eight texels (README, "Corner atlas"). C++ twin: the reference's trilinear
+// reconstruction (engine/reference).
+
+// The texel to load for a sample at unnormalized atlas coordinate `texel` (voxel centres
+// at half-integers), and the sample's position `f` in that cell.
+ivec3 cornerCell(vec3 texel, out vec3 f) {
   vec3 cell = floor(texel - 0.5);
-  vec3 f = texel - 0.5 - cell;
-  uvec4 words = texelFetch(corners, ivec3(cell), 0);
+  f = texel - 0.5 - cell;
+  return ivec3(cell);
+}
+
+// The sample from the loaded texel: `bits` 8 (RGBA16UI, two corners per channel) or 16
+// (RGBA32UI). The value is the voxel atlas's unorm one (v / 255, v / 65535).
+float cornersTrilinear(uvec4 words, vec3 f, int bits) {
   vec4 near, far;  // z0 and z1: (x0, y0), (x1, y0), (x0, y1), (x1, y1)
   float scale;
   if (bits == 8) {

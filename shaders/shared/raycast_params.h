@@ -36,7 +36,8 @@ VOLTRA_CONST(uint, kBindingRayInfo, 5)      // per pixel: termination depth, sam
 VOLTRA_CONST(uint, kBindingGradientAtlas, 6)  // value+gradient when the atlas is pre-classified
 VOLTRA_CONST(uint, kBindingPreintegrationTable, 7)  // 2D, N x N over (back, front) values
 VOLTRA_CONST(uint, kBindingTiles, 8)        // the image tiles to run, x | y << 16 each (screen_tiles.hpp)
-VOLTRA_CONST(uint, kBindingCornerAtlas, 9)  // the value atlas as cell corners (kSpecCornerAtlas), usampler3D
+VOLTRA_CONST(uint, kBindingCornerAtlas8, 9)   // the value atlas as cell corners (kSpecCornerBits 8), rgba16ui image
+VOLTRA_CONST(uint, kBindingCornerAtlas16, 10)  // the same with 16-bit corners (kSpecCornerBits 16), rgba32ui image
 
 // Specialization constant ids (0..2 are the local size).
 VOLTRA_CONST(uint, kSpecMode, 10)
