@@ -39,7 +39,7 @@ const bool kCornerAtlas = kCornerBits != 0;
 
 layout(binding = kBindingParams, std140) uniform Params { RaycastParams params; };
 layout(binding = kBindingAtlas) uniform sampler3D atlas;
-layout(binding = kBindingPageTable) uniform usampler3D pageTable;
+layout(binding = kBindingPageTable, rgba32ui) uniform readonly uimage3D pageTable;
 layout(binding = kBindingTransferLut) uniform sampler1D transferLut;
 layout(binding = kBindingColor, rgba32f) uniform writeonly image2D colorImage;
 layout(binding = kBindingRayInfo, rg32f) uniform writeonly image2D rayInfoImage;
@@ -244,7 +244,7 @@ void accumulate(inout RayState state, vec4 atlasSample, vec3 coord, float t, Lig
 // One point anywhere in the volume: page table, then atlas. False for a skipped brick.
 bool fetchAt(vec3 p, out vec4 atlasSample, out vec3 coord, out uvec4 entry) {
   ivec3 brick = brickOfPoint(params, p);
-  entry = texelFetch(pageTable, brick, 0);
+  entry = imageLoad(pageTable, brick);
   coord = (p + atlasOffset(params, entry, brick)) * atlasUnit();
   atlasSample = sampleAtlas(coord);
   return entry.x != kPageNotResident;
@@ -315,7 +315,7 @@ void marchRegularSamples(inout RayState state, vec3 p0, vec3 direction, vec3 inv
       // step on.
       bool onExitFace = kPastExit <= k;
       kExit = max(kPastExit, k + 1);
-      uvec4 entry = texelFetch(pageTable, brick, 0);
+      uvec4 entry = imageLoad(pageTable, brick);
       int kBegin = k;
       kEnd = min(kExit, regularCount);
       if (kSkipping) {

@@ -151,7 +151,7 @@ void DeviceVolume::uploadPageTable(const BrickPlan& plan) {
         context_, gpu::ImageDesc{.type = vk::ImageType::e3D,
                                  .format = vk::Format::eR32G32B32A32Uint,
                                  .extent = {uint32_t(grid.x), uint32_t(grid.y), uint32_t(grid.z)},
-                                 .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
+                                 .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
                                  .name = "page table"});
   }
   std::vector<uint32_t> texels(layout_.brickCount() * 4, 0);
@@ -183,10 +183,10 @@ void DeviceVolume::uploadPageTable(const BrickPlan& plan) {
   const gpu::ImageRegionUpload region{.offset = {0, 0, 0},
                                       .extent = {uint32_t(grid.x), uint32_t(grid.y), uint32_t(grid.z)},
                                       .fill = [&](std::span<std::byte> out) { std::memcpy(out.data(), texels.data(), out.size()); }};
-  const gpu::ImageState before = firstUse ? gpu::ImageState{vk::ImageLayout::eUndefined, gpu::access::kNone}
-                                          : gpu::ImageState{vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead};
-  gpu::uploadImageRegions(context_, submitter_, *pageTable_, before,
-                          {vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead}, std::span(&region, 1));
+  // Read as a storage image, like a corner atlas (see raycast.comp).
+  const gpu::ImageState read{vk::ImageLayout::eGeneral, gpu::access::kComputeRead};
+  const gpu::ImageState before = firstUse ? gpu::ImageState{vk::ImageLayout::eUndefined, gpu::access::kNone} : read;
+  gpu::uploadImageRegions(context_, submitter_, *pageTable_, before, read, std::span(&region, 1));
 }
 
 void DeviceVolume::update(const BrickPlan& plan, const Preclassification& classification, bool reclassify) {

@@ -57,7 +57,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                                                 .spirv = kRaycastCompSpirv,
                                                 .bindings = {{shader::kBindingParams, DescriptorType::eUniformBuffer, 1, stage},
                                                              {shader::kBindingAtlas, DescriptorType::eCombinedImageSampler, 1, stage},
-                                                             {shader::kBindingPageTable, DescriptorType::eCombinedImageSampler, 1, stage},
+                                                             {shader::kBindingPageTable, DescriptorType::eStorageImage, 1, stage},
                                                              {shader::kBindingTransferLut, DescriptorType::eCombinedImageSampler, 1, stage},
                                                              {shader::kBindingColor, DescriptorType::eStorageImage, 1, stage},
                                                              {shader::kBindingRayInfo, DescriptorType::eStorageImage, 1, stage},
@@ -109,7 +109,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
 
 void RaycastPass::bindVolume(const DeviceVolume& volume) {
   const vk::Sampler volumeSampler = inputs_.volumeSampler->handle();
-  descriptors_.bindSampledImage(shader::kBindingPageTable, volume.pageTable().view(), inputs_.nearestSampler->handle());
+  descriptors_.bindStorageImage(shader::kBindingPageTable, volume.pageTable().view());
   // Every binding is statically declared, so always bound, with an image of the type the
   // shader declares: the volume's placeholders stand in for the atlases it does not have.
   const DeviceVolume::Placeholders& placeholders = volume.placeholders();

@@ -57,7 +57,6 @@ struct RaycastInputs {
   const TransferTable* preintegration = nullptr;  // 2D (a placeholder unless pre-integrated)
   const gpu::Sampler* volumeSampler = nullptr;
   const gpu::Sampler* lutSampler = nullptr;      // linear
-  const gpu::Sampler* nearestSampler = nullptr;  // for the integer page table
   const gpu::Image* color = nullptr;
   const gpu::Image* rayInfo = nullptr;
 };

@@ -113,7 +113,6 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
       submitter_(context),
       window_(makeWindowMap(volume, scene.window->x, scene.window->y)),
       linearSampler_(context, vk::Filter::eLinear, "linear sampler"),
-      nearestSampler_(context, vk::Filter::eNearest, "nearest sampler"),
       color_(context, targetDesc(scene, "colour target")),
       rayInfo_(context, targetDesc(scene, "ray info target")),
       colorReadback_(context, targetBytes(scene), vk::BufferUsageFlagBits::eTransferDst, gpu::MemoryUsage::kReadback,
@@ -193,7 +192,6 @@ void Renderer::useRaycastPass(const RaycastVariant& variant) {
                                                          .preintegration = preintegrationTable_.get(),
                                                          .volumeSampler = &*volumeSampler_,
                                                          .lutSampler = &linearSampler_,
-                                                         .nearestSampler = &nearestSampler_,
                                                          .color = &color_,
                                                          .rayInfo = &rayInfo_});
   raycast_->warmUp(submitter_);

@@ -109,7 +109,6 @@ class Renderer {
   std::unique_ptr<TransferTable> preintegrationTable_;
   std::optional<gpu::Sampler> volumeSampler_;  // its addressing depends on the atlas format
   gpu::Sampler linearSampler_;
-  gpu::Sampler nearestSampler_;
   gpu::Image color_;
   gpu::Image rayInfo_;
   gpu::Buffer colorReadback_;

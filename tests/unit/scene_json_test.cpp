@@ -35,7 +35,8 @@ TEST(SceneJson, ParsesEveryKey) {
     "shading": {"ka": 0.1, "kd": 0.8, "ks": 0.2, "shininess": 5},
     "image": {"width": 32, "height": 16, "background": [0.1, 0.2, 0.3, 1]},
     "classification": "post", "gradient": "on_the_fly", "gradient_opacity": 2, "brick_size": 16,
-    "empty_space_skipping": false, "tile": [16, 4], "lut_size": 256, "transfer_evaluation": "table"})");
+    "empty_space_skipping": false, "tile": [16, 4], "lut_size": 256, "transfer_evaluation": "table",
+    "value_atlas": "corners"})");
   const Scene scene = parseScene(document, "/scenes");
   EXPECT_EQ(scene.volume.file, std::filesystem::path("/scenes/data.raw"));
   EXPECT_EQ(scene.volume.dims, glm::ivec3(4, 5, 6));
@@ -51,12 +52,15 @@ TEST(SceneJson, ParsesEveryKey) {
   EXPECT_EQ(scene.tile, glm::ivec2(16, 4));
   EXPECT_FALSE(scene.emptySpaceSkipping);
   EXPECT_EQ(scene.transferEvaluation, TransferEvaluation::kTable);
+  EXPECT_EQ(scene.valueAtlas, ValueAtlas::kCorners);
+  EXPECT_EQ(parseScene(minimal(), ".").valueAtlas, ValueAtlas::kAuto);
   // The report's settings parse back to the same scene.
   const Scene again = parseScene(sceneToJson(scene), "/");
   EXPECT_EQ(again.step, scene.step);
   EXPECT_EQ(again.transferFunction.points().size(), 2u);
   EXPECT_EQ(again.brickSize, 16);
   EXPECT_EQ(again.transferEvaluation, TransferEvaluation::kTable);
+  EXPECT_EQ(again.valueAtlas, ValueAtlas::kCorners);
 }
 
 TEST(SceneJson, BrickSizeIsAutoUnlessGiven) {
@@ -103,6 +107,9 @@ TEST(SceneJson, ErrorsNameTheKey) {
   badEvaluation["transfer_evaluation"] = "analytic";
   EXPECT_NE(errorOf(badEvaluation).find("transfer_evaluation: \"analytic\" is not one of"), std::string::npos)
       << errorOf(badEvaluation);
+  json badAtlas = minimal();
+  badAtlas["value_atlas"] = "bricks";
+  EXPECT_NE(errorOf(badAtlas).find("value_atlas: \"bricks\" is not one of"), std::string::npos) << errorOf(badAtlas);
 }
 
 // "exact" is an error where the shader cannot evaluate the function exactly, naming why.
