@@ -39,7 +39,7 @@ DeviceVolume::DeviceVolume(gpu::Context& context, gpu::CommandSubmitter& submitt
                            const Preclassification& classification)
     : context_(context), submitter_(submitter), volume_(volume), layout_(layout), encodings_(std::move(encodings)) {
   for (AtlasEncoding encoding : encodings_) {
-    // A corner atlas is fetched, never filtered.
+    // A corner atlas is loaded as a storage image, never filtered.
     if (!isCornerAtlas(encoding) && !context.supportsLinearFilter(atlasFormat(encoding))) {
       fail("device '", context.deviceName(), "' cannot filter ", vk::to_string(atlasFormat(encoding)),
            " linearly, which the brick atlas needs");

@@ -2,7 +2,9 @@
 // second holds value+gradient beside a pre-classified first), and the page table that
 // maps each brick to its slot. Only bricks the plan marks resident are uploaded; a new
 // plan (transfer function, window or mode changed) uploads what became visible, reuses
-// slots freed by what became empty, and re-packs only when the atlas is full.
+// slots freed by what became empty, and re-packs only when the atlas is full. Sampled
+// atlases are in SHADER_READ_ONLY_OPTIMAL layout; corner atlases and the page table are
+// read as storage images, in GENERAL layout.
 #pragma once
 
 #include <memory>

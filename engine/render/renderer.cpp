@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <string>
 #include <limits>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -136,10 +136,10 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   // The atlases this variant reads: value (+gradient when stored), or pre-classified
   // colour plus a value(+gradient) atlas when shading needs a gradient.
   const bool storedGradient = variant.gradientSource == shader::kGradientStored;
-  cornerAtlas_ = chooseCornerAtlas(variant);
-  scene_.valueAtlas = cornerAtlas_ ? ValueAtlas::kCorners : ValueAtlas::kVoxels;
-  const AtlasEncoding valueAtlas =
-      cornerAtlas_ ? *cornerEncoding(volume_.type()) : valueEncoding(volume_.type(), storedGradient);
+  const bool corners = chooseCornerAtlas(variant);
+  scene_.valueAtlas = corners ? ValueAtlas::kCorners : ValueAtlas::kVoxels;
+  const AtlasEncoding valueAtlas = corners ? *cornerEncoding(volume_.type()) : valueEncoding(volume_.type(), storedGradient);
+  cornerBits_ = corners ? cornerBits(valueAtlas) : 0;
   if (variant.classification == shader::kClassificationPre) {
     stats_.encodings.push_back(AtlasEncoding::kClassified16);
     if (variant.gradientSource != shader::kGradientNone) stats_.encodings.push_back(valueAtlas);
@@ -244,7 +244,7 @@ void Renderer::setWindow(glm::dvec2 window) {
 
 RaycastVariant Renderer::currentVariant() const {
   RaycastVariant variant = raycastVariant(scene_, ramps());
-  variant.cornerBits = cornerAtlas_ ? (*cornerEncoding(volume_.type()) == AtlasEncoding::kCorners8 ? 8 : 16) : 0;
+  variant.cornerBits = cornerBits_;
   return variant;
 }
 

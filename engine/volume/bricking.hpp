@@ -84,6 +84,9 @@ enum class AtlasEncoding {
 constexpr bool isCornerAtlas(AtlasEncoding encoding) {
   return encoding == AtlasEncoding::kCorners8 || encoding == AtlasEncoding::kCorners16;
 }
+constexpr int cornerBits(AtlasEncoding encoding) {
+  return encoding == AtlasEncoding::kCorners8 ? 8 : (encoding == AtlasEncoding::kCorners16 ? 16 : 0);
+}
 constexpr std::size_t texelBytes(AtlasEncoding encoding) {
   switch (encoding) {
     case AtlasEncoding::kValue8: return 1;
