@@ -57,7 +57,7 @@ vec2 occupancySpan(uvec4 entry, ivec3 brick, int brickSize, bool twoParts, vec3 
 // each texel holds the eight voxels of the cell whose lowest corner it is, corner i the
 // voxel at offset (i & 1, i >> 1 & 1, i >> 2), so one load serves a sample where the
 // sampler reads eight texels (README, "Corner atlas"). C++ twin: the reference's trilinear
-// reconstruction (engine/reference).
+// reconstruction (engine/reference/sampling.hpp, seed 004 eq. 4.3).
 
 // The texel to load for a sample at unnormalized atlas coordinate `texel` (voxel centres
 // at half-integers), and the sample's position `f` in that cell.
