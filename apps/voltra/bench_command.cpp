@@ -108,8 +108,8 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
     const auto& stats = renderer.stats();
     const std::string atlas = renderer.scene().valueAtlas == ValueAtlas::kCorners ? "corners" : "voxels";
     std::printf("%-20s %-7s %-5s %5.2f %10.1f %10.1f %12.2f %10.1f %5zu/%zu\n", config.name.c_str(), atlas.c_str(),
-                config.skipping ? "on" : "off", config.step, medianMs, firstMs, samples * 1e-6, samples * 1e-3 / medianMs, stats.bricksResident,
-                stats.bricksTotal);
+                config.skipping ? "on" : "off", config.step, medianMs, firstMs, samples * 1e-6,
+                samples * 1e-3 / medianMs, stats.bricksResident, stats.bricksTotal);
     std::fflush(stdout);
     results.push_back({{"configuration", config.name},
                        {"mode", config.mode},

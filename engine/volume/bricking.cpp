@@ -184,20 +184,18 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
         if constexpr (kEncoding == AtlasEncoding::kValue8) {
           const uint8_t code = static_cast<uint8_t>(code16(i) >> 8);  // v * 257 >> 8 == v
           std::memcpy(out, &code, 1);
-        } else if constexpr (kEncoding == AtlasEncoding::kCorners8) {
+        } else if constexpr (isCornerAtlas(kEncoding)) {
+          // The codes of kValue8 or kValue16 at the texel and its neighbours one on.
+          using Code = std::conditional_t<kEncoding == AtlasEncoding::kCorners8, uint8_t, uint16_t>;
           const std::size_t xs[2] = {index[0][tx], next[0][tx]};
           const std::size_t ys[2] = {index[1][ty], next[1][ty]};
           const std::size_t zs[2] = {index[2][tz], next[2][tz]};
-          uint8_t codes[8];
-          for (int c = 0; c < 8; ++c) codes[c] = static_cast<uint8_t>(code16(xs[c & 1] + ys[c >> 1 & 1] + zs[c >> 2]) >> 8);
-          std::memcpy(out, codes, 8);
-        } else if constexpr (kEncoding == AtlasEncoding::kCorners16) {
-          const std::size_t xs[2] = {index[0][tx], next[0][tx]};
-          const std::size_t ys[2] = {index[1][ty], next[1][ty]};
-          const std::size_t zs[2] = {index[2][tz], next[2][tz]};
-          uint16_t codes[8];
-          for (int c = 0; c < 8; ++c) codes[c] = code16(xs[c & 1] + ys[c >> 1 & 1] + zs[c >> 2]);
-          std::memcpy(out, codes, 16);
+          Code codes[8];
+          for (int c = 0; c < 8; ++c) {
+            const uint16_t code = code16(xs[c & 1] + ys[c >> 1 & 1] + zs[c >> 2]);
+            codes[c] = static_cast<Code>(sizeof(Code) == 1 ? code >> 8 : code);
+          }
+          std::memcpy(out, codes, sizeof(codes));
         } else if constexpr (kEncoding == AtlasEncoding::kValue16) {
           const uint16_t code = code16(i);
           std::memcpy(out, &code, 2);
@@ -259,14 +257,12 @@ void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 
         run.template operator()<AtlasEncoding::kValue8>();
         break;
       case AtlasEncoding::kCorners8:
-        if (volume.type() != VoxelType::kUint8) fail("fillSlot: a corner atlas holds uint8 volumes only");
-        run.template operator()<AtlasEncoding::kCorners8>();
-        break;
       case AtlasEncoding::kCorners16:
-        if (volume.type() != VoxelType::kUint16 && volume.type() != VoxelType::kInt16) {
-          fail("fillSlot: a 16-bit corner atlas holds uint16 and int16 volumes only");
+        if (cornerEncoding(volume.type()) != encoding) {
+          fail("fillSlot: that corner atlas does not hold ", voxelTypeName(volume.type()), " volumes (cornerEncoding)");
         }
-        run.template operator()<AtlasEncoding::kCorners16>();
+        if (encoding == AtlasEncoding::kCorners8) run.template operator()<AtlasEncoding::kCorners8>();
+        else run.template operator()<AtlasEncoding::kCorners16>();
         break;
       case AtlasEncoding::kValue16: run.template operator()<AtlasEncoding::kValue16>(); break;
       case AtlasEncoding::kValueFloat: run.template operator()<AtlasEncoding::kValueFloat>(); break;

@@ -5,10 +5,9 @@
 // empty-space skipping. This file knows no Vulkan: it describes layouts and fills bytes.
 #pragma once
 
-#include <optional>
-
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -76,9 +75,9 @@ enum class AtlasEncoding {
   kValueGradient16,    // RGBA16 unorm: value and central differences, 0 at 32767
   kValueGradientFloat, // RGBA32 float: value and central differences
   kClassified16,       // RGBA16 unorm: premultiplied colour and step opacity (pre-classification)
-  kCorners8,           // RG32 uint: the eight uint8 voxels of the cell whose lowest corner this texel is,
-                       // byte i = voxel (x + (i & 1), y + (i >> 1 & 1), z + (i >> 2)): one fetch per
-                       // trilinear sample (shaders/lib/brick_sampling.glsl, sampleCorners)
+  kCorners8,           // RGBA16 uint: the eight uint8 voxels of the cell whose lowest corner this texel is,
+                       // byte i = voxel (x + (i & 1), y + (i >> 1 & 1), z + (i >> 2)): one load per
+                       // trilinear sample (shaders/lib/brick_sampling.glsl, cornersTrilinear)
   kCorners16,          // RGBA32 uint: the same for uint16 and int16 volumes, 16-bit codes as kValue16's
 };
 constexpr bool isCornerAtlas(AtlasEncoding encoding) {
