@@ -139,7 +139,6 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   const bool corners = chooseCornerAtlas(variant);
   scene_.valueAtlas = corners ? ValueAtlas::kCorners : ValueAtlas::kVoxels;
   const AtlasEncoding valueAtlas = corners ? *cornerEncoding(volume_.type()) : valueEncoding(volume_.type(), storedGradient);
-  cornerBits_ = corners ? cornerBits(valueAtlas) : 0;
   if (variant.classification == shader::kClassificationPre) {
     stats_.encodings.push_back(AtlasEncoding::kClassified16);
     if (variant.gradientSource != shader::kGradientNone) stats_.encodings.push_back(valueAtlas);
@@ -244,7 +243,7 @@ void Renderer::setWindow(glm::dvec2 window) {
 
 RaycastVariant Renderer::currentVariant() const {
   RaycastVariant variant = raycastVariant(scene_, ramps());
-  variant.cornerBits = cornerBits_;
+  if (scene_.valueAtlas == ValueAtlas::kCorners) variant.cornerBits = cornerBits(*cornerEncoding(volume_.type()));
   return variant;
 }
 

@@ -103,7 +103,6 @@ class Renderer {
   std::optional<PreintegrationTable> preintegration_;
   WindowMap window_;
   RendererStats stats_;
-  int cornerBits_ = 0;  // RaycastVariant::cornerBits of the atlas chosen
   std::unique_ptr<DeviceVolume> deviceVolume_;
   std::unique_ptr<TransferTable> transferTable_;
   std::unique_ptr<TransferTable> preintegrationTable_;
