@@ -271,6 +271,18 @@ TEST_F(Extreme, RaysAlongFacesEdgesAndThroughCorners) {
   // Axis-parallel perspective rays exactly through voxel centres and faces.
   document["camera"] = {{"projection", "perspective"}, {"eye", {4, 4, 30}}, {"target", {4, 4, 0}}, {"fov_deg", 30}};
   renderAndCompare("axis_rays", document);
+  // The same rays reading a corner atlas (uint8, unshaded): cells at the faces and edges
+  // load corners clamped to the volume.
+  document["volume"]["type"] = "uint8";
+  document["window"] = {0, 255};
+  document["shading"] = false;
+  document["value_atlas"] = "corners";
+  renderAndCompare("axis_rays_corners", document);
+  document["camera"] = {{"projection", "perspective"}, {"eye", {-10, -10, -10}}, {"target", {0, 0, 0}}, {"fov_deg", 20}};
+  renderAndCompare("corner_ray_corners", document);
+  document["camera"] = {{"projection", "orthographic"}, {"eye", {4, 4, 100}}, {"target", {4, 4, 0}}, {"ortho_height", 9}};
+  const render::Frame cornerFaces = renderAndCompare("face_rays_corners", document);
+  EXPECT_GT(cornerFaces.rgba[0] + cornerFaces.rgba[1] + cornerFaces.rgba[2], 0.0) << "the corner ray lies in the closed box";
 }
 
 TEST_F(Extreme, CameraOnAFaceInsideAndFarAway) {
