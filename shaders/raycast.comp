@@ -127,6 +127,13 @@ vec3 sampleGradient(vec4 atlasSample, vec3 coord) {
     vec4 source = kPreclassified ? textureLod(gradientAtlas, coord, 0.0) : atlasSample;
     return decodeStoredGradient(params, source.gba);
   }
+  if (kGradientSource == kGradientOnTheFly && kCornerAtlas) {
+    // Central differences of the reconstructed field one voxel (texel) on either side.
+    float dx = sampleAtlas(coord + vec3(1.0, 0.0, 0.0)).r - sampleAtlas(coord - vec3(1.0, 0.0, 0.0)).r;
+    float dy = sampleAtlas(coord + vec3(0.0, 1.0, 0.0)).r - sampleAtlas(coord - vec3(0.0, 1.0, 0.0)).r;
+    float dz = sampleAtlas(coord + vec3(0.0, 0.0, 1.0)).r - sampleAtlas(coord - vec3(0.0, 0.0, 1.0)).r;
+    return 0.5 * vec3(dx, dy, dz);
+  }
   if (kGradientSource == kGradientOnTheFly) {
     return kPreclassified ? gradientOnTheFly(gradientAtlas, coord, inverseAtlasSize())
                           : gradientOnTheFly(atlas, coord, inverseAtlasSize());

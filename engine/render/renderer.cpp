@@ -248,13 +248,15 @@ RaycastVariant Renderer::currentVariant() const {
 }
 
 std::string Renderer::cornerAtlasObstacle(const RaycastVariant& variant) const {
-  // Corners serve trilinear values only: gradients need the neighbours' texels, and
-  // pre-classification interpolates colours.
+  // Corners serve trilinear values: gradients on the fly from more of them, stored ones not
+  // at all, and pre-classification interpolates colours.
   if (!cornerEncoding(volume_.type())) {
     return "it holds uint8, uint16 and int16 volumes only (the volume is " + std::string(voxelTypeName(volume_.type())) + ")";
   }
   if (scene_.interpolation != Interpolation::kTrilinear) return "it serves trilinear interpolation only";
-  if (variant.gradientSource != shader::kGradientNone) return "shading and gradient opacity need gradients, which it does not hold";
+  if (variant.gradientSource == shader::kGradientStored) {
+    return "shading and gradient opacity with stored gradients need them in the atlas (gradient \"on_the_fly\" reads corners)";
+  }
   if (variant.classification == shader::kClassificationPre) return "pre-classification interpolates colours, not values";
   return {};
 }
@@ -264,10 +266,9 @@ bool Renderer::chooseCornerAtlas(const RaycastVariant& variant) const {
   const std::string obstacle = cornerAtlasObstacle(variant);
   // Eight times the memory of the voxel atlas, counted with every brick resident, so that
   // no later transfer function outgrows it.
-  const BrickLayout layout = makeBrickLayout(volume_.dims(), *scene_.brickSize, 1);
-  const double slot = layout.slotSize();
+  const double slot = bricks_.slotSize();
   const double texel = double(texelBytes(cornerEncoding(volume_.type()).value_or(AtlasEncoding::kCorners8)));
-  const double bytes = double(layout.brickCount()) * slot * slot * slot * texel;
+  const double bytes = double(bricks_.brickCount()) * slot * slot * slot * texel;
   const double largest = double(context_.limits().maxMemoryAllocationSize);
   if (scene_.valueAtlas == ValueAtlas::kCorners) {
     if (!obstacle.empty()) fail("value_atlas \"corners\" does not apply to this scene: ", obstacle);

@@ -85,7 +85,8 @@ class Renderer {
   const TransferRamps* ramps() const { return ramps_ ? &*ramps_ : nullptr; }
   // The scene's variant with the renderer's own choices (the atlas).
   RaycastVariant currentVariant() const;
-  // Why a corner atlas cannot serve this scene (empty: it can), and whether to use one.
+  // Why a corner atlas cannot serve this scene (empty: it can), and whether to use one
+  // (once bricks_ is laid out: the budget counts its slots).
   std::string cornerAtlasObstacle(const RaycastVariant& variant) const;
   bool chooseCornerAtlas(const RaycastVariant& variant) const;
   int autoBrickSize(const RaycastVariant& variant, int apron, std::optional<BrickPlan>& plan) const;

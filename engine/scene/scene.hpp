@@ -55,8 +55,9 @@ enum class Projection { kPerspective, kOrthographic };
 enum class TransferEvaluation { kAuto, kTable, kExact };
 // What the value atlas holds: "voxels" one texel per voxel, filtered by the sampler;
 // "corners" the eight voxels of each cell per texel, one load per trilinear sample at
-// eight times the memory (uint8, uint16 and int16 volumes, trilinear, no gradients, not
-// pre-classified); "auto" corners where they apply and fit (Renderer::chooseCornerAtlas).
+// eight times the memory (uint8, uint16 and int16 volumes, trilinear, gradients on the
+// fly only, not pre-classified); "auto" corners where they apply and fit
+// (Renderer::chooseCornerAtlas).
 enum class ValueAtlas { kAuto, kVoxels, kCorners };
 
 struct CameraSettings {

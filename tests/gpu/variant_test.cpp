@@ -50,7 +50,8 @@ TEST_F(GpuTest, CornerAtlasWhereItServesTheScene) {
       {"{" + std::string(bytes) + R"(, "classification": "preintegrated"})", true},
       {"{" + std::string(bytes) + R"(, "shading": true})", false},
       {"{" + std::string(bytes) + R"(, "gradient_opacity": 2})", false},
-      {"{" + std::string(bytes) + R"(, "mode": "isosurface", "shading": true, "gradient": "on_the_fly"})", false},
+      {"{" + std::string(bytes) + R"(, "mode": "isosurface", "shading": true, "gradient": "on_the_fly"})", true},
+      {"{" + std::string(bytes) + R"(, "gradient_opacity": 2, "gradient": "on_the_fly"})", true},
       {"{" + std::string(bytes) + R"(, "interpolation": "nearest"})", false},
       {"{" + std::string(bytes) + R"(, "classification": "pre"})", false},
       {"{" + std::string(bytes) + R"(, "value_atlas": "voxels"})", false},
@@ -78,7 +79,7 @@ TEST_F(GpuTest, CornerAtlasRefusedWhereItCannotServe) {
   const std::pair<const char*, const char*> refusals[] = {
       {R"({"value_atlas": "corners"})", "uint8, uint16 and int16 volumes only"},
       {R"({"value_atlas": "corners", "volume": {"generate": "blobs", "size": [16, 16, 16], "type": "uint8"},
-           "shading": true})", "need gradients"},
+           "shading": true})", "stored gradients"},
       {R"({"value_atlas": "corners", "volume": {"generate": "blobs", "size": [16, 16, 16], "type": "uint8"},
            "interpolation": "nearest"})", "trilinear"},
       {R"({"value_atlas": "corners", "volume": {"generate": "blobs", "size": [16, 16, 16], "type": "uint8"},
