@@ -47,7 +47,12 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
   Stopwatch total;
   io::checkImagePath(options.output);
   PreparedScene prepared = prepareScene(options.scene, options.overrides);
-  const Scene& scene = prepared.scene;
+  Scene& scene = prepared.scene;
+  if (scene.valueAtlas == ValueAtlas::kAuto && options.frames == 1 && !options.errorEstimate) {
+    // One frame gains less from a corner atlas than its eightfold upload costs (measured:
+    // README, Corner atlas), so a one-shot render takes the voxel atlas.
+    scene.valueAtlas = ValueAtlas::kVoxels;
+  }
   const Volume& volume = prepared.volume.volume;
 
   gpu::Context context({.validation = gpu.validation, .deviceName = gpu.device});

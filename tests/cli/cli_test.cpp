@@ -112,6 +112,22 @@ TEST_F(Cli, ErrorEstimateIsReported) {
   EXPECT_EQ(estimate["half_step"].get<double>(), 0.25);
 }
 
+// A one-frame render takes the voxel atlas where "auto" would take corners for a series
+// (their upload costs more than one frame saves); asked for, corners are used anyway.
+TEST_F(Cli, OneFrameRendersTakeTheVoxelAtlas) {
+  const std::string nucleon = std::string(VOLTRA_SHARED_DATA_DIR) + "/nucleon/nucleon.nrrd";  // uint8
+  const std::pair<std::string, std::string> expectations[] = {
+      {"", "voxels"}, {" --frames 2", "corners"}, {" --error-estimate", "corners"}, {" --set value_atlas=corners", "corners"}};
+  for (const auto& [arguments, atlas] : expectations) {
+    const CommandResult run = voltra("render " + nucleon + " -o " + file("n.png").string() + " --report " +
+                                     file("report.json").string() + " --set image.width=16 --set image.height=16" +
+                                     arguments + " --validation");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
+    EXPECT_EQ(report["settings"]["value_atlas"], atlas) << arguments;
+  }
+}
+
 TEST_F(Cli, RendersAVolumeFileGivenInsteadOfAScene) {
   const std::string nucleon = std::string(VOLTRA_SHARED_DATA_DIR) + "/nucleon/nucleon.nrrd";
   const CommandResult run = voltra("render " + nucleon + " -o " + file("nucleon.png").string() + " --report " +
