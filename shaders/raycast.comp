@@ -121,7 +121,9 @@ vec4 sampleAtlas(vec3 coord) {
   return textureLod(atlas, coord, 0.0);
 }
 
-// Gradient (stored units per voxel) at a normalized atlas coordinate.
+// Gradient (stored units per voxel) at an atlas coordinate in atlasUnit(). From a corner
+// atlas the on-the-fly differences are gradientOnTheFly's (lib/gradient.glsl), one texel
+// being one voxel.
 vec3 sampleGradient(vec4 atlasSample, vec3 coord) {
   if (kGradientSource == kGradientStored) {
     vec4 source = kPreclassified ? textureLod(gradientAtlas, coord, 0.0) : atlasSample;

@@ -39,8 +39,9 @@ TEST_F(GpuTest, ScenesBuildOnlyWhatTheyUse) {
   }
 }
 
-// A uint8 volume read by value at trilinear samples gets a corner atlas: one fetch per
-// sample (AtlasEncoding::kCorners8); every other scene keeps one texel per voxel.
+// A uint8, uint16 or int16 volume read by value at trilinear samples, with gradients on
+// the fly or none, gets a corner atlas (kCorners8 or kCorners16: one load per sample);
+// every other scene keeps one texel per voxel.
 TEST_F(GpuTest, CornerAtlasWhereItServesTheScene) {
   const char* bytes = R"("volume": {"generate": "blobs", "size": [24, 24, 24], "type": "uint8"})";
   const std::pair<std::string, bool> expectations[] = {
