@@ -43,6 +43,7 @@ struct Configuration {
   bool skipping;
   double step;
   std::string valueAtlas = "auto";
+  std::string atlasSlots = "auto";
 };
 
 }  // namespace
@@ -68,6 +69,9 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
         // The one-texel-per-voxel atlas beside the corner atlas "auto" picks for these.
         configurations.push_back({"composite unshaded", "composite", false, skipping, step, "voxels"});
         configurations.push_back({"mip", "mip", false, skipping, step, "voxels"});
+        // A slot per brick beside the whole-volume slot "auto" picks for composite scenes.
+        configurations.push_back({"composite unshaded", "composite", false, skipping, step, "auto", "per_brick"});
+        configurations.push_back({"composite shaded", "composite", true, skipping, step, "auto", "per_brick"});
       }
     }
   }
@@ -81,8 +85,8 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
   gpu::Context context({.validation = gpu.validation, .deviceName = gpu.device});
   std::printf("voltra bench on %s, %s\n", context.driverDescription().c_str(),
               options.volume ? options.volume->c_str() : "generated blobs (not the peers' exact volume)");
-  std::printf("%-20s %-7s %-5s %5s %10s %10s %12s %10s %10s\n", "configuration", "atlas", "skip", "step", "median ms",
-              "first ms", "M samples", "M samp/s", "bricks");
+  std::printf("%-20s %-7s %-6s %-5s %5s %10s %10s %12s %10s %10s\n", "configuration", "atlas", "slots", "skip", "step",
+              "median ms", "first ms", "M samples", "M samp/s", "bricks");
   nlohmann::json results = nlohmann::json::array();
   for (const Configuration& config : configurations) {
     nlohmann::json document = base;
@@ -90,6 +94,7 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
     document["step"] = config.step;
     document["empty_space_skipping"] = config.skipping;
     document["value_atlas"] = config.valueAtlas;
+    document["atlas_slots"] = config.atlasSlots;
     if (!config.shading) document["shading"] = false;
     Scene scene = parseScene(document, ".");
     resolveDefaults(scene, loaded.volume);
@@ -107,8 +112,9 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
     const double medianMs = median(ms, 1);
     const auto& stats = renderer.stats();
     const std::string atlas = renderer.scene().valueAtlas == ValueAtlas::kCorners ? "corners" : "voxels";
-    std::printf("%-20s %-7s %-5s %5.2f %10.1f %10.1f %12.2f %10.1f %5zu/%zu\n", config.name.c_str(), atlas.c_str(),
-                config.skipping ? "on" : "off", config.step, medianMs, firstMs, samples * 1e-6,
+    const bool whole = renderer.scene().atlasSlots == AtlasSlots::kWholeVolume;
+    std::printf("%-20s %-7s %-6s %-5s %5.2f %10.1f %10.1f %12.2f %10.1f %5zu/%zu\n", config.name.c_str(), atlas.c_str(),
+                whole ? "volume" : "bricks", config.skipping ? "on" : "off", config.step, medianMs, firstMs, samples * 1e-6,
                 samples * 1e-3 / medianMs, stats.bricksResident, stats.bricksTotal);
     std::fflush(stdout);
     results.push_back({{"configuration", config.name},
@@ -117,6 +123,7 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
                        {"empty_space_skipping", config.skipping},
                        {"step", config.step},
                        {"value_atlas", atlas},
+                       {"atlas_slots", whole ? "whole_volume" : "per_brick"},
                        {"frames_gpu_ms", ms},
                        {"median_gpu_ms", medianMs},
                        {"first_frame_ms", firstMs},

@@ -88,6 +88,7 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
     Scene used = scene;
     used.brickSize = renderer.scene().brickSize;  // "auto" resolved
     used.valueAtlas = renderer.scene().valueAtlas;
+    used.atlasSlots = renderer.scene().atlasSlots;
     nlohmann::json report = {
         {"device", context.driverDescription()},
         {"gpu_ms", frameMs[0]},

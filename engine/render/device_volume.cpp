@@ -83,6 +83,15 @@ void DeviceVolume::createPlaceholders() {
 void DeviceVolume::rebuild(const BrickPlan& plan, const Preclassification& classification) {
   slotOfBrick_.assign(layout_.brickCount(), -1);
   freeSlots_.clear();
+  residentCount_ = plan.residentCount;
+  if (layout_.wholeVolume) {
+    // One slot, filled once: a new plan only rewrites the page table.
+    createAtlases(1);
+    assignWholeVolumeSlot(plan);
+    uploadSlots({0}, classification, true);
+    uploadPageTable(plan);
+    return;
+  }
   createAtlases(plan.residentCount);
   std::vector<std::size_t> bricks;
   for (std::size_t b = 0; b < plan.resident.size(); ++b) {
@@ -91,13 +100,16 @@ void DeviceVolume::rebuild(const BrickPlan& plan, const Preclassification& class
     bricks.push_back(b);
   }
   for (std::size_t s = atlasLayout_.capacity(); s-- > bricks.size();) freeSlots_.push_back(s);
-  residentCount_ = bricks.size();
-  uploadBricks(bricks, classification, true);
+  uploadSlots(bricks, classification, true);
   uploadPageTable(plan);
 }
 
+void DeviceVolume::assignWholeVolumeSlot(const BrickPlan& plan) {
+  for (std::size_t b = 0; b < plan.resident.size(); ++b) slotOfBrick_[b] = plan.resident[b] ? 0 : -1;
+}
+
 void DeviceVolume::createAtlases(std::size_t capacity) {
-  atlasLayout_ = makeAtlasLayout(capacity, layout_.slotSize(), int(context_.limits().maxImageDimension3D));
+  atlasLayout_ = makeAtlasLayout(capacity, layout_.slotExtent(), int(context_.limits().maxImageDimension3D));
   atlases_.clear();
   const glm::ivec3 extent = atlasLayout_.extent();
   for (std::size_t i = 0; i < encodings_.size(); ++i) {
@@ -112,25 +124,26 @@ void DeviceVolume::createAtlases(std::size_t capacity) {
   }
 }
 
-void DeviceVolume::uploadBricks(const std::vector<std::size_t>& bricks, const Preclassification& classification,
-                                bool firstUse, std::size_t onlyAtlas) {
-  const int slot = layout_.slotSize();
+void DeviceVolume::uploadSlots(const std::vector<std::size_t>& bricks, const Preclassification& classification,
+                               bool firstUse, std::size_t onlyAtlas) {
+  const glm::ivec3 slot = layout_.slotExtent();
   for (std::size_t a = 0; a < atlases_.size(); ++a) {
     if (onlyAtlas != SIZE_MAX && a != onlyAtlas) continue;
     const AtlasEncoding encoding = encodings_[a];
-    // Slots of large bricks go up in slabs of about kSlabBytes: a region is filled by one
-    // thread and must fit the reused staging buffer (a 130^3 RGBA16 slot is 17 MiB).
+    // Large slots go up in slabs of about kSlabBytes: a region is filled by one thread and
+    // must fit the reused staging buffer (a 130^3 RGBA16 slot is 17 MiB).
     constexpr std::size_t kSlabBytes = 1 << 20;
-    const std::size_t layerBytes = std::size_t(slot) * slot * texelBytes(encoding);
-    const int layersPerSlab = int(std::clamp<std::size_t>(kSlabBytes / layerBytes, 1, std::size_t(slot)));
+    const std::size_t layerBytes = std::size_t(slot.x) * slot.y * texelBytes(encoding);
+    const int layersPerSlab = int(std::clamp<std::size_t>(kSlabBytes / layerBytes, 1, std::size_t(slot.z)));
     std::vector<gpu::ImageRegionUpload> regions;
-    regions.reserve(bricks.size() * std::size_t((slot + layersPerSlab - 1) / layersPerSlab));
+    regions.reserve(bricks.size() * std::size_t((slot.z + layersPerSlab - 1) / layersPerSlab));
     for (std::size_t brick : bricks) {
-      const glm::ivec3 origin = atlasLayout_.slotCoord(std::size_t(slotOfBrick_[brick])) * slot;
-      for (int begin = 0; begin < slot; begin += layersPerSlab) {
-        const SlotLayers layers{begin, std::min(begin + layersPerSlab, slot)};
+      const std::size_t slotIndex = layout_.wholeVolume ? 0 : std::size_t(slotOfBrick_[brick]);
+      const glm::ivec3 origin = atlasLayout_.slotCoord(slotIndex) * slot;
+      for (int begin = 0; begin < slot.z; begin += layersPerSlab) {
+        const SlotLayers layers{begin, std::min(begin + layersPerSlab, slot.z)};
         regions.push_back({.offset = {origin.x, origin.y, origin.z + layers.begin},
-                           .extent = {uint32_t(slot), uint32_t(slot), uint32_t(layers.end - layers.begin)},
+                           .extent = {uint32_t(slot.x), uint32_t(slot.y), uint32_t(layers.end - layers.begin)},
                            .fill = [this, brick, encoding, layers, &classification](std::span<std::byte> out) {
                              fillSlotLayers(volume_, layout_, layout_.brickCoord(brick), encoding, layers, out,
                                             classification);
@@ -145,14 +158,10 @@ void DeviceVolume::uploadBricks(const std::vector<std::size_t>& bricks, const Pr
 }
 
 void DeviceVolume::uploadPageTable(const BrickPlan& plan) {
-  const glm::ivec3 grid = layout_.grid;
   if (!pageTable_) {
-    pageTable_ = std::make_unique<gpu::Image>(
-        context_, gpu::ImageDesc{.type = vk::ImageType::e3D,
-                                 .format = vk::Format::eR32G32B32A32Uint,
-                                 .extent = {uint32_t(grid.x), uint32_t(grid.y), uint32_t(grid.z)},
-                                 .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eTransferDst,
-                                 .name = "page table"});
+    pageTable_ = std::make_unique<gpu::Buffer>(context_, vk::DeviceSize(layout_.brickCount()) * 4 * sizeof(uint32_t),
+                                               vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
+                                               gpu::MemoryUsage::kDeviceLocal, "page table");
   }
   std::vector<uint32_t> texels(layout_.brickCount() * 4, 0);
   // MIP and MinIP read the brick's value bounds, isosurface its side of the iso value, and
@@ -178,18 +187,18 @@ void DeviceVolume::uploadPageTable(const BrickPlan& plan) {
       texel[2] = packHalfVoxels(box.hi);
     }
   }
-  const bool firstUse = !pageTableWritten_;
-  pageTableWritten_ = true;
-  const gpu::ImageRegionUpload region{.offset = {0, 0, 0},
-                                      .extent = {uint32_t(grid.x), uint32_t(grid.y), uint32_t(grid.z)},
-                                      .fill = [&](std::span<std::byte> out) { std::memcpy(out.data(), texels.data(), out.size()); }};
-  // Read as a storage image, like a corner atlas (see raycast.comp).
-  const gpu::ImageState read{vk::ImageLayout::eGeneral, gpu::access::kComputeRead};
-  const gpu::ImageState before = firstUse ? gpu::ImageState{vk::ImageLayout::eUndefined, gpu::access::kNone} : read;
-  gpu::uploadImageRegions(context_, submitter_, *pageTable_, before, read, std::span(&region, 1));
+  gpu::uploadBuffer(context_, submitter_, *pageTable_, std::as_bytes(std::span(texels)), gpu::access::kComputeRead);
 }
 
 void DeviceVolume::update(const BrickPlan& plan, const Preclassification& classification, bool reclassify) {
+  if (layout_.wholeVolume) {
+    residentCount_ = plan.residentCount;
+    assignWholeVolumeSlot(plan);
+    // Pre-classified voxels change with the transfer function; the others stay.
+    if (reclassify) uploadSlots({0}, classification, false, 0);
+    uploadPageTable(plan);
+    return;
+  }
   std::vector<std::size_t> added;
   for (std::size_t b = 0; b < plan.resident.size(); ++b) {
     if (!plan.resident[b] && slotOfBrick_[b] >= 0) {
@@ -217,16 +226,16 @@ void DeviceVolume::update(const BrickPlan& plan, const Preclassification& classi
     for (std::size_t b = 0; b < slotOfBrick_.size(); ++b) {
       if (slotOfBrick_[b] >= 0) resident.push_back(b);
     }
-    uploadBricks(resident, classification, false, 0);
-    if (!added.empty() && atlases_.size() > 1) uploadBricks(added, classification, false, 1);
+    uploadSlots(resident, classification, false, 0);
+    if (!added.empty() && atlases_.size() > 1) uploadSlots(added, classification, false, 1);
   } else if (!added.empty()) {
-    uploadBricks(added, classification, false);
+    uploadSlots(added, classification, false);
   }
   uploadPageTable(plan);
 }
 
 vk::DeviceSize DeviceVolume::deviceBytes() const {
-  vk::DeviceSize bytes = pageTable_ ? pageTable_->memorySize() : 0;
+  vk::DeviceSize bytes = pageTable_ ? pageTable_->size() : 0;
   for (const auto& atlas : atlases_) bytes += atlas->memorySize();
   return bytes;
 }

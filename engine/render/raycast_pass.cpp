@@ -57,7 +57,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                                                 .spirv = kRaycastCompSpirv,
                                                 .bindings = {{shader::kBindingParams, DescriptorType::eUniformBuffer, 1, stage},
                                                              {shader::kBindingAtlas, DescriptorType::eCombinedImageSampler, 1, stage},
-                                                             {shader::kBindingPageTable, DescriptorType::eStorageImage, 1, stage},
+                                                             {shader::kBindingPageTable, DescriptorType::eStorageBuffer, 1, stage},
                                                              {shader::kBindingTransferLut, DescriptorType::eCombinedImageSampler, 1, stage},
                                                              {shader::kBindingColor, DescriptorType::eStorageImage, 1, stage},
                                                              {shader::kBindingRayInfo, DescriptorType::eStorageImage, 1, stage},
@@ -85,6 +85,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                   c.setInt(shader::kSpecShininessPower, variant.shininessPower);
                   c.setBool(shader::kSpecOccupancyParts, variant.occupancyParts);
                   c.setInt(shader::kSpecCornerBits, variant.cornerBits);
+                  c.setBool(shader::kSpecWholeVolumeAtlas, variant.wholeVolumeAtlas);
                   return desc;
                 }()),
       descriptors_(context, pipeline_),
@@ -109,7 +110,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
 
 void RaycastPass::bindVolume(const DeviceVolume& volume) {
   const vk::Sampler volumeSampler = inputs_.volumeSampler->handle();
-  descriptors_.bindStorageImage(shader::kBindingPageTable, volume.pageTable().view());
+  descriptors_.bindStorageBuffer(shader::kBindingPageTable, volume.pageTable().handle());
   // Every binding is statically declared, so always bound, with an image of the type the
   // shader declares: the volume's placeholders stand in for the atlases it does not have.
   const DeviceVolume::Placeholders& placeholders = volume.placeholders();
@@ -179,7 +180,7 @@ shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
   p.imageSize = glm::ivec4(scene.image.width, scene.image.height, 0, 0);
   p.volumeDims = glm::ivec4(in.bricks->volumeDims, 0);
   p.brickGrid = glm::ivec4(in.bricks->grid, in.bricks->brickSize);
-  p.atlasSlots = glm::ivec4(in.atlas->slots, in.atlas->slotSize);
+  p.atlasSlots = glm::ivec4(in.atlas->slotExtent, 0);
   p.atlasInvSize = glm::vec4(glm::dvec4(1.0 / glm::dvec3(in.atlas->extent()), double(in.bricks->apron)));
   p.window = glm::vec4(glm::dvec4(in.window.scale, in.window.lo, in.gradientDecode.x, in.gradientDecode.y));
   p.sampling = glm::vec4(glm::dvec4(g.stepWorld, g.voxelUnit, scene.earlyTermination.value_or(2.0), scene.iso));

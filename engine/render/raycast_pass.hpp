@@ -42,6 +42,7 @@ struct RaycastVariant {
   int shininessPower = 0;  // shading with an integer shininess in [1, 255]: x^n by squaring
   bool occupancyParts = true;  // the page table's two occupancy parts (bricks up to 64), else one box
   int cornerBits = 0;          // values fetched from a corner atlas of 8- or 16-bit corners; 0: none
+  bool wholeVolumeAtlas = false;  // one atlas slot holds the whole volume (BrickLayout::wholeVolume)
   glm::ivec2 tile{8, 8};
 
   bool operator==(const RaycastVariant&) const = default;

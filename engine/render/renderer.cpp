@@ -20,6 +20,10 @@ constexpr double kMaxSamplesPerRay = 16777216.0;
 constexpr std::size_t kSparePasses = 3;
 // The most device memory a corner atlas may take (all bricks resident).
 constexpr std::size_t kCornerAtlasBudget = std::size_t(1) << 30;
+// A whole-volume slot keeps the transparent bricks too: "auto" takes one where it holds
+// at most this many times the texels of the resident bricks' slots, or kWholeVolumeFreeTexels.
+constexpr double kWholeVolumeMemoryFactor = 2.0;
+constexpr double kWholeVolumeFreeTexels = double(1 << 25);
 
 gpu::ImageDesc targetDesc(const Scene& scene, const char* name) {
   return {.type = vk::ImageType::e2D,
@@ -131,6 +135,9 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
   if (!scene_.brickSize) scene_.brickSize = autoBrickSize(variant, apron, planned);
   bricks_ = makeBrickLayout(volume_.dims(), *scene_.brickSize, apron);
   const BrickPlan plan = planned ? refineBoxes(std::move(*planned)) : makePlan(variant.skipping);
+  bricks_.wholeVolume =
+      chooseWholeVolumeSlot(variant, apron, double(plan.residentCount) * std::pow(double(bricks_.slotSize()), 3.0));
+  scene_.atlasSlots = bricks_.wholeVolume ? AtlasSlots::kWholeVolume : AtlasSlots::kPerBrick;
   planTiles(plan, variant);
 
   // The atlases this variant reads: value (+gradient when stored), or pre-classified
@@ -201,10 +208,16 @@ void Renderer::useRaycastPass(const RaycastVariant& variant) {
 // (measured on composite scenes only). MIP and MinIP skip bricks by the ray's running
 // extreme, which favours small bricks in a way no static count captures; average, additive
 // and isosurface rays were not measured against brick sizes. They all keep 32^3.
+// With a whole-volume slot no ray crosses a brick in its march, and the smallest bricks
+// give the tightest first and last occupied runs: 32^3.
 int Renderer::autoBrickSize(const RaycastVariant& variant, int apron, std::optional<BrickPlan>& plan) const {
   if (variant.mode != shader::kModeComposite) return 32;
   Stopwatch time;
   BrickSizeChoice choice = chooseBrickSize(volume_.dims(), apron, cells_, skipCriteria(), variant.skipping, scene_.step);
+  if (chooseWholeVolumeSlot(variant, apron, choice.candidates.front().residentTexels)) {
+    choice.brickSize = choice.candidates.front().brickSize;
+    log::info("brick size ", choice.brickSize, " (auto: a whole-volume slot)");
+  }
   if (choice.brickSize == choice.candidates.front().brickSize) plan = std::move(choice.smallestPlan);
   for (const auto& c : choice.candidates) {
     log::debug("brick size ", c.brickSize, ": samples ", c.sampleVolume / scene_.step, ", crossings ", c.crossingArea,
@@ -212,6 +225,39 @@ int Renderer::autoBrickSize(const RaycastVariant& variant, int apron, std::optio
   }
   log::info("brick size ", choice.brickSize, " (auto, chosen in ", time.elapsedMs(), " ms)");
   return choice.brickSize;
+}
+
+double Renderer::voxelAtlasTexelBytes(const RaycastVariant& variant) const {
+  const double value = double(texelBytes(valueEncoding(volume_.type(), variant.gradientSource == shader::kGradientStored)));
+  return variant.classification == shader::kClassificationPre ? std::max(value, double(texelBytes(AtlasEncoding::kClassified16)))
+                                                              : value;
+}
+
+std::string Renderer::wholeVolumeObstacle(const RaycastVariant& variant, int apron) const {
+  if (variant.mode != shader::kModeComposite) return "it serves mode composite only";
+  const glm::dvec3 extent(glm::dvec3(volume_.dims()) + 2.0 * apron);
+  const double largestSide = std::max({extent.x, extent.y, extent.z});
+  if (largestSide > double(context_.limits().maxImageDimension3D)) {
+    return concat("its side of ", largestSide, " texels exceeds maxImageDimension3D=", context_.limits().maxImageDimension3D);
+  }
+  const double bytes = extent.x * extent.y * extent.z * voxelAtlasTexelBytes(variant);
+  if (bytes > double(context_.limits().maxMemoryAllocationSize)) {
+    return concat("it would take ", std::llround(bytes / (1 << 20)), " MiB, more than the ",
+                  context_.limits().maxMemoryAllocationSize >> 20, " MiB the device allocates at once");
+  }
+  return {};
+}
+
+bool Renderer::chooseWholeVolumeSlot(const RaycastVariant& variant, int apron, double residentTexels) const {
+  if (scene_.atlasSlots == AtlasSlots::kPerBrick) return false;
+  const std::string obstacle = wholeVolumeObstacle(variant, apron);
+  if (scene_.atlasSlots == AtlasSlots::kWholeVolume) {
+    if (!obstacle.empty()) fail("atlas_slots \"whole_volume\" does not apply to this scene: ", obstacle);
+    return true;
+  }
+  const glm::dvec3 extent(glm::dvec3(volume_.dims()) + 2.0 * apron);
+  const double texels = extent.x * extent.y * extent.z;
+  return obstacle.empty() && texels <= std::max(kWholeVolumeMemoryFactor * residentTexels, kWholeVolumeFreeTexels);
 }
 
 void Renderer::setTransferFunction(const TransferFunction& function) {
@@ -244,6 +290,7 @@ void Renderer::setWindow(glm::dvec2 window) {
 RaycastVariant Renderer::currentVariant() const {
   RaycastVariant variant = raycastVariant(scene_, ramps());
   if (scene_.valueAtlas == ValueAtlas::kCorners) variant.cornerBits = cornerBits(*cornerEncoding(volume_.type()));
+  variant.wholeVolumeAtlas = bricks_.wholeVolume;
   return variant;
 }
 
@@ -266,9 +313,9 @@ bool Renderer::chooseCornerAtlas(const RaycastVariant& variant) const {
   const std::string obstacle = cornerAtlasObstacle(variant);
   // Eight times the memory of the voxel atlas, counted with every brick resident, so that
   // no later transfer function outgrows it.
-  const double slot = bricks_.slotSize();
+  const glm::dvec3 slot(bricks_.slotExtent());
   const double texel = double(texelBytes(cornerEncoding(volume_.type()).value_or(AtlasEncoding::kCorners8)));
-  const double bytes = double(bricks_.brickCount()) * slot * slot * slot * texel;
+  const double bytes = double(bricks_.slotCount()) * slot.x * slot.y * slot.z * texel;
   const double largest = double(context_.limits().maxMemoryAllocationSize);
   if (scene_.valueAtlas == ValueAtlas::kCorners) {
     if (!obstacle.empty()) fail("value_atlas \"corners\" does not apply to this scene: ", obstacle);

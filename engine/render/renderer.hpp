@@ -90,6 +90,12 @@ class Renderer {
   std::string cornerAtlasObstacle(const RaycastVariant& variant) const;
   bool chooseCornerAtlas(const RaycastVariant& variant) const;
   int autoBrickSize(const RaycastVariant& variant, int apron, std::optional<BrickPlan>& plan) const;
+  // Why one atlas slot cannot hold the whole volume for this scene (empty: it can), and
+  // whether to use one, given the texels of the resident bricks' own slots.
+  std::string wholeVolumeObstacle(const RaycastVariant& variant, int apron) const;
+  bool chooseWholeVolumeSlot(const RaycastVariant& variant, int apron, double residentTexels) const;
+  // Bytes per texel of the atlases a voxel (not corner) value atlas needs.
+  double voxelAtlasTexelBytes(const RaycastVariant& variant) const;
 
   gpu::Context& context_;
   Scene scene_;

@@ -59,6 +59,12 @@ enum class TransferEvaluation { kAuto, kTable, kExact };
 // fly only, not pre-classified); "auto" corners where they apply and fit
 // (Renderer::chooseCornerAtlas).
 enum class ValueAtlas { kAuto, kVoxels, kCorners };
+// How the atlas holds the bricks: "per_brick" a slot per resident brick, so transparent
+// bricks take no memory; "whole_volume" one slot for all of them, the volume with its
+// apron, where rays sample from their first occupied brick to their last without a page
+// lookup in between (composite only); "auto" the whole volume where it fits
+// (Renderer::chooseWholeVolumeSlot).
+enum class AtlasSlots { kAuto, kPerBrick, kWholeVolume };
 
 struct CameraSettings {
   Projection projection = Projection::kPerspective;
@@ -109,6 +115,7 @@ struct Scene {
   int lutSize = 4096;
   TransferEvaluation transferEvaluation = TransferEvaluation::kAuto;
   ValueAtlas valueAtlas = ValueAtlas::kAuto;  // the renderer's scene() holds the choice made
+  AtlasSlots atlasSlots = AtlasSlots::kAuto;  // the same
   int preintegrationSize = 256;      // entries per axis of the pre-integration table
 };
 

@@ -406,6 +406,7 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   scene.transferEvaluation =
       static_cast<TransferEvaluation>(root.choice("transfer_evaluation", {"auto", "table", "exact"}, 0));
   scene.valueAtlas = static_cast<ValueAtlas>(root.choice("value_atlas", {"auto", "voxels", "corners"}, 0));
+  scene.atlasSlots = static_cast<AtlasSlots>(root.choice("atlas_slots", {"auto", "per_brick", "whole_volume"}, 0));
   scene.preintegrationSize = root.integer("preintegration_size", scene.preintegrationSize);
   require(scene.preintegrationSize >= 16 && scene.preintegrationSize <= 1024, "preintegration_size",
           "must be in [16, 1024]");
@@ -475,6 +476,7 @@ nlohmann::json sceneToJson(const Scene& scene) {
       {"lut_size", scene.lutSize},
       {"transfer_evaluation", std::array{"auto", "table", "exact"}[static_cast<int>(scene.transferEvaluation)]},
       {"value_atlas", std::array{"auto", "voxels", "corners"}[static_cast<int>(scene.valueAtlas)]},
+      {"atlas_slots", std::array{"auto", "per_brick", "whole_volume"}[static_cast<int>(scene.atlasSlots)]},
       {"preintegration_size", scene.preintegrationSize},
   };
   if (scene.window) out["window"] = vec(*scene.window);

@@ -22,7 +22,7 @@ uint16_t encodeGradient16(double g) {
 
 }  // namespace
 
-BrickLayout makeBrickLayout(glm::ivec3 volumeDims, int brickSize, int apron) {
+BrickLayout makeBrickLayout(glm::ivec3 volumeDims, int brickSize, int apron, bool wholeVolume) {
   if (brickSize < 4 || brickSize > 256) fail("brick_size must be in [4, 256], got ", brickSize);
   if (apron < 1 || apron > 2) fail("brick apron must be 1 or 2, got ", apron);
   BrickLayout layout;
@@ -30,6 +30,7 @@ BrickLayout makeBrickLayout(glm::ivec3 volumeDims, int brickSize, int apron) {
   layout.brickSize = brickSize;
   layout.apron = apron;
   layout.grid = {ceilDiv(volumeDims.x, brickSize), ceilDiv(volumeDims.y, brickSize), ceilDiv(volumeDims.z, brickSize)};
+  layout.wholeVolume = wholeVolume;
   return layout;
 }
 
@@ -95,18 +96,22 @@ CellRanges computeCellRanges(const Volume& volume, int cellSize, int margin) {
   return ranges;
 }
 
-AtlasLayout makeAtlasLayout(std::size_t slotCount, int slotSize, int maxDimension) {
-  const int perAxis = std::min(maxDimension / slotSize, kMaxSlotsPerAxis);
-  if (perAxis < 1) fail("an atlas slot of ", slotSize, " texels exceeds maxImageDimension3D=", maxDimension);
+AtlasLayout makeAtlasLayout(std::size_t slotCount, glm::ivec3 slotExtent, int maxDimension) {
+  const glm::ivec3 perAxis = glm::min(glm::ivec3(maxDimension) / slotExtent, glm::ivec3(kMaxSlotsPerAxis));
+  if (perAxis.x < 1 || perAxis.y < 1 || perAxis.z < 1) {
+    fail("an atlas slot of ", slotExtent.x, "x", slotExtent.y, "x", slotExtent.z, " texels exceeds maxImageDimension3D=",
+         maxDimension);
+  }
   slotCount = std::max<std::size_t>(slotCount, 1);
   AtlasLayout layout;
-  layout.slotSize = slotSize;
-  layout.slots.x = std::min(perAxis, int(std::ceil(std::cbrt(double(slotCount)))));
-  layout.slots.y = std::min(perAxis, int(std::ceil(std::sqrt(double(slotCount) / layout.slots.x))));
+  layout.slotExtent = slotExtent;
+  layout.slots.x = std::min(perAxis.x, int(std::ceil(std::cbrt(double(slotCount)))));
+  layout.slots.y = std::min(perAxis.y, int(std::ceil(std::sqrt(double(slotCount) / layout.slots.x))));
   const std::size_t perLayer = std::size_t(layout.slots.x) * layout.slots.y;
   const std::size_t layers = (slotCount + perLayer - 1) / perLayer;
-  if (layers > std::size_t(perAxis)) {
-    fail(slotCount, " bricks of ", slotSize, "^3 texels do not fit one atlas within maxImageDimension3D=", maxDimension);
+  if (layers > std::size_t(perAxis.z)) {
+    fail(slotCount, " slots of ", slotExtent.x, "x", slotExtent.y, "x", slotExtent.z,
+         " texels do not fit one atlas within maxImageDimension3D=", maxDimension);
   }
   layout.slots.z = int(layers);
   return layout;
@@ -152,7 +157,7 @@ struct VoxelWindow {
 };
 
 template <AtlasEncoding kEncoding, typename T>
-void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 first, int slot, SlotLayers layers,
+void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 first, glm::ivec3 slot, SlotLayers layers,
                    double offset, double inverseScale, std::byte* out, const Preclassification& classification) {
   // next: the voxel one texel on, clamped like the texel itself (a corner atlas's cells).
   std::vector<std::size_t> index[3], below[3], above[3], next[3];
@@ -160,7 +165,7 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
   const std::size_t stride[3] = {1, std::size_t(window.boxDims.x), std::size_t(window.boxDims.x) * window.boxDims.y};
   for (int axis = 0; axis < 3; ++axis) {
     const int lo = window.boxLo[axis];
-    for (int t = 0; t < slot; ++t) {
+    for (int t = 0; t < slot[axis]; ++t) {
       const int i = std::clamp(first[axis] + t, 0, dims[axis] - 1);
       index[axis].push_back(std::size_t(i - lo) * stride[axis]);
       below[axis].push_back(std::size_t(std::max(i - 1, 0) - lo) * stride[axis]);
@@ -177,9 +182,9 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
   };
   constexpr std::size_t kTexel = texelBytes(kEncoding);
   for (int tz = layers.begin; tz < layers.end; ++tz) {
-    for (int ty = 0; ty < slot; ++ty) {
+    for (int ty = 0; ty < slot.y; ++ty) {
       const std::size_t yz = index[1][ty] + index[2][tz];
-      for (int tx = 0; tx < slot; ++tx, out += kTexel) {
+      for (int tx = 0; tx < slot.x; ++tx, out += kTexel) {
         const std::size_t i = index[0][tx] + yz;
         if constexpr (kEncoding == AtlasEncoding::kValue8) {
           const uint8_t code = static_cast<uint8_t>(code16(i) >> 8);  // v * 257 >> 8 == v
@@ -230,20 +235,20 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
 
 void fillSlot(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick, AtlasEncoding encoding,
               std::span<std::byte> out, const Preclassification& classification) {
-  fillSlotLayers(volume, layout, brick, encoding, {0, layout.slotSize()}, out, classification);
+  fillSlotLayers(volume, layout, brick, encoding, {0, layout.slotExtent().z}, out, classification);
 }
 
 void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick, AtlasEncoding encoding,
                     SlotLayers layers, std::span<std::byte> out, const Preclassification& classification) {
-  const int slot = layout.slotSize();
-  if (layers.begin < 0 || layers.end > slot || layers.begin >= layers.end) {
-    fail("fillSlot: layers [", layers.begin, ", ", layers.end, ") outside the slot of ", slot);
+  const glm::ivec3 slot = layout.slotExtent();
+  if (layers.begin < 0 || layers.end > slot.z || layers.begin >= layers.end) {
+    fail("fillSlot: layers [", layers.begin, ", ", layers.end, ") outside the slot's ", slot.z);
   }
-  if (out.size() != std::size_t(slot) * slot * std::size_t(layers.end - layers.begin) * texelBytes(encoding)) {
+  if (out.size() != std::size_t(slot.x) * slot.y * std::size_t(layers.end - layers.begin) * texelBytes(encoding)) {
     fail("fillSlot: wrong slot buffer size");
   }
   if (encoding == AtlasEncoding::kClassified16 && !classification.lut) fail("fillSlot: pre-classification without a table");
-  const glm::ivec3 first = brick * layout.brickSize - layout.apron;
+  const glm::ivec3 first = layout.slotFirstVoxel(brick);
   const double offset = volume.storageOffset();
   const double inverseScale = 1.0 / volume.storageScale();
   auto fill = [&]<typename T>(const VoxelWindow<T>& window) {
@@ -277,7 +282,7 @@ void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 
     // out for the differences, clamped again.
     const glm::ivec3 last = volume.dims() - 1;
     const glm::ivec3 firstVoxel = glm::clamp(first + glm::ivec3(0, 0, layers.begin), glm::ivec3(0), last);
-    const glm::ivec3 lastVoxel = glm::clamp(first + glm::ivec3(slot - 1, slot - 1, layers.end - 1), glm::ivec3(0), last);
+    const glm::ivec3 lastVoxel = glm::clamp(first + glm::ivec3(slot.x - 1, slot.y - 1, layers.end - 1), glm::ivec3(0), last);
     const glm::ivec3 lo = glm::clamp(firstVoxel - 1, glm::ivec3(0), last);
     const glm::ivec3 hi = glm::clamp(lastVoxel + 1, glm::ivec3(0), last);
     const glm::ivec3 size = hi - lo + 1;

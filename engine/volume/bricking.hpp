@@ -1,7 +1,9 @@
 // Bricking: the volume is cut into bricks of brickSize^3 voxels; each brick is stored in
 // an atlas slot of (brickSize + 2 apron)^3 texels, the apron copied from the neighbours
 // (clamped at the volume border), so filtering inside a slot matches filtering the whole
-// volume. Value ranges are kept per cell (a cube of cellSize voxels inside a brick) for
+// volume. Or one slot holds the whole volume and its apron (wholeVolume): the page table
+// still says which bricks rays may skip, and rays cross brick faces without leaving the
+// slot (README, "Atlas layout"). Value ranges are kept per cell (a cube of cellSize voxels inside a brick) for
 // empty-space skipping. This file knows no Vulkan: it describes layouts and fills bytes.
 #pragma once
 
@@ -23,8 +25,14 @@ struct BrickLayout {
   int brickSize = 32;
   int apron = 1;
   glm::ivec3 grid{0};  // bricks per axis
+  bool wholeVolume = false;  // one atlas slot holds every brick
 
-  int slotSize() const { return brickSize + 2 * apron; }
+  int slotSize() const { return brickSize + 2 * apron; }  // of one brick
+  // The texels of the slot that holds a brick, and the voxel at its first texel.
+  glm::ivec3 slotExtent() const { return wholeVolume ? volumeDims + 2 * apron : glm::ivec3(slotSize()); }
+  glm::ivec3 slotFirstVoxel(glm::ivec3 brick) const { return wholeVolume ? glm::ivec3(-apron) : brick * brickSize - apron; }
+  // Slots with every brick resident.
+  std::size_t slotCount() const { return wholeVolume ? 1 : brickCount(); }
   std::size_t brickCount() const { return std::size_t(grid.x) * grid.y * grid.z; }
   std::size_t brickIndex(glm::ivec3 b) const { return std::size_t(b.x) + std::size_t(grid.x) * (std::size_t(b.y) + std::size_t(grid.y) * b.z); }
   glm::ivec3 brickCoord(std::size_t index) const {
@@ -33,7 +41,7 @@ struct BrickLayout {
 };
 
 // brickSize in [4, 256], apron in [1, 2] (2 for on-the-fly gradients).
-BrickLayout makeBrickLayout(glm::ivec3 volumeDims, int brickSize, int apron);
+BrickLayout makeBrickLayout(glm::ivec3 volumeDims, int brickSize, int apron, bool wholeVolume = false);
 
 // Min and max storage value (see Volume::storageValue) over every voxel that a trilinear
 // sample inside each cell reads: the cell and `margin` voxels around it (1 for trilinear;
@@ -56,16 +64,16 @@ constexpr int kMaxSlotsPerAxis = 1023;
 
 struct AtlasLayout {
   glm::ivec3 slots{1};
-  int slotSize = 34;
+  glm::ivec3 slotExtent{34};
   std::size_t capacity() const { return std::size_t(slots.x) * slots.y * slots.z; }
-  glm::ivec3 extent() const { return slots * slotSize; }
+  glm::ivec3 extent() const { return slots * slotExtent; }
   glm::ivec3 slotCoord(std::size_t slot) const {
     return {int(slot % slots.x), int((slot / slots.x) % slots.y), int(slot / (std::size_t(slots.x) * slots.y))};
   }
 };
 
 // The smallest near-cubic arrangement of `slotCount` slots with no side above maxDimension.
-AtlasLayout makeAtlasLayout(std::size_t slotCount, int slotSize, int maxDimension);
+AtlasLayout makeAtlasLayout(std::size_t slotCount, glm::ivec3 slotExtent, int maxDimension);
 
 // What an atlas texel holds.
 enum class AtlasEncoding {
@@ -130,11 +138,11 @@ struct SlotLayers {
   int end = 0;
 };
 
-// Writes the slot of `brick` (slotSize^3 texels, x fastest) into `out`.
+// Writes the slot that holds `brick` (slotExtent() texels, x fastest) into `out`.
 void fillSlot(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick, AtlasEncoding encoding,
               std::span<std::byte> out, const Preclassification& classification = {});
-// Writes only the given z layers of the slot (slotSize^2 texels each): large bricks are
-// filled in slabs, on several threads and through a small staging buffer.
+// Writes only the given z layers of the slot (a slotExtent() x-y layer each): large slots
+// are filled in slabs, on several threads and through a small staging buffer.
 void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 brick, AtlasEncoding encoding,
                     SlotLayers layers, std::span<std::byte> out, const Preclassification& classification = {});
 

@@ -21,10 +21,12 @@ float brickExit(RaycastParams params, vec3 p0, vec3 inverseDirection, ivec3 bric
   return min(min(tFar.x, tFar.y), tFar.z);
 }
 
-// Atlas texel coordinate minus index coordinate for a resident brick.
-vec3 atlasOffset(RaycastParams params, uvec4 entry, ivec3 brick) {
+// Atlas texel coordinate minus index coordinate for a resident brick. A whole-volume slot
+// (the only one: at the atlas origin) holds brick b at its own index coordinates.
+vec3 atlasOffset(RaycastParams params, uvec4 entry, ivec3 brick, bool wholeVolume) {
+  if (wholeVolume) return vec3(params.atlasInvSize.w);
   uvec3 slotCoord = uvec3(entry.x, entry.x >> 10u, entry.x >> 20u) & 1023u;
-  return vec3(slotCoord) * float(params.atlasSlots.w) + params.atlasInvSize.w - vec3(brick * params.brickGrid.w);
+  return vec3(slotCoord * uvec3(params.atlasSlots.xyz)) + params.atlasInvSize.w - vec3(brick * params.brickGrid.w);
 }
 
 // Ray parameters (from p0, like brickExit) of a resident brick's occupied run: from the

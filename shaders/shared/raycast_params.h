@@ -57,11 +57,12 @@ VOLTRA_CONST(uint, kSpecStepExponent, 23)    // step ratio 2^e of the exact step
 VOLTRA_CONST(uint, kSpecShininessPower, 24)  // integer shininess in [1, 255], or 0 (pow)
 VOLTRA_CONST(uint, kSpecOccupancyParts, 25)  // page entries hold two occupancy parts, else one box
 VOLTRA_CONST(uint, kSpecCornerBits, 26)      // values come from a corner atlas of 8- or 16-bit corners (0: none)
+VOLTRA_CONST(uint, kSpecWholeVolumeAtlas, 27)  // one atlas slot holds the whole volume
 
 // Ramps of the exact transfer function (engine/volume/transfer_ramps.hpp).
 VOLTRA_CONST(int, kMaxRamps, 8)
 
-// Page table entry (RGBA32UI texel per brick):
+// Page table entry (a uvec4 per brick, x fastest over the brick grid):
 //  x: 0 for a brick that is not resident (skipped), else kPageResident | the slot's
 //     coordinates in the atlas grid, 10 bits per axis (x lowest). Packed coordinates
 //     rather than a slot index: unpacking an index takes integer divisions, which 8-wide
@@ -101,8 +102,7 @@ struct RaycastParams {
   ivec4 imageSize;      // xy: pixels; z: tiles in the tile list (one workgroup each)
   ivec4 volumeDims;     // xyz: voxels
   ivec4 brickGrid;      // xyz: bricks per axis; w: brick size in voxels
-  ivec4 atlasSlots;     // xyz: slots per atlas axis (for debugging: page entries carry slot
-                        // coordinates); w: slot size in voxels (brick + 2 aprons)
+  ivec4 atlasSlots;     // xyz: slot extent in texels (a brick and 2 aprons, or the whole volume's)
   vec4 atlasInvSize;    // xyz: 1 / atlas extent in texels; w: apron in voxels
   vec4 window;          // x, y: stored s -> windowed clamp((s - y) * x); z: gradient decode scale, w: decode bias
   vec4 sampling;        // x: step (world), y: voxel unit (world length of one voxel), z: early

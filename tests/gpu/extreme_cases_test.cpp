@@ -37,14 +37,28 @@ json warmTransfer() {
 
 class Extreme : public GpuTest {
  protected:
-  // Renders on the GPU, checks finiteness and agreement with the reference.
+  // Renders on the GPU, checks finiteness and agreement with the reference; a composite
+  // scene that leaves the atlas layout to "auto" also with a slot per brick (auto takes
+  // the whole volume's slot for these small volumes).
   render::Frame renderAndCompare(const std::string& name, const json& document, double maxAbs = kMaxAbs,
                                  double rmse = kRmse) {
     TestScene test = buildScene(document);
+    const reference::ReferenceImage expected = reference::renderReference(test.scene, test.volume.volume);
+    render::Frame frame = renderChecked(name, test, expected, maxAbs, rmse);
+    if (test.scene.mode == BlendMode::kComposite && !document.contains("atlas_slots")) {
+      test.scene.atlasSlots = AtlasSlots::kPerBrick;
+      renderChecked(name + "_per_brick", test, expected, maxAbs, rmse);
+    }
+    return frame;
+  }
+
+ private:
+  render::Frame renderChecked(const std::string& name, const TestScene& test, const reference::ReferenceImage& expected,
+                              double maxAbs, double rmse) {
     render::Renderer renderer(context(), test.scene, test.volume.volume);
     render::Frame frame = renderer.render();
     expectFinite(frame, name);
-    const std::string failure = checkImages(name, frame, reference::renderReference(test.scene, test.volume.volume), maxAbs, rmse);
+    const std::string failure = checkImages(name, frame, expected, maxAbs, rmse);
     EXPECT_TRUE(failure.empty()) << failure;
     return frame;
   }

@@ -1,7 +1,8 @@
 // The GPU raycaster against the CPU double-precision reference on generated volumes and
 // a real dataset: every blend mode, both projections, shading, both gradient methods,
 // both classification orders, jitter, nearest and trilinear, skipping on and off, bricks
-// that do not divide the volume. Tolerances: max abs error 2/255 and RMSE 0.5/255 per
+// that do not divide the volume; composite scenes with both atlas layouts (a slot per
+// brick, and the whole volume in one slot, which "auto" takes for these small volumes). Tolerances: max abs error 2/255 and RMSE 0.5/255 per
 // channel (float32 on the GPU against double on the CPU; the sampler's weights on
 // lavapipe are float).
 #include <algorithm>
@@ -38,6 +39,15 @@ TEST_P(RaycasterReference, MatchesCpuReference) {
   TestScene test = buildScene(document);
   render::Renderer renderer(context(), test.scene, test.volume.volume);
   if (GetParam().corners) ASSERT_NE(renderer.variant().cornerBits, 0) << "the case is meant for a corner atlas";
+  const bool composite = test.scene.mode == BlendMode::kComposite;
+  if (test.scene.atlasSlots == AtlasSlots::kAuto) {
+    // One slot holds any of these volumes but the one wider than maxImageDimension3D.
+    const glm::ivec3 dims = test.volume.volume.dims();
+    const int side = std::max({dims.x, dims.y, dims.z}) + 2;
+    EXPECT_EQ(renderer.variant().wholeVolumeAtlas, composite && side <= int(context().limits().maxImageDimension3D));
+  } else {
+    EXPECT_EQ(renderer.variant().wholeVolumeAtlas, test.scene.atlasSlots == AtlasSlots::kWholeVolume);
+  }
   const render::Frame frame = renderer.render();
   const reference::ReferenceImage expected = reference::renderReference(test.scene, test.volume.volume);
   const std::string failure = checkImages(GetParam().name, frame, expected, kMaxAbs, kRmse);
@@ -195,6 +205,21 @@ const std::vector<Case> kCases = {
 };
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RaycasterReference, ::testing::ValuesIn(kCases),
+                         [](const auto& param) { return param.param.name; });
+
+// The composite cases again with a slot per brick: rays walk brick by brick.
+std::vector<Case> perBrickCases() {
+  std::vector<Case> cases;
+  for (const Case& c : kCases) {
+    nlohmann::json document = nlohmann::json::parse(c.json);
+    if (document.value("mode", "composite") != "composite") continue;
+    document["atlas_slots"] = "per_brick";
+    cases.push_back({c.name, document.dump(), c.corners});
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(PerBrick, RaycasterReference, ::testing::ValuesIn(perBrickCases()),
                          [](const auto& param) { return param.param.name; });
 
 TEST_F(GpuTest, NucleonDatasetMatchesReference) {

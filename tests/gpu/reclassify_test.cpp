@@ -20,9 +20,14 @@ TransferFunction opaqueAbove(double threshold) {
 }
 
 TEST_F(GpuTest, TransferFunctionChangesReplanBricksAndMatchTheReference) {
+  // A slot per brick uploads and re-packs; the whole volume's slot rewrites the page table
+  // (and, pre-classified, refills the slot).
+  for (const char* slots : {"per_brick", "whole_volume"})
   for (const char* classification : {"post", "pre"}) {
+    SCOPED_TRACE(std::string(slots) + " " + classification);
     TestScene test = buildScene({{"volume", {{"generate", "sphere"}, {"size", {32, 32, 32}}}},
                                  {"brick_size", 8},
+                                 {"atlas_slots", slots},
                                  {"classification", classification},
                                  {"shading", true},
                                  {"transfer_function", {{"points", {{0.0, 0.2, 0.5, 1.0, 0.0}, {0.5, 0.2, 0.5, 1.0, 0.0},
@@ -30,6 +35,7 @@ TEST_F(GpuTest, TransferFunctionChangesReplanBricksAndMatchTheReference) {
                                  {"camera", {{"eye", {60, 40, 70}}, {"target", {16, 16, 16}}}}});
     render::Renderer renderer(context(), test.scene, test.volume.volume);
     const std::size_t initial = renderer.stats().bricksResident;
+    const auto initialBytes = renderer.stats().deviceBytes;
     // Wider: more bricks visible than the atlas has room for, so it re-packs.
     for (double threshold : {0.2, 0.6, 0.05}) {
       const TransferFunction tf = opaqueAbove(threshold);
@@ -43,6 +49,7 @@ TEST_F(GpuTest, TransferFunctionChangesReplanBricksAndMatchTheReference) {
     EXPECT_GT(renderer.stats().bricksResident, initial);
     renderer.setTransferFunction(opaqueAbove(0.9));
     EXPECT_LT(renderer.stats().bricksResident, initial);
+    if (std::string(slots) == "whole_volume") EXPECT_EQ(renderer.stats().deviceBytes, initialBytes);
   }
 }
 

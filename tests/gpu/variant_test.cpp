@@ -111,6 +111,34 @@ TEST_F(GpuTest, CornerAtlasRefusedWhereItCannotServe) {
   }
 }
 
+// One slot for the whole volume serves composite scenes that fit a 3D image and one
+// allocation; forcing it elsewhere is an error that says why.
+TEST_F(GpuTest, WholeVolumeSlotWhereItFitsAndErrorsElsewhere) {
+  const std::string sphere = R"({"volume": {"generate": "sphere", "size": [24, 24, 24]}, "atlas_slots": "whole_volume")";
+  TestScene composite = buildScene(nlohmann::json::parse(sphere + "}"));
+  const render::Renderer renderer(context(), composite.scene, composite.volume.volume);
+  EXPECT_TRUE(renderer.variant().wholeVolumeAtlas);
+  EXPECT_EQ(renderer.scene().atlasSlots, AtlasSlots::kWholeVolume);
+  const auto expectRefusal = [&](const std::string& json, const std::string& reason) {
+    TestScene test = buildScene(nlohmann::json::parse(json));
+    try {
+      render::Renderer refused(context(), test.scene, test.volume.volume);
+      ADD_FAILURE() << "accepted: " << json;
+    } catch (const Error& error) {
+      EXPECT_NE(std::string(error.what()).find(reason), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find("atlas_slots"), std::string::npos) << error.what();
+    }
+  };
+  expectRefusal(sphere + R"(, "mode": "mip"})", "composite only");
+  const int wide = int(context().limits().maxImageDimension3D) + 100;
+  expectRefusal(R"({"volume": {"generate": "constant", "value": 0.5, "size": [)" + std::to_string(wide) +
+                    R"(, 4, 4]}, "window": [0, 1], "atlas_slots": "whole_volume"})",
+                "maxImageDimension3D");
+  // "auto" keeps a slot per brick for modes other than composite.
+  TestScene mip = buildScene(nlohmann::json::parse(R"({"volume": {"generate": "sphere", "size": [24, 24, 24]}, "mode": "mip"})"));
+  EXPECT_FALSE(render::Renderer(context(), mip.scene, mip.volume.volume).variant().wholeVolumeAtlas);
+}
+
 // Composite post-classified samples evaluate the transfer function exactly where they can:
 // the unrolled ramp counts and the step's exponent are specialization constants.
 TEST_F(GpuTest, ExactTransferVariantFollowsTheScene) {
@@ -166,16 +194,20 @@ TEST_F(GpuTest, AutoBrickSizeResolvesPerScene) {
     std::string json;
     int brickSize;
     std::size_t bricks;
+    bool wholeVolume;
   };
-  // A constant volume has nothing to skip, so the fewest crossings win: one 128^3 brick
-  // holds all 96^3 voxels.
+  // A constant volume has nothing to skip, so with a slot per brick the fewest crossings
+  // win: one 128^3 brick holds all 96^3 voxels. With a whole-volume slot rays cross no
+  // brick in their march, and the smallest bricks give the tightest runs.
   const std::string constant =
       R"({"volume": {"generate": "constant", "size": [96, 96, 96], "value": 0.5}, "window": [0, 1])";
+  const std::string perBrick = constant + R"(, "atlas_slots": "per_brick")";
   const Expectation expectations[] = {
-      {constant + "}", 128, 1},
-      {constant + R"(, "mode": "mip"})", 32, 27},
-      {constant + R"(, "brick_size": 16})", 16, 216},
-      {constant + R"(, "brick_size": "auto", "shading": true, "step": 4})", 128, 1},
+      {perBrick + "}", 128, 1, false},
+      {constant + "}", 32, 27, true},
+      {constant + R"(, "mode": "mip"})", 32, 27, false},
+      {constant + R"(, "brick_size": 16})", 16, 216, true},
+      {perBrick + R"(, "brick_size": "auto", "shading": true, "step": 4})", 128, 1, false},
   };
   for (const auto& expectation : expectations) {
     TestScene test = buildScene(nlohmann::json::parse(expectation.json));
@@ -183,6 +215,9 @@ TEST_F(GpuTest, AutoBrickSizeResolvesPerScene) {
     ASSERT_TRUE(renderer.scene().brickSize.has_value()) << expectation.json;
     EXPECT_EQ(*renderer.scene().brickSize, expectation.brickSize) << expectation.json;
     EXPECT_EQ(renderer.stats().bricksTotal, expectation.bricks) << expectation.json;
+    EXPECT_EQ(renderer.variant().wholeVolumeAtlas, expectation.wholeVolume) << expectation.json;
+    EXPECT_EQ(renderer.scene().atlasSlots, expectation.wholeVolume ? AtlasSlots::kWholeVolume : AtlasSlots::kPerBrick)
+        << expectation.json;
     // The page table's form of the occupancy follows the size chosen.
     EXPECT_EQ(renderer.variant().occupancyParts, expectation.brickSize <= 64) << expectation.json;
   }

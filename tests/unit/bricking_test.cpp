@@ -30,22 +30,22 @@ TEST(BrickLayout, CoversTheVolume) {
 }
 
 TEST(AtlasLayout, PacksSlotsWithinTheImageLimit) {
-  const AtlasLayout small = makeAtlasLayout(10, 34, 4096);
+  const AtlasLayout small = makeAtlasLayout(10, glm::ivec3(34), 4096);
   EXPECT_GE(small.capacity(), 10u);
   EXPECT_LE(small.capacity(), 18u);
-  const AtlasLayout large = makeAtlasLayout(5000, 34, 4096);
+  const AtlasLayout large = makeAtlasLayout(5000, glm::ivec3(34), 4096);
   EXPECT_GE(large.capacity(), 5000u);
   EXPECT_TRUE(glm::all(glm::lessThanEqual(large.extent(), glm::ivec3(4096))));
   // The atlas does not grow with a volume's side: a 10000-voxel-long row of bricks packs.
-  const AtlasLayout row = makeAtlasLayout(313, 34, 4096);
+  const AtlasLayout row = makeAtlasLayout(313, glm::ivec3(34), 4096);
   EXPECT_TRUE(glm::all(glm::lessThanEqual(row.extent(), glm::ivec3(4096))));
-  EXPECT_THROW(makeAtlasLayout(121 * 121 * 121, 34, 4096), Error);
+  EXPECT_THROW(makeAtlasLayout(121 * 121 * 121, glm::ivec3(34), 4096), Error);
   // Page entries pack slot coordinates in 10 bits: a device allowing more slots per axis
   // (16384 / 10) gets at most kMaxSlotsPerAxis, and fails cleanly past that.
-  const AtlasLayout capped = makeAtlasLayout(std::size_t(1500) * 1500, 10, 16384);
+  const AtlasLayout capped = makeAtlasLayout(std::size_t(1500) * 1500, glm::ivec3(10), 16384);
   EXPECT_TRUE(glm::all(glm::lessThanEqual(capped.slots, glm::ivec3(kMaxSlotsPerAxis))));
   EXPECT_GE(capped.capacity(), std::size_t(1500) * 1500);
-  EXPECT_THROW(makeAtlasLayout(std::size_t(1024) * 1024 * 1024, 10, 16384), Error);
+  EXPECT_THROW(makeAtlasLayout(std::size_t(1024) * 1024 * 1024, glm::ivec3(10), 16384), Error);
 }
 
 TEST(FillSlot, CopiesTheBrickAndClampsItsApronAtTheBorder) {
@@ -68,6 +68,36 @@ TEST(FillSlot, CopiesTheBrickAndClampsItsApronAtTheBorder) {
       }
     }
   }
+}
+
+// One slot for the whole volume: its extent is the volume's plus the apron on each side
+// (not a cube), and every brick of the layout is in it, at its own index coordinates.
+TEST(FillSlot, WholeVolumeSlotHoldsEveryVoxelAndTheClampedApron) {
+  const Volume volume = countingVolume({19, 11, 7});
+  for (int apron : {1, 2}) {
+    const BrickLayout layout = makeBrickLayout(volume.dims(), 8, apron, true);
+    const glm::ivec3 slot = layout.slotExtent();
+    EXPECT_EQ(slot, volume.dims() + 2 * apron);
+    EXPECT_EQ(layout.slotCount(), 1u);
+    EXPECT_EQ(layout.brickCount(), 3u * 2u * 1u);
+    std::vector<std::byte> bytes(std::size_t(slot.x) * slot.y * slot.z * 2);
+    fillSlot(volume, layout, layout.brickCoord(layout.brickCount() - 1), AtlasEncoding::kValue16, bytes);
+    for (int z = 0; z < slot.z; ++z) {
+      for (int y = 0; y < slot.y; ++y) {
+        for (int x = 0; x < slot.x; ++x) {
+          const glm::ivec3 voxel = glm::clamp(glm::ivec3(x, y, z) - apron, glm::ivec3(0), volume.dims() - 1);
+          uint16_t code;
+          std::memcpy(&code, bytes.data() + 2 * (x + slot.x * (y + std::size_t(slot.y) * z)), 2);
+          ASSERT_EQ(code, volume.as<uint16_t>()[volume.index(voxel.x, voxel.y, voxel.z)])
+              << "apron " << apron << " texel " << x << "," << y << "," << z;
+        }
+      }
+    }
+  }
+  // A non-cubic slot arranges like any other.
+  const AtlasLayout atlas = makeAtlasLayout(1, {21, 13, 9}, 4096);
+  EXPECT_EQ(atlas.extent(), glm::ivec3(21, 13, 9));
+  EXPECT_THROW(makeAtlasLayout(1, {4097, 13, 9}, 4096), Error);
 }
 
 TEST(FillSlot, EncodesCentralDifferencesSoThatZeroIsExact) {

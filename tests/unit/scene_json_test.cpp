@@ -36,7 +36,7 @@ TEST(SceneJson, ParsesEveryKey) {
     "image": {"width": 32, "height": 16, "background": [0.1, 0.2, 0.3, 1]},
     "classification": "post", "gradient": "on_the_fly", "gradient_opacity": 2, "brick_size": 16,
     "empty_space_skipping": false, "tile": [16, 4], "lut_size": 256, "transfer_evaluation": "table",
-    "value_atlas": "corners"})");
+    "value_atlas": "corners", "atlas_slots": "whole_volume"})");
   const Scene scene = parseScene(document, "/scenes");
   EXPECT_EQ(scene.volume.file, std::filesystem::path("/scenes/data.raw"));
   EXPECT_EQ(scene.volume.dims, glm::ivec3(4, 5, 6));
@@ -54,6 +54,8 @@ TEST(SceneJson, ParsesEveryKey) {
   EXPECT_EQ(scene.transferEvaluation, TransferEvaluation::kTable);
   EXPECT_EQ(scene.valueAtlas, ValueAtlas::kCorners);
   EXPECT_EQ(parseScene(minimal(), ".").valueAtlas, ValueAtlas::kAuto);
+  EXPECT_EQ(scene.atlasSlots, AtlasSlots::kWholeVolume);
+  EXPECT_EQ(parseScene(minimal(), ".").atlasSlots, AtlasSlots::kAuto);
   // The report's settings parse back to the same scene.
   const Scene again = parseScene(sceneToJson(scene), "/");
   EXPECT_EQ(again.step, scene.step);
@@ -61,6 +63,7 @@ TEST(SceneJson, ParsesEveryKey) {
   EXPECT_EQ(again.brickSize, 16);
   EXPECT_EQ(again.transferEvaluation, TransferEvaluation::kTable);
   EXPECT_EQ(again.valueAtlas, ValueAtlas::kCorners);
+  EXPECT_EQ(again.atlasSlots, AtlasSlots::kWholeVolume);
 }
 
 TEST(SceneJson, BrickSizeIsAutoUnlessGiven) {
