@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # One command for the whole test suite: install dependencies, build, run every test.
-# GPU tests run on lavapipe with Vulkan validation layers on.
+# GPU tests run on lavapipe with Vulkan validation layers on; a missing Vulkan device
+# fails them here (VOLTRA_REQUIRE_GPU=1) instead of skipping them.
 set -euo pipefail
+export VOLTRA_REQUIRE_GPU=1
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 ./scripts/build.sh

@@ -1,13 +1,14 @@
 # Tests: unit tests per layer (no GPU) and GPU tests against the CPU reference and closed
-# forms, with validation layers on. GPU tests skip, never fail, where no Vulkan device exists.
+# forms, with validation layers on. GPU tests skip where no Vulkan device exists, unless
+# VOLTRA_REQUIRE_GPU=1 (scripts/test.sh, CI): then they fail.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(voltra_unit_tests
   unit/brick_size_test.cpp unit/bricking_test.cpp unit/reconstruction_test.cpp unit/scene_json_test.cpp unit/transfer_function_test.cpp
   unit/volume_test.cpp unit/preintegration_order_test.cpp unit/sparse_volume_test.cpp
-  unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp)
-target_link_libraries(voltra_unit_tests PRIVATE voltra_reference voltra_scene voltra_volume GTest::gtest_main)
+  unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp unit/scene_plan_test.cpp unit/scene_enums_test.cpp)
+target_link_libraries(voltra_unit_tests PRIVATE voltra_reference voltra_plan voltra_scene voltra_volume GTest::gtest_main)
 gtest_discover_tests(voltra_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_library(voltra_test_support STATIC support/gpu_fixture.cpp support/image_compare.cpp support/scene_builder.cpp)

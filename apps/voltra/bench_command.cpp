@@ -111,8 +111,8 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
     }
     const double medianMs = median(ms, 1);
     const auto& stats = renderer.stats();
-    const std::string atlas = renderer.scene().valueAtlas == ValueAtlas::kCorners ? "corners" : "voxels";
-    const bool whole = renderer.scene().atlasSlots == AtlasSlots::kWholeVolume;
+    const std::string atlas(nameOf(renderer.plan().valueAtlas));
+    const bool whole = renderer.plan().bricks.wholeVolume;
     std::printf("%-20s %-7s %-6s %-5s %5.2f %10.1f %10.1f %12.2f %10.1f %5zu/%zu\n", config.name.c_str(), atlas.c_str(),
                 whole ? "volume" : "bricks", config.skipping ? "on" : "off", config.step, medianMs, firstMs, samples * 1e-6,
                 samples * 1e-3 / medianMs, stats.bricksResident, stats.bricksTotal);

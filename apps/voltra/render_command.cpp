@@ -47,21 +47,15 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
   Stopwatch total;
   io::checkImagePath(options.output);
   PreparedScene prepared = prepareScene(options.scene, options.overrides);
-  Scene& scene = prepared.scene;
-  if (scene.valueAtlas == ValueAtlas::kAuto && options.frames == 1 && !options.errorEstimate) {
-    // One frame gains less from a corner atlas than its eightfold upload costs (measured:
-    // README, Corner atlas), so a one-shot render takes the voxel atlas.
-    scene.valueAtlas = ValueAtlas::kVoxels;
-  }
+  const Scene& scene = prepared.scene;
   const Volume& volume = prepared.volume.volume;
 
   gpu::Context context({.validation = gpu.validation, .deviceName = gpu.device});
-  render::Renderer renderer(context, scene, volume);
+  // The error estimate renders a second frame.
+  const int expectedFrames = options.frames + (options.errorEstimate ? 1 : 0);
+  render::Renderer renderer(context, scene, volume, {.expectedFrames = expectedFrames});
   std::vector<double> frameMs;
-  std::vector<render::Frame> first;
-  uint64_t firstSamples = 0;
-  std::size_t firstTilesRun = 0;
-  std::size_t tilesTotal = 0;
+  render::Frame first;
   double firstFrameMs = 0.0;
   for (int i = 0; i < options.frames; ++i) {
     Stopwatch frameTime;
@@ -69,26 +63,21 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
     frameMs.push_back(frame.gpuMs);
     if (i == 0) {
       firstFrameMs = frameTime.elapsedMs();
-      firstSamples = frame.samples;
-      firstTilesRun = frame.tilesRun;
-      tilesTotal = frame.tilesTotal;
       if (!finiteImage(frame.rgba)) fail("the rendered image has non-finite pixels (a renderer bug; please report it)");
-      first.push_back(std::move(frame));
+      first = std::move(frame);
     }
   }
   std::optional<render::ErrorEstimate> estimate;
-  if (options.errorEstimate) estimate = render::estimateError(renderer, first[0], scene.camera);
+  if (options.errorEstimate) estimate = render::estimateError(renderer, first, scene.camera);
   if (context.validationLog().count() > 0) {
     fail("Vulkan validation reported ", context.validationLog().count(), " message(s); the image was not written");
   }
-  io::writeImage(options.output, first[0].width, first[0].height, first[0].rgba);
+  io::writeImage(options.output, first.width, first.height, first.rgba);
 
   if (options.report) {
     const auto& stats = renderer.stats();
-    Scene used = scene;
-    used.brickSize = renderer.scene().brickSize;  // "auto" resolved
-    used.valueAtlas = renderer.scene().valueAtlas;
-    used.atlasSlots = renderer.scene().atlasSlots;
+    nlohmann::json passes = nlohmann::json::object();
+    for (const render::PassTime& pass : first.passes) passes[pass.name + "_ms"] = pass.ms;
     nlohmann::json report = {
         {"device", context.driverDescription()},
         {"gpu_ms", frameMs[0]},
@@ -96,15 +85,16 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
         {"load_ms", prepared.loadMs},
         {"warm_up_ms", stats.warmUpMs},
         {"first_frame_ms", stats.uploadMs + stats.warmUpMs + firstFrameMs},
-        {"samples", firstSamples},
+        {"passes", passes},
+        {"samples", first.samples},
         {"bricks_total", stats.bricksTotal},
         {"bricks_skipped", stats.bricksTotal - stats.bricksResident},
-        {"tiles_run", firstTilesRun},
-        {"tiles_total", tilesTotal},
+        {"tiles_run", first.tilesRun},
+        {"tiles_total", first.tilesTotal},
         {"device_memory_bytes", stats.deviceBytes},
         {"transfer_function_read", renderer.variant().exactTransfer ? "exact" : "table"},
         {"non_finite_voxels", prepared.volume.nonFiniteVoxels},
-        {"settings", sceneToJson(used)},
+        {"settings", sceneToJson(renderer.settings())},
     };
     if (options.frames > 1) {
       report["frames"] = frameMs;

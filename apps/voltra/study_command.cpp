@@ -124,7 +124,7 @@ std::string sceneSummary(const Scene& scene, const std::string& name) {
   return concat(name, ": ", scene.volume.dims.x, "x", scene.volume.dims.y, "x", scene.volume.dims.z, " ",
                 voxelTypeName(scene.volume.type), ", ", scene.image.width, "x", scene.image.height, " ",
                 scene.camera.projection == Projection::kOrthographic ? "orthographic" : "perspective", ", ",
-                blendModeName(scene.mode), scene.shading.enabled ? ", shaded" : ", unshaded");
+                nameOf(scene.mode), scene.shading.enabled ? ", shaded" : ", unshaded");
 }
 
 std::string configurationText(const Configuration& configuration) {

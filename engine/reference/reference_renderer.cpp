@@ -98,7 +98,7 @@ class Tracer {
  private:
   double windowed(glm::dvec3 p) const { return window_.apply(sampler_.value(p)); }
 
-  glm::dvec3 light(glm::dvec3 view) const { return scene_.light.headlight ? view : scene_.light.direction; }
+  glm::dvec3 light(glm::dvec3 view) const { return scene_.light.type == LightType::kHeadlight ? view : scene_.light.direction; }
 
   glm::dvec2 shadingTerms(glm::dvec3 g, glm::dvec3 view) const {
     return blinnPhongTerms(geometry_.gradientToWorld * g, glm::length(g) > kZeroGradient, view, light(view), scene_.shading);

@@ -1,54 +1,20 @@
 #include "render/raycast_pass.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include "core/error.hpp"
 #include "render/device_volume.hpp"
 #include "render/transfer_table.hpp"
-#include "volume/empty_space.hpp"
+#include "volume/transfer_ramps.hpp"
 #include "shaders/raycast_comp.spv.h"
 
 namespace voltra::render {
-namespace {
 
-glm::vec4 toVec4(glm::dvec3 v, double w = 0.0) { return glm::vec4(glm::dvec4(v, w)); }
-
-}  // namespace
-
-RaycastVariant raycastVariant(const Scene& scene, const TransferRamps* ramps) {
-  RaycastVariant variant;
-  variant.mode = static_cast<int>(scene.mode);
-  const bool surfaceModes = scene.mode == BlendMode::kComposite || scene.mode == BlendMode::kIsosurface;
-  variant.shading = surfaceModes && scene.shading.enabled;
-  variant.gradientOpacity = scene.mode == BlendMode::kComposite && scene.gradientOpacity > 0.0;
-  if (variant.shading || variant.gradientOpacity) {
-    variant.gradientSource = scene.gradient == GradientMethod::kStored ? shader::kGradientStored : shader::kGradientOnTheFly;
-  }
-  const double shininess = scene.shading.shininess;
-  if (variant.shading && shininess >= 1.0 && shininess <= 255.0 && shininess == std::floor(shininess)) {
-    variant.shininessPower = int(shininess);
-  }
-  variant.jitter = scene.jitter;
-  variant.skipping = scene.emptySpaceSkipping;
-  variant.classification = static_cast<int>(scene.classification);
-  variant.perspective = scene.camera.projection == Projection::kPerspective;
-  variant.headlight = scene.light.headlight;
-  variant.earlyTermination = scene.earlyTermination.has_value();
-  variant.tile = scene.tile;
-  variant.occupancyParts = pageTableHoldsParts(scene.brickSize.value_or(32));
-  if (ramps) {
-    variant.exactTransfer = true;
-    variant.alphaRamps = rampCapacity(int(ramps->alpha.size()));
-    variant.colorRamps = rampCapacity(int(ramps->color.size()));
-    variant.stepExponent = ramps->stepExponent;
-  }
-  return variant;
-}
-
-RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, const RaycastInputs& inputs)
+RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, const SceneResources& resources,
+                         const FrameTargets& targets)
     : variant_(variant),
-      inputs_(inputs),
+      resources_(resources),
+      targets_(targets),
       pipeline_(context,
                 [&] {
                   using vk::DescriptorType;
@@ -92,24 +58,25 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
       params_(context, sizeof(shader::RaycastParams), vk::BufferUsageFlagBits::eUniformBuffer, gpu::MemoryUsage::kUpload,
               "raycast parameters"),
       tiles_(context, [&] {
-               const vk::Extent3D extent = inputs.color->extent();
-               const glm::ivec2 grid = tileGrid({int(extent.width), int(extent.height)}, variant.tile);
+               const glm::ivec2 grid = tileGrid(targets.size(), variant.tile);
                return vk::DeviceSize(std::max(grid.x * grid.y, 1)) * sizeof(uint32_t);
              }(), vk::BufferUsageFlagBits::eStorageBuffer, gpu::MemoryUsage::kUpload, "raycast tile list") {
   static_assert(sizeof(shader::RaycastParams) % 16 == 0, "std140 block of vec4s");
   static_assert(shader::kMaxRamps == kMaxTransferRamps, "the shader unrolls up to kMaxTransferRamps ramps");
   descriptors_.bindUniformBuffer(shader::kBindingParams, params_.handle());
   descriptors_.bindStorageBuffer(shader::kBindingTiles, tiles_.handle());
-  descriptors_.bindSampledImage(shader::kBindingTransferLut, inputs.transfer->image().view(), inputs.lutSampler->handle());
-  descriptors_.bindSampledImage(shader::kBindingPreintegrationTable, inputs.preintegration->image().view(),
-                                inputs.lutSampler->handle());
-  descriptors_.bindStorageImage(shader::kBindingColor, inputs.color->view());
-  descriptors_.bindStorageImage(shader::kBindingRayInfo, inputs.rayInfo->view());
-  bindVolume(*inputs.volume);
+  const vk::Sampler tableSampler = resources.tableSampler().handle();
+  descriptors_.bindSampledImage(shader::kBindingTransferLut, resources.transfer().image().view(), tableSampler);
+  descriptors_.bindSampledImage(shader::kBindingPreintegrationTable, resources.preintegration().image().view(),
+                                tableSampler);
+  descriptors_.bindStorageImage(shader::kBindingColor, targets.color().view());
+  descriptors_.bindStorageImage(shader::kBindingRayInfo, targets.rayInfo().view());
+  bindVolume();
 }
 
-void RaycastPass::bindVolume(const DeviceVolume& volume) {
-  const vk::Sampler volumeSampler = inputs_.volumeSampler->handle();
+void RaycastPass::bindVolume() {
+  const DeviceVolume& volume = resources_.volume();
+  const vk::Sampler volumeSampler = resources_.volumeSampler().handle();
   descriptors_.bindStorageBuffer(shader::kBindingPageTable, volume.pageTable().handle());
   // Every binding is statically declared, so always bound, with an image of the type the
   // shader declares: the volume's placeholders stand in for the atlases it does not have.
@@ -149,64 +116,12 @@ void RaycastPass::warmUp(gpu::CommandSubmitter& submitter) {
   TileSet one{.tileSize = variant_.tile, .grid = {1, 1}, .tiles = {packTile({0, 0})}};
   setFrame(empty, one);
   submitter.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
-    for (const gpu::Image* image : {inputs_.color, inputs_.rayInfo}) {
+    for (const gpu::Image* image : {&targets_.color(), &targets_.rayInfo()}) {
       gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, gpu::access::kNone,
                         gpu::access::kComputeWrite);
     }
     record(cmd);
   });
-}
-
-shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
-  const Scene& scene = *in.scene;
-  const RayGeometry& g = *in.geometry;
-  shader::RaycastParams p{};
-  p.origin = toVec4(g.shiftedOrigin, g.shift);
-  p.forward = toVec4(g.forward);
-  p.right = toVec4(g.right);
-  p.up = toVec4(g.up);
-  p.shiftedForward = toVec4(g.shift * g.forward);
-  p.shiftedRight = toVec4(g.shift * g.right);
-  p.shiftedUp = toVec4(g.shift * g.up);
-  p.forwardWorld = toVec4(g.frame.forward);
-  p.rightWorld = toVec4(g.frame.right);
-  p.upWorld = toVec4(g.frame.up);
-  p.lightWorld = toVec4(scene.light.direction);
-  for (int row = 0; row < 3; ++row) {
-    p.gradientToWorld[row] = toVec4({g.gradientToWorld[0][row], g.gradientToWorld[1][row], g.gradientToWorld[2][row]});
-  }
-  const glm::dvec2 pixels(scene.image.width, scene.image.height);
-  p.projection = glm::vec4(glm::dvec4(2.0 * g.frame.halfExtent / pixels, 0.5 * pixels));
-  p.imageSize = glm::ivec4(scene.image.width, scene.image.height, 0, 0);
-  p.volumeDims = glm::ivec4(in.bricks->volumeDims, 0);
-  p.brickGrid = glm::ivec4(in.bricks->grid, in.bricks->brickSize);
-  p.atlasSlots = glm::ivec4(in.atlas->slotExtent, 0);
-  p.atlasInvSize = glm::vec4(glm::dvec4(1.0 / glm::dvec3(in.atlas->extent()), double(in.bricks->apron)));
-  p.window = glm::vec4(glm::dvec4(in.window.scale, in.window.lo, in.gradientDecode.x, in.gradientDecode.y));
-  p.sampling = glm::vec4(glm::dvec4(g.stepWorld, g.voxelUnit, scene.earlyTermination.value_or(2.0), scene.iso));
-  p.shading = glm::vec4(glm::dvec4(scene.shading.ka, scene.shading.kd, scene.shading.ks, scene.shading.shininess));
-  p.background = glm::vec4(scene.image.background);
-  p.lut = glm::vec4(glm::dvec4(in.lutCoordinates, in.preintegrationCoordinates));
-  p.modulation = glm::vec4(float(scene.gradientOpacity), 0.0f, 0.0f, 0.0f);
-  p.seed = glm::uvec4(scene.jitterSeed, 0, 0, 0);
-  if (in.ramps) {
-    const TransferRamps& ramps = *in.ramps;
-    if (std::max(ramps.alpha.size(), ramps.color.size()) > std::size_t(shader::kMaxRamps)) {
-      fail("transfer function of ", std::max(ramps.alpha.size(), ramps.color.size()), " ramps; the shader takes ",
-           shader::kMaxRamps);
-    }
-    p.transferBase = glm::vec4(ramps.base);
-    for (std::size_t i = 0; i < ramps.alpha.size(); ++i) {
-      const TransferRamp& r = ramps.alpha[i];
-      p.alphaRamps[i] = glm::vec4(glm::dvec4(r.start, r.rate, r.bias, r.delta.a));
-    }
-    for (std::size_t i = 0; i < ramps.color.size(); ++i) {
-      const TransferRamp& r = ramps.color[i];
-      p.colorRamps[i] = glm::vec4(glm::dvec4(r.start, r.rate, r.bias, 0.0));
-      p.colorDeltas[i] = glm::vec4(glm::dvec4(glm::dvec3(r.delta), 0.0));
-    }
-  }
-  return p;
 }
 
 }  // namespace voltra::render

@@ -93,9 +93,9 @@ std::optional<TransferRamps> exactTransfer(const Scene& scene) {
   std::string whyNot;
   std::optional<TransferRamps> ramps;
   if (scene.mode != BlendMode::kComposite) {
-    whyNot = "mode " + blendModeName(scene.mode) + " reads the table (once per ray)";
+    whyNot = concat("mode ", nameOf(scene.mode), " reads the table (once per ray)");
   } else if (scene.classification != Classification::kPost) {
-    whyNot = "classification " + classificationName(scene.classification) + " reads its own tables";
+    whyNot = concat("classification ", nameOf(scene.classification), " reads its own tables");
   } else {
     ramps = exactTransferRamps(scene.transferFunction, lutStepRatio(scene), &whyNot);
   }

@@ -1,5 +1,5 @@
 // A validated scene: what to render and how. Built from JSON by scene_json.hpp; every
-// field here has a key in README.md "Scene format". Defaults that depend on the data
+// field here has a key in docs/scene.md. Defaults that depend on the data
 // (window, camera framing) are resolved by resolveDefaults() once the volume is loaded.
 #pragma once
 
@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/scene_enums.hpp"
 #include "volume/transfer_function.hpp"
 #include "volume/transfer_ramps.hpp"
 #include "volume/voxel_type.hpp"
@@ -44,28 +45,6 @@ struct VolumeSource {
   bool isRaw() const { return !rawType.empty(); }
 };
 
-enum class BlendMode { kComposite, kMip, kMinip, kAverage, kAdditive, kIsosurface };
-enum class Interpolation { kNearest, kTrilinear };
-enum class Classification { kPost, kPre, kPreintegrated };
-enum class GradientMethod { kStored, kOnTheFly };
-enum class Projection { kPerspective, kOrthographic };
-// How post-classified composite samples read the transfer function: "auto" evaluates it
-// exactly where the shader can (see exactTransfer), "table" always reads the baked table,
-// "exact" requires the exact evaluation and is an error where it is not possible.
-enum class TransferEvaluation { kAuto, kTable, kExact };
-// What the value atlas holds: "voxels" one texel per voxel, filtered by the sampler;
-// "corners" the eight voxels of each cell per texel, one load per trilinear sample at
-// eight times the memory (uint8, uint16 and int16 volumes, trilinear, gradients on the
-// fly only, not pre-classified); "auto" corners where they apply and fit
-// (Renderer::chooseCornerAtlas).
-enum class ValueAtlas { kAuto, kVoxels, kCorners };
-// How the atlas holds the bricks: "per_brick" a slot per resident brick, so transparent
-// bricks take no memory; "whole_volume" one slot for all of them, the volume with its
-// apron, where rays sample from their first occupied brick to their last without a page
-// lookup in between (composite only); "auto" the whole volume where it fits
-// (Renderer::chooseWholeVolumeSlot).
-enum class AtlasSlots { kAuto, kPerBrick, kWholeVolume };
-
 struct CameraSettings {
   Projection projection = Projection::kPerspective;
   std::optional<glm::dvec3> eye;     // default: framed from +z (patient frame: from the front)
@@ -76,7 +55,7 @@ struct CameraSettings {
 };
 
 struct LightSettings {
-  bool headlight = true;
+  LightType type = LightType::kHeadlight;
   glm::dvec3 direction{0.0, 0.0, 1.0};  // towards the light, world space (directional light)
 };
 
@@ -118,9 +97,6 @@ struct Scene {
   AtlasSlots atlasSlots = AtlasSlots::kAuto;  // the same
   int preintegrationSize = 256;      // entries per axis of the pre-integration table
 };
-
-std::string blendModeName(BlendMode mode);
-std::string classificationName(Classification classification);
 
 // The opacity exponent the transfer function table is baked with: composite integrates
 // step opacities (one step = `step` voxels), the other modes read per-voxel opacity.

@@ -1,6 +1,5 @@
 #include "scene/scene_json.hpp"
 
-#include <array>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -60,18 +59,13 @@ class ObjectReader {
   glm::vec<N, double> vector(const std::string& key, glm::vec<N, double> fallback) {
     return has(key) ? vectorValue<N>(raw(key), child(key)) : fallback;
   }
-  // One of `choices`, returned as its index.
-  int choice(const std::string& key, std::initializer_list<const char*> choices, int fallback) {
+  // One of the names of `Enum` (scene_enums.hpp).
+  template <typename Enum>
+  Enum choice(const std::string& key, Enum fallback) {
     if (!has(key)) return fallback;
     const std::string value = string(key, "");
-    int index = 0;
-    std::string names;
-    for (const char* option : choices) {
-      if (value == option) return index;
-      names += std::string(index ? ", " : "") + "\"" + option + "\"";
-      ++index;
-    }
-    fail(child(key), ": \"", value, "\" is not one of ", names);
+    if (const auto chosen = valueNamed<Enum>(value)) return *chosen;
+    fail(child(key), ": \"", value, "\" is not one of ", quotedNames<Enum>());
   }
 
   void finish() const {
@@ -173,7 +167,12 @@ VolumeSource parseVolume(ObjectReader reader, const std::filesystem::path& baseD
       }
       if (source.rawType.empty()) fail(reader.child("type"), ": \"", typeName, "\" is not one of ", names);
     }
-    if (reader.has("endianness")) source.bigEndian = reader.choice("endianness", {"little", "big"}, 0) == 1;
+    if (reader.has("endianness")) {
+      const std::string endianness = reader.string("endianness", "");
+      require(endianness == "little" || endianness == "big", reader.child("endianness"),
+              "\"" + endianness + "\" is not one of \"little\", \"big\"");
+      source.bigEndian = endianness == "big";
+    }
     if (reader.has("header_bytes")) {
       const double bytes = reader.requireNumber("header_bytes");
       require(bytes >= 0.0 && bytes == std::floor(bytes) && bytes <= 9007199254740992.0, reader.child("header_bytes"),
@@ -295,14 +294,13 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
     scene.window = ObjectReader::vectorValue<2>(root.raw("window"), "window");
     require(scene.window->y > scene.window->x, "window", "needs lo < hi (a window of zero width maps nothing)");
   }
-  scene.mode = static_cast<BlendMode>(
-      root.choice("mode", {"composite", "mip", "minip", "average", "additive", "isosurface"}, 0));
+  scene.mode = root.choice("mode", scene.mode);
   scene.iso = root.number("iso", scene.iso);
   require(scene.iso >= 0.0 && scene.iso <= 1.0, "iso", "must be a windowed value in [0, 1]");
   scene.step = root.number("step", scene.step);
   require(scene.step > 0.0, "step", "must be > 0 voxels");
   require(scene.step <= 1e6, "step", "must be at most 1e6 voxels");
-  scene.interpolation = static_cast<Interpolation>(root.choice("interpolation", {"nearest", "trilinear"}, 1));
+  scene.interpolation = root.choice("interpolation", scene.interpolation);
   scene.jitter = root.boolean("jitter", scene.jitter);
   const int seed = root.integer("jitter_seed", 0);
   require(seed >= 0, "jitter_seed", "must be >= 0");
@@ -322,7 +320,7 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   }
   if (root.has("camera")) {
     ObjectReader camera(root.raw("camera"), "camera");
-    scene.camera.projection = static_cast<Projection>(camera.choice("projection", {"perspective", "orthographic"}, 0));
+    scene.camera.projection = camera.choice("projection", scene.camera.projection);
     if (camera.has("eye")) scene.camera.eye = camera.vector<3>("eye", {});
     if (camera.has("target")) scene.camera.target = camera.vector<3>("target", {});
     if (camera.has("up")) {
@@ -339,7 +337,7 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   }
   if (root.has("light")) {
     ObjectReader light(root.raw("light"), "light");
-    scene.light.headlight = light.choice("type", {"headlight", "directional"}, 0) == 0;
+    scene.light.type = light.choice("type", scene.light.type);
     scene.light.direction = light.vector<3>("direction", scene.light.direction);
     require(glm::length(scene.light.direction) > 0.0, "light.direction", "must not be zero");
     scene.light.direction = glm::normalize(scene.light.direction);
@@ -377,9 +375,8 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
     }
     image.finish();
   }
-  scene.classification =
-      static_cast<Classification>(root.choice("classification", {"post", "pre", "preintegrated"}, 0));
-  scene.gradient = static_cast<GradientMethod>(root.choice("gradient", {"stored", "on_the_fly"}, 0));
+  scene.classification = root.choice("classification", scene.classification);
+  scene.gradient = root.choice("gradient", scene.gradient);
   scene.gradientOpacity = root.number("gradient_opacity", 0.0);
   require(scene.gradientOpacity >= 0.0, "gradient_opacity", "must be >= 0 (0 turns it off)");
   if (root.has("brick_size")) {
@@ -403,25 +400,14 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   }
   scene.lutSize = root.integer("lut_size", scene.lutSize);
   require(scene.lutSize >= 2 && scene.lutSize <= 16384, "lut_size", "must be in [2, 16384]");
-  scene.transferEvaluation =
-      static_cast<TransferEvaluation>(root.choice("transfer_evaluation", {"auto", "table", "exact"}, 0));
-  scene.valueAtlas = static_cast<ValueAtlas>(root.choice("value_atlas", {"auto", "voxels", "corners"}, 0));
-  scene.atlasSlots = static_cast<AtlasSlots>(root.choice("atlas_slots", {"auto", "per_brick", "whole_volume"}, 0));
+  scene.transferEvaluation = root.choice("transfer_evaluation", scene.transferEvaluation);
+  scene.valueAtlas = root.choice("value_atlas", scene.valueAtlas);
+  scene.atlasSlots = root.choice("atlas_slots", scene.atlasSlots);
   scene.preintegrationSize = root.integer("preintegration_size", scene.preintegrationSize);
   require(scene.preintegrationSize >= 16 && scene.preintegrationSize <= 1024, "preintegration_size",
           "must be in [16, 1024]");
   root.finish();
   return scene;
-}
-
-std::string classificationName(Classification classification) {
-  static const char* names[] = {"post", "pre", "preintegrated"};
-  return names[static_cast<int>(classification)];
-}
-
-std::string blendModeName(BlendMode mode) {
-  static const char* names[] = {"composite", "mip", "minip", "average", "additive", "isosurface"};
-  return names[static_cast<int>(mode)];
 }
 
 nlohmann::json sceneToJson(const Scene& scene) {
@@ -454,33 +440,33 @@ nlohmann::json sceneToJson(const Scene& scene) {
   for (const auto& p : scene.transferFunction.points()) points.push_back({p.value, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
   json out = {
       {"volume", volume},
-      {"mode", blendModeName(scene.mode)},
+      {"mode", nameOf(scene.mode)},
       {"iso", scene.iso},
       {"step", scene.step},
-      {"interpolation", scene.interpolation == Interpolation::kNearest ? "nearest" : "trilinear"},
+      {"interpolation", nameOf(scene.interpolation)},
       {"jitter", scene.jitter},
       {"jitter_seed", scene.jitterSeed},
       {"early_termination", scene.earlyTermination ? json(*scene.earlyTermination) : json(false)},
       {"transfer_function", {{"points", points}}},
-      {"light", {{"type", scene.light.headlight ? "headlight" : "directional"}, {"direction", vec(scene.light.direction)}}},
+      {"light", {{"type", nameOf(scene.light.type)}, {"direction", vec(scene.light.direction)}}},
       {"shading", scene.shading.enabled ? json{{"ka", scene.shading.ka}, {"kd", scene.shading.kd}, {"ks", scene.shading.ks},
                                                 {"shininess", scene.shading.shininess}}
                                         : json(false)},
       {"image", {{"width", scene.image.width}, {"height", scene.image.height}, {"background", vec(scene.image.background)}}},
-      {"classification", classificationName(scene.classification)},
-      {"gradient", scene.gradient == GradientMethod::kStored ? "stored" : "on_the_fly"},
+      {"classification", nameOf(scene.classification)},
+      {"gradient", nameOf(scene.gradient)},
       {"gradient_opacity", scene.gradientOpacity},
       {"brick_size", scene.brickSize ? json(*scene.brickSize) : json("auto")},
       {"empty_space_skipping", scene.emptySpaceSkipping},
       {"tile", vec(scene.tile)},
       {"lut_size", scene.lutSize},
-      {"transfer_evaluation", std::array{"auto", "table", "exact"}[static_cast<int>(scene.transferEvaluation)]},
-      {"value_atlas", std::array{"auto", "voxels", "corners"}[static_cast<int>(scene.valueAtlas)]},
-      {"atlas_slots", std::array{"auto", "per_brick", "whole_volume"}[static_cast<int>(scene.atlasSlots)]},
+      {"transfer_evaluation", nameOf(scene.transferEvaluation)},
+      {"value_atlas", nameOf(scene.valueAtlas)},
+      {"atlas_slots", nameOf(scene.atlasSlots)},
       {"preintegration_size", scene.preintegrationSize},
   };
   if (scene.window) out["window"] = vec(*scene.window);
-  json camera = {{"projection", scene.camera.projection == Projection::kPerspective ? "perspective" : "orthographic"},
+  json camera = {{"projection", nameOf(scene.camera.projection)},
                  {"fov_deg", scene.camera.fovDeg}};
   if (scene.camera.up) camera["up"] = vec(*scene.camera.up);
   if (scene.camera.eye) camera["eye"] = vec(*scene.camera.eye);

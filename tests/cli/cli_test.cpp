@@ -23,7 +23,7 @@ class Cli : public GpuTest {
  protected:
   void SetUp() override {
     GpuTest::SetUp();
-    if (IsSkipped()) return;
+    if (IsSkipped() || HasFatalFailure()) return;
     directory_ = makeTestDirectory("voltra-cli-");
   }
   void TearDown() override {

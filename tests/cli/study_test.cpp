@@ -36,7 +36,7 @@ class StudyCommand : public GpuTest {
  protected:
   void SetUp() override {
     GpuTest::SetUp();
-    if (IsSkipped()) return;
+    if (IsSkipped() || HasFatalFailure()) return;
     directory_ = makeTestDirectory("voltra-study-");
   }
   void TearDown() override {

@@ -3,6 +3,7 @@
 // dataset (nucleon). The aim: within a factor of 2.
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -31,7 +32,7 @@ TEST_P(ErrorEstimateTest, IsWithinAFactorOfTwoOfTheTrueError) {
   const auto [dataset, step] = GetParam();
   json volume = std::string(dataset) == "nucleon"
                     ? json{{"file", sharedDataPath("nucleon/nucleon.raw")}, {"dims", {41, 41, 41}}, {"type", "uint8"}}
-                    : json{{"generate", "marschner-lobb"}, {"size", {41, 41, 41}}};
+                    : json{{"generate", "marschner-lobb"}, {"size", {41, 41, 41}}};  // named marschner_lobb
   const json document = {
       {"volume", volume},
       {"step", step},
@@ -61,7 +62,11 @@ TEST_P(ErrorEstimateTest, IsWithinAFactorOfTwoOfTheTrueError) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Data, ErrorEstimateTest,
-                         ::testing::Combine(::testing::Values("marschner-lobb", "nucleon"), ::testing::Values(1.0, 0.5)));
+                         ::testing::Combine(::testing::Values("marschner_lobb", "nucleon"), ::testing::Values(1.0, 0.5)),
+                         [](const auto& instance) {
+                           const double step = std::get<1>(instance.param);
+                           return std::string(std::get<0>(instance.param)) + (step == 1.0 ? "_step_1" : "_step_0_5");
+                         });
 
 }  // namespace
 }  // namespace voltra::test

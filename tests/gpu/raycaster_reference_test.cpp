@@ -38,7 +38,9 @@ TEST_P(RaycasterReference, MatchesCpuReference) {
   if (!document.contains("transfer_function")) document["transfer_function"] = nlohmann::json::parse(kWarmTransfer);
   TestScene test = buildScene(document);
   render::Renderer renderer(context(), test.scene, test.volume.volume);
-  if (GetParam().corners) ASSERT_NE(renderer.variant().cornerBits, 0) << "the case is meant for a corner atlas";
+  if (GetParam().corners) {
+    ASSERT_NE(renderer.variant().cornerBits, 0) << "the case is meant for a corner atlas";
+  }
   const bool composite = test.scene.mode == BlendMode::kComposite;
   if (test.scene.atlasSlots == AtlasSlots::kAuto) {
     // One slot holds any of these volumes but the one wider than maxImageDimension3D.
@@ -266,8 +268,8 @@ TEST_F(GpuTest, EightBitAtlasFiltersLikeSixteenBit) {
     render::Renderer r8(context(), narrow.scene, bytes);
     render::Renderer r16(context(), wideScene, wide);
     const std::string name = std::string(variant.interpolation) + ", " + variant.atlas;
-    ASSERT_EQ(r8.stats().encodings, std::vector<AtlasEncoding>{variant.encoding}) << name;
-    ASSERT_EQ(r16.stats().encodings, std::vector<AtlasEncoding>{AtlasEncoding::kValue16}) << name;
+    ASSERT_EQ(r8.plan().encodings, std::vector<AtlasEncoding>{variant.encoding}) << name;
+    ASSERT_EQ(r16.plan().encodings, std::vector<AtlasEncoding>{AtlasEncoding::kValue16}) << name;
     const render::Frame a = r8.render(), b = r16.render();
     double largest = 0.0, coverage = 0.0;
     for (std::size_t i = 0; i < a.rgba.size(); ++i) {
@@ -280,7 +282,7 @@ TEST_F(GpuTest, EightBitAtlasFiltersLikeSixteenBit) {
       Scene wideCorners = wideScene;
       wideCorners.valueAtlas = ValueAtlas::kCorners;
       render::Renderer c16(context(), wideCorners, wide);
-      ASSERT_EQ(c16.stats().encodings, std::vector<AtlasEncoding>{AtlasEncoding::kCorners16});
+      ASSERT_EQ(c16.plan().encodings, std::vector<AtlasEncoding>{AtlasEncoding::kCorners16});
       const render::Frame c = c16.render();
       double largest16 = 0.0;
       for (std::size_t i = 0; i < c.rgba.size(); ++i) largest16 = std::max(largest16, double(std::abs(c.rgba[i] - b.rgba[i])));

@@ -49,7 +49,9 @@ TEST_F(GpuTest, TransferFunctionChangesReplanBricksAndMatchTheReference) {
     EXPECT_GT(renderer.stats().bricksResident, initial);
     renderer.setTransferFunction(opaqueAbove(0.9));
     EXPECT_LT(renderer.stats().bricksResident, initial);
-    if (std::string(slots) == "whole_volume") EXPECT_EQ(renderer.stats().deviceBytes, initialBytes);
+    if (std::string(slots) == "whole_volume") {
+      EXPECT_EQ(renderer.stats().deviceBytes, initialBytes);
+    }
   }
 }
 

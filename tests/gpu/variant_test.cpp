@@ -33,7 +33,7 @@ TEST_F(GpuTest, ScenesBuildOnlyWhatTheyUse) {
   for (const auto& expectation : expectations) {
     TestScene test = buildScene(nlohmann::json::parse(expectation.json));
     const render::Renderer renderer(context(), test.scene, test.volume.volume);
-    EXPECT_EQ(renderer.stats().encodings, expectation.encodings) << expectation.json;
+    EXPECT_EQ(renderer.plan().encodings, expectation.encodings) << expectation.json;
     EXPECT_EQ(renderer.variant().gradientSource, expectation.gradientSource) << expectation.json;
     EXPECT_EQ(renderer.variant().shading, expectation.shading) << expectation.json;
   }
@@ -67,9 +67,11 @@ TEST_F(GpuTest, CornerAtlasWhereItServesTheScene) {
     const VoxelType type = test.volume.volume.type();
     const int bits = type == VoxelType::kUint8 ? 8 : 16;
     EXPECT_EQ(renderer.variant().cornerBits, corners ? bits : 0) << json;
-    EXPECT_EQ(isCornerAtlas(renderer.stats().encodings.front()), corners) << json;
-    if (corners) EXPECT_EQ(renderer.stats().encodings, std::vector<AtlasEncoding>{*cornerEncoding(type)}) << json;
-    EXPECT_EQ(renderer.scene().valueAtlas, corners ? ValueAtlas::kCorners : ValueAtlas::kVoxels) << json;
+    EXPECT_EQ(isCornerAtlas(renderer.plan().encodings.front()), corners) << json;
+    if (corners) {
+      EXPECT_EQ(renderer.plan().encodings, std::vector<AtlasEncoding>{*cornerEncoding(type)}) << json;
+    }
+    EXPECT_EQ(renderer.plan().valueAtlas, corners ? ValueAtlas::kCorners : ValueAtlas::kVoxels) << json;
   }
 }
 
@@ -118,7 +120,7 @@ TEST_F(GpuTest, WholeVolumeSlotWhereItFitsAndErrorsElsewhere) {
   TestScene composite = buildScene(nlohmann::json::parse(sphere + "}"));
   const render::Renderer renderer(context(), composite.scene, composite.volume.volume);
   EXPECT_TRUE(renderer.variant().wholeVolumeAtlas);
-  EXPECT_EQ(renderer.scene().atlasSlots, AtlasSlots::kWholeVolume);
+  EXPECT_EQ(renderer.settings().atlasSlots, AtlasSlots::kWholeVolume);
   const auto expectRefusal = [&](const std::string& json, const std::string& reason) {
     TestScene test = buildScene(nlohmann::json::parse(json));
     try {
@@ -212,11 +214,11 @@ TEST_F(GpuTest, AutoBrickSizeResolvesPerScene) {
   for (const auto& expectation : expectations) {
     TestScene test = buildScene(nlohmann::json::parse(expectation.json));
     const render::Renderer renderer(context(), test.scene, test.volume.volume);
-    ASSERT_TRUE(renderer.scene().brickSize.has_value()) << expectation.json;
-    EXPECT_EQ(*renderer.scene().brickSize, expectation.brickSize) << expectation.json;
+    ASSERT_TRUE(renderer.settings().brickSize.has_value()) << expectation.json;
+    EXPECT_EQ(*renderer.settings().brickSize, expectation.brickSize) << expectation.json;
     EXPECT_EQ(renderer.stats().bricksTotal, expectation.bricks) << expectation.json;
     EXPECT_EQ(renderer.variant().wholeVolumeAtlas, expectation.wholeVolume) << expectation.json;
-    EXPECT_EQ(renderer.scene().atlasSlots, expectation.wholeVolume ? AtlasSlots::kWholeVolume : AtlasSlots::kPerBrick)
+    EXPECT_EQ(renderer.settings().atlasSlots, expectation.wholeVolume ? AtlasSlots::kWholeVolume : AtlasSlots::kPerBrick)
         << expectation.json;
     // The page table's form of the occupancy follows the size chosen.
     EXPECT_EQ(renderer.variant().occupancyParts, expectation.brickSize <= 64) << expectation.json;

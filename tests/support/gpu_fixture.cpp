@@ -1,5 +1,6 @@
 #include "support/gpu_fixture.hpp"
 
+#include <cstdlib>
 #include <string>
 
 namespace voltra::test {
@@ -25,8 +26,16 @@ gpu::Context* sharedContext() {
 
 const std::string& gpuUnavailableReason() { return gReason; }
 
+bool gpuRequired() {
+  const char* required = std::getenv("VOLTRA_REQUIRE_GPU");
+  return required && std::string(required) == "1";
+}
+
 void GpuTest::SetUp() {
-  if (!sharedContext()) GTEST_SKIP() << "no Vulkan device: " << gpuUnavailableReason();
+  if (!sharedContext()) {
+    if (gpuRequired()) FAIL() << "no Vulkan device, and VOLTRA_REQUIRE_GPU=1: " << gpuUnavailableReason();
+    GTEST_SKIP() << "no Vulkan device: " << gpuUnavailableReason();
+  }
   sharedContext()->validationLog().clear();
 }
 

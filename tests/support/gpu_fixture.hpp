@@ -1,6 +1,8 @@
-// One Vulkan context with validation for a whole test program. Tests that need a GPU use
-// VOLTRA_REQUIRE_GPU(); it skips (never fails) where no Vulkan device exists. After each
-// test the validation log must be empty: any message fails the test that caused it.
+// One Vulkan context with validation for a whole test program. Tests that need a GPU derive
+// from GpuTest: where no Vulkan device exists they skip, with the reason, unless the
+// environment sets VOLTRA_REQUIRE_GPU=1 (scripts/test.sh and CI do): then they fail, so that
+// a machine without lavapipe cannot pass the suite. After each test the validation log must
+// be empty: any message fails the test that caused it.
 #pragma once
 
 #include <memory>
@@ -14,6 +16,8 @@ namespace voltra::test {
 // Null where no device could be created (the reason is in gpuUnavailableReason()).
 gpu::Context* sharedContext();
 const std::string& gpuUnavailableReason();
+// VOLTRA_REQUIRE_GPU is set to 1: a missing device is a failure, not a skip.
+bool gpuRequired();
 
 class GpuTest : public ::testing::Test {
  protected:

@@ -45,7 +45,7 @@ TEST(SceneJson, ParsesEveryKey) {
   EXPECT_EQ(scene.interpolation, Interpolation::kNearest);
   EXPECT_EQ(*scene.earlyTermination, 0.95);
   EXPECT_EQ(scene.camera.projection, Projection::kOrthographic);
-  EXPECT_FALSE(scene.light.headlight);
+  EXPECT_EQ(scene.light.type, LightType::kDirectional);
   EXPECT_DOUBLE_EQ(scene.light.direction.z, 1.0);  // normalized
   EXPECT_TRUE(scene.shading.enabled);
   EXPECT_EQ(scene.gradient, GradientMethod::kOnTheFly);

@@ -124,15 +124,17 @@ Design defaultDesign(const Scene& base, const std::vector<std::string>& steps) {
   std::vector<Factor> factors;
   const auto flip = [](bool value) { return std::string(value ? "false" : "true"); };
   factors.push_back({"jitter", base.jitter ? "true" : "false", {flip(base.jitter)}});
-  const bool nearest = base.interpolation == Interpolation::kNearest;
-  factors.push_back({"interpolation", nearest ? "nearest" : "trilinear", {nearest ? "trilinear" : "nearest"}});
-  if (composite) {
-    const std::string classification = classificationName(base.classification);
-    Factor factor{"classification", classification, {}};
-    for (std::string value : {"post", "pre", "preintegrated"}) {
-      if (value != classification) factor.alternatives.push_back(value);
+  // Every other value of an enumerated key, from its name table.
+  const auto others = [](auto baseline) {
+    std::vector<std::string> names;
+    for (const auto& entry : enumTable<decltype(baseline)>()) {
+      if (entry.value != baseline) names.emplace_back(entry.name);
     }
-    factors.push_back(factor);
+    return names;
+  };
+  factors.push_back({"interpolation", std::string(nameOf(base.interpolation)), others(base.interpolation)});
+  if (composite) {
+    factors.push_back({"classification", std::string(nameOf(base.classification)), others(base.classification)});
   }
   factors.push_back({"empty_space_skipping", base.emptySpaceSkipping ? "true" : "false", {flip(base.emptySpaceSkipping)}});
   if (composite) {

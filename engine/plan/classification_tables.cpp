@@ -1,0 +1,51 @@
+#include "plan/classification_tables.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace voltra {
+namespace {
+
+SkipRule skipRuleFor(BlendMode mode) {
+  switch (mode) {
+    case BlendMode::kComposite: return SkipRule::kTransparent;
+    case BlendMode::kMip: return SkipRule::kTransparentBelowMax;
+    case BlendMode::kMinip: return SkipRule::kTransparentAboveMin;
+    case BlendMode::kAverage: return SkipRule::kNever;
+    case BlendMode::kAdditive: return SkipRule::kZero;
+    case BlendMode::kIsosurface: return SkipRule::kIsoRange;
+  }
+  return SkipRule::kNever;
+}
+
+}  // namespace
+
+ClassificationTables bakeClassificationTables(const Scene& scene, const Volume& volume) {
+  if (!scene.window) fail("the scene's window is not resolved (resolveDefaults comes first)");
+  ClassificationTables tables;
+  if (scene.classification == Classification::kPreintegrated) {
+    tables.lut = bakeTransferLut(scene.transferFunction, scene.lutSize, 1.0);
+    tables.preintegration = bakePreintegrationTable(tables.lut, scene.preintegrationSize, scene.step);
+  } else {
+    tables.lut = bakeTransferLut(scene.transferFunction, scene.lutSize, lutStepRatio(scene));
+  }
+  tables.ramps = exactTransfer(scene);
+  if (tables.ramps) boundOpacityForSkipping(tables.lut, scene.transferFunction);
+  tables.window = makeWindowMap(volume, scene.window->x, scene.window->y);
+  return tables;
+}
+
+SkipCriteria skipCriteria(const Scene& scene, const ClassificationTables& tables) {
+  return {.rule = tables.preintegration ? SkipRule::kPreintegrated : skipRuleFor(scene.mode),
+          .lut = &tables.lut,
+          .preintegration = tables.preintegration ? &*tables.preintegration : nullptr,
+          .window = tables.window,
+          .iso = scene.iso};
+}
+
+int cellMargin(const Scene& scene) {
+  return scene.classification == Classification::kPreintegrated ? 1 + int(std::ceil(scene.step)) : 1;
+}
+
+}  // namespace voltra

@@ -1,0 +1,29 @@
+// The images a frame renders into: colour (premultiplied RGBA over the background) and
+// ray info (per pixel: termination depth from the eye, samples taken), both RGBA32F,
+// written by the raycaster as storage images and read by later passes.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "gpu/context.hpp"
+#include "gpu/image.hpp"
+
+namespace voltra::render {
+
+class FrameTargets {
+ public:
+  FrameTargets(gpu::Context& context, glm::ivec2 size);
+
+  glm::ivec2 size() const { return size_; }
+  const gpu::Image& color() const { return color_; }
+  const gpu::Image& rayInfo() const { return rayInfo_; }
+  // Bytes of one target's pixels.
+  vk::DeviceSize bytes() const;
+
+ private:
+  glm::ivec2 size_;
+  gpu::Image color_;
+  gpu::Image rayInfo_;
+};
+
+}  // namespace voltra::render

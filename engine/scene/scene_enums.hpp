@@ -1,0 +1,140 @@
+// The scene's enumerations and their names, one table each. The parser, the report writer
+// and the study's sweeps read these tables, so every name is spelled in one place; the
+// shader constants a value selects are tied to it in engine/plan/raycast_variant.cpp.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace voltra {
+
+enum class BlendMode { kComposite, kMip, kMinip, kAverage, kAdditive, kIsosurface };
+enum class Interpolation { kNearest, kTrilinear };
+enum class Classification { kPost, kPre, kPreintegrated };
+enum class GradientMethod { kStored, kOnTheFly };
+enum class Projection { kPerspective, kOrthographic };
+enum class LightType { kHeadlight, kDirectional };
+// How post-classified composite samples read the transfer function: "auto" evaluates it
+// exactly where the shader can (see exactTransfer), "table" always reads the baked table,
+// "exact" requires the exact evaluation and is an error where it is not possible.
+enum class TransferEvaluation { kAuto, kTable, kExact };
+// What the value atlas holds: "voxels" one texel per voxel, filtered by the sampler;
+// "corners" the eight voxels of each cell per texel, one load per trilinear sample at
+// eight times the memory; "auto" corners where they apply and fit (plan/scene_plan.hpp).
+enum class ValueAtlas { kAuto, kVoxels, kCorners };
+// How the atlas holds the bricks: "per_brick" a slot per resident brick, so transparent
+// bricks take no memory; "whole_volume" one slot for all of them, where rays sample from
+// their first occupied brick to their last without a page lookup in between (composite
+// only); "auto" the whole volume where it fits (plan/scene_plan.hpp).
+enum class AtlasSlots { kAuto, kPerBrick, kWholeVolume };
+
+template <typename Enum>
+struct NamedValue {
+  Enum value;
+  std::string_view name;
+};
+
+// EnumNames<E>::kTable lists every value of E with its scene-file name, in declaration order.
+template <typename Enum>
+struct EnumNames;
+
+template <>
+struct EnumNames<BlendMode> {
+  static constexpr NamedValue<BlendMode> kTable[] = {{BlendMode::kComposite, "composite"}, {BlendMode::kMip, "mip"},
+                                                     {BlendMode::kMinip, "minip"},         {BlendMode::kAverage, "average"},
+                                                     {BlendMode::kAdditive, "additive"},   {BlendMode::kIsosurface, "isosurface"}};
+};
+template <>
+struct EnumNames<Interpolation> {
+  static constexpr NamedValue<Interpolation> kTable[] = {{Interpolation::kNearest, "nearest"},
+                                                         {Interpolation::kTrilinear, "trilinear"}};
+};
+template <>
+struct EnumNames<Classification> {
+  static constexpr NamedValue<Classification> kTable[] = {{Classification::kPost, "post"},
+                                                          {Classification::kPre, "pre"},
+                                                          {Classification::kPreintegrated, "preintegrated"}};
+};
+template <>
+struct EnumNames<GradientMethod> {
+  static constexpr NamedValue<GradientMethod> kTable[] = {{GradientMethod::kStored, "stored"},
+                                                          {GradientMethod::kOnTheFly, "on_the_fly"}};
+};
+template <>
+struct EnumNames<Projection> {
+  static constexpr NamedValue<Projection> kTable[] = {{Projection::kPerspective, "perspective"},
+                                                      {Projection::kOrthographic, "orthographic"}};
+};
+template <>
+struct EnumNames<LightType> {
+  static constexpr NamedValue<LightType> kTable[] = {{LightType::kHeadlight, "headlight"},
+                                                     {LightType::kDirectional, "directional"}};
+};
+template <>
+struct EnumNames<TransferEvaluation> {
+  static constexpr NamedValue<TransferEvaluation> kTable[] = {{TransferEvaluation::kAuto, "auto"},
+                                                              {TransferEvaluation::kTable, "table"},
+                                                              {TransferEvaluation::kExact, "exact"}};
+};
+template <>
+struct EnumNames<ValueAtlas> {
+  static constexpr NamedValue<ValueAtlas> kTable[] = {
+      {ValueAtlas::kAuto, "auto"}, {ValueAtlas::kVoxels, "voxels"}, {ValueAtlas::kCorners, "corners"}};
+};
+template <>
+struct EnumNames<AtlasSlots> {
+  static constexpr NamedValue<AtlasSlots> kTable[] = {
+      {AtlasSlots::kAuto, "auto"}, {AtlasSlots::kPerBrick, "per_brick"}, {AtlasSlots::kWholeVolume, "whole_volume"}};
+};
+
+template <typename Enum>
+constexpr std::span<const NamedValue<Enum>> enumTable() {
+  return EnumNames<Enum>::kTable;
+}
+
+// The scene-file name of a value.
+template <typename Enum>
+constexpr std::string_view nameOf(Enum value) {
+  for (const auto& entry : enumTable<Enum>()) {
+    if (entry.value == value) return entry.name;
+  }
+  return "?";
+}
+
+template <typename Enum>
+constexpr std::optional<Enum> valueNamed(std::string_view name) {
+  for (const auto& entry : enumTable<Enum>()) {
+    if (entry.name == name) return entry.value;
+  }
+  return std::nullopt;
+}
+
+// "\"a\", \"b\", \"c\"": for error messages listing the choices.
+template <typename Enum>
+std::string quotedNames() {
+  std::string names;
+  for (const auto& entry : enumTable<Enum>()) {
+    names += names.empty() ? "\"" : ", \"";
+    names += entry.name;
+    names += "\"";
+  }
+  return names;
+}
+
+// Every table lists every value once, in declaration order (so a value's index is its position).
+template <typename Enum>
+constexpr bool tableIsComplete(int count) {
+  const auto table = enumTable<Enum>();
+  if (int(table.size()) != count) return false;
+  for (int i = 0; i < count; ++i) {
+    if (static_cast<int>(table[i].value) != i) return false;
+  }
+  return true;
+}
+static_assert(tableIsComplete<BlendMode>(6) && tableIsComplete<Interpolation>(2) && tableIsComplete<Classification>(3) &&
+              tableIsComplete<GradientMethod>(2) && tableIsComplete<Projection>(2) && tableIsComplete<LightType>(2) &&
+              tableIsComplete<TransferEvaluation>(3) && tableIsComplete<ValueAtlas>(3) && tableIsComplete<AtlasSlots>(3));
+
+}  // namespace voltra
