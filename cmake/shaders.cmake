@@ -2,6 +2,17 @@
 # glslangValidator at build time and embeds each module as a uint32_t array in a generated
 # header (shaders/<name>_<stage>.spv.h, symbol k<Name><Stage>Spirv), so binaries carry
 # their shaders and never look for files at run time.
+# The Vulkan version gpu::Context requires (VK_API_VERSION_1_3 in engine/gpu/context.cpp).
+set(VOLTRA_SHADER_TARGET_ENV vulkan1.3)
+# Debug builds keep the source and names in the SPIR-V (-g) for RenderDoc and the validation
+# layers' messages; the others are size-optimized.
+option(VOLTRA_SHADER_DEBUG_INFO "Compile shaders with debug information (-g), unoptimized" OFF)
+if(VOLTRA_SHADER_DEBUG_INFO OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(VOLTRA_SHADER_FLAGS -g -Od)
+else()
+  set(VOLTRA_SHADER_FLAGS -Os)
+endif()
+
 function(voltra_add_shaders)
   cmake_parse_arguments(ARG "" "TARGET" "SOURCES" ${ARGN})
   set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -24,7 +35,7 @@ function(voltra_add_shaders)
     string(APPEND symbol "Spirv")
     add_custom_command(
       OUTPUT ${header}
-      COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.2 -Os --quiet
+      COMMAND ${GLSLANG_VALIDATOR} --target-env ${VOLTRA_SHADER_TARGET_ENV} ${VOLTRA_SHADER_FLAGS} --quiet
               -I${CMAKE_CURRENT_SOURCE_DIR}
               --vn ${symbol} --depfile ${header}.d
               -o ${header} ${CMAKE_CURRENT_SOURCE_DIR}/${src}

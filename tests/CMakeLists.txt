@@ -7,8 +7,12 @@ include(GoogleTest)
 add_executable(voltra_unit_tests
   unit/brick_size_test.cpp unit/bricking_test.cpp unit/reconstruction_test.cpp unit/scene_json_test.cpp unit/transfer_function_test.cpp
   unit/volume_test.cpp unit/preintegration_order_test.cpp unit/sparse_volume_test.cpp
-  unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp unit/scene_plan_test.cpp unit/scene_enums_test.cpp)
+  unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp unit/scene_plan_test.cpp unit/scene_enums_test.cpp
+  unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp)
 target_link_libraries(voltra_unit_tests PRIVATE voltra_reference voltra_plan voltra_scene voltra_volume GTest::gtest_main)
+add_dependencies(voltra_unit_tests voltra_shader_reflection)
+target_compile_definitions(voltra_unit_tests PRIVATE VOLTRA_RAYCAST_REFLECTION="${VOLTRA_RAYCAST_REFLECTION}"
+  VOLTRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(voltra_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_library(voltra_test_support STATIC support/gpu_fixture.cpp support/image_compare.cpp support/scene_builder.cpp)

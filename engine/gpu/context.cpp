@@ -144,13 +144,23 @@ Context::Context(const ContextOptions& options) {
   if (!supported.get<vk::PhysicalDeviceVulkan13Features>().synchronization2) {
     fail("device '", deviceName_, "' lacks the synchronization2 feature");
   }
+  // SPIR-V for Vulkan 1.3 gives workgroup sizes as specialization constants (LocalSizeId).
+  if (!supported.get<vk::PhysicalDeviceVulkan13Features>().maintenance4) {
+    fail("device '", deviceName_, "' lacks the maintenance4 feature");
+  }
   if (!supported.get<vk::PhysicalDeviceVulkan12Features>().hostQueryReset) {
     fail("device '", deviceName_, "' lacks the hostQueryReset feature");
+  }
+  // Parameter blocks are read with the scalar layout, at C++'s member offsets (shaders/shared/bridge.h).
+  if (!supported.get<vk::PhysicalDeviceVulkan12Features>().scalarBlockLayout) {
+    fail("device '", deviceName_, "' lacks the scalarBlockLayout feature");
   }
   vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features, vk::PhysicalDeviceVulkan13Features>
       enabled;
   enabled.get<vk::PhysicalDeviceVulkan12Features>().hostQueryReset = VK_TRUE;
+  enabled.get<vk::PhysicalDeviceVulkan12Features>().scalarBlockLayout = VK_TRUE;
   enabled.get<vk::PhysicalDeviceVulkan13Features>().synchronization2 = VK_TRUE;
+  enabled.get<vk::PhysicalDeviceVulkan13Features>().maintenance4 = VK_TRUE;
 
   const float priority = 1.0f;
   const vk::DeviceQueueCreateInfo queueInfo{.queueFamilyIndex = queueFamily_, .queueCount = 1, .pQueuePriorities = &priority};

@@ -1,3 +1,5 @@
-# reference/: the CPU double-precision twin of every shader formula. No Vulkan.
-add_library(voltra_reference STATIC reference_renderer.cpp sampling.cpp)
+# reference/: the CPU double-precision twin of every shader formula, one file per shader
+# include it mirrors (shaders/lib). No Vulkan.
+add_library(voltra_reference STATIC blend_modes.cpp classified_sample.cpp isosurface.cpp reference_renderer.cpp sampling.cpp
+            trace_context.cpp)
 target_link_libraries(voltra_reference PUBLIC voltra_scene voltra_volume)

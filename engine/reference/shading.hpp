@@ -1,4 +1,4 @@
-// C++ twin of shaders/lib/shading.glsl and compositing.glsl's compositeOver.
+// C++ twin of shaders/lib/shading.glsl: Blinn-Phong terms, shaded colours.
 #pragma once
 
 #include <cmath>
@@ -28,12 +28,6 @@ inline glm::dvec3 shadeColor(glm::dvec3 color, glm::dvec2 terms) { return glm::m
 
 inline glm::dvec3 shadePremultiplied(glm::dvec3 color, double alpha, glm::dvec2 terms) {
   return glm::min(color * terms.x + alpha * terms.y, glm::dvec3(alpha));
-}
-
-// Front to back (seed 004 eq. 4.9), premultiplied.
-inline void compositeOver(glm::dvec4& accumulated, glm::dvec3 premultipliedColor, double alpha) {
-  const double transmittance = 1.0 - accumulated.a;
-  accumulated += glm::dvec4(transmittance * premultipliedColor, transmittance * alpha);
 }
 
 }  // namespace voltra::reference

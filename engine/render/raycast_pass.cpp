@@ -61,7 +61,6 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                const glm::ivec2 grid = tileGrid(targets.size(), variant.tile);
                return vk::DeviceSize(std::max(grid.x * grid.y, 1)) * sizeof(uint32_t);
              }(), vk::BufferUsageFlagBits::eStorageBuffer, gpu::MemoryUsage::kUpload, "raycast tile list") {
-  static_assert(sizeof(shader::RaycastParams) % 16 == 0, "std140 block of vec4s");
   static_assert(shader::kMaxRamps == kMaxTransferRamps, "the shader unrolls up to kMaxTransferRamps ramps");
   descriptors_.bindUniformBuffer(shader::kBindingParams, params_.handle());
   descriptors_.bindStorageBuffer(shader::kBindingTiles, tiles_.handle());
@@ -97,7 +96,7 @@ void RaycastPass::setFrame(shader::RaycastParams params, const TileSet& tiles) {
          " does not fit the pass's image (tiles of ", variant_.tile.x, "x", variant_.tile.y, ")");
   }
   tileCount_ = uint32_t(tiles.tiles.size());
-  params.imageSize.z = int(tileCount_);
+  params.tileCount = tileCount_;
   params_.write(std::span<const shader::RaycastParams>(&params, 1));
   tiles_.write(std::span<const uint32_t>(tiles.tiles));
 }

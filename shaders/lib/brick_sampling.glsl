@@ -2,7 +2,9 @@
 // the brick's voxels sit with an apron copied from its neighbours, so that trilinear
 // filtering (and on-the-fly gradients, apron 2) inside a brick never reads another slot.
 // An index-space point p inside brick b is read at atlas texel p + atlasOffset(b).
-// C++ twin: engine/reference/bricks.hpp (and engine/volume/bricking.hpp builds the layout).
+// C++ twins: engine/volume/bricking.hpp (BrickLayout, slotFirstVoxel: the layout it
+// addresses), engine/volume/empty_space.hpp (unpackOccupancyParts: the page entry's parts)
+// and engine/reference/sampling.hpp (the trilinear reconstruction corners reproduce).
 #ifndef VOLTRA_LIB_BRICK_SAMPLING_GLSL
 #define VOLTRA_LIB_BRICK_SAMPLING_GLSL
 
@@ -11,12 +13,12 @@
 
 // The brick containing p; points on the far faces belong to the last brick.
 ivec3 brickOfPoint(RaycastParams params, vec3 p) {
-  return clamp(ivec3(floor(p / float(params.brickGrid.w))), ivec3(0), params.brickGrid.xyz - 1);
+  return clamp(ivec3(floor(p / float(params.brickSize))), ivec3(0), params.brickGrid - 1);
 }
 
 // Ray parameter (same origin as p0) at which the ray leaves `brick`.
 float brickExit(RaycastParams params, vec3 p0, vec3 inverseDirection, ivec3 brick) {
-  vec3 farFace = vec3(brick + ivec3(greaterThanEqual(inverseDirection, vec3(0.0)))) * float(params.brickGrid.w);
+  vec3 farFace = vec3(brick + ivec3(greaterThanEqual(inverseDirection, vec3(0.0)))) * float(params.brickSize);
   vec3 tFar = (farFace - p0) * inverseDirection;
   return min(min(tFar.x, tFar.y), tFar.z);
 }
@@ -24,9 +26,9 @@ float brickExit(RaycastParams params, vec3 p0, vec3 inverseDirection, ivec3 bric
 // Atlas texel coordinate minus index coordinate for a resident brick. A whole-volume slot
 // (the only one: at the atlas origin) holds brick b at its own index coordinates.
 vec3 atlasOffset(RaycastParams params, uvec4 entry, ivec3 brick, bool wholeVolume) {
-  if (wholeVolume) return vec3(params.atlasInvSize.w);
+  if (wholeVolume) return vec3(params.apron);
   uvec3 slotCoord = uvec3(entry.x, entry.x >> 10u, entry.x >> 20u) & 1023u;
-  return vec3(slotCoord * uvec3(params.atlasSlots.xyz)) + params.atlasInvSize.w - vec3(brick * params.brickGrid.w);
+  return vec3(slotCoord * uvec3(params.atlasSlotExtent)) + params.apron - vec3(brick * params.brickSize);
 }
 
 // Ray parameters (from p0, like brickExit) of a resident brick's occupied run: from the
@@ -58,8 +60,8 @@ vec2 occupancySpan(uvec4 entry, ivec3 brick, int brickSize, bool twoParts, vec3 
 // Trilinear reconstruction from a corner atlas (AtlasEncoding::kCorners8 and kCorners16):
 // each texel holds the eight voxels of the cell whose lowest corner it is, corner i the
 // voxel at offset (i & 1, i >> 1 & 1, i >> 2), so one load serves a sample where the
-// sampler reads eight texels (README, "Corner atlas"). C++ twin: the reference's trilinear
-// reconstruction (engine/reference/sampling.hpp, seed 004 eq. 4.3).
+// sampler reads eight texels (docs/rendering.md, "Corner atlas"); the reconstruction is
+// seed 004 eq. 4.3, the reference's VolumeSampler::value.
 
 // The texel to load for a sample at unnormalized atlas coordinate `texel` (voxel centres
 // at half-integers), and the sample's position `f` in that cell.

@@ -7,37 +7,48 @@
 // (engine/volume/preintegration.cpp), bilinear.
 // Or, for composite post-classification, no table: the function's ramps evaluated
 // exactly (classifyExact; engine/volume/transfer_ramps.hpp says why and when).
-// C++ twins: TransferLut::lookup, PreintegrationTable::lookup and TransferRamps::classify.
+// C++ twins: engine/volume/bricking.hpp (WindowMap::apply), engine/volume/transfer_function.hpp
+// (TransferLut::lookup), engine/volume/preintegration.hpp (PreintegrationTable::lookup) and
+// engine/volume/transfer_ramps.hpp (TransferRamps::classify).
 #ifndef VOLTRA_LIB_CLASSIFICATION_GLSL
 #define VOLTRA_LIB_CLASSIFICATION_GLSL
 
 #include "shared/raycast_params.h"
-#include "lib/compositing.glsl"
+#include "lib/opacity.glsl"
 
 // The window is applied after interpolation, so values outside it interpolate as data.
 // Subtracting the window's low end first keeps narrow windows exact (WindowMap::apply).
 float windowValue(RaycastParams params, float stored) {
-  return clamp((stored - params.window.y) * params.window.x, 0.0, 1.0);
+  return clamp((stored - params.windowLo) * params.windowScale, 0.0, 1.0);
 }
 
-vec4 lookupTransfer(RaycastParams params, sampler1D lut, float windowed) {
-  return textureLod(lut, windowed * params.lut.x + params.lut.y, 0.0);
+// The table coordinate of entry windowed * (N - 1), for a linear lookup.
+float transferCoordinate(RaycastParams params, float windowed) {
+  return windowed * params.transferCoordinates.x + params.transferCoordinates.y;
 }
 
-float rampWeight(vec4 ramp, float windowed) { return clamp((windowed - ramp.x) * ramp.y + ramp.z, 0.0, 1.0); }
+float rampWeight(float start, float rate, float bias, float windowed) {
+  return clamp((windowed - start) * rate + bias, 0.0, 1.0);
+}
 
 // Colour and step opacity at a windowed value, from `alphaRamps` and `colorRamps` ramps
 // (specialization constants: the loops unroll, and unused ramps of a capacity are zero).
 vec4 classifyExact(RaycastParams params, float windowed, int alphaRamps, int colorRamps, int stepExponent) {
   vec4 f = params.transferBase;
-  for (int i = 0; i < alphaRamps; ++i) f.a += params.alphaRamps[i].w * rampWeight(params.alphaRamps[i], windowed);
-  for (int i = 0; i < colorRamps; ++i) f.rgb += params.colorDeltas[i].rgb * rampWeight(params.colorRamps[i], windowed);
+  for (int i = 0; i < alphaRamps; ++i) {
+    AlphaRamp r = params.alphaRamps[i];
+    f.a += r.delta * rampWeight(r.start, r.rate, r.bias, windowed);
+  }
+  for (int i = 0; i < colorRamps; ++i) {
+    ColorRamp r = params.colorRamps[i];
+    f.rgb += r.delta * rampWeight(r.start, r.rate, r.bias, windowed);
+  }
   return vec4(f.rgb, opacityForPowerOfTwo(f.a, stepExponent));
 }
 
-// Premultiplied colour and opacity of a slab one step long from `front` to `back`.
-vec4 lookupSlab(RaycastParams params, sampler2D table, float front, float back) {
-  return textureLod(table, vec2(back, front) * params.lut.z + params.lut.w, 0.0);
+// The pre-integration table's coordinates of the slab one step long from `front` to `back`.
+vec2 slabCoordinates(RaycastParams params, float front, float back) {
+  return vec2(back, front) * params.preintegrationCoordinates.x + params.preintegrationCoordinates.y;
 }
 
 #endif

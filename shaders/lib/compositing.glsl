@@ -1,66 +1,17 @@
-// Front-to-back compositing (seed 004, eq. 4.9) with premultiplied colour, and the
-// opacity correction for a step of another length. C++ twin: engine/reference/compositing.hpp.
+// Front-to-back compositing (seed 004, eq. 4.9) with premultiplied colour, and the image's
+// background under the result. C++ twin: engine/reference/compositing.hpp (compositeOver,
+// overBackground).
 #ifndef VOLTRA_LIB_COMPOSITING_GLSL
 #define VOLTRA_LIB_COMPOSITING_GLSL
 
-// C_out = C_in + (1 - A_in) alpha c ;  A_out = A_in + (1 - A_in) alpha
-void compositeOver(inout vec4 accumulated, vec3 color, float alpha) {
-  float weight = (1.0 - accumulated.a) * alpha;
-  accumulated.rgb += weight * color;
-  accumulated.a += weight;
+// C_out = C_in + (1 - A_in) C ;  A_out = A_in + (1 - A_in) A, for a premultiplied sample.
+void compositeOver(inout vec4 accumulated, vec4 premultiplied) {
+  accumulated += (1.0 - accumulated.a) * premultiplied;
 }
 
-// log(1 + x) for x in (-1, 0], accurate for tiny |x| (Goldberg's trick: the rounding
-// error of u = 1 + x cancels in log(u) * x / (u - 1)). `precise` keeps the compiler
-// from folding (1 + x) - 1 into x.
-float log1pAccurate(float x) {
-  precise float u = 1.0 + x;
-  precise float uMinusOne = u - 1.0;
-  return uMinusOne == 0.0 ? x : log(u) * (x / uMinusOne);
-}
-
-// exp(y) - 1 for y <= 0, accurate for tiny |y| (Kahan's trick, same idea).
-float expm1Accurate(float y) {
-  if (y < -88.0) return -1.0;  // exp underflows; avoids log(0)
-  precise float u = exp(y);
-  precise float uMinusOne = u - 1.0;
-  return uMinusOne == 0.0 ? y : uMinusOne * (y / log(u));
-}
-
-// 1 - (1 - alpha)^ratio: the opacity of a segment `ratio` times as long as the one
-// `alpha` belongs to, without cancellation for tiny alpha or ratio.
-float opacityForLength(float alpha, float ratio) {
-  if (alpha >= 1.0) return ratio > 0.0 ? 1.0 : 0.0;
-  return -expm1Accurate(ratio * log1pAccurate(-max(alpha, 0.0)));
-}
-
-// The same for ratio = 2^exponent, by square roots and products instead of a logarithm
-// and an exponential (which cost about a third of a sample on lavapipe), without
-// cancellation (b = 1 - alpha, and 1 - x^2 = (1 - x)(1 + x)):
-//   exponent < 0:  alpha / prod_{j=1..-exponent} (1 + b^(2^-j))
-//   exponent > 0:  alpha * prod_{j=0..exponent-1} (1 + b^(2^j))
-// `exponent` is a specialization constant, so the loops unroll. C++ twin:
-// opacityForPowerOfTwo in engine/volume/opacity.hpp.
-float opacityForPowerOfTwo(float alpha, int exponent) {
-  alpha = clamp(alpha, 0.0, 1.0);
-  float remaining = 1.0 - alpha;
-  float result = alpha;
-  if (exponent < 0) {
-    float root = remaining;
-    float denominator = 1.0;
-    for (int j = 0; j < -exponent; ++j) {
-      root = sqrt(root);
-      denominator *= 1.0 + root;
-    }
-    result = alpha / denominator;
-  } else {
-    float power = remaining;
-    for (int j = 0; j < exponent; ++j) {
-      result *= 1.0 + power;
-      power *= power;
-    }
-  }
-  return result;
+// The background under a premultiplied colour: rgb = C + (1 - A) background.rgb background.a.
+vec4 overBackground(vec4 premultiplied, vec4 background) {
+  return premultiplied + (1.0 - premultiplied.a) * vec4(background.rgb * background.a, background.a);
 }
 
 #endif

@@ -6,7 +6,7 @@
 // On the fly ("interpolation first", eq. 4.4 with t = 1 voxel): central differences of the
 // reconstructed function, six more fetches per sample. Both agree inside the volume;
 // they differ only in the outer half voxel, where the indices clamp.
-// C++ twin: engine/reference/gradient.hpp.
+// C++ twin: engine/reference/sampling.hpp (VolumeSampler::gradient, voxelGradient).
 #ifndef VOLTRA_LIB_GRADIENT_GLSL
 #define VOLTRA_LIB_GRADIENT_GLSL
 
@@ -17,7 +17,7 @@
 const float kZeroGradient = 1e-7;
 
 vec3 decodeStoredGradient(RaycastParams params, vec3 encoded) {
-  return encoded * params.window.z + params.window.w;
+  return encoded * params.gradientScale + params.gradientBias;
 }
 
 // `coord` is a normalized atlas coordinate; one voxel is `inverseAtlasSize` along each axis.
@@ -34,8 +34,7 @@ vec3 gradientOnTheFly(sampler3D atlas, vec3 coord, vec3 inverseAtlasSize) {
 // Index-space gradient -> world-space gradient scaled to one voxel unit of length
 // (rows of A^-T times the voxel unit), so anisotropic spacing bends normals correctly.
 vec3 gradientToWorld(RaycastParams params, vec3 g) {
-  return vec3(dot(params.gradientToWorld[0].xyz, g), dot(params.gradientToWorld[1].xyz, g),
-              dot(params.gradientToWorld[2].xyz, g));
+  return vec3(dot(params.gradientToWorld[0], g), dot(params.gradientToWorld[1], g), dot(params.gradientToWorld[2], g));
 }
 
 #endif

@@ -2,7 +2,8 @@
 // A ray is p(t) = origin + t * direction, t in world units along a unit world-space
 // direction, p in voxel index coordinates (voxel i covers [i, i+1), centre i + 0.5).
 // The origin is the point `shift` world units from the eye along the ray (see
-// RaycastParams); t is measured from there. C++ twin: engine/reference/ray.hpp.
+// RaycastParams); t is measured from there. C++ twin: engine/reference/ray.hpp (cameraRay,
+// intersectBox).
 #ifndef VOLTRA_LIB_RAY_GLSL
 #define VOLTRA_LIB_RAY_GLSL
 
@@ -18,8 +19,8 @@ struct CameraRay {
 // from the image centre in pixels is exact in float; with an exact pixel pitch (one
 // pixel per voxel, say) so is the point, and rays meant to run in a face do.
 vec2 imagePlanePoint(RaycastParams params, ivec2 pixel) {
-  vec2 offset = vec2(float(pixel.x) + 0.5 - params.projection.z, params.projection.w - float(pixel.y) - 0.5);
-  return offset * params.projection.xy;
+  vec2 offset = vec2(float(pixel.x) + 0.5 - params.imageCentre.x, params.imageCentre.y - float(pixel.y) - 0.5);
+  return offset * params.pixelPitch;
 }
 
 CameraRay cameraRay(RaycastParams params, ivec2 pixel, bool perspective) {
@@ -32,14 +33,14 @@ CameraRay cameraRay(RaycastParams params, ivec2 pixel, bool perspective) {
     // eye + shift d = (eye + shift forward) + shift (d - forward), and
     // d - forward = (q.x right + q.y up) / n - forward |q|^2 / (n (1 + n)): no cancellation.
     float axial = q2 * inverseLength / (1.0 + 1.0 / inverseLength);
-    ray.origin = params.origin.xyz + (q.x * params.shiftedRight.xyz + q.y * params.shiftedUp.xyz) * inverseLength -
-                 axial * params.shiftedForward.xyz;
-    ray.direction = (params.forward.xyz + q.x * params.right.xyz + q.y * params.up.xyz) * inverseLength;
-    ray.viewWorld = -(params.forwardWorld.xyz + q.x * params.rightWorld.xyz + q.y * params.upWorld.xyz) * inverseLength;
+    ray.origin = params.rayOrigin + (q.x * params.shiftedRight + q.y * params.shiftedUp) * inverseLength -
+                 axial * params.shiftedForward;
+    ray.direction = (params.forward + q.x * params.right + q.y * params.up) * inverseLength;
+    ray.viewWorld = -(params.forwardWorld + q.x * params.rightWorld + q.y * params.upWorld) * inverseLength;
   } else {
-    ray.origin = params.origin.xyz + q.x * params.right.xyz + q.y * params.up.xyz;
-    ray.direction = params.forward.xyz;
-    ray.viewWorld = -params.forwardWorld.xyz;
+    ray.origin = params.rayOrigin + q.x * params.right + q.y * params.up;
+    ray.direction = params.forward;
+    ray.viewWorld = -params.forwardWorld;
   }
   return ray;
 }

@@ -3,9 +3,11 @@
 //   c_out = min(c (ka + kd max(N.L, 0)) + ks max(N.H, 0)^n, 1),  H = normalize(L + V).
 // blinnPhongTerms returns (ka + kd max(N.L, 0), ks max(N.H, 0)^n); a sample whose
 // gradient is zero has no surface and gets (1, 0): it is left unshaded.
-// C++ twin: engine/reference/shading.hpp.
+// C++ twin: engine/reference/shading.hpp (blinnPhongTerms, shadeColor, shadePremultiplied).
 #ifndef VOLTRA_LIB_SHADING_GLSL
 #define VOLTRA_LIB_SHADING_GLSL
+
+#include "shared/raycast_params.h"
 
 // H = normalize(L + V), or 0 when the light is exactly behind the viewer's line; constant
 // along a ray, so callers compute it once per ray.
@@ -40,6 +42,29 @@ vec2 blinnPhongTerms(vec3 gradientWorld, bool hasSurface, vec3 view, vec3 light,
   float specular = shininessPower > 0 ? powInteger(cosHalfway, shininessPower) : pow(cosHalfway, coefficients.w);
   vec2 terms = vec2(coefficients.x + coefficients.y * diffuse, coefficients.z * specular);
   return hasSurface && len > 0.0 ? terms : vec2(1.0, 0.0);
+}
+
+// View, light and halfway vectors are constant along a ray (orthographic or not, the view
+// vector is the ray's): computed once per ray. A headlight sits at the eye.
+struct Lighting {
+  vec3 view;
+  vec3 light;
+  vec3 halfway;
+};
+
+Lighting rayLighting(vec3 view, bool headlight, vec3 lightWorld) {
+  Lighting lighting;
+  lighting.view = view;
+  lighting.light = headlight ? view : lightWorld;
+  lighting.halfway = halfwayVector(lighting.view, lighting.light);
+  return lighting;
+}
+
+// The terms of a sample with world gradient `gradientWorld` (zero gradients, below
+// kZeroGradient in stored units, have no surface).
+vec2 shadingTerms(RaycastParams params, vec3 gradientWorld, bool hasSurface, Lighting lighting, int shininessPower) {
+  return blinnPhongTerms(gradientWorld, hasSurface, lighting.view, lighting.light, lighting.halfway,
+                         vec4(params.ambient, params.diffuse, params.specular, params.shininess), shininessPower);
 }
 
 // Straight colour.

@@ -1,6 +1,6 @@
 // Everything the raycaster reads per frame, written once per frame by the renderer
-// (engine/render/raycast_pass.cpp) and read by shaders/raycast.comp. std140 layout:
-// only vec4-sized members, so C++ and GLSL agree without padding rules.
+// (engine/render/raycast_params.cpp) and read by shaders/raycast.comp, with the constants
+// both sides share: blend modes, gradient sources, bindings, specialization constant ids.
 #ifndef VOLTRA_SHARED_RAYCAST_PARAMS_H
 #define VOLTRA_SHARED_RAYCAST_PARAMS_H
 
@@ -79,45 +79,86 @@ VOLTRA_CONST(uint, kPageNotResident, 0u)
 VOLTRA_CONST(uint, kPageResident, 0x80000000u)
 VOLTRA_CONST(uint, kPageAboveIso, 1u)
 
+// One ramp of the exact transfer function (engine/volume/transfer_ramps.hpp): a windowed
+// value w adds delta * clamp((w - start) * rate + bias, 0, 1).
+struct AlphaRamp {
+  float start;
+  float rate;
+  float bias;
+  float delta;
+};
+struct ColorRamp {
+  float start;
+  float rate;
+  float bias;
+  vec3 delta;
+};
+
+// Read with the scalar block layout (GL_EXT_scalar_block_layout, the device's
+// scalarBlockLayout feature): members sit at C++'s offsets with glm's types, so the fields
+// are named and grouped by meaning, with no padding rules to follow.
+// tests/unit/raycast_params_layout_test.cpp holds the offsets to glslang's reflection.
 struct RaycastParams {
-  // Rays start `shift` world units along themselves from the eye, just before the
-  // volume, so that a far camera loses no precision in float (the CPU computes the
-  // shifted origins in double). t and depths stay measured from the eye.
-  vec4 origin;          // xyz: index space, eye (perspective) or image-plane centre (orthographic)
-                        //   moved `shift` along the view axis; w: shift (world units)
-  vec4 forward;         // xyz: view direction, index units per world unit
-  vec4 right;           // xyz: image right, index units per world unit
-  vec4 up;              // xyz: image up, index units per world unit
-  vec4 shiftedForward;  // xyz: shift * forward (perspective origin correction)
-  vec4 shiftedRight;    // xyz: shift * right
-  vec4 shiftedUp;       // xyz: shift * up
-  vec4 forwardWorld;    // xyz: view direction in world space (unit)
-  vec4 rightWorld;      // xyz: unit
-  vec4 upWorld;         // xyz: unit
-  vec4 lightWorld;      // xyz: unit vector towards a directional light (unused for a headlight)
-  vec4 gradientToWorld[3];  // rows of A^-T: index-space gradient -> world-space gradient
-  vec4 projection;      // x, y: pixel pitch on the image plane (2 x half extent / pixels; the half
-                        // extent is tan(fov/2) for perspective, world units for orthographic);
-                        // z, w: width / 2, height / 2
-  ivec4 imageSize;      // xy: pixels; z: tiles in the tile list (one workgroup each)
-  ivec4 volumeDims;     // xyz: voxels
-  ivec4 brickGrid;      // xyz: bricks per axis; w: brick size in voxels
-  ivec4 atlasSlots;     // xyz: slot extent in texels (a brick and 2 aprons, or the whole volume's)
-  vec4 atlasInvSize;    // xyz: 1 / atlas extent in texels; w: apron in voxels
-  vec4 window;          // x, y: stored s -> windowed clamp((s - y) * x); z: gradient decode scale, w: decode bias
-  vec4 sampling;        // x: step (world), y: voxel unit (world length of one voxel), z: early
-                        // termination threshold, w: iso value (windowed)
-  vec4 shading;         // ka, kd, ks, shininess
-  vec4 background;      // rgba, straight alpha
-  vec4 lut;             // windowed value -> table coordinate (scale, offset): x, y for the transfer
-                        // table, z, w for the pre-integration table
-  vec4 modulation;      // x: gradient-magnitude opacity scale
-  uvec4 seed;           // x: jitter seed
-  // Exact transfer function: f(w) = transferBase + sum of delta * clamp((w - start) * rate + bias, 0, 1)
-  vec4 transferBase;             // rgba at and below the first point, alpha per unit voxel length
-  vec4 alphaRamps[kMaxRamps];    // start, rate, bias, delta alpha (unused ones all 0)
-  vec4 colorRamps[kMaxRamps];    // start, rate, bias, -
-  vec4 colorDeltas[kMaxRamps];   // delta rgb, -
+  // Camera rays (lib/ray.glsl, scene/ray_geometry.hpp). Rays start `originShift` world units
+  // along themselves from the eye, just before the volume, so that a far camera loses no
+  // precision in float (the CPU computes the shifted origins in double). t and depths stay
+  // measured from the eye. Directions are in index units per world unit.
+  vec3 rayOrigin;       // index space: the eye (perspective) or image-plane centre (orthographic), shifted
+  float originShift;    // world units
+  vec3 forward;
+  vec3 right;
+  vec3 up;
+  vec3 shiftedForward;  // originShift * forward (the perspective origin's correction)
+  vec3 shiftedRight;    // originShift * right
+  vec3 shiftedUp;       // originShift * up
+  vec3 forwardWorld;    // unit, world space
+  vec3 rightWorld;
+  vec3 upWorld;
+  vec2 pixelPitch;      // on the image plane: 2 x half extent / pixels (tan(fov/2) or world units)
+  vec2 imageCentre;     // width / 2, height / 2 in pixels
+  ivec2 imageSize;      // pixels
+  uint tileCount;       // tiles in the tile list (one workgroup each)
+
+  // The volume, its bricks and their atlas (lib/brick_sampling.glsl, volume/bricking.hpp).
+  ivec3 volumeDims;     // voxels
+  int brickSize;        // voxels per side
+  ivec3 brickGrid;      // bricks per axis
+  float apron;          // voxels of neighbours around each brick in its slot
+  ivec3 atlasSlotExtent;  // texels of one slot (a brick and two aprons, or the whole volume's)
+  vec3 inverseAtlasSize;  // 1 / atlas extent in texels
+
+  // Sampling (lib/ray_samples.glsl).
+  float stepWorld;      // world units
+  float voxelUnit;      // world length of one voxel unit (the smallest spacing)
+  float earlyTermination;  // opacity at which a ray stops (2: never)
+  uint jitterSeed;
+
+  // Classification (lib/classification.glsl). windowed = clamp((s - windowLo) * windowScale, 0, 1).
+  float windowScale;
+  float windowLo;
+  float isoValue;               // windowed
+  vec2 transferCoordinates;     // windowed value -> transfer table coordinate: (scale, offset)
+  vec2 preintegrationCoordinates;  // the same for the pre-integration table
+  float gradientOpacityScale;   // opacity scale per windowed gradient unit (0: off)
+
+  // Gradients (lib/gradient.glsl): stored g = encoded * gradientScale + gradientBias.
+  float gradientScale;
+  float gradientBias;
+  vec3 gradientToWorld[3];      // rows of A^-T times the voxel unit: index-space -> world-space gradient
+
+  // Shading (lib/shading.glsl).
+  vec3 lightWorld;              // unit vector towards a directional light (unused for a headlight)
+  float ambient;                // ka
+  float diffuse;                // kd
+  float specular;               // ks
+  float shininess;
+  vec4 background;              // rgba, straight alpha
+
+  // Exact transfer function (lib/classification.glsl, classifyExact): f(w) = transferBase
+  // plus the ramps; unused ramps are all 0.
+  vec4 transferBase;            // rgba at and below the first point, alpha per unit voxel length
+  AlphaRamp alphaRamps[kMaxRamps];
+  ColorRamp colorRamps[kMaxRamps];
 };
 
 VOLTRA_SHARED_END

@@ -28,8 +28,11 @@ const char* kWarmTransfer = R"({"points": [[0.0, 0.1, 0.2, 0.9, 0.0], [0.2, 0.1,
 struct Case {
   std::string name;
   std::string json;
-  bool corners = false;  // the scene must read a corner atlas (render/renderer.cpp, chooseCornerAtlas)
+  bool corners = false;  // the scene must read a corner atlas (plan/scene_plan.cpp, chooseValueAtlas)
 };
+
+// Failures name the case, not the bytes of its struct.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
 
 class RaycasterReference : public GpuTest, public ::testing::WithParamInterface<Case> {};
 

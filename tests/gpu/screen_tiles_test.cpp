@@ -24,6 +24,8 @@ struct CameraCase {
   bool expectCulling;  // some tiles must be left out
 };
 
+void PrintTo(const CameraCase& c, std::ostream* out) { *out << c.name; }
+
 // Does the ray through the pixel centre meet the box at some t >= 0?
 bool rayMeetsBox(const reference::CameraRay& ray, const render::IndexBox& box) {
   const auto span = reference::intersectBox(ray.origin - box.lo, ray.direction, box.hi - box.lo);
