@@ -32,6 +32,8 @@ find_package(glm REQUIRED)
 # installed, which fails the generate step; its pkg-config file is correct.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# cairo draws `voltra study`'s chart (apps/voltra/plot): anti-aliased paths, text, PNG.
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)

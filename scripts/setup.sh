@@ -10,6 +10,7 @@ packages=(
   glslang-tools                         # GLSL -> SPIR-V at build time
   libglm-dev                            # vector math shared in spirit with GLSL
   libopenimageio-dev                    # image output (PNG, EXR, TIFF)
+  libcairo2-dev                         # voltra study's chart: anti-aliased lines, text, PNG
   nlohmann-json3-dev                    # scene files and reports
   libcli11-dev                          # command line
   libgtest-dev                          # tests

@@ -33,8 +33,10 @@ gtest_discover_tests(voltra_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 30
 # `voltra study`'s parts without a GPU: the plot module, sweeps and designs, error
 # metrics, the Pareto front, progress and tables.
 add_executable(voltra_study_tests
-  plot/canvas_test.cpp plot/chart_test.cpp study/metrics_test.cpp study/pareto_test.cpp study/sweep_test.cpp)
-target_link_libraries(voltra_study_tests PRIVATE voltra_study voltra_plot GTest::gtest_main)
+  plot/chart_layout_test.cpp plot/chart_png_test.cpp plot/log_axis_test.cpp study/metrics_test.cpp study/pareto_test.cpp
+  study/sweep_test.cpp)
+# OpenImageIO reads the charts' PNGs back.
+target_link_libraries(voltra_study_tests PRIVATE voltra_study voltra_plot PkgConfig::OpenImageIO GTest::gtest_main)
 target_precompile_headers(voltra_study_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_study_tests DISCOVERY_TIMEOUT 60)
 

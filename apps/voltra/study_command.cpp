@@ -8,7 +8,6 @@
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
 #include "gpu/context.hpp"
-#include "io/image_writer.hpp"
 #include "plot/log_chart.hpp"
 #include "render/renderer.hpp"
 #include "report.hpp"
@@ -360,8 +359,7 @@ int runStudy(const StudyOptions& options, const GpuOptions& gpu) {
   const ChartText text{"voltra study: error vs GPU time",
                        sceneSummary(baseScene, sceneName) + "; reference " + referenceKindName(referenceOptions.kind) +
                            " step " + stepText(referenceOptions.step) + "; " + context.deviceName()};
-  const plot::Canvas canvas = drawLogLogChart(studyChart(design, rows, peers, metric, targets, text));
-  io::writeImage(folder / "error_vs_time.png", canvas.width(), canvas.height(), canvas.rgba());
+  plot::writeLogLogChart(studyChart(design, rows, peers, metric, targets, text), folder / "error_vs_time.png");
   writeTextFile(folder / "study.csv", studyCsv(design, rows));
   study["total_ms"] = total.elapsedMs();
   writeJson(folder / "study.json", study);

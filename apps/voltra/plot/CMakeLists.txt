@@ -1,5 +1,7 @@
-# plot/: a small raster plotting module for the CLI's charts (`voltra study`): a float RGBA
-# canvas with anti-aliased primitives, an embedded bitmap font and a log-log chart. It
-# knows nothing of volumes or Vulkan; saving the canvas is the caller's business.
-add_library(voltra_plot STATIC canvas.cpp bitmap_font.cpp log_chart.cpp log_axis.cpp)
+# plot/: the CLI's charts (`voltra study`'s error-versus-time figure), drawn through cairo
+# and written as PNG. It knows nothing of volumes or Vulkan; cairo stays behind its sources.
+add_library(voltra_plot STATIC
+  axis_drawing.cpp cairo_handle.cpp chart_drawing.cpp chart_layout.cpp chart_text.cpp log_axis.cpp log_chart.cpp marks.cpp
+  png_file.cpp)
 target_include_directories(voltra_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(voltra_plot PUBLIC voltra_core PRIVATE PkgConfig::Cairo)

@@ -1,7 +1,9 @@
+// Decade ranges and positions along a log axis.
 #include "plot/log_axis.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace voltra::plot {
 
@@ -18,14 +20,10 @@ double LogAxis::fraction(double value) const {
   return (std::log10(value) - minExponent) / double(maxExponent - minExponent);
 }
 
-std::string decadeLabel(int exponent) {
-  // Plain decimals near 1, powers of ten elsewhere. A table rather than string appends,
-  // which g++ 12 warns about wrongly (a known false positive of its -Wrestrict).
-  constexpr const char* kPlain[] = {"0.01", "0.1", "1", "10", "100", "1000"};
-  if (exponent >= -2 && exponent <= 3) return kPlain[exponent + 2];
-  std::string label = "1e";
-  label += std::to_string(exponent);
-  return label;
+std::string exponentText(int exponent) {
+  std::string text = exponent < 0 ? "\u2212" : "";
+  text += std::to_string(std::abs(exponent));
+  return text;
 }
 
 }  // namespace voltra::plot

@@ -1,5 +1,5 @@
 // A logarithmic axis spanning whole decades: its range from the data, positions along it,
-// and the labels of its decade ticks ("1e-3", "0.01", "1", "100", "1e4").
+// and the exponent of its decade labels (10 raised to it).
 #pragma once
 
 #include <string>
@@ -16,7 +16,8 @@ struct LogAxis {
   double fraction(double value) const;
 };
 
-// The label of 10^exponent: plain decimals from 0.01 to 1000, "1eN" beyond.
-std::string decadeLabel(int exponent);
+// The exponent of the label of 10^exponent as printed, with a typographic minus (U+2212)
+// because the hyphen reads as a dash at superscript size.
+std::string exponentText(int exponent);
 
 }  // namespace voltra::plot

@@ -1,14 +1,19 @@
-// A log-log chart as a raster: series as polylines with markers, a highlighted front
-// (thick dashed line through ringed points), optional target points, decade grid and
-// ticks, axis labels and a legend beside the plot. The study's error-versus-time figure.
+// A log-log chart as data, and its drawing into a PNG file: series as polylines with
+// markers, a highlighted front (thick dashed line through ringed points), optional target
+// points, decade grid and ticks, axis labels and a legend. The study's error-versus-time figure.
 #pragma once
 
+#include <cstddef>
+#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "plot/canvas.hpp"
-
 namespace voltra::plot {
+
+// Straight (not premultiplied) RGBA in [0, 1].
+struct Color {
+  float r = 0.0f, g = 0.0f, b = 0.0f, a = 1.0f;
+};
 
 enum class Marker { kCircle, kSquare, kTriangle, kDiamond, kTriangleDown, kPlus, kCross };
 
@@ -18,7 +23,7 @@ struct ChartPoint {
 };
 
 struct ChartSeries {
-  std::string label;
+  std::string label;  // empty: not in the legend
   std::vector<ChartPoint> points;  // connected in this order
   Color color;
   Marker marker = Marker::kCircle;
@@ -37,18 +42,18 @@ struct LogLogChart {
   std::string frontLabel;
   std::vector<ChartPoint> targets;
   std::string targetLabel;
-  int width = 1280;
+  int width = 1280;  // pixels; the figure grows taller where the legend needs it
   int height = 800;
 };
 
-// Points that cannot sit on log axes (<= 0, not finite) are left out. The canvas is
-// chart.width x chart.height, taller where the legend needs it.
-Canvas drawLogLogChart(const LogLogChart& chart);
-// Where the axes' frame sits on the canvas: the legend takes the right side.
-Rect plotArea(const LogLogChart& chart);
+// Whether log axes can show `p`: both coordinates finite and above 0. Other points are
+// left out of the axes' range and of the drawing.
+bool plottable(ChartPoint p);
 
-// Marker `marker` of `radius` pixels centred at `centre`, filled or outlined.
-void drawMarker(Canvas& canvas, Marker marker, Point centre, double radius, Color color, bool filled);
+// Draws `chart` and writes it as an 8-bit RGBA PNG at `path`, through a temporary file
+// beside it. Throws voltra::Error naming the file when the folder is missing, the size is
+// too small or cairo fails; nothing is left at `path` then.
+void writeLogLogChart(const LogLogChart& chart, const std::filesystem::path& path);
 
 // Distinct colours for up to ten series, then repeating.
 Color seriesColor(std::size_t index);
