@@ -47,6 +47,7 @@ find_package(ZLIB REQUIRED)
 find_package(tinyxml2 REQUIRED)
 
 include(cmake/shaders.cmake)
+include(cmake/embed_text.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)

@@ -8,6 +8,7 @@ add_executable(voltra_unit_tests
   unit/volume_test.cpp unit/preintegration_order_test.cpp unit/sparse_volume_test.cpp
   unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp)
 target_link_libraries(voltra_unit_tests PRIVATE voltra_reference voltra_scene voltra_volume GTest::gtest_main)
+target_compile_definitions(voltra_unit_tests PRIVATE VOLTRA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(voltra_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_library(voltra_test_support STATIC support/gpu_fixture.cpp support/image_compare.cpp support/scene_builder.cpp)
@@ -24,8 +25,9 @@ target_link_libraries(voltra_gpu_tests PRIVATE voltra_test_support GTest::gtest_
 target_precompile_headers(voltra_gpu_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-add_executable(voltra_cli_tests cli/cli_test.cpp cli/info_test.cpp cli/study_test.cpp)
+add_executable(voltra_cli_tests cli/assets_test.cpp cli/cli_test.cpp cli/info_test.cpp cli/study_test.cpp)
 target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support PkgConfig::OpenImageIO GTest::gtest_main)
+target_compile_definitions(voltra_cli_tests PRIVATE VOLTRA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_precompile_headers(voltra_cli_tests REUSE_FROM voltra_gpu)
 add_dependencies(voltra_cli_tests voltra)
 gtest_discover_tests(voltra_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

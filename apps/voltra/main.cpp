@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "info_command.hpp"
+#include "presets_command.hpp"
 #include "render_command.hpp"
 #include "study_command.hpp"
 
@@ -25,6 +26,8 @@ int main(int argc, char** argv) {
   app::addBenchCommand(app, bench, gpu);
   app::InfoOptions info;
   app::addInfoCommand(app, info);
+  app::PresetsOptions presets;
+  app::addPresetsCommand(app, presets);
   app::StudyOptions study;
   app::addStudyCommand(app, study, gpu);
   try {
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return app::runRender(render, gpu);
     if (app.got_subcommand("bench")) return app::runBench(bench, gpu);
     if (app.got_subcommand("info")) return app::runInfo(info);
+    if (app.got_subcommand("presets")) return app::runPresets(presets);
     if (app.got_subcommand("study")) return app::runStudy(study, gpu);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "voltra: error: %s\n", error.what());

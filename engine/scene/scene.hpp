@@ -93,7 +93,8 @@ struct ImageSettings {
 
 struct Scene {
   VolumeSource volume;
-  std::optional<glm::dvec2> window;  // raw values; default from the data, see resolveDefaults
+  // Raw values: the scene's, else its transfer function preset's, else from the data (resolveDefaults).
+  std::optional<glm::dvec2> window;
   BlendMode mode = BlendMode::kComposite;
   double iso = 0.5;                  // windowed value
   double step = 0.5;                 // voxel units

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "scene/presets.hpp"
 
 namespace voltra {
 namespace {
@@ -202,10 +203,35 @@ VolumeSource parseVolume(ObjectReader reader, const std::filesystem::path& baseD
   return source;
 }
 
-TransferFunction parseTransferFunction(ObjectReader reader) {
-  if (!reader.has("points")) fail(reader.child("points"), ": missing");
-  const json& points = reader.raw("points");
-  const std::string path = reader.child("points");
+// A transfer function and the window that comes with it: a preset's (raw data units),
+// which applies where the scene sets no window; none for explicit points.
+struct ParsedTransfer {
+  TransferFunction function;
+  std::optional<glm::dvec2> window;
+};
+
+ParsedTransfer parseTransferFunction(ObjectReader reader) {
+  const bool preset = reader.has("preset"), points = reader.has("points");
+  if (preset && points) {
+    fail(reader.child("preset"), " and ", reader.child("points"), ": give one, not both (a preset brings its own points; "
+         "--set 'transfer_function={\"preset\": \"NAME\"}' replaces a scene's points)");
+  }
+  if (preset) {
+    const std::string name = reader.string("preset", "");
+    const TransferPreset* found = findTransferPreset(name);
+    if (!found) fail(reader.child("preset"), ": \"", name, "\" is not a preset; presets: ", transferPresetNames());
+    reader.finish();
+    return {found->function, found->window};
+  }
+  if (!points) fail(reader.child("points"), ": missing (or name a \"preset\")");
+  TransferFunction function = parseTransferPoints(reader.raw("points"), reader.child("points"));
+  reader.finish();
+  return {std::move(function), std::nullopt};
+}
+
+}  // namespace
+
+TransferFunction parseTransferPoints(const nlohmann::json& points, const std::string& path) {
   if (!points.is_array() || points.empty()) fail(path, ": expected a non-empty array of [value, r, g, b, a]");
   std::vector<ControlPoint> controlPoints;
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -217,15 +243,12 @@ TransferFunction parseTransferFunction(ObjectReader reader) {
     for (int c = 0; c < 4; ++c) cp.rgba[c] = ObjectReader::numberValue(point[c + 1], pointPath);
     controlPoints.push_back(cp);
   }
-  reader.finish();
   try {
     return TransferFunction(std::move(controlPoints));
   } catch (const Error& error) {
     fail(path, ": ", error.what());
   }
 }
-
-}  // namespace
 
 nlohmann::json loadSceneDocument(const std::filesystem::path& file) {
   std::error_code ec;
@@ -318,7 +341,10 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
     }
   }
   if (root.has("transfer_function")) {
-    scene.transferFunction = parseTransferFunction(ObjectReader(root.raw("transfer_function"), "transfer_function"));
+    ParsedTransfer transfer = parseTransferFunction(ObjectReader(root.raw("transfer_function"), "transfer_function"));
+    scene.transferFunction = std::move(transfer.function);
+    // A preset's window goes before the data's default (resolveDefaults); the scene's wins.
+    if (!scene.window) scene.window = transfer.window;
   }
   if (root.has("camera")) {
     ObjectReader camera(root.raw("camera"), "camera");

@@ -21,6 +21,11 @@ void applyOverride(nlohmann::json& document, const std::string& assignment);
 
 Scene parseScene(const nlohmann::json& document, const std::filesystem::path& baseDirectory);
 
+// A transfer function's control points, [[v, r, g, b, a], ...]: the scene's
+// transfer_function.points and a preset file's points (scene/presets.hpp). `path` names
+// the array in errors.
+TransferFunction parseTransferPoints(const nlohmann::json& points, const std::string& path);
+
 // The settings actually used (after defaults), for reports.
 nlohmann::json sceneToJson(const Scene& scene);
 

@@ -1,8 +1,14 @@
 // The scene file: strict validation with messages naming the key, --set overrides,
-// data-dependent defaults.
+// data-dependent defaults, transfer-function presets.
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "scene/presets.hpp"
 #include "scene/scene_json.hpp"
 #include "scene/view_frame.hpp"
 #include "volume/generate.hpp"
@@ -211,6 +217,140 @@ TEST(SceneJson, PatientFrameIsAVolumeFileKey) {
   document["volume"]["patient_frame"] = "yes";
   EXPECT_THROW(parseScene(document, "."), Error);
   EXPECT_THROW(parseScene({{"volume", {{"generate", "sphere"}, {"patient_frame", true}}}}, "."), Error);
+}
+
+
+// Every embedded preset is a valid transfer function spanning the window, reachable from a
+// scene, with a one-line description; the CT presets bring a window in Hounsfield units.
+TEST(TransferPresets, EveryEmbeddedPresetIsValid) {
+  const std::vector<TransferPreset>& presets = transferPresets();
+  for (const char* name : {"ct-bone", "ct-soft-tissue", "ct-lung", "mr-default", "mip-grey", "viridis"}) {
+    EXPECT_NE(findTransferPreset(name), nullptr) << name;
+  }
+  for (std::size_t i = 1; i < presets.size(); ++i) EXPECT_LT(presets[i - 1].name, presets[i].name) << "sorted, no duplicates";
+  for (const TransferPreset& preset : presets) {
+    SCOPED_TRACE(preset.name);
+    EXPECT_FALSE(preset.description.empty());
+    const auto& points = preset.function.points();
+    EXPECT_EQ(points.front().value, 0.0);
+    EXPECT_EQ(points.back().value, 1.0);
+    EXPECT_GT(preset.function.maxAlpha(0.0, 1.0), 0.0) << "something must show";
+    EXPECT_EQ(preset.function.evaluate(0.0).a, 0.0) << "the bottom of the window is clear (background, air)";
+    json document = minimal();
+    document["transfer_function"] = {{"preset", preset.name}};
+    const Scene scene = parseScene(document, ".");
+    ASSERT_EQ(scene.transferFunction.points().size(), points.size());
+    for (std::size_t p = 0; p < points.size(); ++p) EXPECT_EQ(scene.transferFunction.points()[p].rgba, points[p].rgba);
+    EXPECT_EQ(scene.window, preset.window);
+    EXPECT_EQ(preset.window.has_value(), preset.name.starts_with("ct-")) << "HU windows for CT only";
+  }
+  EXPECT_NE(transferPresetNames().find("ct-bone, "), std::string::npos) << transferPresetNames();
+}
+
+// The preset files are the source of truth: what is embedded is what assets/presets holds.
+TEST(TransferPresets, EmbeddedPresetsAreTheAssetFiles) {
+  std::set<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(VOLTRA_ASSETS_DIR) + "/presets")) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string name = entry.path().stem().string();
+    files.insert(name);
+    std::ostringstream text;
+    text << std::ifstream(entry.path()).rdbuf();
+    const TransferPreset fromFile = parseTransferPreset(name, text.str());
+    const TransferPreset* embedded = findTransferPreset(name);
+    ASSERT_NE(embedded, nullptr) << name << " is not embedded (reconfigure?)";
+    EXPECT_EQ(embedded->description, fromFile.description) << name;
+    EXPECT_EQ(embedded->window, fromFile.window) << name;
+    ASSERT_EQ(embedded->function.points().size(), fromFile.function.points().size()) << name;
+    for (std::size_t p = 0; p < fromFile.function.points().size(); ++p) {
+      EXPECT_EQ(embedded->function.points()[p].value, fromFile.function.points()[p].value) << name;
+      EXPECT_EQ(embedded->function.points()[p].rgba, fromFile.function.points()[p].rgba) << name;
+    }
+  }
+  EXPECT_EQ(files.size(), transferPresets().size());
+}
+
+TEST(TransferPresets, PresetAndPointsExcludeEachOther) {
+  json both = minimal();
+  both["transfer_function"] = {{"preset", "ct-bone"}, {"points", {{0, 0, 0, 0, 0}, {1, 1, 1, 1, 1}}}};
+  const std::string error = errorOf(both);
+  EXPECT_NE(error.find("transfer_function.preset and transfer_function.points"), std::string::npos) << error;
+  json neither = minimal();
+  neither["transfer_function"] = json::object();
+  EXPECT_NE(errorOf(neither).find("transfer_function.points: missing"), std::string::npos) << errorOf(neither);
+  json notAString = minimal();
+  notAString["transfer_function"] = {{"preset", 3}};
+  EXPECT_NE(errorOf(notAString).find("transfer_function.preset: expected a string"), std::string::npos)
+      << errorOf(notAString);
+  json extra = minimal();
+  extra["transfer_function"] = {{"preset", "ct-bone"}, {"opacity", 2}};
+  EXPECT_NE(errorOf(extra).find("transfer_function.opacity: unknown key"), std::string::npos) << errorOf(extra);
+}
+
+TEST(TransferPresets, AnUnknownNameListsThePresets) {
+  json document = minimal();
+  document["transfer_function"] = {{"preset", "ct-bones"}};
+  const std::string error = errorOf(document);
+  EXPECT_NE(error.find("transfer_function.preset: \"ct-bones\" is not a preset; presets: " + transferPresetNames()),
+            std::string::npos)
+      << error;
+  for (const TransferPreset& preset : transferPresets()) EXPECT_NE(error.find(preset.name), std::string::npos) << error;
+}
+
+// A preset's window (raw units) comes before the data's default; an explicit window wins.
+TEST(TransferPresets, PresetWindowAppliesUnlessTheSceneSetsOne) {
+  const Volume volume = generateVolume("ramp", {20, 10, 10});  // values in [0, 1]
+  const glm::dvec2 boneWindow = *findTransferPreset("ct-bone")->window;
+  json document = minimal();
+  applyOverride(document, "transfer_function.preset=ct-bone");
+  Scene preset = parseScene(document, ".");
+  resolveDefaults(preset, volume);
+  EXPECT_EQ(preset.window, std::optional(boneWindow));
+  // The report's settings keep the expanded points and the window: they render the same.
+  const Scene again = parseScene(sceneToJson(preset), "/");
+  EXPECT_EQ(again.window, std::optional(boneWindow));
+  ASSERT_EQ(again.transferFunction.points().size(), preset.transferFunction.points().size());
+  for (std::size_t p = 0; p < again.transferFunction.points().size(); ++p) {
+    EXPECT_EQ(again.transferFunction.points()[p].value, preset.transferFunction.points()[p].value);
+    EXPECT_EQ(again.transferFunction.points()[p].rgba, preset.transferFunction.points()[p].rgba);
+  }
+  applyOverride(document, "window=[0.25,0.75]");
+  Scene explicitWindow = parseScene(document, ".");
+  resolveDefaults(explicitWindow, volume);
+  EXPECT_EQ(explicitWindow.window, std::optional(glm::dvec2(0.25, 0.75)));
+  // A preset without a window leaves the default to the data (a generated volume: its range).
+  json mr = minimal();
+  mr["transfer_function"] = {{"preset", "mr-default"}};
+  Scene data = parseScene(mr, ".");
+  EXPECT_FALSE(data.window.has_value());
+  resolveDefaults(data, volume);
+  ASSERT_TRUE(data.window.has_value());
+  EXPECT_NEAR(data.window->x, 0.5 / 20, 1e-6);
+}
+
+// A preset file is checked as strictly as a scene; errors name the preset and the key.
+TEST(TransferPresets, PresetFilesAreStrict) {
+  auto errorOfPreset = [](const std::string& text) {
+    try {
+      parseTransferPreset("p", text);
+    } catch (const Error& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  const std::string points = R"("points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 0.5]])";
+  EXPECT_EQ(errorOfPreset(R"({"description": "d", )" + points + "}"), "");
+  EXPECT_EQ(errorOfPreset(R"({"description": "d", "window": [-5, 5], )" + points + "}"), "");
+  EXPECT_NE(errorOfPreset("{" + points + "}").find("preset p: description"), std::string::npos);
+  EXPECT_NE(errorOfPreset(R"({"description": "two\nlines", )" + points + "}").find("one line"), std::string::npos);
+  EXPECT_NE(errorOfPreset(R"({"description": "d", "colour": 1, )" + points + "}").find("preset p: colour: unknown key"),
+            std::string::npos);
+  EXPECT_NE(errorOfPreset(R"({"description": "d", "window": [5, 5], )" + points + "}").find("preset p: window"),
+            std::string::npos);
+  EXPECT_NE(errorOfPreset(R"({"description": "d", "points": [[0, 0, 0, 0]]})").find("preset p: points[0]"), std::string::npos);
+  EXPECT_NE(errorOfPreset(R"({"description": "d", "points": [[0, 0, 0, 0, 2]]})").find("preset p: points"), std::string::npos);
+  EXPECT_NE(errorOfPreset(R"({"description": "d"})").find("preset p: points: missing"), std::string::npos);
+  EXPECT_NE(errorOfPreset("{").find("not valid JSON"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,32 @@
+# Run by voltra_embed_text (embed_text.cmake) in script mode: writes OUTPUT, a header with
+# SYMBOL[], one {name, text} per file of FILES ('|'-separated), sorted by name. The texts
+# are raw string literals, so a file reads in the header as it does on disk.
+# At most 16 characters (a raw string delimiter's limit).
+set(kDelimiter "voltra_embedded")
+string(REPLACE "|" ";" files "${FILES}")
+if(NOT files)
+  message(FATAL_ERROR "no files to embed in ${OUTPUT}")
+endif()
+set(entries "")
+foreach(file ${files})
+  get_filename_component(name ${file} NAME_WE)
+  file(READ ${file} text)
+  string(FIND "${text}" ")${kDelimiter}\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${file} contains )${kDelimiter}\", which ends the raw string that embeds it")
+  endif()
+  list(APPEND entries "${name}")
+  set(text_${name} "${text}")
+endforeach()
+list(SORT entries)
+set(body "")
+foreach(name ${entries})
+  string(APPEND body "    {\"${name}\", R\"${kDelimiter}(${text_${name}})${kDelimiter}\"},\n")
+endforeach()
+set(content "// Generated at build time by cmake/embed_text_script.cmake; edit the source files instead.\n")
+string(APPEND content "#pragma once\n\nnamespace voltra::embedded {\n\n")
+# The struct is shared by every embedded header a file may include.
+string(APPEND content "#ifndef VOLTRA_EMBEDDED_TEXT_FILE\n#define VOLTRA_EMBEDDED_TEXT_FILE\n")
+string(APPEND content "struct TextFile {\n  const char* name;\n  const char* text;\n};\n#endif\n\n")
+string(APPEND content "inline constexpr TextFile ${SYMBOL}[] = {\n${body}};\n\n}  // namespace voltra::embedded\n")
+file(WRITE ${OUTPUT} "${content}")
