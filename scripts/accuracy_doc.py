@@ -6,7 +6,7 @@ usage: scripts/accuracy_doc.py [--data docs/accuracy] [-o docs/accuracy.md]
 Reads study-shaded.json, study-unshaded.json, study-no-specular.json, study-layers.json and
 study-layers-table.json (the `voltra study`
 outputs that accuracy_report.py copies into docs/accuracy/) and writes the page: the machine,
-how the figures were measured, where voltra stands against the issue's targets, the Pareto
+how the figures were measured, where voltra stands against its targets, the Pareto
 fronts, each method, the peers, and a reading whose every figure comes from the data, so that
 a rerun on another machine or after a renderer change rewrites it truthfully. Debian's
 /usr/bin/python3 only; no third-party modules.
@@ -19,7 +19,7 @@ import statistics
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-# The issue's targets on the anchor scene: (ms per frame, RMSE on RGB).
+# voltra's targets on the anchor scene: (ms per frame, RMSE on RGB).
 TARGETS = [(50.0, 1.0e-3), (8.0, 5.0e-3)]
 
 def front(rows):
@@ -105,7 +105,7 @@ def peers_table(data):
 
 
 def headline(rows):
-    """Where voltra stands against the issue's targets: 1e-3 within 50 ms, 5e-3 within 8 ms."""
+    """Where voltra stands against its targets: 1e-3 within 50 ms, 5e-3 within 8 ms."""
     lines = ["| target | measured | |", "|---|---|---|"]
     for ms, target in TARGETS:
         t = fastest_below(rows, target)
@@ -200,8 +200,8 @@ def reading(shaded, unshaded, nospec=None):
                      f"{t5['gpu_ms'] / 8:.2f}× the 8 ms asked for; much of a frame at those steps is the fixed "
                      f"cost of running the shader's straight-line code for every subgroup of 8 rays on lavapipe "
                      f"(an `if` only masks lanes, a loop's body runs at least once), for the rays that meet the "
-                     f"volume: tiles whose rays all miss are no longer run (a view of 65 536 rays that all miss "
-                     f"took 4 ms before that, 0.4 ms now).")
+                     f"volume: tiles whose rays all miss are not run (a view of 65 536 rays that all miss "
+                     f"takes 0.4 ms so, against 4 ms with every tile run).")
         met = b8["rmse_rgb"] <= 5e-3
         out.append(f"- **At 8 ms** the best is {b8['rmse_rgb']:.2e} ({describe(b8)}); the target was 5e-3, "
                    + ("so it is met." if met else "so it is missed.") + reach)
@@ -215,8 +215,8 @@ def reading(shaded, unshaded, nospec=None):
                       f"({fmt_ms(b['gpu_ms'])} to {fmt_ms(a['gpu_ms'])} ms): a cost per frame that does not depend on "
                       f"the step dominates there. On lavapipe it is the shader's straight-line code, which runs in "
                       f"full for every subgroup of 8 rays that meet the volume (an `if` only masks lanes, a loop's "
-                      f"body runs at least once); tiles whose rays all miss are no longer run (a view of 65 536 "
-                      f"rays that all miss took 4 ms before that, 0.4 ms now).")
+                      f"body runs at least once); tiles whose rays all miss are not run (a view of 65 536 "
+                      f"rays that all miss takes 0.4 ms so, against 4 ms with every tile run).")
         t5 = fastest_below(rows, 5.0e-3)
         reach = (f" RMSE 5e-3 is first reached at {fmt_ms(t5['gpu_ms'])} ms ({describe(t5)}), "
                  f"{t5['gpu_ms'] / 8:.1f}× the 8 ms asked for." if t5 else "")
@@ -452,7 +452,7 @@ Measured by `scripts/accuracy_report.py` (the `voltra study` runs of {now[:10]})
   interval.{convention_text} VolPack is not run here: its point, and VTK's figures from
   workload.md, are plotted as quoted.
 
-## Shaded anchor scene (the issue's)
+## Shaded anchor scene
 
 ![error versus time, shaded](accuracy/error_vs_time-shaded.png)
 

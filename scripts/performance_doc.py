@@ -1,0 +1,328 @@
+#!/usr/bin/python3
+"""Writes docs/performance.md from benchmark runs: one table per device.
+
+usage: scripts/performance_doc.py [RUN.json ...] [-o docs/performance.md | -o -]
+
+Each RUN.json is either what scripts/performance_report.py keeps in docs/performance/
+(the `voltra bench` results with the machine, the date and the VTK peers measured in the
+same run) or a plain `voltra bench -o bench.json` file (then the machine and the date are
+not known and the page says so). Without arguments it reads docs/performance/*.json.
+
+Runs are grouped by Vulkan device and CPU, one table per group. Within a group, several
+runs of the same configuration give the smallest value of each cell, and the median column
+adds the largest median in parentheses: on a shared machine bursts of other work only ever
+add time, so the smallest is the closest to the renderer's own cost and the spread says how
+noisy the runs were. `-o -` prints the page to stdout.
+
+Debian's /usr/bin/python3 only; no third-party modules.
+"""
+import argparse
+import datetime
+import glob
+import json
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DATA = os.path.join(ROOT, "docs", "performance")
+DEFAULT_OUTPUT = os.path.join(ROOT, "docs", "performance.md")
+
+# What voltra aims at on this workload, at step 0.5 with skipping on (the default scene):
+# twice as fast as VTK's CPU raycaster as quoted in ../shared/bench/workload.md, and a
+# shaded first frame under a second.
+TARGETS = {"composite unshaded": 130.0, "composite shaded": 300.0}
+FIRST_FRAME_TARGET_MS = 1000.0
+
+
+def load_run(path):
+    with open(path) as f:
+        data = json.load(f)
+    if "bench" in data:  # written by performance_report.py
+        run = dict(data)
+    else:  # a plain `voltra bench -o` file
+        run = {"bench": data}
+        run["date_utc"] = datetime.datetime.fromtimestamp(os.path.getmtime(path), datetime.timezone.utc).strftime(
+            "%Y-%m-%dT%H:%M:%SZ") + " (the file's date: the bench does not record one)"
+    if "results" not in run["bench"] or "device" not in run["bench"]:
+        sys.exit(f"performance_doc: {path} holds no `voltra bench` results")
+    run["path"] = path
+    return run
+
+
+def row_key(result):
+    return (result["configuration"], result["step"], result["empty_space_skipping"], result.get("value_atlas", "voxels"),
+            result.get("atlas_slots", "per_brick"))
+
+
+def peer_points(run):
+    """{(configuration, step): {renderer: ms}} from the peers measured in the run."""
+    out = {}
+    for configuration, peers in run.get("peers", {}).items():
+        for p in peers.get("points", []):
+            step = float(p["setting"].split()[-1])
+            out.setdefault((configuration, step), {})[p["renderer"]] = p["ms"]
+    return out
+
+
+def group_runs(runs):
+    groups = {}
+    for run in runs:
+        key = (run["bench"]["device"], run.get("machine", {}).get("cpu", "not recorded"))
+        groups.setdefault(key, []).append(run)
+    return groups
+
+
+def fmt_ms(ms):
+    return f"{ms:.1f}" if ms < 100 else f"{ms:.0f}"
+
+
+def span(values):
+    lo, hi = min(values), max(values)
+    return fmt_ms(lo) if len(values) == 1 or fmt_ms(lo) == fmt_ms(hi) else f"{fmt_ms(lo)} ({fmt_ms(hi)})"
+
+
+def merged_rows(group):
+    """Rows in the order of the first run that has them, each with the results of every run."""
+    order, rows = [], {}
+    for run in group:
+        for result in run["bench"]["results"]:
+            key = row_key(result)
+            if key not in rows:
+                order.append(key)
+                rows[key] = []
+            rows[key].append(result)
+    return [(key, rows[key]) for key in order]
+
+
+def peer_columns(group):
+    names = []
+    for run in group:
+        for by_renderer in peer_points(run).values():
+            for name in by_renderer:
+                if name not in names:
+                    names.append(name)
+    return names
+
+
+def table(group):
+    peers = peer_columns(group)
+    points = [peer_points(run) for run in group]
+    header = "| configuration | atlas | slots | skipping | step | median ms | first frame ms | M samples |"
+    rule = "|---|---|---|---|---:|---:|---:|---:|"
+    for name in peers:
+        header += f" {name.replace('VTK 9.1 ', 'VTK ').replace(' raycaster', '')} ms |"
+        rule += "---:|"
+    lines = [header, rule]
+    for (configuration, step, skipping, atlas, slots), results in merged_rows(group):
+        median = span([r["median_gpu_ms"] for r in results])
+        first = fmt_ms(min(r["first_frame_ms"] for r in results))
+        samples = min(r["samples"] for r in results) * 1e-6
+        line = (f"| {configuration} | {atlas} | {'whole volume' if slots == 'whole_volume' else 'per brick'} "
+                f"| {'on' if skipping else 'off'} | {step:g} | {median} | {first} | {samples:.1f} |")
+        for name in peers:
+            ms = [p[(configuration, float(step))][name] for p in points
+                  if name in p.get((configuration, float(step)), {})]
+            line += f" {span(ms) if ms else ''} |"
+        lines.append(line)
+    return "\n".join(lines)
+
+
+def default_rows(group, configuration):
+    """The rows of the default scene (step 0.5, skipping on, atlas and slots as `auto` chose)."""
+    rows = [results for (c, step, skipping, atlas, slots), results in merged_rows(group)
+            if c == configuration and step == 0.5 and skipping]
+    return rows[0] if rows else None
+
+
+def against_targets(group):
+    out = []
+    for configuration, target in TARGETS.items():
+        results = default_rows(group, configuration)
+        if not results:
+            continue
+        ms = min(r["median_gpu_ms"] for r in results)
+        first = min(r["first_frame_ms"] for r in results)
+        text = (f"{configuration}, step 0.5: {fmt_ms(ms)} ms per frame against {target:.0f} ms "
+                f"({'met' if ms <= target else 'not met'}), first frame {first / 1000:.2f} s against "
+                f"{FIRST_FRAME_TARGET_MS / 1000:.0f} s ({'met' if first <= FIRST_FRAME_TARGET_MS else 'not met'})")
+        vtk = [p[(configuration, 0.5)][name] for run in group for p in [peer_points(run)]
+               for name in p.get((configuration, 0.5), {}) if "FixedPoint" in name]
+        if vtk:
+            text += f"; VTK's FixedPoint raycaster took {fmt_ms(min(vtk))} ms here, {min(vtk) / ms:.1f}× voltra's time"
+        out.append(f"- {text}.")
+    return "\n".join(out)
+
+
+def configurations_text(group):
+    counts = sorted({len(run["bench"]["results"]) for run in group})
+    quick = [run for run in group if run.get("quick")]
+    by_step = {}
+    for run in quick:
+        for r in run["bench"]["results"]:
+            names = by_step.setdefault(r["step"], [])
+            if r["configuration"] not in names:
+                names.append(r["configuration"])
+    frames = sorted({len(r.get("frames_gpu_ms", [])) for run in group for r in run["bench"]["results"]})
+    text = (f"{len(group)} run{'s' if len(group) > 1 else ''} of " + " and ".join(str(c) for c in counts)
+            + " configuration" + ("s" if counts != [1] else ""))
+    if quick:
+        which = "; ".join(", ".join(names[:-1]) + (" and " if len(names) > 1 else "") + names[-1] + f" at step {step:g}"
+                          for step, names in by_step.items())
+        text += (f" (`voltra bench --quick`: {which}, skipping on, atlas and slots as `auto` chooses; the full "
+                 f"bench adds steps 1 and 0.25, skipping off and forced layouts)")
+    elif all(run.get("quick") is False for run in group):
+        text += " (the full `voltra bench`)"
+    if frames and frames[0] > 1:
+        text += f"; {'/'.join(str(f) for f in frames)} frames each, the median over frames 2–{frames[-1]}"
+    return text
+
+
+def machine_table(group):
+    first = group[0]
+    machine = first.get("machine", {})
+    lines = ["| | |", "|---|---|"]
+    cpu = machine.get("cpu", "not recorded (a plain bench.json)")
+    if "logical_cores" in machine:
+        cpu += f", {machine['logical_cores']} logical cores"
+    lines.append(f"| CPU | {cpu} |")
+    if "kernel" in machine:
+        lines.append(f"| kernel | {machine['kernel']} |")
+    lines.append(f"| Vulkan device | {first['bench']['device']} |")
+    builds = sorted({run["voltra"]["commit"] + (" with uncommitted changes" if run["voltra"].get("dirty") else "")
+                     for run in group if "voltra" in run})
+    if builds:
+        build_type = first["voltra"].get("build_type") or "unknown"
+        validation = "on" if first["voltra"].get("validation") else "off"
+        lines.append(f"| voltra | commit {', '.join(builds)}; {build_type} build, validation {validation} |")
+    lines.append(f"| volume | {first['bench'].get('volume', 'not recorded')} |")
+    lines.append(f"| runs | {configurations_text(group)} |")
+    loads = [v for run in group for v in run.get("load_average_1min", {}).values()]
+    if loads:
+        busy = ""
+        if machine.get("logical_cores") and max(loads) > machine["logical_cores"]:
+            busy = (f": more work than the {machine['logical_cores']} cores, so other processes took much of the "
+                    f"time and these times are inflated")
+        lines.append(f"| load average (1 min) | {min(loads):.2f} to {max(loads):.2f} during the run"
+                     f"{'s' if len(group) > 1 else ''}{busy} |")
+    peers = [(name, p) for run in group for name, p in run.get("peers", {}).items()]
+    if peers:
+        _, p = peers[0]
+        lines.append(f"| peers | VTK {p.get('vtk', '?')} (Debian's python3-vtk9) by `scripts/peers_vtk.py` in the same "
+                     f"run, OpenGL renderer {p.get('opengl_renderer', 'unknown')} |")
+    else:
+        lines.append("| peers | none measured in this run |")
+    dates = sorted(run.get("date_utc", "not recorded") for run in group)
+    lines.append(f"| date (UTC) | {', '.join(dates)} |")
+    return "\n".join(lines)
+
+
+def relative(path, start):
+    return os.path.relpath(os.path.abspath(path), start)
+
+
+def page(runs, output_dir):
+    sources = ", ".join(f"[`{relative(r['path'], output_dir)}`]({relative(r['path'], output_dir)})" for r in runs)
+    out = [f"""# Performance
+
+Written by `scripts/performance_doc.py` from {sources} (made by `scripts/performance_report.py`,
+which `scripts/bench.sh --report` runs); rerun rather than edit. How the renderer got its
+shape, with the measurements behind each choice, is in [rendering.md](rendering.md); error
+against time is in [accuracy.md](accuracy.md).
+
+## What is measured
+
+The workload of `../shared/bench/workload.md`: a 256³ uint8 volume (Gaussian blobs inside a
+spherical shell, written by `../shared/bench/make_volume.py`), a 512×512 orthographic view from
+azimuth 30° and elevation 20°, trilinear, opacity per voxel length, early termination at 0.99,
+and for the shaded rows a Blinn-Phong headlight (ka 0.2, kd 0.7, ks 0.3, shininess 10, stored
+gradients). Each configuration is a fresh `Renderer` on the loaded volume.
+
+- **median ms**: GPU time of the raycast from timestamp queries, the median over all frames but
+  the first of an orbit of 1° of azimuth per frame. With several runs, the smallest median,
+  and the largest in parentheses.
+- **first frame ms**: wall time from creating the renderer (bricking, gradients, empty-space
+  plan, upload, pipeline warm-up) to the first image read back; reading the file is not in it.
+- **M samples**: the samples rays actually took in the second frame (skipping and early
+  termination leave the rest out).
+- **atlas**: what a texel of the value atlas holds, `corners` (the eight voxels of a cell) or
+  `voxels`; **slots**: `whole volume` (one atlas slot) or `per brick`. The rows without a forced
+  layout show what `value_atlas` and `atlas_slots` `auto` chose; see
+  [rendering.md](rendering.md#the-atlas).
+- **VTK FixedPoint ms**: VTK's `vtkFixedPointVolumeRayCastMapper` on the same volume, transfer
+  function, view and sample distance, rendered by `scripts/peers_vtk.py` under Xvfb in the
+  same run: wall clock of `Render()` and `glFinish`, median of its frames but the first, with
+  a fixed camera (no orbit). It has one row per configuration and step; voltra's layout
+  variants of that row share it.
+"""]
+    for (device, cpu), group in group_runs(runs).items():
+        name = device.split(" (")[0]
+        out.append(f"## {name} on {cpu}\n" if cpu != "not recorded" else f"## {name} (CPU not recorded)\n")
+        out.append(machine_table(group) + "\n")
+        if all(run.get("quick") for run in group):
+            out.append("A quick run (`--quick`): a check of the pipeline on a few configurations, not the full "
+                       "benchmark; `scripts/bench.sh --report` measures them all.\n")
+        out.append(table(group) + "\n")
+        targets = against_targets(group)
+        if targets:
+            out.append("Against voltra's targets on this workload (twice as fast as VTK's CPU raycaster as quoted "
+                       "in `workload.md`: 130 ms unshaded, 300 ms shaded, a first frame under 1 s):\n")
+            out.append(targets + "\n")
+    out.append("""## Reading the numbers
+
+The machines are shared virtual machines: a burst of other work adds 10–40% to single frames,
+so compare rows of one table (measured in one run, minutes apart) rather than tables of
+different days, and ratios rather than milliseconds. `workload.md` quotes other renderers on
+this workload and this kind of machine (VTK's GPU raycaster on llvmpipe, VTK's FixedPoint
+raycaster, VolPack's shear-warp); those figures are not measured here. VolPack's shear-warp
+takes 4–5 times fewer samples (one per slice); reaching its times needs fewer samples for the
+same error, not faster ones: see the error-against-time fronts in [accuracy.md](accuracy.md).
+Load times and peak memory per file format are in [io.md](io.md#load-time-and-memory).
+
+A 2-vCPU Intel Xeon VM (AVX-512 capable, lavapipe still building 256-bit code) runs lavapipe's
+code about 1.6 times slower than the EPYC VM of `workload.md`, while VTK's CPU raycaster runs
+there as fast as on the EPYC: voltra at commit 7755061 took 297 ms for the unshaded frame at
+step 0.5 on the Xeon (2026-12-17) and 178 ms on the EPYC (2026-12-14); VTK FixedPoint on the
+Xeon took 257 ms unshaded and 624 ms shaded in a quiet hour, 310 and 713 ms in a busy one,
+against the 263 and 613 ms `workload.md` quotes for the EPYC. Forcing lavapipe to AVX2 code on
+the Xeon (`GALLIUM_OVERRIDE_CPU_CAPS=avx`, no AVX-512 mask registers) made the unshaded frame
+slower still (232 against 184–188 ms). Name the CPU with every lavapipe figure.
+
+## Reproducing
+
+```
+scripts/bench.sh --report            # the full bench (about 10 minutes on 2 cores) and VTK
+scripts/bench.sh --report --quick    # three configurations: a check of the pipeline
+scripts/performance_doc.py           # this page again from docs/performance/*.json
+```
+
+`scripts/bench.sh` without `--report` runs `voltra bench` alone and leaves `bench.json`;
+`scripts/performance_doc.py bench.json -o -` prints its table. A run on another device (an
+NVIDIA GPU: `scripts/bench.sh --report --device NVIDIA`) adds its own file to
+`docs/performance/` and its own table here.
+""")
+    return "\n".join(out)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("runs", nargs="*", help="run files (default: docs/performance/*.json)")
+    parser.add_argument("-o", "--output", default=DEFAULT_OUTPUT, help="the page to write, or - for stdout")
+    args = parser.parse_args()
+    paths = args.runs or sorted(glob.glob(os.path.join(DATA, "*.json")))
+    if not paths:
+        sys.exit(f"performance_doc: no runs given and none in {DATA}")
+    runs = [load_run(p) for p in paths]
+    output_dir = os.path.dirname(os.path.abspath(args.output)) if args.output != "-" else os.getcwd()
+    text = page(runs, output_dir)
+    if args.output == "-":
+        sys.stdout.write(text)
+        return
+    temporary = args.output + ".partial"
+    with open(temporary, "w") as f:
+        f.write(text)
+    os.replace(temporary, args.output)
+    print(f"performance_doc: wrote {args.output}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
