@@ -12,7 +12,9 @@
 namespace voltra::fuzz {
 
 inline std::string_view text(const uint8_t* data, size_t size) { return {reinterpret_cast<const char*>(data), size}; }
-inline std::span<const std::byte> bytes(const uint8_t* data, size_t size) { return {reinterpret_cast<const std::byte*>(data), size}; }
+inline std::span<const std::byte> bytes(const uint8_t* data, size_t size) {
+  return {reinterpret_cast<const std::byte*>(data), size};
+}
 
 template <typename F>
 int run(F&& f) {

@@ -22,6 +22,7 @@ packages=(
   libtinyxml2-dev                       # the XML of VTK .vti and Voreen .vvd headers
   zlib1g-dev                            # gzip/zlib streams: NIfTI, MGH, MetaImage, vtk.js, VTK XML, NRRD checks
   clang libclang-rt-14-dev libomp-dev   # scripts/fuzz.sh: libFuzzer, its sanitizer runtimes, OpenMP for clang
+  clang-format                          # scripts/format.sh; the suite checks that C++ sources are formatted
 )
 
 missing=()

@@ -60,3 +60,7 @@ add_executable(voltra_io_render_tests io/smoke_render_test.cpp)
 target_link_libraries(voltra_io_render_tests PRIVATE voltra_test_support GTest::gtest_main)
 target_precompile_headers(voltra_io_render_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_io_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The C++ sources follow .clang-format (scripts/format.sh applies it).
+find_program(CLANG_FORMAT clang-format REQUIRED)
+add_test(NAME Format.CppSourcesFollowClangFormat COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)

@@ -75,9 +75,10 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
       }
     }
   }
-  if (options.quick) configurations = {{"composite unshaded", "composite", false, true, 0.5},
-                                       {"composite shaded", "composite", true, true, 0.5},
-                                       {"mip", "mip", false, true, 0.5}};
+  if (options.quick)
+    configurations = {{"composite unshaded", "composite", false, true, 0.5},
+                      {"composite shaded", "composite", true, true, 0.5},
+                      {"mip", "mip", false, true, 0.5}};
 
   const nlohmann::json base = workloadDocument(options.volume);
   Scene template_ = parseScene(base, ".");
@@ -114,8 +115,8 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
     const std::string atlas(nameOf(renderer.plan().valueAtlas));
     const bool whole = renderer.plan().bricks.wholeVolume;
     std::printf("%-20s %-7s %-6s %-5s %5.2f %10.1f %10.1f %12.2f %10.1f %5zu/%zu\n", config.name.c_str(), atlas.c_str(),
-                whole ? "volume" : "bricks", config.skipping ? "on" : "off", config.step, medianMs, firstMs, samples * 1e-6,
-                samples * 1e-3 / medianMs, stats.bricksResident, stats.bricksTotal);
+                whole ? "volume" : "bricks", config.skipping ? "on" : "off", config.step, medianMs, firstMs,
+                samples * 1e-6, samples * 1e-3 / medianMs, stats.bricksResident, stats.bricksTotal);
     std::fflush(stdout);
     results.push_back({{"configuration", config.name},
                        {"mode", config.mode},
@@ -133,7 +134,8 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
                        {"bricks_total", stats.bricksTotal},
                        {"bricks_resident", stats.bricksResident}});
   }
-  if (context.validationLog().count() > 0) fail("Vulkan validation reported ", context.validationLog().count(), " message(s)");
+  if (context.validationLog().count() > 0)
+    fail("Vulkan validation reported ", context.validationLog().count(), " message(s)");
   if (options.output) {
     writeJson(*options.output, {{"device", context.driverDescription()},
                                 {"volume", options.volume ? *options.volume : "generated blobs"},

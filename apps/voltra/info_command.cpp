@@ -18,7 +18,7 @@ using nlohmann::json;
 constexpr int kSparkBins = 32;
 
 struct Histogram {
-  std::vector<std::uint64_t> counts;  // kSparkBins over [min, max]
+  std::vector<std::uint64_t> counts;                   // kSparkBins over [min, max]
   std::vector<std::pair<double, double>> percentiles;  // (fraction, value)
 };
 
@@ -81,8 +81,10 @@ std::string triple(glm::dvec3 v) { return number(v.x) + " " + number(v.y) + " " 
 
 std::string bytesText(double bytes) {
   char text[64];
-  if (bytes >= double(1 << 30)) std::snprintf(text, sizeof(text), "%.2f GiB", bytes / double(1 << 30));
-  else std::snprintf(text, sizeof(text), "%.1f MiB", bytes / double(1 << 20));
+  if (bytes >= double(1 << 30))
+    std::snprintf(text, sizeof(text), "%.2f GiB", bytes / double(1 << 30));
+  else
+    std::snprintf(text, sizeof(text), "%.1f MiB", bytes / double(1 << 20));
   return text;
 }
 
@@ -94,7 +96,8 @@ void addInfoCommand(CLI::App& app, InfoOptions& options) {
   CLI::App* info = app.add_subcommand("info", "describe a volume file: format, geometry, values, load time");
   info->add_option("file", options.file, "volume file or folder (DICOM series, image stack, vtk.js)")->required();
   info->add_flag("--json", options.json, "print JSON instead of text");
-  info->add_option("--set", options.overrides, "a volume key, e.g. --set dims=[64,64,64] --set type=uint16 for raw")->take_all();
+  info->add_option("--set", options.overrides, "a volume key, e.g. --set dims=[64,64,64] --set type=uint16 for raw")
+      ->take_all();
 }
 
 int runInfo(const InfoOptions& options) {
@@ -114,13 +117,15 @@ int runInfo(const InfoOptions& options) {
   const glm::dmat3 a = volume.indexToWorld();
   glm::dvec3 lo(1e300), hi(-1e300);
   for (int c = 0; c < 8; ++c) {
-    const glm::dvec3 p = volume.origin + a * (glm::dvec3(c & 1, (c >> 1) & 1, (c >> 2) & 1) * glm::dvec3(volume.dims()));
+    const glm::dvec3 p =
+        volume.origin + a * (glm::dvec3(c & 1, (c >> 1) & 1, (c >> 2) & 1) * glm::dvec3(volume.dims()));
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
   std::string percentileText;
   for (const auto& [fraction, value] : histogram.percentiles) {
-    percentileText += (percentileText.empty() ? "" : " ") + std::string("p") + number(fraction * 100) + " " + number(value);
+    percentileText +=
+        (percentileText.empty() ? "" : " ") + std::string("p") + number(fraction * 100) + " " + number(value);
   }
   const std::string summary = "|" + sparkline(histogram.counts) + "| " + percentileText;
   const std::size_t memory = volume.storageBytes();
@@ -157,7 +162,9 @@ int runInfo(const InfoOptions& options) {
     json percentiles = json::object();
     for (const auto& [fraction, value] : histogram.percentiles) percentiles["p" + number(fraction * 100)] = value;
     out["histogram"]["percentiles"] = percentiles;
-    out["rescale"] = loaded.info.rescale ? json{{"slope", loaded.info.rescale->x}, {"intercept", loaded.info.rescale->y}} : json(nullptr);
+    out["rescale"] = loaded.info.rescale
+                         ? json{{"slope", loaded.info.rescale->x}, {"intercept", loaded.info.rescale->y}}
+                         : json(nullptr);
     std::printf("%s\n", out.dump(2).c_str());
     return 0;
   }
@@ -165,27 +172,35 @@ int runInfo(const InfoOptions& options) {
   std::printf("format       %s%s\n", loaded.info.format.c_str(),
               loaded.info.files > 1 ? concat(", ", loaded.info.files, " files").c_str() : "");
   std::printf("dimensions   %d x %d x %d (%zu voxels)\n", d.x, d.y, d.z, volume.voxelCount());
-  std::printf("type         %s in memory, %s in the file", std::string(voxelTypeName(volume.type())).c_str(), loaded.info.fileType.c_str());
+  std::printf("type         %s in memory, %s in the file", std::string(voxelTypeName(volume.type())).c_str(),
+              loaded.info.fileType.c_str());
   if (loaded.info.components > 1) std::printf(", component %d of %d", loaded.info.component, loaded.info.components);
   std::printf("\n");
-  if (loaded.info.rescale) std::printf("rescale      value = stored * %s + %s\n", number(loaded.info.rescale->x).c_str(), number(loaded.info.rescale->y).c_str());
+  if (loaded.info.rescale)
+    std::printf("rescale      value = stored * %s + %s\n", number(loaded.info.rescale->x).c_str(),
+                number(loaded.info.rescale->y).c_str());
   if (!loaded.info.modality.empty()) std::printf("modality     %s\n", loaded.info.modality.c_str());
   std::printf("spacing      %s\n", triple(volume.spacing).c_str());
-  std::printf("origin       %s (corner of voxel 0; its centre is %s)\n", triple(volume.origin).c_str(), triple(volume.origin + a * glm::dvec3(0.5)).c_str());
+  std::printf("origin       %s (corner of voxel 0; its centre is %s)\n", triple(volume.origin).c_str(),
+              triple(volume.origin + a * glm::dvec3(0.5)).c_str());
   std::printf("direction    [%s] [%s] [%s] (columns: the index axes)\n", triple(volume.direction[0]).c_str(),
               triple(volume.direction[1]).c_str(), triple(volume.direction[2]).c_str());
   std::printf("world        %s\n", loaded.info.patientFrame ? "patient axes, LPS: +x left, +y posterior, +z superior"
                                                             : "plain axes (no patient orientation in the header)");
   std::printf("bounds       %s .. %s\n", triple(lo).c_str(), triple(hi).c_str());
   std::printf("values       %s .. %s\n", number(range.min).c_str(), number(range.max).c_str());
-  std::printf("non-finite   %zu NaN/Inf voxels%s\n", loaded.nonFiniteVoxels, loaded.nonFiniteVoxels ? " (treated as empty)" : "");
+  std::printf("non-finite   %zu NaN/Inf voxels%s\n", loaded.nonFiniteVoxels,
+              loaded.nonFiniteVoxels ? " (treated as empty)" : "");
   std::printf("memory       %s%s\n", bytesText(double(memory)).c_str(),
-              volume.isSparse() ? concat(" (sparse: ", volume.storedBlockCount(), " blocks of ", Volume::kSparseBlock, "^3 stored, ",
-                                         "the rest constant)").c_str()
+              volume.isSparse() ? concat(" (sparse: ", volume.storedBlockCount(), " blocks of ", Volume::kSparseBlock,
+                                         "^3 stored, ", "the rest constant)")
+                                      .c_str()
                                 : "");
   std::printf("histogram    %s\n", summary.c_str());
-  std::printf("window       %s .. %s (default for rendering)\n", number(scene.window->x).c_str(), number(scene.window->y).c_str());
-  std::printf("load         %.1f ms, peak memory +%s\n", loaded.info.loadMs, bytesText(double(loaded.info.peakRssDeltaBytes)).c_str());
+  std::printf("window       %s .. %s (default for rendering)\n", number(scene.window->x).c_str(),
+              number(scene.window->y).c_str());
+  std::printf("load         %.1f ms, peak memory +%s\n", loaded.info.loadMs,
+              bytesText(double(loaded.info.peakRssDeltaBytes)).c_str());
   for (const std::string& note : loaded.info.notes) std::printf("note         %s\n", note.c_str());
   return 0;
 }

@@ -34,11 +34,13 @@ int runPresets(const PresetsOptions& options) {
     nlohmann::json out = nlohmann::json::array();
     for (const TransferPreset& preset : presets) {
       nlohmann::json points = nlohmann::json::array();
-      for (const ControlPoint& p : preset.function.points()) points.push_back({p.value, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
-      out.push_back({{"name", preset.name},
-                     {"description", preset.description},
-                     {"window", preset.window ? nlohmann::json{preset.window->x, preset.window->y} : nlohmann::json(nullptr)},
-                     {"points", points}});
+      for (const ControlPoint& p : preset.function.points())
+        points.push_back({p.value, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
+      out.push_back(
+          {{"name", preset.name},
+           {"description", preset.description},
+           {"window", preset.window ? nlohmann::json{preset.window->x, preset.window->y} : nlohmann::json(nullptr)},
+           {"points", points}});
     }
     std::printf("%s\n", out.dump(2).c_str());
     return 0;
@@ -53,8 +55,9 @@ int runPresets(const PresetsOptions& options) {
     std::printf("%-*s  %-*s  %s\n", int(nameWidth), preset.name.c_str(), int(windowWidth), windowText(preset).c_str(),
                 preset.description.c_str());
   }
-  std::printf("\nA scene names one as \"transfer_function\": {\"preset\": NAME} (or --set transfer_function.preset=NAME).\n"
-              "The window is in raw data units (HU for CT) and applies where the scene sets no \"window\".\n");
+  std::printf(
+      "\nA scene names one as \"transfer_function\": {\"preset\": NAME} (or --set transfer_function.preset=NAME).\n"
+      "The window is in raw data units (HU for CT) and applies where the scene sets no \"window\".\n");
   return 0;
 }
 

@@ -25,19 +25,25 @@ bool finiteImage(const std::vector<float>& rgba) {
 }  // namespace
 
 void addGpuOptions(CLI::App& command, GpuOptions& options) {
-  command.add_option("--device", options.device, "Vulkan device name (substring); default $VOLTRA_DEVICE, else the first");
-  command.add_flag("--validation", options.validation, "enable Vulkan validation layers; any message fails the command");
+  command.add_option("--device", options.device,
+                     "Vulkan device name (substring); default $VOLTRA_DEVICE, else the first");
+  command.add_flag("--validation", options.validation,
+                   "enable Vulkan validation layers; any message fails the command");
 }
 
 void addRenderCommand(CLI::App& app, RenderOptions& options, GpuOptions& gpu) {
   CLI::App* render = app.add_subcommand("render", "render a scene (default: the built-in demo) to an image");
-  render->add_option("scene", options.scene, "scene file (*.json), or a volume file or folder to show with default settings; none: the built-in demo");
-  render->add_option("--set", options.overrides, "override a scene key, e.g. --set step=0.25 --set camera.eye=[0,0,300]")
+  render->add_option(
+      "scene", options.scene,
+      "scene file (*.json), or a volume file or folder to show with default settings; none: the built-in demo");
+  render
+      ->add_option("--set", options.overrides, "override a scene key, e.g. --set step=0.25 --set camera.eye=[0,0,300]")
       ->take_all();
   render->add_option("-o,--output", options.output, "output image: .png, .exr (linear float) or .tiff")->required();
   render->add_option("--report", options.report, "write a JSON report (timings, samples, bricks, settings)");
   render->add_option("--frames", options.frames, "render N frames, orbiting the camera")->check(CLI::Range(1, 100000));
-  render->add_option("--orbit-deg", options.orbitDeg, "azimuth step per frame in degrees")->check(CLI::Range(-360.0, 360.0));
+  render->add_option("--orbit-deg", options.orbitDeg, "azimuth step per frame in degrees")
+      ->check(CLI::Range(-360.0, 360.0));
   render->add_flag("--error-estimate", options.errorEstimate,
                    "also render at half the step and report the estimated error of the image (Richardson)");
   addGpuOptions(*render, gpu);
@@ -102,12 +108,10 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
       report["orbit_deg"] = options.orbitDeg;
     }
     if (estimate) {
-      report["error_estimate"] = {{"rmse", estimate->rmse},
-                                  {"max_abs", estimate->maxAbs},
-                                  {"extra_ms", estimate->extraMs},
-                                  {"extra_gpu_ms", estimate->extraGpuMs},
-                                  {"half_step", estimate->step},
-                                  {"estimator", "Richardson, order 2: 4/3 x |I(step) - I(step/2)| on RGB"}};
+      report["error_estimate"] = {
+          {"rmse", estimate->rmse},        {"max_abs", estimate->maxAbs},
+          {"extra_ms", estimate->extraMs}, {"extra_gpu_ms", estimate->extraGpuMs},
+          {"half_step", estimate->step},   {"estimator", "Richardson, order 2: 4/3 x |I(step) - I(step/2)| on RGB"}};
     }
     report["total_ms"] = total.elapsedMs();
     writeJson(*options.report, report);

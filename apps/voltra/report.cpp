@@ -10,7 +10,8 @@ namespace voltra::app {
 void writeJson(const std::filesystem::path& path, const nlohmann::json& document) {
   std::error_code ec;
   const auto parent = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  if (!std::filesystem::is_directory(parent, ec)) fail("report '", path.string(), "': folder '", parent.string(), "' does not exist");
+  if (!std::filesystem::is_directory(parent, ec))
+    fail("report '", path.string(), "': folder '", parent.string(), "' does not exist");
   const auto temporary = parent / concat(".", path.filename().string(), ".partial");
   {
     std::ofstream out(temporary);

@@ -31,7 +31,8 @@ PreparedScene prepareScene(const std::optional<std::string>& sceneFile, const st
     document = loadSceneDocument(*sceneFile);
   }
   for (const auto& assignment : overrides) applyOverride(document, assignment);
-  const std::filesystem::path base = sceneFile ? std::filesystem::path(*sceneFile).parent_path() : std::filesystem::path(".");
+  const std::filesystem::path base =
+      sceneFile ? std::filesystem::path(*sceneFile).parent_path() : std::filesystem::path(".");
   Scene scene = parseScene(document, base);
   Stopwatch load;
   io::LoadedVolume volume = io::loadVolume(scene.volume);

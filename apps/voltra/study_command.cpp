@@ -42,7 +42,6 @@ std::string utcNow() {
   return text;
 }
 
-
 std::vector<plot::ChartPoint> parseTargets(const std::vector<std::string>& texts) {
   std::vector<plot::ChartPoint> targets;
   for (const std::string& text : texts) {
@@ -67,7 +66,8 @@ std::vector<plot::ChartPoint> parseTargets(const std::vector<std::string>& texts
 // Every configuration's scene, parsed and resolved before any rendering, so that a bad
 // key or value stops the study before it has written anything.
 std::vector<PlannedConfiguration> planConfigurations(const Design& design, const nlohmann::json& document,
-                                                     const fs::path& base, const Scene& baseScene, const Volume& volume) {
+                                                     const fs::path& base, const Scene& baseScene,
+                                                     const Volume& volume) {
   std::vector<PlannedConfiguration> planned;
   const nlohmann::json baseVolume = sceneToJson(baseScene)["volume"];
   for (std::size_t i = 0; i < design.configurations.size(); ++i) {
@@ -89,7 +89,8 @@ std::vector<PlannedConfiguration> planConfigurations(const Design& design, const
     if (scene.volume.modality.empty()) scene.volume.modality = baseScene.volume.modality;
     if (!scene.volume.patientFrame) scene.volume.patientFrame = baseScene.volume.patientFrame;
     resolveDefaults(scene, volume);
-    if (sceneToJson(scene)["volume"] != baseVolume) fail("--sweep configuration ", i + 1, " changes the volume; a study renders one volume");
+    if (sceneToJson(scene)["volume"] != baseVolume)
+      fail("--sweep configuration ", i + 1, " changes the volume; a study renders one volume");
     planned.push_back({configuration, methodLabel(configuration), std::move(scene)});
   }
   return planned;
@@ -100,7 +101,8 @@ fs::path prepareOutputFolder(const std::string& output) {
   std::error_code ec;
   if (fs::exists(folder, ec) && !fs::is_directory(folder, ec)) fail("output '", output, "' exists and is not a folder");
   fs::create_directories(folder, ec);
-  if (ec || !fs::is_directory(folder)) fail("cannot create the output folder '", output, "': ", ec ? ec.message() : "unknown error");
+  if (ec || !fs::is_directory(folder))
+    fail("cannot create the output folder '", output, "': ", ec ? ec.message() : "unknown error");
   return folder;
 }
 
@@ -200,7 +202,8 @@ void printFront(const std::vector<StudyRow>& rows, PlotMetric metric) {
   }
   std::sort(front.begin(), front.end(), [](const StudyRow* a, const StudyRow* b) { return a->gpuMs < b->gpuMs; });
   for (const StudyRow* row : front) {
-    std::printf("  %10.2f ms  %10.3e  %s\n", row->gpuMs, metricOf(*row, metric), configurationText(row->configuration).c_str());
+    std::printf("  %10.2f ms  %10.3e  %s\n", row->gpuMs, metricOf(*row, metric),
+                configurationText(row->configuration).c_str());
   }
 }
 
@@ -230,34 +233,48 @@ void addStudyCommand(CLI::App& app, StudyOptions& options, GpuOptions& gpu) {
       "(the swept keys, method, gpu_ms, rmse, rmse_rgb, max_abs, psnr, samples, pareto), DIR/study.json\n"
       "(the same, with settings, device, machine and references) and DIR/error_vs_time.png;\n"
       "references are cached in DIR as reference-KEY.exr and .json, so reruns skip them.");
-  study->add_option("scene", options.scene, "scene file (*.json), or a volume file or folder to show with default settings; none: the built-in demo");
-  study->add_option("--set", options.overrides, "override a scene key for every configuration, e.g. --set image.width=128")
+  study->add_option(
+      "scene", options.scene,
+      "scene file (*.json), or a volume file or folder to show with default settings; none: the built-in demo");
+  study
+      ->add_option("--set", options.overrides,
+                   "override a scene key for every configuration, e.g. --set image.width=128")
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
   // One value per occurrence, so that `--sweep step=1 scene.json` leaves the scene alone.
-  study->add_option("--sweep", options.sweeps, "KEY=V1,V2,...: values of one scene key (repeatable; values are JSON or bare words)")
+  study
+      ->add_option("--sweep", options.sweeps,
+                   "KEY=V1,V2,...: values of one scene key (repeatable; values are JSON or bare words)")
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
-  study->add_option("--steps", options.steps, "steps of the default design, e.g. 2,1,0.5 (default 4,2,1,0.5,0.25,0.125,0.0625)");
+  study->add_option("--steps", options.steps,
+                    "steps of the default design, e.g. 2,1,0.5 (default 4,2,1,0.5,0.25,0.125,0.0625)");
   study->add_option("-o,--output", options.output, "output folder (created if missing)")->required();
-  study->add_option("--frames", options.frames, "frames per configuration; the GPU time is their median without the first")
+  study
+      ->add_option("--frames", options.frames,
+                   "frames per configuration; the GPU time is their median without the first")
       ->check(CLI::Range(1, 1000));
-  study->add_option("--passes", options.passes,
-                    "time every configuration in N passes over the design and keep its smallest median: on a shared "
-                    "machine a burst of other work then spoils one pass, not the result")
+  study
+      ->add_option("--passes", options.passes,
+                   "time every configuration in N passes over the design and keep its smallest median: on a shared "
+                   "machine a burst of other work then spoils one pass, not the result")
       ->check(CLI::Range(1, 20));
-  study->add_option("--reference", options.reference, "converged reference: cpu (double precision), gpu (checked once "
-                                                      "against the CPU), auto (cpu up to 256x256 pixels)")
+  study
+      ->add_option("--reference", options.reference,
+                   "converged reference: cpu (double precision), gpu (checked once "
+                   "against the CPU), auto (cpu up to 256x256 pixels)")
       ->check(CLI::IsMember({"auto", "cpu", "gpu"}));
   study->add_option("--reference-step", options.referenceStep, "step of the reference in voxels (default 1/32)")
       ->check(CLI::Range(1e-4, 1.0));
-  study->add_option("--reference-model", options.referenceModel,
-                    "trilinear-post: the model's ground truth for every method (nearest and pre-classification show "
-                    "their bias); as-configured: each method's own interpolation and classification")
+  study
+      ->add_option("--reference-model", options.referenceModel,
+                   "trilinear-post: the model's ground truth for every method (nearest and pre-classification show "
+                   "their bias); as-configured: each method's own interpolation and classification")
       ->check(CLI::IsMember({"trilinear-post", "as-configured"}));
-  study->add_option("--peers", options.peers, "JSON of other renderers' points to overlay (scripts/peers_vtk.py writes one)");
+  study->add_option("--peers", options.peers,
+                    "JSON of other renderers' points to overlay (scripts/peers_vtk.py writes one)");
   study->add_option("--plot-metric", options.plotMetric, "error on the plot's y axis and for the Pareto front")
       ->check(CLI::IsMember({"rmse_rgb", "rmse"}));
   study->add_option("--target", options.targets, "MS:RMSE point to mark on the plot, e.g. 50:1e-3 (repeatable)")
@@ -271,7 +288,8 @@ int runStudy(const StudyOptions& options, const GpuOptions& gpu) {
   Stopwatch total;
   std::vector<Sweep> sweeps;
   for (const std::string& text : options.sweeps) sweeps.push_back(parseSweep(text));
-  if (options.steps && !sweeps.empty()) fail("--steps sets the default design's steps; with --sweep, sweep step=... instead");
+  if (options.steps && !sweeps.empty())
+    fail("--steps sets the default design's steps; with --sweep, sweep step=... instead");
   std::vector<std::string> steps = defaultSteps();
   if (options.steps) {
     steps = parseSweep("step=" + *options.steps).values;
@@ -296,13 +314,14 @@ int runStudy(const StudyOptions& options, const GpuOptions& gpu) {
                           : options.reference == "gpu" ? ReferenceKind::kGpu
                                                        : defaultReferenceKind(baseScene);
   referenceOptions.step = options.referenceStep;
-  referenceOptions.model = options.referenceModel == "as-configured" ? ReferenceModel::kAsConfigured
-                                                                     : ReferenceModel::kTrilinearPost;
+  referenceOptions.model =
+      options.referenceModel == "as-configured" ? ReferenceModel::kAsConfigured : ReferenceModel::kTrilinearPost;
   referenceOptions.directory = folder;
 
   gpu::Context context({.validation = gpu.validation, .deviceName = gpu.device});
   std::fprintf(stderr, "voltra study: %zu configurations (%s design), %d frames each in %d pass(es), on %s\n",
-               planned.size(), design.name.c_str(), options.frames, options.passes, context.driverDescription().c_str());
+               planned.size(), design.name.c_str(), options.frames, options.passes,
+               context.driverDescription().c_str());
   ReferenceStore references(context, volume, referenceOptions);
   // References first, so that the progress estimate below measures configurations only.
   std::vector<std::string> referenceKeys;
@@ -333,10 +352,12 @@ int runStudy(const StudyOptions& options, const GpuOptions& gpu) {
       {"sweeps", sweepsJson(design)},
       {"frames", options.frames},
       {"passes", options.passes},
-      {"timing", "per pass, the median of the GPU timestamp times of frames 2..N (frame 1 with one frame); "
-                 "gpu_ms is the smallest of the passes' medians"},
-      {"errors", "against the reference on linear premultiplied RGBA in [0,1]: rmse over RGBA, rmse_rgb over RGB, "
-                 "max_abs over RGBA, psnr = 20 log10(1 / rmse)"},
+      {"timing",
+       "per pass, the median of the GPU timestamp times of frames 2..N (frame 1 with one frame); "
+       "gpu_ms is the smallest of the passes' medians"},
+      {"errors",
+       "against the reference on linear premultiplied RGBA in [0,1]: rmse over RGBA, rmse_rgb over RGB, "
+       "max_abs over RGBA, psnr = 20 log10(1 / rmse)"},
       {"plot_metric", plotMetricName(metric)},
       {"device", context.driverDescription()},
       {"machine", machineJson(machine)},

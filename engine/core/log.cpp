@@ -13,8 +13,8 @@ Level level() { return gLevel; }
 
 void write(Level messageLevel, std::string_view message) {
   static constexpr const char* kPrefix[] = {"error", "warning", "info", "debug"};
-  std::fprintf(stderr, "voltra: %s: %.*s\n", kPrefix[static_cast<int>(messageLevel)],
-               static_cast<int>(message.size()), message.data());
+  std::fprintf(stderr, "voltra: %s: %.*s\n", kPrefix[static_cast<int>(messageLevel)], static_cast<int>(message.size()),
+               message.data());
 }
 
 }  // namespace voltra::log

@@ -116,7 +116,10 @@ uint32_t MemoryAllocator::chooseMemoryType(uint32_t typeBits, MemoryUsage usage,
   switch (usage) {
     case MemoryUsage::kDeviceLocal: preferred = F::eDeviceLocal; break;
     case MemoryUsage::kUpload: required = F::eHostVisible | F::eHostCoherent; break;
-    case MemoryUsage::kReadback: required = F::eHostVisible | F::eHostCoherent; preferred = F::eHostCached; break;
+    case MemoryUsage::kReadback:
+      required = F::eHostVisible | F::eHostCoherent;
+      preferred = F::eHostCached;
+      break;
   }
   std::optional<uint32_t> fallback;
   for (uint32_t i = 0; i < memoryProperties_.memoryTypeCount; ++i) {
@@ -139,7 +142,8 @@ MemoryBlock& MemoryAllocator::createBlock(uint32_t memoryType, ResourceTiling ti
   block->tiling = tiling;
   block->dedicated = dedicated;
   try {
-    block->memory = vk::raii::DeviceMemory(device_, vk::MemoryAllocateInfo{.allocationSize = size, .memoryTypeIndex = memoryType});
+    block->memory =
+        vk::raii::DeviceMemory(device_, vk::MemoryAllocateInfo{.allocationSize = size, .memoryTypeIndex = memoryType});
   } catch (const vk::SystemError& error) {
     fail("cannot allocate ", size >> 20, " MiB of device memory for ", what, ": ", error.what());
   }
@@ -155,8 +159,8 @@ MemoryBlock& MemoryAllocator::createBlock(uint32_t memoryType, ResourceTiling ti
 Allocation MemoryAllocator::allocate(const vk::MemoryRequirements& requirements, MemoryUsage usage,
                                      ResourceTiling tiling, const std::string& what) {
   if (requirements.size > maxAllocationSize_) {
-    fail(what, " needs ", requirements.size, " bytes in one allocation, more than the device's maxMemoryAllocationSize of ",
-         maxAllocationSize_, " bytes");
+    fail(what, " needs ", requirements.size,
+         " bytes in one allocation, more than the device's maxMemoryAllocationSize of ", maxAllocationSize_, " bytes");
   }
   const uint32_t type = chooseMemoryType(requirements.memoryTypeBits, usage, what);
   const vk::DeviceSize alignment = std::max<vk::DeviceSize>(requirements.alignment, 16);

@@ -9,8 +9,8 @@ Buffer::Buffer(Context& context, vk::DeviceSize size, vk::BufferUsageFlags usage
                const std::string& name)
     : name_(name), size_(size) {
   if (size == 0) fail("buffer '", name, "' has size 0");
-  buffer_ = vk::raii::Buffer(context.device(), vk::BufferCreateInfo{.size = size, .usage = usage,
-                                                                     .sharingMode = vk::SharingMode::eExclusive});
+  buffer_ = vk::raii::Buffer(
+      context.device(), vk::BufferCreateInfo{.size = size, .usage = usage, .sharingMode = vk::SharingMode::eExclusive});
   allocation_ = context.allocator().allocate(buffer_.getMemoryRequirements(), memoryUsage, ResourceTiling::kLinear,
                                              "buffer '" + name + "'");
   buffer_.bindMemory(allocation_.memory(), allocation_.offset());

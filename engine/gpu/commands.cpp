@@ -15,10 +15,10 @@ CommandSubmitter::CommandSubmitter(Context& context) : context_(context) {
 
 void CommandSubmitter::submitAndWait(const std::function<void(const vk::raii::CommandBuffer&)>& record,
                                      std::chrono::seconds timeout) {
-  vk::raii::CommandBuffers buffers(context_.device(),
-                                   vk::CommandBufferAllocateInfo{.commandPool = *pool_,
-                                                                 .level = vk::CommandBufferLevel::ePrimary,
-                                                                 .commandBufferCount = 1});
+  vk::raii::CommandBuffers buffers(
+      context_.device(),
+      vk::CommandBufferAllocateInfo{
+          .commandPool = *pool_, .level = vk::CommandBufferLevel::ePrimary, .commandBufferCount = 1});
   const vk::raii::CommandBuffer& cmd = buffers.front();
   cmd.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
   record(cmd);

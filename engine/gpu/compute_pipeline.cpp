@@ -51,8 +51,8 @@ ComputePipeline::ComputePipeline(Context& context, ComputePipelineDesc desc) : d
   setLayout_ = vk::raii::DescriptorSetLayout(
       context.device(), vk::DescriptorSetLayoutCreateInfo{.bindingCount = static_cast<uint32_t>(desc_.bindings.size()),
                                                           .pBindings = desc_.bindings.data()});
-  const vk::PushConstantRange pushRange{.stageFlags = vk::ShaderStageFlagBits::eCompute, .offset = 0,
-                                        .size = desc_.pushConstantBytes};
+  const vk::PushConstantRange pushRange{
+      .stageFlags = vk::ShaderStageFlagBits::eCompute, .offset = 0, .size = desc_.pushConstantBytes};
   layout_ = vk::raii::PipelineLayout(
       context.device(), vk::PipelineLayoutCreateInfo{.setLayoutCount = 1,
                                                      .pSetLayouts = &*setLayout_,
@@ -93,15 +93,15 @@ DescriptorSet::DescriptorSet(Context& context, const ComputePipeline& pipeline) 
   for (const auto& binding : pipeline.bindings()) counts[binding.descriptorType] += binding.descriptorCount;
   std::vector<vk::DescriptorPoolSize> sizes;
   for (const auto& [type, count] : counts) sizes.push_back({.type = type, .descriptorCount = count});
-  pool_ = vk::raii::DescriptorPool(context.device(),
-                                   vk::DescriptorPoolCreateInfo{.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
-                                                                .maxSets = 1,
-                                                                .poolSizeCount = static_cast<uint32_t>(sizes.size()),
-                                                                .pPoolSizes = sizes.data()});
+  pool_ = vk::raii::DescriptorPool(
+      context.device(), vk::DescriptorPoolCreateInfo{.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
+                                                     .maxSets = 1,
+                                                     .poolSizeCount = static_cast<uint32_t>(sizes.size()),
+                                                     .pPoolSizes = sizes.data()});
   const vk::DescriptorSetLayout layout = pipeline.setLayout();
-  vk::raii::DescriptorSets sets(context.device(), vk::DescriptorSetAllocateInfo{.descriptorPool = *pool_,
-                                                                                .descriptorSetCount = 1,
-                                                                                .pSetLayouts = &layout});
+  vk::raii::DescriptorSets sets(
+      context.device(),
+      vk::DescriptorSetAllocateInfo{.descriptorPool = *pool_, .descriptorSetCount = 1, .pSetLayouts = &layout});
   set_ = std::move(sets.front());
   context.setName(*set_, pipeline.name() + " descriptors");
 }
@@ -118,8 +118,8 @@ void DescriptorSet::write(uint32_t binding, vk::DescriptorType type, const vk::D
 }
 
 void DescriptorSet::bindSampledImage(uint32_t binding, vk::ImageView view, vk::Sampler sampler) {
-  const vk::DescriptorImageInfo info{.sampler = sampler, .imageView = view,
-                                     .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
+  const vk::DescriptorImageInfo info{
+      .sampler = sampler, .imageView = view, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
   write(binding, vk::DescriptorType::eCombinedImageSampler, &info, nullptr);
 }
 

@@ -1,10 +1,10 @@
 #include "gpu/context.hpp"
 
 #include <algorithm>
-#include <optional>
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -16,8 +16,7 @@ constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
 VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                    VkDebugUtilsMessageTypeFlagsEXT,
-                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                   void* userData) {
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void* userData) {
   // Warnings and errors count; info and verbose are the loader chatting.
   if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
     static_cast<ValidationLog*>(userData)->add(data->pMessage ? data->pMessage : "(no message)");
@@ -75,8 +74,8 @@ Context::Context(const ContextOptions& options) {
                                     .engineVersion = VK_MAKE_API_VERSION(0, 0, 1, 0),
                                     .apiVersion = VK_API_VERSION_1_3};
   const vk::DebugUtilsMessengerCreateInfoEXT messengerInfo{
-      .messageSeverity = vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning |
-                         vk::DebugUtilsMessageSeverityFlagBitsEXT::eError,
+      .messageSeverity =
+          vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning | vk::DebugUtilsMessageSeverityFlagBitsEXT::eError,
       .messageType = vk::DebugUtilsMessageTypeFlagBitsEXT::eGeneral |
                      vk::DebugUtilsMessageTypeFlagBitsEXT::eValidation |
                      vk::DebugUtilsMessageTypeFlagBitsEXT::ePerformance,
@@ -85,9 +84,8 @@ Context::Context(const ContextOptions& options) {
   // Synchronization validation catches missing or wrong barriers, the class of bug that
   // a software driver executing in order never shows.
   const vk::ValidationFeatureEnableEXT enabledFeatures[] = {vk::ValidationFeatureEnableEXT::eSynchronizationValidation};
-  const vk::ValidationFeaturesEXT validationFeatures{.pNext = &messengerInfo,
-                                                     .enabledValidationFeatureCount = 1,
-                                                     .pEnabledValidationFeatures = enabledFeatures};
+  const vk::ValidationFeaturesEXT validationFeatures{
+      .pNext = &messengerInfo, .enabledValidationFeatureCount = 1, .pEnabledValidationFeatures = enabledFeatures};
   const vk::InstanceCreateInfo instanceInfo{
       .pNext = validationEnabled_ ? static_cast<const void*>(&validationFeatures) : nullptr,
       .pApplicationInfo = &appInfo,
@@ -155,7 +153,8 @@ Context::Context(const ContextOptions& options) {
   if (!supported.get<vk::PhysicalDeviceVulkan12Features>().scalarBlockLayout) {
     fail("device '", deviceName_, "' lacks the scalarBlockLayout feature");
   }
-  vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features, vk::PhysicalDeviceVulkan13Features>
+  vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
+                     vk::PhysicalDeviceVulkan13Features>
       enabled;
   enabled.get<vk::PhysicalDeviceVulkan12Features>().hostQueryReset = VK_TRUE;
   enabled.get<vk::PhysicalDeviceVulkan12Features>().scalarBlockLayout = VK_TRUE;
@@ -163,10 +162,10 @@ Context::Context(const ContextOptions& options) {
   enabled.get<vk::PhysicalDeviceVulkan13Features>().maintenance4 = VK_TRUE;
 
   const float priority = 1.0f;
-  const vk::DeviceQueueCreateInfo queueInfo{.queueFamilyIndex = queueFamily_, .queueCount = 1, .pQueuePriorities = &priority};
-  const vk::DeviceCreateInfo deviceInfo{.pNext = &enabled.get<vk::PhysicalDeviceFeatures2>(),
-                                        .queueCreateInfoCount = 1,
-                                        .pQueueCreateInfos = &queueInfo};
+  const vk::DeviceQueueCreateInfo queueInfo{
+      .queueFamilyIndex = queueFamily_, .queueCount = 1, .pQueuePriorities = &priority};
+  const vk::DeviceCreateInfo deviceInfo{
+      .pNext = &enabled.get<vk::PhysicalDeviceFeatures2>(), .queueCreateInfoCount = 1, .pQueueCreateInfos = &queueInfo};
   device_ = vk::raii::Device(physicalDevice_, deviceInfo);
   queue_ = vk::raii::Queue(device_, queueFamily_, 0);
   allocator_ = std::make_unique<MemoryAllocator>(device_, physicalDevice_, limits_.maxMemoryAllocationSize);
@@ -179,7 +178,8 @@ Context::~Context() {
 }
 
 std::string Context::driverDescription() const {
-  const auto props = physicalDevice_.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties>();
+  const auto props =
+      physicalDevice_.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties>();
   const auto& driver = props.get<vk::PhysicalDeviceDriverProperties>();
   return concat(deviceName_, " (", driver.driverName.data(), " ", driver.driverInfo.data(), ")");
 }

@@ -13,8 +13,8 @@
 namespace voltra::gpu {
 
 struct ContextOptions {
-  bool validation = false;   // Khronos validation + synchronization validation, messages collected
-  std::string deviceName;    // substring of the device name; empty: $VOLTRA_DEVICE, else first
+  bool validation = false;  // Khronos validation + synchronization validation, messages collected
+  std::string deviceName;   // substring of the device name; empty: $VOLTRA_DEVICE, else first
 };
 
 // What the renderer needs to know about the device, read once.

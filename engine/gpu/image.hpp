@@ -31,8 +31,11 @@ class Image {
   vk::DeviceSize memorySize() const { return allocation_.size(); }
 
   static vk::ImageSubresourceRange wholeColorRange() {
-    return {.aspectMask = vk::ImageAspectFlagBits::eColor, .baseMipLevel = 0, .levelCount = 1,
-            .baseArrayLayer = 0, .layerCount = 1};
+    return {.aspectMask = vk::ImageAspectFlagBits::eColor,
+            .baseMipLevel = 0,
+            .levelCount = 1,
+            .baseArrayLayer = 0,
+            .layerCount = 1};
   }
 
  private:

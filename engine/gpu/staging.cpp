@@ -49,7 +49,8 @@ void uploadImageRegions(Context& context, CommandSubmitter& submitter, const Ima
       ++end;
     }
     if (!staging && used > 0) {
-      staging.emplace(context, capacity, vk::BufferUsageFlagBits::eTransferSrc, MemoryUsage::kUpload, image.name() + " staging");
+      staging.emplace(context, capacity, vk::BufferUsageFlagBits::eTransferSrc, MemoryUsage::kUpload,
+                      image.name() + " staging");
     }
     Stopwatch fillTime;
     std::byte* base = staging ? staging->mapped().data() : nullptr;
@@ -96,7 +97,8 @@ void uploadImageRegions(Context& context, CommandSubmitter& submitter, const Ima
 
 void uploadBuffer(Context& context, CommandSubmitter& submitter, const Buffer& buffer, std::span<const std::byte> data,
                   Access after) {
-  if (data.size() > buffer.size()) fail("upload of ", data.size(), " bytes into buffer '", buffer.name(), "' of ", buffer.size());
+  if (data.size() > buffer.size())
+    fail("upload of ", data.size(), " bytes into buffer '", buffer.name(), "' of ", buffer.size());
   if (data.empty()) return;
   Buffer staging(context, data.size(), vk::BufferUsageFlagBits::eTransferSrc, MemoryUsage::kUpload,
                  buffer.name() + " staging");
@@ -110,14 +112,15 @@ void uploadBuffer(Context& context, CommandSubmitter& submitter, const Buffer& b
 std::vector<std::byte> readImage(Context& context, CommandSubmitter& submitter, const Image& image, ImageState before) {
   const auto extent = image.extent();
   const vk::DeviceSize bytes = vk::DeviceSize(extent.width) * extent.height * extent.depth * texelSize(image.format());
-  Buffer readback(context, bytes, vk::BufferUsageFlagBits::eTransferDst, MemoryUsage::kReadback, image.name() + " readback");
+  Buffer readback(context, bytes, vk::BufferUsageFlagBits::eTransferDst, MemoryUsage::kReadback,
+                  image.name() + " readback");
   submitter.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
     imageBarrier(cmd, image.handle(), before.layout, vk::ImageLayout::eTransferSrcOptimal, before.access,
                  access::kTransferRead);
-    cmd.copyImageToBuffer(image.handle(), vk::ImageLayout::eTransferSrcOptimal, readback.handle(),
-                          vk::BufferImageCopy{.imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor,
-                                                                   .layerCount = 1},
-                                              .imageExtent = extent});
+    cmd.copyImageToBuffer(
+        image.handle(), vk::ImageLayout::eTransferSrcOptimal, readback.handle(),
+        vk::BufferImageCopy{.imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor, .layerCount = 1},
+                            .imageExtent = extent});
     bufferBarrier(cmd, readback.handle(), access::kTransferWrite, access::kHostRead);
   });
   auto mapped = readback.mapped();

@@ -26,8 +26,9 @@ void GpuTimer::end(const vk::raii::CommandBuffer& cmd, uint32_t index) const {
 
 double GpuTimer::milliseconds(uint32_t index) const {
   if (index >= maxIntervals_) fail("GPU timer interval ", index, " out of range (", maxIntervals_, ")");
-  const auto [result, values] = pool_.getResults<uint64_t>(2 * index, 2, 2 * sizeof(uint64_t), sizeof(uint64_t),
-                                                           vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+  const auto [result, values] =
+      pool_.getResults<uint64_t>(2 * index, 2, 2 * sizeof(uint64_t), sizeof(uint64_t),
+                                 vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
   if (result != vk::Result::eSuccess) fail("timestamp query ", index, " not available: ", vk::to_string(result));
   const uint64_t ticks = (values[1] - values[0]) & validMask_;
   return static_cast<double>(ticks) * periodNs_ * 1e-6;

@@ -38,7 +38,8 @@ std::vector<std::byte> decodeBase64(std::string_view text) {
       group[count++] = kTable[c];
     }
     if (count == 4) {
-      const unsigned value = unsigned(group[0]) << 18 | unsigned(group[1]) << 12 | unsigned(group[2]) << 6 | unsigned(group[3]);
+      const unsigned value =
+          unsigned(group[0]) << 18 | unsigned(group[1]) << 12 | unsigned(group[2]) << 6 | unsigned(group[3]);
       out.push_back(std::byte(value >> 16));
       if (padding < 2) out.push_back(std::byte((value >> 8) & 0xff));
       if (padding < 1) out.push_back(std::byte(value & 0xff));

@@ -76,7 +76,8 @@ std::size_t InflateReader::read(std::span<std::byte> out) {
         ended_ = true;  // trailing bytes after the stream are ignored, as gzip does
       }
     } else if (code != Z_OK && !(code == Z_BUF_ERROR && z.avail_in == 0)) {
-      fail(quoted(file_), ": corrupt compressed data after ", produced_ + written, " bytes (zlib: ", zlibMessage(z, code), ")");
+      fail(quoted(file_), ": corrupt compressed data after ", produced_ + written,
+           " bytes (zlib: ", zlibMessage(z, code), ")");
     }
   }
   produced_ += written;
@@ -92,7 +93,8 @@ void ByteStream::readExactly(std::span<std::byte> out, const std::string& what) 
   }
 }
 
-FileStream::FileStream(const std::filesystem::path& file, std::uint64_t offset) : file_(file), in_(file, std::ios::binary) {
+FileStream::FileStream(const std::filesystem::path& file, std::uint64_t offset)
+    : file_(file), in_(file, std::ios::binary) {
   if (!in_) fail("cannot open ", quoted(file));
   in_.seekg(std::streamoff(offset));
   if (!in_) fail(quoted(file), ": cannot seek to byte ", offset);
@@ -153,7 +155,8 @@ void inflateExactly(std::span<const std::byte> compressed, std::span<std::byte> 
   const int code = inflate(&z, Z_FINISH);
   if (code == Z_STREAM_END && z.avail_out == 0) return;
   if (code == Z_STREAM_END) fail(what, ": decompresses to ", out.size() - z.avail_out, " bytes, expected ", out.size());
-  if (code == Z_BUF_ERROR && z.avail_out == 0) fail(what, ": decompresses to more than the expected ", out.size(), " bytes");
+  if (code == Z_BUF_ERROR && z.avail_out == 0)
+    fail(what, ": decompresses to more than the expected ", out.size(), " bytes");
   if (code == Z_BUF_ERROR) fail(what, ": the compressed data is truncated");
   fail(what, ": corrupt compressed data (zlib: ", zlibMessage(z, code), ")");
 }
@@ -163,7 +166,9 @@ constexpr std::size_t kVoxelChunkBytes = 64u << 20;
 }  // namespace
 
 std::uint64_t readVoxelsScratchBytes(const SampleLayout& layout, VoxelType target, std::uint64_t dataBytes) {
-  return convertibleInPlace(layout, target) ? 0 : std::min<std::uint64_t>(dataBytes, kVoxelChunkBytes + layout.voxelBytes());
+  return convertibleInPlace(layout, target)
+             ? 0
+             : std::min<std::uint64_t>(dataBytes, kVoxelChunkBytes + layout.voxelBytes());
 }
 
 void readVoxels(ByteStream& stream, const SampleLayout& layout, Volume& volume, const std::string& what) {

@@ -15,7 +15,8 @@ std::optional<DicomPixelData> findDicomPixelData(std::span<const std::byte> byte
   for (std::size_t i = 0; i + 8 <= bytes.size(); ++i) {
     if (std::memcmp(bytes.data() + i, tag, 4) != 0) continue;
     const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + i + 4);
-    const bool explicitVr = (p[0] == 'O' && (p[1] == 'B' || p[1] == 'W' || p[1] == 'D' || p[1] == 'F')) && p[2] == 0 && p[3] == 0;
+    const bool explicitVr =
+        (p[0] == 'O' && (p[1] == 'B' || p[1] == 'W' || p[1] == 'D' || p[1] == 'F')) && p[2] == 0 && p[3] == 0;
     std::uint32_t length = 0;
     DicomPixelData element;
     if (explicitVr) {

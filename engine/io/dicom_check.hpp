@@ -12,7 +12,7 @@
 namespace voltra::io {
 
 struct DicomPixelData {
-  std::uint64_t offset = 0;  // of the element's value
+  std::uint64_t offset = 0;             // of the element's value
   std::optional<std::uint64_t> length;  // nothing: undefined length (encapsulated)
 };
 

@@ -70,7 +70,8 @@ LoadedVolume readSeries(const std::filesystem::path& directory, const ReadOption
   if (uids.empty()) fail(where, "no DICOM images in it (an empty or non-DICOM folder)");
   if (uids.size() > 1) {
     std::string list;
-    for (const std::string& uid : uids) list += concat(list.empty() ? "" : ", ", uid, " (", names->GetFileNames(uid).size(), " files)");
+    for (const std::string& uid : uids)
+      list += concat(list.empty() ? "" : ", ", uid, " (", names->GetFileNames(uid).size(), " files)");
     fail(where, "it mixes ", uids.size(), " series: ", list, "; voltra reads one series per folder");
   }
   const std::vector<std::string> files = names->GetFileNames(uids.front());
@@ -91,20 +92,22 @@ LoadedVolume readSeries(const std::filesystem::path& directory, const ReadOption
   }
   const itk::GDCMImageIO& first = *slices.front().io;
   const auto firstDims = itkio::dimsOf(first);
-  if (slices.size() > 1 && firstDims[2] > 1) fail(where, "multi-frame files in a series are not supported; open each file alone");
+  if (slices.size() > 1 && firstDims[2] > 1)
+    fail(where, "multi-frame files in a series are not supported; open each file alone");
   const glm::dvec3 row = column(first, 0), col = column(first, 1);
   const glm::dvec3 normal = glm::normalize(glm::cross(row, col));
   for (Slice& slice : slices) {
     const auto& io = *slice.io;
     const auto dims = itkio::dimsOf(io);
     if (dims[0] != firstDims[0] || dims[1] != firstDims[1] || dims[2] != firstDims[2]) {
-      fail(where, "slice ", quoted(slice.file), " is ", dims[0], "x", dims[1], ", but ", quoted(slices.front().file), " is ",
-           firstDims[0], "x", firstDims[1]);
+      fail(where, "slice ", quoted(slice.file), " is ", dims[0], "x", dims[1], ", but ", quoted(slices.front().file),
+           " is ", firstDims[0], "x", firstDims[1]);
     }
     if (glm::length(column(io, 0) - row) > 1e-4 || glm::length(column(io, 1) - col) > 1e-4) {
       fail(where, "slice ", quoted(slice.file), " has another orientation than ", quoted(slices.front().file));
     }
-    if (io.GetComponentType() != first.GetComponentType() || io.GetNumberOfComponents() != first.GetNumberOfComponents()) {
+    if (io.GetComponentType() != first.GetComponentType() ||
+        io.GetNumberOfComponents() != first.GetNumberOfComponents()) {
       fail(where, "slice ", quoted(slice.file), " stores another pixel type than ", quoted(slices.front().file));
     }
     slice.position = {io.GetOrigin(0), io.GetOrigin(1), io.GetDimensions(2) ? io.GetOrigin(2) : 0.0};
@@ -121,7 +124,9 @@ LoadedVolume readSeries(const std::filesystem::path& directory, const ReadOption
   }
 
   const auto sample = itkio::sampleTypeOf(first.GetComponentType());
-  if (!sample) fail(where, "pixel type ", itk::ImageIOBase::GetComponentTypeAsString(first.GetComponentType()), " is not supported");
+  if (!sample)
+    fail(where, "pixel type ", itk::ImageIOBase::GetComponentTypeAsString(first.GetComponentType()),
+         " is not supported");
   SampleLayout layout{.type = *sample, .components = int(first.GetNumberOfComponents())};
   layout.component = pickComponent(directory, layout.components, options, "colour components per pixel");
   const std::array<std::int64_t, 3> dims{firstDims[0], firstDims[1], std::int64_t(slices.size()) * firstDims[2]};
@@ -139,7 +144,8 @@ LoadedVolume readSeries(const std::filesystem::path& directory, const ReadOption
       region.SetSize(axis, io.GetDimensions(axis));
     }
     io.SetIORegion(region);
-    if (std::uint64_t(io.GetImageSizeInBytes()) != sliceBytes) fail("DICOM file ", quoted(slices[k].file), ": unexpected pixel data size");
+    if (std::uint64_t(io.GetImageSizeInBytes()) != sliceBytes)
+      fail("DICOM file ", quoted(slices[k].file), ": unexpected pixel data size");
     try {
       if (direct) {
         io.Read(volume.bytes().data() + k * sliceVoxels * voxelSize(target));
@@ -163,7 +169,8 @@ LoadedVolume readSeries(const std::filesystem::path& directory, const ReadOption
     const auto [lo, hi] = std::minmax_element(gaps.begin(), gaps.end());
     const double mean = (slices.back().along - slices.front().along) / double(gaps.size());
     if (*hi - *lo > 0.01 * mean) {
-      log::warning(where, "slice gaps vary from ", *lo, " to ", *hi, " mm; the volume assumes even spacing (", spacing.z, ")");
+      log::warning(where, "slice gaps vary from ", *lo, " to ", *hi, " mm; the volume assumes even spacing (",
+                   spacing.z, ")");
     }
   } else {
     const std::string thickness = tag(first, "0018|0050");
@@ -183,7 +190,8 @@ LoadedVolume readSeries(const std::filesystem::path& directory, const ReadOption
   if (first.GetRescaleSlope() != 1.0 || first.GetRescaleIntercept() != 0.0) {
     loaded.info.rescale = glm::dvec2(first.GetRescaleSlope(), first.GetRescaleIntercept());
   }
-  if (std::abs(glm::dot(axis, normal)) < 1.0 - 1e-6) loaded.info.notes.push_back("the slice axis is tilted (gantry tilt): a sheared volume");
+  if (std::abs(glm::dot(axis, normal)) < 1.0 - 1e-6)
+    loaded.info.notes.push_back("the slice axis is tilted (gantry tilt): a sheared volume");
   return loaded;
 }
 
@@ -228,12 +236,15 @@ void writeSlices(const Volume& volume, const std::filesystem::path& directory, c
     image->SetSpacing(spacing);
     image->SetOrigin(origin);
     image->SetDirection(direction);
-    std::copy_n(values.data() + std::size_t(z) * dims.x * dims.y, std::size_t(dims.x) * dims.y, image->GetBufferPointer());
+    std::copy_n(values.data() + std::size_t(z) * dims.x * dims.y, std::size_t(dims.x) * dims.y,
+                image->GetBufferPointer());
     auto io = itk::GDCMImageIO::New();
     io->KeepOriginalUIDOn();
     // The writer hands the image's dictionary to the ImageIO: the tags go on the image.
     itk::MetaDataDictionary& dictionary = image->GetMetaDataDictionary();
-    auto set = [&](const char* key, const std::string& value) { itk::EncapsulateMetaData<std::string>(dictionary, key, value); };
+    auto set = [&](const char* key, const std::string& value) {
+      itk::EncapsulateMetaData<std::string>(dictionary, key, value);
+    };
     set("0008|0060", options.modality);
     set("0008|0016", options.modality == "CT" ? "1.2.840.10008.5.1.4.1.1.2" : "1.2.840.10008.5.1.4.1.1.4");
     set("0008|0018", uid());
@@ -246,8 +257,10 @@ void writeSlices(const Volume& volume, const std::filesystem::path& directory, c
     set("0028|1053", concat(options.slope));
     set("0028|1054", options.modality == "CT" ? "HU" : "US");
     const std::filesystem::path name =
-        directory / (options.fileNames.empty() ? concat("slice", std::string(4 - std::min<std::size_t>(4, std::to_string(z).size()), '0'), z, ".dcm")
-                                               : options.fileNames.at(std::size_t(z)));
+        directory /
+        (options.fileNames.empty()
+             ? concat("slice", std::string(4 - std::min<std::size_t>(4, std::to_string(z).size()), '0'), z, ".dcm")
+             : options.fileNames.at(std::size_t(z)));
     auto writer = itk::ImageFileWriter<Image>::New();
     writer->SetInput(image);
     writer->SetImageIO(io);

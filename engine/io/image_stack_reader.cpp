@@ -63,7 +63,8 @@ std::optional<SampleType> sampleOf(OIIO::TypeDesc type) {
     case OIIO::TypeDesc::INT16: return SampleType::kInt16;
     case OIIO::TypeDesc::UINT32: return SampleType::kUint32;
     case OIIO::TypeDesc::INT32: return SampleType::kInt32;
-    case OIIO::TypeDesc::HALF: case OIIO::TypeDesc::FLOAT: return SampleType::kFloat32;
+    case OIIO::TypeDesc::HALF:
+    case OIIO::TypeDesc::FLOAT: return SampleType::kFloat32;
     case OIIO::TypeDesc::DOUBLE: return SampleType::kFloat64;
     default: return std::nullopt;
   }
@@ -91,7 +92,8 @@ LoadedVolume readImageStack(const std::filesystem::path& directory, const ReadOp
   std::vector<std::filesystem::path> files = imageFiles(directory);
   const std::string where = concat("image stack ", quoted(directory), ": ");
   if (files.empty()) fail(where, "no images in it");
-  std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return naturalLess(a.filename().string(), b.filename().string()); });
+  std::sort(files.begin(), files.end(),
+            [](const auto& a, const auto& b) { return naturalLess(a.filename().string(), b.filename().string()); });
   auto open = [&](const std::filesystem::path& file) {
     auto input = OIIO::ImageInput::open(file.string());
     if (!input) fail("image ", quoted(file), " in the stack cannot be read: ", OIIO::geterror());
@@ -114,8 +116,8 @@ LoadedVolume readImageStack(const std::filesystem::path& directory, const ReadOp
     auto input = open(files[z]);
     const OIIO::ImageSpec& s = input->spec();
     if (s.width != spec.width || s.height != spec.height || s.nchannels != spec.nchannels || s.depth != spec.depth) {
-      fail(where, quoted(files[z]), " is ", s.width, "x", s.height, " with ", s.nchannels, " channels, but ", quoted(files.front()),
-           " is ", spec.width, "x", spec.height, " with ", spec.nchannels);
+      fail(where, quoted(files[z]), " is ", s.width, "x", s.height, " with ", s.nchannels, " channels, but ",
+           quoted(files.front()), " is ", spec.width, "x", spec.height, " with ", spec.nchannels);
     }
     std::byte* target_ = direct ? volume.bytes().data() + z * sliceVoxels * voxelSize(target) : buffer.data();
     if (!input->read_image(0, 0, component, component + 1, typeDescOf(*sample), target_)) {
@@ -129,7 +131,8 @@ LoadedVolume readImageStack(const std::filesystem::path& directory, const ReadOp
   loaded.info.components = spec.nchannels;
   loaded.info.component = component;
   loaded.info.files = files.size();
-  loaded.info.notes.push_back("slices in the natural order of their names; spacing 1 unless volume.spacing says otherwise");
+  loaded.info.notes.push_back(
+      "slices in the natural order of their names; spacing 1 unless volume.spacing says otherwise");
   return loaded;
 }
 

@@ -27,16 +27,20 @@ void checkImagePath(const std::filesystem::path& path) {
   }
   const auto parent = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   std::error_code ec;
-  if (!std::filesystem::is_directory(parent, ec)) fail("output '", path.string(), "': folder '", parent.string(), "' does not exist");
+  if (!std::filesystem::is_directory(parent, ec))
+    fail("output '", path.string(), "': folder '", parent.string(), "' does not exist");
   if (std::filesystem::is_directory(path, ec)) fail("output '", path.string(), "' is a directory");
 }
 
 void writeImage(const std::filesystem::path& path, int width, int height, std::span<const float> rgba) {
   checkImagePath(path);
-  if (rgba.size() != std::size_t(width) * height * 4) fail("writeImage: pixel count does not match ", width, "x", height);
+  if (rgba.size() != std::size_t(width) * height * 4)
+    fail("writeImage: pixel count does not match ", width, "x", height);
   const std::string ext = extensionOf(path);
-  OIIO::ImageSpec spec(width, height, 4, ext == ".exr" ? OIIO::TypeDesc::FLOAT : ext == ".png" ? OIIO::TypeDesc::UINT8
-                                                                                                   : OIIO::TypeDesc::UINT16);
+  OIIO::ImageSpec spec(width, height, 4,
+                       ext == ".exr"   ? OIIO::TypeDesc::FLOAT
+                       : ext == ".png" ? OIIO::TypeDesc::UINT8
+                                       : OIIO::TypeDesc::UINT16);
   spec.attribute("Software", "voltra");
   // The temporary keeps the extension: OpenImageIO picks the format by it.
   std::random_device random;

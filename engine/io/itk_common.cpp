@@ -15,8 +15,7 @@ class LogOutputWindow : public itk::OutputWindow {
   ITK_DISALLOW_COPY_AND_MOVE(LogOutputWindow);
   using Self = LogOutputWindow;
   using Pointer = itk::SmartPointer<Self>;
-  itkNewMacro(Self)
-  void DisplayText(const char* text) override { log::debug("ITK: ", text); }
+  itkNewMacro(Self) void DisplayText(const char* text) override { log::debug("ITK: ", text); }
 
  protected:
   LogOutputWindow() = default;

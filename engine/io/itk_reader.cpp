@@ -70,7 +70,8 @@ std::uint64_t localDataOffset(const std::filesystem::path& header) {
   fail("MetaImage ", quoted(header), ": no ElementDataFile line in the header");
 }
 
-std::optional<MetaData> metaDataLocation(itk::MetaImageIO& io, const std::filesystem::path& header, std::uint64_t needed) {
+std::optional<MetaData> metaDataLocation(itk::MetaImageIO& io, const std::filesystem::path& header,
+                                         std::uint64_t needed) {
   MetaImage* meta = io.GetMetaImagePointer();
   const std::string name = meta->ElementDataFileName();
   MetaData data;
@@ -89,7 +90,8 @@ std::optional<MetaData> metaDataLocation(itk::MetaImageIO& io, const std::filesy
     data.offset = std::uint64_t(headerSize);
   } else if (headerSize == -1 && !data.compressed) {
     const std::uint64_t size = fileSize(data.file);  // -1: the voxels are the file's last bytes
-    if (size < needed) fail("MetaImage data file ", quoted(data.file), " has ", size, " bytes, but the header needs ", needed);
+    if (size < needed)
+      fail("MetaImage data file ", quoted(data.file), " has ", size, " bytes, but the header needs ", needed);
     data.offset = size - needed;
   }
   return data;
@@ -102,8 +104,9 @@ void checkVtkSize(itk::VTKImageIO& io, const std::filesystem::path& file, std::u
   const std::uint64_t header = io.GetHeaderSize();
   const std::uint64_t size = fileSize(file);
   if (size < header + needed) {
-    fail("VTK file ", quoted(file), " has ", size - std::min<std::uint64_t>(size, header), " bytes of voxels after its header, but ",
-         "its DIMENSIONS need ", needed, " (the file is truncated or its header is wrong)");
+    fail("VTK file ", quoted(file), " has ", size - std::min<std::uint64_t>(size, header),
+         " bytes of voxels after its header, but ", "its DIMENSIONS need ", needed,
+         " (the file is truncated or its header is wrong)");
   }
 }
 
@@ -117,13 +120,16 @@ LoadedVolume readItk(const std::filesystem::path& file, ItkFormat format, const 
   if (!io->CanReadFile(file.string().c_str())) fail("volume file ", quoted(file), " is not a readable ", name, " file");
   io->ReadImageInformation();
   const unsigned dimensions = io->GetNumberOfDimensions();
-  if (dimensions < 2 || dimensions > 4) fail(name, " file ", quoted(file), " has ", dimensions, " dimensions; voltra reads 2-D and 3-D images");
+  if (dimensions < 2 || dimensions > 4)
+    fail(name, " file ", quoted(file), " has ", dimensions, " dimensions; voltra reads 2-D and 3-D images");
   if (dimensions == 4 && io->GetDimensions(3) > 1) {
-    fail(name, " file ", quoted(file), " is 4-D with ", io->GetDimensions(3), " frames; voltra reads one 3-D volume (extract a frame first)");
+    fail(name, " file ", quoted(file), " is 4-D with ", io->GetDimensions(3),
+         " frames; voltra reads one 3-D volume (extract a frame first)");
   }
   const auto sample = itkio::sampleTypeOf(io->GetComponentType());
   if (!sample) {
-    fail(name, " file ", quoted(file), ": voxel type ", itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType()),
+    fail(name, " file ", quoted(file), ": voxel type ",
+         itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType()),
          " is not supported (uint8, int8, uint16, int16, uint32, int32, float32, float64 are)");
   }
   SampleLayout layout{.type = *sample, .components = int(io->GetNumberOfComponents())};
@@ -140,12 +146,13 @@ LoadedVolume readItk(const std::filesystem::path& file, ItkFormat format, const 
 
   const bool inPlace = convertibleInPlace(layout, target);
   const bool libraryReads = !metaData;
-  Volume volume = allocateVolume(file, dims, target,
-                                 libraryReads ? (inPlace ? 0 : needed) : readVoxelsScratchBytes(layout, target, needed));
+  Volume volume = allocateVolume(
+      file, dims, target, libraryReads ? (inPlace ? 0 : needed) : readVoxelsScratchBytes(layout, target, needed));
   if (metaData) {
     layout.swapBytes = io->GetByteOrder() == itk::IOByteOrderEnum::BigEndian && sampleSize(*sample) > 1;
     auto stream = openByteStream(metaData->file, metaData->offset, metaData->compressed);
-    readVoxels(*stream, layout, volume, concat("the header's ", dims[0], "x", dims[1], "x", dims[2], " ", sampleTypeName(*sample)));
+    readVoxels(*stream, layout, volume,
+               concat("the header's ", dims[0], "x", dims[1], "x", dims[2], " ", sampleTypeName(*sample)));
   } else {
     itk::ImageIORegion region(dimensions);
     for (unsigned axis = 0; axis < dimensions; ++axis) {
@@ -153,7 +160,8 @@ LoadedVolume readItk(const std::filesystem::path& file, ItkFormat format, const 
       region.SetSize(axis, io->GetDimensions(axis));
     }
     io->SetIORegion(region);
-    if (std::uint64_t(io->GetImageSizeInBytes()) != needed) fail("internal: ITK expects ", io->GetImageSizeInBytes(), " bytes, voltra ", needed);
+    if (std::uint64_t(io->GetImageSizeInBytes()) != needed)
+      fail("internal: ITK expects ", io->GetImageSizeInBytes(), " bytes, voltra ", needed);
     if (inPlace) {
       io->Read(volume.bytes().data());
       convertInPlace(layout, volume);
@@ -193,7 +201,8 @@ LoadedVolume readItk(const std::filesystem::path& file, ItkFormat format, const 
     if (modality == MET_MOD_MR) loaded.info.modality = "MR";
     // AnatomicalOrientation (e.g. RAI) marks patient axes; "???" when absent.
     const char* orientation = static_cast<itk::MetaImageIO&>(*io).GetMetaImagePointer()->AnatomicalOrientationAcronym();
-    loaded.info.patientFrame = orientation != nullptr && orientation[0] != '\0' && std::string(orientation).find('?') == std::string::npos;
+    loaded.info.patientFrame =
+        orientation != nullptr && orientation[0] != '\0' && std::string(orientation).find('?') == std::string::npos;
   }
   return loaded;
 }
@@ -207,7 +216,8 @@ LoadedVolume readWithItk(const std::filesystem::path& file, ItkFormat format, co
   } catch (const itk::ExceptionObject& error) {
     fail(formatName(format), " file ", quoted(file), ": ", itkio::describe(error));
   } catch (const std::bad_alloc&) {
-    fail(formatName(format), " file ", quoted(file), ": the header asks for more memory than there is (corrupt dimensions?)");
+    fail(formatName(format), " file ", quoted(file),
+         ": the header asks for more memory than there is (corrupt dimensions?)");
   } catch (const std::length_error&) {
     fail(formatName(format), " file ", quoted(file), ": the header gives impossible sizes (corrupt dimensions?)");
   }

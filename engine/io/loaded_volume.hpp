@@ -14,15 +14,15 @@
 namespace voltra::io {
 
 struct VolumeInfo {
-  std::string format;        // "NRRD", "NIfTI-1", "DICOM series", ... ("generated" for generators)
-  std::string fileType;      // the voxel type as stored: "int8", "float64", ... (Volume::type() is in memory)
-  int components = 1;        // samples per voxel in the file
-  int component = 0;         // the one that was read
-  std::string modality;      // "CT", "MR", ... when the header says so (or HU-like rescaled data); else empty
-  bool patientFrame = false; // world axes are the patient's LPS axes (a medical header with an orientation)
+  std::string format;                 // "NRRD", "NIfTI-1", "DICOM series", ... ("generated" for generators)
+  std::string fileType;               // the voxel type as stored: "int8", "float64", ... (Volume::type() is in memory)
+  int components = 1;                 // samples per voxel in the file
+  int component = 0;                  // the one that was read
+  std::string modality;               // "CT", "MR", ... when the header says so (or HU-like rescaled data); else empty
+  bool patientFrame = false;          // world axes are the patient's LPS axes (a medical header with an orientation)
   std::optional<glm::dvec2> rescale;  // (slope, intercept) applied to the stored values
-  std::size_t files = 1;     // files read: one per slice for a DICOM series or an image stack
-  std::vector<std::string> notes;  // geometry or conversion decisions worth telling the user
+  std::size_t files = 1;              // files read: one per slice for a DICOM series or an image stack
+  std::vector<std::string> notes;     // geometry or conversion decisions worth telling the user
   double loadMs = 0.0;
   std::size_t peakRssDeltaBytes = 0;  // growth of the process's peak RSS during the load (0: unknown)
 };

@@ -57,7 +57,8 @@ MghHeader parseMghHeader(std::span<const std::byte> bytes) {
     if (!(length > 1e-6) || !std::isfinite(length)) fail("direction cosine column ", i, " has length ", length);
     h.mdc[i] /= length;
   }
-  if (!std::isfinite(h.centreRas.x) || !std::isfinite(h.centreRas.y) || !std::isfinite(h.centreRas.z)) fail("c_ras is not finite");
+  if (!std::isfinite(h.centreRas.x) || !std::isfinite(h.centreRas.y) || !std::isfinite(h.centreRas.z))
+    fail("c_ras is not finite");
   return h;
 }
 
@@ -86,7 +87,7 @@ LoadedVolume readMgh(const std::filesystem::path& file, const ReadOptions& optio
 
   // vox2ras: voxel (i, j, k) centre -> c_ras + M ((i, j, k) - dims / 2), M = Mdc diag(spacing).
   const glm::dmat3 m = header.mdc * glm::dmat3(glm::dvec3(header.spacing.x, 0, 0), glm::dvec3(0, header.spacing.y, 0),
-                                                 glm::dvec3(0, 0, header.spacing.z));
+                                               glm::dvec3(0, 0, header.spacing.z));
   const glm::dvec3 half(header.dims[0] / 2.0, header.dims[1] / 2.0, header.dims[2] / 2.0);
   const glm::dvec3 centre0Ras = header.centreRas - m * half;
   const glm::dmat3 flip(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));  // RAS -> LPS

@@ -75,7 +75,8 @@ NiftiHeader parseNiftiHeader(std::span<const std::byte> bytes) {
     }
   } else {
     const std::string magic = f.text(4, 4);
-    if (magic.substr(0, 3) != "n+2" && magic.substr(0, 3) != "ni2") fail("NIfTI-2 magic is \"", magic, "\", not \"n+2\" or \"ni2\"");
+    if (magic.substr(0, 3) != "n+2" && magic.substr(0, 3) != "ni2")
+      fail("NIfTI-2 magic is \"", magic, "\", not \"n+2\" or \"ni2\"");
     h.singleFile = magic[1] == '+';
     h.datatype = f.at<int16_t>(12);
     for (int i = 0; i < 8; ++i) h.dim[i] = f.at<int64_t>(16 + 8 * i);
@@ -109,14 +110,16 @@ NiftiSample niftiSample(const NiftiHeader& header) {
     case 8: return {SampleType::kInt32, 1};
     case 16: return {SampleType::kFloat32, 1};
     case 64: return {SampleType::kFloat64, 1};
-    case 128: return {SampleType::kUint8, 3};   // RGB24
+    case 128: return {SampleType::kUint8, 3};  // RGB24
     case 256: return {SampleType::kInt8, 1};
     case 512: return {SampleType::kUint16, 1};
     case 768: return {SampleType::kUint32, 1};
     case 2304: return {SampleType::kUint8, 4};  // RGBA32
     case 1024: fail("voxel type int64 (datatype 1024) is not supported");
     case 1280: fail("voxel type uint64 (datatype 1280) is not supported");
-    case 32: case 1792: case 2048: fail("complex voxels (datatype ", header.datatype, ") are not supported");
+    case 32:
+    case 1792:
+    case 2048: fail("complex voxels (datatype ", header.datatype, ") are not supported");
     default: fail("unknown NIfTI datatype ", header.datatype);
   }
 }

@@ -18,9 +18,9 @@
 namespace voltra::io {
 
 struct NiftiHeader {
-  int version = 1;          // 1 or 2
-  bool swapped = false;     // written on a big-endian machine
-  bool singleFile = true;   // "n+1"/"n+2"; false: "ni1"/"ni2", voxels in the .img file
+  int version = 1;         // 1 or 2
+  bool swapped = false;    // written on a big-endian machine
+  bool singleFile = true;  // "n+1"/"n+2"; false: "ni1"/"ni2", voxels in the .img file
   std::array<std::int64_t, 8> dim{};
   int datatype = 0;
   std::array<double, 8> pixdim{};

@@ -91,8 +91,8 @@ LoadedVolume readNifti(const std::filesystem::path& file, const ReadOptions& opt
     stream = openByteStream(dataFile, 0, isGzipFile(dataFile));
     skip = header.voxOffset;
   }
-  const std::string shape = concat("the header's ", dims[0], "x", dims[1], "x", dims[2], " ", sampleTypeName(sample.type),
-                                   frames > 1 ? concat(" frame ", frame) : "");
+  const std::string shape = concat("the header's ", dims[0], "x", dims[1], "x", dims[2], " ",
+                                   sampleTypeName(sample.type), frames > 1 ? concat(" frame ", frame) : "");
   stream->skip(skip + std::uint64_t(frame) * frameBytes, shape);
   readVoxels(*stream, layout, volume, shape);
   stream->finish();
@@ -103,7 +103,8 @@ LoadedVolume readNifti(const std::filesystem::path& file, const ReadOptions& opt
   for (int axis = 0; axis < 3; ++axis) {
     spacing[axis] = glm::length(geometry.matrix[axis]);
     if (!(spacing[axis] > 0.0) || !std::isfinite(spacing[axis])) {
-      fail(where, "the ", geometry.source, " gives axis ", axis, " a length of ", spacing[axis], " (a degenerate transform)");
+      fail(where, "the ", geometry.source, " gives axis ", axis, " a length of ", spacing[axis],
+           " (a degenerate transform)");
     }
     direction[axis] = geometry.matrix[axis] / spacing[axis];
   }
@@ -122,8 +123,11 @@ LoadedVolume readNifti(const std::filesystem::path& file, const ReadOptions& opt
   // (both 0) is the old Analyze convention with no orientation.
   loaded.info.patientFrame = header.sformCode > 0 || header.qformCode > 0;
   const glm::dmat3 a = loaded.volume.direction;
-  const double shear = std::max({std::abs(glm::dot(a[0], a[1])), std::abs(glm::dot(a[0], a[2])), std::abs(glm::dot(a[1], a[2]))});
-  if (shear > 1e-4) loaded.info.notes.push_back(concat("the axes are not orthogonal (sheared, e.g. gantry tilt; max |cos| ", shear, ")"));
+  const double shear =
+      std::max({std::abs(glm::dot(a[0], a[1])), std::abs(glm::dot(a[0], a[2])), std::abs(glm::dot(a[1], a[2]))});
+  if (shear > 1e-4)
+    loaded.info.notes.push_back(
+        concat("the axes are not orthogonal (sheared, e.g. gantry tilt; max |cos| ", shear, ")"));
   return loaded;
 }
 

@@ -56,7 +56,8 @@ NrrdStreamLocation parseNrrdStreamLocation(std::string_view head) {
       location.gzip = encoding == "gzip" || encoding == "gz";
     } else if (key == "data file" || key == "datafile") {
       location.dataFile = std::string(value);
-      if (value.find(' ') != std::string_view::npos || value.find('%') != std::string_view::npos || lower(value) == "list") {
+      if (value.find(' ') != std::string_view::npos || value.find('%') != std::string_view::npos ||
+          lower(value) == "list") {
         location.checkable = false;
       }
     } else if (key == "line skip" || key == "lineskip" || key == "byte skip" || key == "byteskip") {
@@ -91,8 +92,8 @@ void checkNrrdCompressedData(const std::filesystem::path& header, std::uint64_t 
   InflateReader stream(data, location.offset);
   const std::uint64_t bytes = stream.drain();
   if (bytes < neededBytes) {
-    fail("NRRD file ", quoted(header), ": the gzip data holds ", bytes, " bytes, but the header's sizes need ", neededBytes,
-         " (the file is truncated or its header is wrong)");
+    fail("NRRD file ", quoted(header), ": the gzip data holds ", bytes, " bytes, but the header's sizes need ",
+         neededBytes, " (the file is truncated or its header is wrong)");
   }
 }
 

@@ -19,11 +19,13 @@ LoadedVolume readRawVolume(const RawVolumeInfo& info, const ReadOptions& options
                                    info.components > 1 ? concat(" x ", info.components, " components") : "");
   if (size < info.headerBytes || size - info.headerBytes < needed) {
     fail("volume file ", quoted(info.file), " has ", size, " bytes, but ",
-         info.headerBytes ? concat(info.headerBytes, " header bytes + ") : "", shape, " needs ", info.headerBytes + needed);
+         info.headerBytes ? concat(info.headerBytes, " header bytes + ") : "", shape, " needs ",
+         info.headerBytes + needed);
   }
   if (size - info.headerBytes > needed) {
-    log::warning("volume file ", quoted(info.file), " has ", size - info.headerBytes - needed, " bytes more than ", shape,
-                 " needs; reading the first ", needed, info.headerBytes ? concat(" after ", info.headerBytes, " header bytes") : "");
+    log::warning("volume file ", quoted(info.file), " has ", size - info.headerBytes - needed, " bytes more than ",
+                 shape, " needs; reading the first ", needed,
+                 info.headerBytes ? concat(" after ", info.headerBytes, " header bytes") : "");
   }
   Volume volume = allocateVolume(info.file, info.dims, target, readVoxelsScratchBytes(layout, target, needed));
   FileStream stream(info.file, info.headerBytes);

@@ -40,7 +40,8 @@ class SidecarReader {
   }
   std::int64_t integer(const json& v, const std::string& path, double lo, double hi) const {
     const double d = number(v, path);
-    if (d != std::floor(d) || d < lo || d > hi) fail(where(), path, ": expected an integer in [", lo, ", ", hi, "], got ", d);
+    if (d != std::floor(d) || d < lo || d > hi)
+      fail(where(), path, ": expected an integer in [", lo, ", ", hi, "], got ", d);
     return std::int64_t(d);
   }
   std::string string(const char* key) {
@@ -71,7 +72,8 @@ std::optional<std::filesystem::path> findRawSidecar(const std::filesystem::path&
   return std::nullopt;
 }
 
-RawVolumeInfo parseRawSidecar(std::string_view text, const std::filesystem::path& sidecar, const std::filesystem::path& raw) {
+RawVolumeInfo parseRawSidecar(std::string_view text, const std::filesystem::path& sidecar,
+                              const std::filesystem::path& raw) {
   json document;
   try {
     document = json::parse(text.begin(), text.end());
@@ -88,15 +90,19 @@ RawVolumeInfo parseRawSidecar(std::string_view text, const std::filesystem::path
   for (int i = 0; i < 3; ++i) info.dims[i] = reader.integer(dims[i], concat("dims[", i, "]"), 1, 2147483647.0);
   const std::string type = reader.string("type");
   const auto sample = parseSampleType(type);
-  if (!sample) fail(reader.where(), "type: \"", type, "\" is not one of uint8, int8, uint16, int16, uint32, int32, float32, float64");
+  if (!sample)
+    fail(reader.where(), "type: \"", type,
+         "\" is not one of uint8, int8, uint16, int16, uint32, int32, float32, float64");
   info.type = *sample;
   if (reader.has("components")) info.components = int(reader.integer(reader.get("components"), "components", 1, 64));
   if (reader.has("endianness")) {
     const std::string order = reader.string("endianness");
-    if (order != "little" && order != "big") fail(reader.where(), "endianness: \"", order, "\" is not \"little\" or \"big\"");
+    if (order != "little" && order != "big")
+      fail(reader.where(), "endianness: \"", order, "\" is not \"little\" or \"big\"");
     info.bigEndian = order == "big";
   }
-  if (reader.has("header_bytes")) info.headerBytes = std::uint64_t(reader.integer(reader.get("header_bytes"), "header_bytes", 0, 9007199254740992.0));
+  if (reader.has("header_bytes"))
+    info.headerBytes = std::uint64_t(reader.integer(reader.get("header_bytes"), "header_bytes", 0, 9007199254740992.0));
   if (reader.has("spacing")) {
     info.spacing = reader.vector3("spacing");
     for (int i = 0; i < 3; ++i) {
@@ -111,7 +117,8 @@ RawVolumeInfo parseRawSidecar(std::string_view text, const std::filesystem::path
       if (!d[c].is_array() || d[c].size() != 3) fail(reader.where(), "direction[", c, "]: expected 3 numbers");
       for (int r = 0; r < 3; ++r) info.direction[c][r] = reader.number(d[c][r], concat("direction[", c, "][", r, "]"));
     }
-    if (std::abs(glm::determinant(info.direction)) < 1e-12) fail(reader.where(), "direction: the columns are degenerate");
+    if (std::abs(glm::determinant(info.direction)) < 1e-12)
+      fail(reader.where(), "direction: the columns are degenerate");
   }
   if (reader.has("modality")) info.modality = reader.string("modality");
   reader.finish();
@@ -120,7 +127,8 @@ RawVolumeInfo parseRawSidecar(std::string_view text, const std::filesystem::path
 
 RawVolumeInfo readRawSidecar(const std::filesystem::path& sidecar, const std::filesystem::path& raw) {
   requireFile(sidecar, "raw sidecar");
-  if (fileSize(sidecar) > (1u << 20)) fail("raw sidecar ", quoted(sidecar), " is larger than 1 MiB; is it really a sidecar?");
+  if (fileSize(sidecar) > (1u << 20))
+    fail("raw sidecar ", quoted(sidecar), " is larger than 1 MiB; is it really a sidecar?");
   std::ifstream in(sidecar, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();

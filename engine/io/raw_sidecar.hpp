@@ -15,7 +15,8 @@ namespace voltra::io {
 std::optional<std::filesystem::path> findRawSidecar(const std::filesystem::path& raw);
 
 // Parses sidecar text; `sidecar` names it in errors, `raw` becomes info.file.
-RawVolumeInfo parseRawSidecar(std::string_view text, const std::filesystem::path& sidecar, const std::filesystem::path& raw);
+RawVolumeInfo parseRawSidecar(std::string_view text, const std::filesystem::path& sidecar,
+                              const std::filesystem::path& raw);
 RawVolumeInfo readRawSidecar(const std::filesystem::path& sidecar, const std::filesystem::path& raw);
 
 }  // namespace voltra::io

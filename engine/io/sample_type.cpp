@@ -11,8 +11,9 @@
 namespace voltra::io {
 namespace {
 
-constexpr SampleType kAllTypes[] = {SampleType::kUint8,  SampleType::kInt8,  SampleType::kUint16,  SampleType::kInt16,
-                                    SampleType::kUint32, SampleType::kInt32, SampleType::kFloat32, SampleType::kFloat64};
+constexpr SampleType kAllTypes[] = {SampleType::kUint8,   SampleType::kInt8,   SampleType::kUint16,
+                                    SampleType::kInt16,   SampleType::kUint32, SampleType::kInt32,
+                                    SampleType::kFloat32, SampleType::kFloat64};
 
 template <typename T>
 T loadSample(const std::byte* p, bool swap) {
@@ -111,9 +112,13 @@ std::optional<SampleType> parseSampleType(std::string_view name) {
 
 std::size_t sampleSize(SampleType type) {
   switch (type) {
-    case SampleType::kUint8: case SampleType::kInt8: return 1;
-    case SampleType::kUint16: case SampleType::kInt16: return 2;
-    case SampleType::kUint32: case SampleType::kInt32: case SampleType::kFloat32: return 4;
+    case SampleType::kUint8:
+    case SampleType::kInt8: return 1;
+    case SampleType::kUint16:
+    case SampleType::kInt16: return 2;
+    case SampleType::kUint32:
+    case SampleType::kInt32:
+    case SampleType::kFloat32: return 4;
     case SampleType::kFloat64: return 8;
   }
   return 1;
@@ -123,7 +128,8 @@ VoxelType storageType(SampleType type) {
   switch (type) {
     case SampleType::kUint8: return VoxelType::kUint8;
     case SampleType::kUint16: return VoxelType::kUint16;
-    case SampleType::kInt8: case SampleType::kInt16: return VoxelType::kInt16;
+    case SampleType::kInt8:
+    case SampleType::kInt16: return VoxelType::kInt16;
     default: return VoxelType::kFloat32;
   }
 }
@@ -167,7 +173,8 @@ bool convertibleInPlace(const SampleLayout& layout, VoxelType target) {
 }
 
 void convertInPlace(const SampleLayout& layout, Volume& volume) {
-  if (!convertibleInPlace(layout, volume.type())) fail("internal: ", sampleTypeName(layout.type), " cannot convert in place");
+  if (!convertibleInPlace(layout, volume.type()))
+    fail("internal: ", sampleTypeName(layout.type), " cannot convert in place");
   std::byte* data = volume.bytes().data();
   const std::size_t n = volume.voxelCount();
   if (layout.swapBytes) swapInPlace(data, n, sampleSize(layout.type));

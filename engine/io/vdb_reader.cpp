@@ -43,8 +43,9 @@ void copyActive(const Grid& grid, const openvdb::CoordBBox& box, Volume& volume)
 void checkBlockTable(const std::filesystem::path& file, const openvdb::Coord& size) {
   const double bytes = Volume::sparseTableBytes({size.x(), size.y(), size.z()});
   if (bytes > double(availableMemoryBytes()) / 2.0) {
-    fail("OpenVDB file ", quoted(file), ": its active voxels span ", size.x(), "x", size.y(), "x", size.z(), " voxels, whose table of ",
-         Volume::kSparseBlock, "^3 blocks alone needs ", bytes / double(1 << 20), " MiB, more than half the memory available");
+    fail("OpenVDB file ", quoted(file), ": its active voxels span ", size.x(), "x", size.y(), "x", size.z(),
+         " voxels, whose table of ", Volume::kSparseBlock, "^3 blocks alone needs ", bytes / double(1 << 20),
+         " MiB, more than half the memory available");
   }
 }
 
@@ -61,7 +62,8 @@ LoadedVolume read(const std::filesystem::path& file, const ReadOptions& options)
   if (names.empty()) fail(where, "no float or double grid in it");
   std::string name;
   if (options.component) {
-    if (*options.component >= int(names.size())) fail(where, "volume.component ", *options.component, " is out of range: ", names.size(), " scalar grids");
+    if (*options.component >= int(names.size()))
+      fail(where, "volume.component ", *options.component, " is out of range: ", names.size(), " scalar grids");
     name = names[std::size_t(*options.component)];
   } else if (names.size() == 1) {
     name = names.front();
@@ -70,12 +72,14 @@ LoadedVolume read(const std::filesystem::path& file, const ReadOptions& options)
   } else {
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
-    fail(where, names.size(), " scalar grids (", list, "); choose one with volume.component (0 to ", names.size() - 1, ")");
+    fail(where, names.size(), " scalar grids (", list, "); choose one with volume.component (0 to ", names.size() - 1,
+         ")");
   }
   const openvdb::GridBase::Ptr base = vdb.readGrid(name);
   vdb.close();
   const openvdb::math::Transform& transform = base->transform();
-  if (!transform.isLinear()) fail(where, "grid \"", name, "\" has a non-linear (frustum) transform, which voltra does not read");
+  if (!transform.isLinear())
+    fail(where, "grid \"", name, "\" has a non-linear (frustum) transform, which voltra does not read");
   const openvdb::CoordBBox box = base->evalActiveVoxelBoundingBox();
   if (box.empty()) fail(where, "grid \"", name, "\" has no active voxels");
   const openvdb::Coord size = box.dim();
@@ -107,10 +111,10 @@ LoadedVolume read(const std::filesystem::path& file, const ReadOptions& options)
   loaded.info.fileType = base->isType<openvdb::FloatGrid>() ? "float32" : "float64";
   loaded.info.components = int(names.size());
   loaded.info.component = int(std::find(names.begin(), names.end(), name) - names.begin());
-  loaded.info.notes.push_back(concat("grid \"", name, "\", ", base->activeVoxelCount(), " active voxels, read sparsely (",
-                                     loaded.volume.storedBlockCount(), " blocks stored) over their bounding box [",
-                                     box.min().x(), " ", box.min().y(), " ", box.min().z(), "]..[", box.max().x(), " ", box.max().y(),
-                                     " ", box.max().z(), "]"));
+  loaded.info.notes.push_back(
+      concat("grid \"", name, "\", ", base->activeVoxelCount(), " active voxels, read sparsely (",
+             loaded.volume.storedBlockCount(), " blocks stored) over their bounding box [", box.min().x(), " ",
+             box.min().y(), " ", box.min().z(), "]..[", box.max().x(), " ", box.max().y(), " ", box.max().z(), "]"));
   return loaded;
 }
 

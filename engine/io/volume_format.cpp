@@ -66,22 +66,25 @@ VolumeFormat detectVolumeFormat(const std::filesystem::path& path, bool raw) {
   const std::string name = lowerName(path);
   if (std::filesystem::is_directory(status)) {
     if (raw) fail("volume file ", quoted(path), " is a directory, not a raw file");
-    for (const char* single : {".nrrd", ".nhdr", ".nii", ".nii.gz", ".mhd", ".mha", ".vtk", ".mgh", ".mgz", ".vvd", ".vdb", ".dcm",
-                               ".tif", ".tiff", ".raw"}) {
+    for (const char* single : {".nrrd", ".nhdr", ".nii", ".nii.gz", ".mhd", ".mha", ".vtk", ".mgh", ".mgz", ".vvd",
+                               ".vdb", ".dcm", ".tif", ".tiff", ".raw"}) {
       if (endsWith(name, single)) fail("volume file ", quoted(path), " is a directory, not a file");
     }
     if (std::filesystem::is_regular_file(path / "index.json", ec)) return VolumeFormat::kVtkJs;
     if (std::filesystem::is_empty(path, ec)) {
-      fail("volume folder ", quoted(path), " is empty (a folder should hold a DICOM series, numbered images or a vtk.js index.json)");
+      fail("volume folder ", quoted(path),
+           " is empty (a folder should hold a DICOM series, numbered images or a vtk.js index.json)");
     }
     if (looksLikeDicomDirectory(path)) return VolumeFormat::kDicomSeries;
     if (looksLikeImageStack(path)) return VolumeFormat::kImageStack;
-    fail("volume folder ", quoted(path), " holds no DICOM files, numbered images (.tif, .png, ...) or vtk.js index.json");
+    fail("volume folder ", quoted(path),
+         " holds no DICOM files, numbered images (.tif, .png, ...) or vtk.js index.json");
   }
   if (!std::filesystem::is_regular_file(status)) fail("volume file ", quoted(path), " is not a regular file");
   if (raw) return VolumeFormat::kRaw;
   if (endsWith(name, ".nrrd") || endsWith(name, ".nhdr")) return VolumeFormat::kNrrd;
-  if (endsWith(name, ".nii") || endsWith(name, ".nii.gz") || endsWith(name, ".hdr") || endsWith(name, ".hdr.gz")) return VolumeFormat::kNifti;
+  if (endsWith(name, ".nii") || endsWith(name, ".nii.gz") || endsWith(name, ".hdr") || endsWith(name, ".hdr.gz"))
+    return VolumeFormat::kNifti;
   if (endsWith(name, ".mhd") || endsWith(name, ".mha")) return VolumeFormat::kMetaImage;
   if (endsWith(name, ".vtk")) return VolumeFormat::kVtkLegacy;
   if (endsWith(name, ".vti")) return VolumeFormat::kVti;
@@ -96,11 +99,13 @@ VolumeFormat detectVolumeFormat(const std::filesystem::path& path, bool raw) {
   const std::string bytes = head(path, 352);
   if (bytes.rfind("NRRD", 0) == 0) return VolumeFormat::kNrrd;
   if (bytes.size() >= 132 && bytes.compare(128, 4, "DICM") == 0) return VolumeFormat::kDicomFile;
-  if (bytes.size() >= 348 && (bytes.compare(344, 3, "n+1") == 0 || bytes.compare(344, 3, "ni1") == 0)) return VolumeFormat::kNifti;
+  if (bytes.size() >= 348 && (bytes.compare(344, 3, "n+1") == 0 || bytes.compare(344, 3, "ni1") == 0))
+    return VolumeFormat::kNifti;
   if (bytes.rfind("# vtk DataFile", 0) == 0) return VolumeFormat::kVtkLegacy;
   if (bytes.rfind("ObjectType", 0) == 0 || bytes.rfind("NDims", 0) == 0) return VolumeFormat::kMetaImage;
   if (endsWith(name, ".raw") || endsWith(name, ".bin") || endsWith(name, ".dat")) {
-    fail("volume file ", quoted(path), " is headerless raw: give volume.dims and volume.type in the scene, or a sidecar ",
+    fail("volume file ", quoted(path),
+         " is headerless raw: give volume.dims and volume.type in the scene, or a sidecar ",
          quoted(path.string() + ".json"), " (docs/io.md)");
   }
   fail("volume file ", quoted(path), ": unknown format (voltra reads ", kAccepted, ")");

@@ -9,8 +9,21 @@
 namespace voltra::io {
 
 enum class VolumeFormat {
-  kRaw, kRawSidecar, kNrrd, kNifti, kMetaImage, kDicomFile, kDicomSeries, kTiff, kImageStack,
-  kVtkLegacy, kVti, kVtkJs, kMgh, kVoreen, kVdb,
+  kRaw,
+  kRawSidecar,
+  kNrrd,
+  kNifti,
+  kMetaImage,
+  kDicomFile,
+  kDicomSeries,
+  kTiff,
+  kImageStack,
+  kVtkLegacy,
+  kVti,
+  kVtkJs,
+  kMgh,
+  kVoreen,
+  kVdb,
 };
 
 std::string volumeFormatName(VolumeFormat format);

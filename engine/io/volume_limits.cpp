@@ -12,7 +12,7 @@ namespace {
 
 std::string mib(std::uint64_t bytes) {
   return bytes >= (std::uint64_t(1) << 30) ? concat(double(bytes) / double(1 << 30), " GiB")
-                                             : concat(double(bytes) / double(1 << 20), " MiB");
+                                           : concat(double(bytes) / double(1 << 20), " MiB");
 }
 
 }  // namespace
@@ -50,8 +50,8 @@ std::uint64_t availableMemoryBytes() {
   return std::numeric_limits<std::uint64_t>::max();
 }
 
-std::uint64_t checkVolumeSize(const std::filesystem::path& file, std::array<std::int64_t, 3> dims, std::size_t voxelBytes,
-                              std::uint64_t temporaryBytes) {
+std::uint64_t checkVolumeSize(const std::filesystem::path& file, std::array<std::int64_t, 3> dims,
+                              std::size_t voxelBytes, std::uint64_t temporaryBytes) {
   const std::string text = concat(dims[0], "x", dims[1], "x", dims[2]);
   for (int axis = 0; axis < 3; ++axis) {
     if (dims[axis] <= 0) {
@@ -59,7 +59,8 @@ std::uint64_t checkVolumeSize(const std::filesystem::path& file, std::array<std:
            dims[axis] == 0 ? "zero" : "negative", " (every axis needs at least one voxel)");
     }
     if (dims[axis] > std::numeric_limits<int>::max()) {
-      fail("volume file ", quoted(file), ": dimensions ", text, " in the header: axis ", axis, " exceeds 2^31 - 1 voxels");
+      fail("volume file ", quoted(file), ": dimensions ", text, " in the header: axis ", axis,
+           " exceeds 2^31 - 1 voxels");
     }
   }
   // Each factor is < 2^31, so x * y fits; the rest is checked by division.

@@ -29,7 +29,7 @@ Volume allocateVolume(const std::filesystem::path& file, std::array<std::int64_t
                       std::uint64_t temporaryBytes = 0);
 
 // The checks of allocateVolume without allocating: bytes of the volume.
-std::uint64_t checkVolumeSize(const std::filesystem::path& file, std::array<std::int64_t, 3> dims, std::size_t voxelBytes,
-                              std::uint64_t temporaryBytes = 0);
+std::uint64_t checkVolumeSize(const std::filesystem::path& file, std::array<std::int64_t, 3> dims,
+                              std::size_t voxelBytes, std::uint64_t temporaryBytes = 0);
 
 }  // namespace voltra::io

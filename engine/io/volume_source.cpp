@@ -40,12 +40,13 @@ LoadedVolume readFile(const VolumeSource& source) {
   const VolumeFormat format = detectVolumeFormat(source.file, source.isRaw());
   const bool raw = format == VolumeFormat::kRaw || format == VolumeFormat::kRawSidecar;
   if (!raw && (source.bigEndian || source.headerBytes)) {
-    fail(source.bigEndian ? "volume.endianness" : "volume.header_bytes", ": only for raw files (", quoted(source.file), " is ",
-         volumeFormatName(format), ", whose header says)");
+    fail(source.bigEndian ? "volume.endianness" : "volume.header_bytes", ": only for raw files (", quoted(source.file),
+         " is ", volumeFormatName(format), ", whose header says)");
   }
   const ReadOptions options{.component = source.component};
   switch (format) {
-    case VolumeFormat::kRaw: case VolumeFormat::kRawSidecar: {
+    case VolumeFormat::kRaw:
+    case VolumeFormat::kRawSidecar: {
       LoadedVolume loaded = readRawVolume(rawInfo(source, format), options);
       if (format == VolumeFormat::kRawSidecar) loaded.info.format = "raw (sidecar)";
       return loaded;
@@ -72,7 +73,8 @@ LoadedVolume readFile(const VolumeSource& source) {
 void checkGeometry(const Volume& volume, const std::string& name) {
   for (int i = 0; i < 3; ++i) {
     if (!(volume.spacing[i] > 0.0) || !std::isfinite(volume.spacing[i])) {
-      fail(name, ": spacing ", volume.spacing[i], " on axis ", i, " (it must be finite and > 0; set volume.spacing to override)");
+      fail(name, ": spacing ", volume.spacing[i], " on axis ", i,
+           " (it must be finite and > 0; set volume.spacing to override)");
     }
     if (!std::isfinite(volume.origin[i])) fail(name, ": the origin is not finite");
     for (int j = 0; j < 3; ++j) {
@@ -116,7 +118,8 @@ LoadedVolume loadVolume(const VolumeSource& source) {
   checkGeometry(loaded.volume, name);
   loaded.nonFiniteVoxels = loaded.volume.sanitizeNonFinite();
   if (loaded.nonFiniteVoxels > 0) {
-    log::warning(name, ": ", loaded.nonFiniteVoxels, " NaN or infinite voxels treated as empty (set to the minimum finite value ",
+    log::warning(name, ": ", loaded.nonFiniteVoxels,
+                 " NaN or infinite voxels treated as empty (set to the minimum finite value ",
                  loaded.volume.range().min, ")");
   }
   if (loaded.info.modality.empty() && looksLikeHounsfield(loaded)) {
@@ -125,8 +128,9 @@ LoadedVolume loadVolume(const VolumeSource& source) {
   }
   loaded.info.loadMs = clock.elapsedMs();
   loaded.info.peakRssDeltaBytes = memory.peakGrowthBytes();
-  log::info("loaded ", quoted(source.file), " (", loaded.info.format, ", ", loaded.volume.dims().x, "x", loaded.volume.dims().y,
-            "x", loaded.volume.dims().z, " ", voxelTypeName(loaded.volume.type()), ") in ", loaded.info.loadMs, " ms");
+  log::info("loaded ", quoted(source.file), " (", loaded.info.format, ", ", loaded.volume.dims().x, "x",
+            loaded.volume.dims().y, "x", loaded.volume.dims().z, " ", voxelTypeName(loaded.volume.type()), ") in ",
+            loaded.info.loadMs, " ms");
   return loaded;
 }
 

@@ -64,7 +64,8 @@ std::uint64_t headerValue(const std::vector<std::byte>& bytes, std::size_t index
 std::vector<std::byte> encodedBytes(const VtiDocument& d, std::uint64_t expectedBytes) {
   if (d.format == "binary") return decodeBase64(d.text);
   // Appended raw: only the array's own bytes (header + data) are copied.
-  if (d.appendedOffset > d.appended.size()) fail("the appended data offset ", d.appendedOffset, " is past the end of the file");
+  if (d.appendedOffset > d.appended.size())
+    fail("the appended data offset ", d.appendedOffset, " is past the end of the file");
   const std::string_view rest = d.appended.substr(std::size_t(d.appendedOffset));
   std::vector<std::byte> header(rest.size() < 8 ? rest.size() : 8);
   std::memcpy(header.data(), rest.data(), header.size());
@@ -82,7 +83,8 @@ std::vector<std::byte> encodedBytes(const VtiDocument& d, std::uint64_t expected
     length = full.size();
     for (std::uint64_t b = 0; b < blocks; ++b) length += headerValue(full, 3 + b, d);
   }
-  if (length > rest.size()) fail("the appended array needs ", length, " bytes, but the file has ", rest.size(), " after its offset");
+  if (length > rest.size())
+    fail("the appended array needs ", length, " bytes, but the file has ", rest.size(), " after its offset");
   std::vector<std::byte> out(length);
   std::memcpy(out.data(), rest.data(), length);
   return out;
@@ -106,13 +108,41 @@ void parseAscii(const VtiDocument& d, std::vector<std::byte>& out, std::uint64_t
     }
     std::byte* target = out.data() + i * size;
     switch (d.type) {
-      case SampleType::kUint8: { auto v = saturateTo<uint8_t>(value); std::memcpy(target, &v, 1); break; }
-      case SampleType::kInt8: { auto v = int8_t(std::clamp(std::nearbyint(value), -128.0, 127.0)); std::memcpy(target, &v, 1); break; }
-      case SampleType::kUint16: { auto v = saturateTo<uint16_t>(value); std::memcpy(target, &v, 2); break; }
-      case SampleType::kInt16: { auto v = saturateTo<int16_t>(value); std::memcpy(target, &v, 2); break; }
-      case SampleType::kUint32: { auto v = uint32_t(std::clamp(std::nearbyint(value), 0.0, 4294967295.0)); std::memcpy(target, &v, 4); break; }
-      case SampleType::kInt32: { auto v = int32_t(std::clamp(std::nearbyint(value), -2147483648.0, 2147483647.0)); std::memcpy(target, &v, 4); break; }
-      case SampleType::kFloat32: { auto v = float(value); std::memcpy(target, &v, 4); break; }
+      case SampleType::kUint8: {
+        auto v = saturateTo<uint8_t>(value);
+        std::memcpy(target, &v, 1);
+        break;
+      }
+      case SampleType::kInt8: {
+        auto v = int8_t(std::clamp(std::nearbyint(value), -128.0, 127.0));
+        std::memcpy(target, &v, 1);
+        break;
+      }
+      case SampleType::kUint16: {
+        auto v = saturateTo<uint16_t>(value);
+        std::memcpy(target, &v, 2);
+        break;
+      }
+      case SampleType::kInt16: {
+        auto v = saturateTo<int16_t>(value);
+        std::memcpy(target, &v, 2);
+        break;
+      }
+      case SampleType::kUint32: {
+        auto v = uint32_t(std::clamp(std::nearbyint(value), 0.0, 4294967295.0));
+        std::memcpy(target, &v, 4);
+        break;
+      }
+      case SampleType::kInt32: {
+        auto v = int32_t(std::clamp(std::nearbyint(value), -2147483648.0, 2147483647.0));
+        std::memcpy(target, &v, 4);
+        break;
+      }
+      case SampleType::kFloat32: {
+        auto v = float(value);
+        std::memcpy(target, &v, 4);
+        break;
+      }
       case SampleType::kFloat64: std::memcpy(target, &value, 8); break;
     }
   }
@@ -133,7 +163,8 @@ VtiDocument parseVti(std::string_view file) {
     if (underscore == std::string_view::npos) fail("AppendedData has no '_' marker before its data");
     d.appended = file.substr(underscore + 1);
     const std::string tag(file.substr(appendedTag, tagEnd - appendedTag));
-    if (tag.find("encoding=\"base64\"") != std::string::npos) fail("appended base64 data is not supported (use binary or raw appended)");
+    if (tag.find("encoding=\"base64\"") != std::string::npos)
+      fail("appended base64 data is not supported (use binary or raw appended)");
     xml = std::string(file.substr(0, appendedTag)) + "</VTKFile>";
   } else {
     xml = std::string(file);
@@ -145,7 +176,8 @@ VtiDocument parseVti(std::string_view file) {
   const XMLElement* root = document.FirstChildElement("VTKFile");
   if (!root) fail("no VTKFile element");
   const char* type = root->Attribute("type");
-  if (!type || std::string_view(type) != "ImageData") fail("VTKFile type is \"", type ? type : "", "\", not \"ImageData\"");
+  if (!type || std::string_view(type) != "ImageData")
+    fail("VTKFile type is \"", type ? type : "", "\", not \"ImageData\"");
   const char* order = root->Attribute("byte_order");
   d.bigEndian = order && std::string_view(order) == "BigEndian";
   const char* headerType = root->Attribute("header_type");
@@ -154,7 +186,8 @@ VtiDocument parseVti(std::string_view file) {
   }
   d.header64 = headerType && std::string_view(headerType) == "UInt64";
   if (const char* compressor = root->Attribute("compressor")) {
-    if (std::string_view(compressor) != "vtkZLibDataCompressor") fail("compressor ", compressor, " is not supported (zlib is)");
+    if (std::string_view(compressor) != "vtkZLibDataCompressor")
+      fail("compressor ", compressor, " is not supported (zlib is)");
     d.compressed = true;
   }
   const XMLElement* image = root->FirstChildElement("ImageData");
@@ -189,7 +222,8 @@ VtiDocument parseVti(std::string_view file) {
   }
   const XMLElement* pointData = piece->FirstChildElement("PointData");
   if (!pointData || !pointData->FirstChildElement("DataArray")) {
-    fail(piece->FirstChildElement("CellData") ? "cell data is not supported (voltra reads point data)" : "no PointData array");
+    fail(piece->FirstChildElement("CellData") ? "cell data is not supported (voltra reads point data)"
+                                              : "no PointData array");
   }
   const XMLElement* array = pointData->FirstChildElement("DataArray");
   if (const char* scalars = pointData->Attribute("Scalars")) {
@@ -246,8 +280,8 @@ std::vector<std::byte> vtiArrayBytes(const VtiDocument& d, std::uint64_t expecte
   if (lastSize == 0) lastSize = blockSize;
   if (blocks > bytes.size() / unit || blockSize == 0 || lastSize > blockSize ||
       (blocks - 1) > (expectedBytes / blockSize) || (blocks - 1) * blockSize + lastSize != expectedBytes) {
-    fail("the compressed block header (", blocks, " blocks of ", blockSize, ", last ", lastSize, ") does not match the ",
-         expectedBytes, " bytes the extent needs");
+    fail("the compressed block header (", blocks, " blocks of ", blockSize, ", last ", lastSize,
+         ") does not match the ", expectedBytes, " bytes the extent needs");
   }
   out.resize(expectedBytes);
   std::uint64_t in = (3 + blocks) * unit;
@@ -255,7 +289,8 @@ std::vector<std::byte> vtiArrayBytes(const VtiDocument& d, std::uint64_t expecte
     const std::uint64_t size = headerValue(bytes, 3 + b, d);
     if (in > bytes.size() || size > bytes.size() - in) fail("compressed block ", b, " is truncated");
     const std::uint64_t outSize = b + 1 == blocks ? lastSize : blockSize;
-    inflateExactly(std::span(bytes.data() + in, size), std::span(out.data() + b * blockSize, outSize), concat("compressed block ", b));
+    inflateExactly(std::span(bytes.data() + in, size), std::span(out.data() + b * blockSize, outSize),
+                   concat("compressed block ", b));
     in += size;
   }
   return out;

@@ -28,13 +28,13 @@ struct VtiDocument {
   SampleType type = SampleType::kFloat32;
   int components = 1;
   std::string arrayName;
-  std::string format;          // "binary", "ascii" or "appended"
+  std::string format;  // "binary", "ascii" or "appended"
   bool bigEndian = false;
-  bool header64 = false;       // header_type="UInt64"
-  bool compressed = false;     // vtkZLibDataCompressor
-  std::string text;            // inline binary or ascii payload
+  bool header64 = false;    // header_type="UInt64"
+  bool compressed = false;  // vtkZLibDataCompressor
+  std::string text;         // inline binary or ascii payload
   std::uint64_t appendedOffset = 0;
-  std::string_view appended;   // raw appended bytes (after the '_'), into the caller's buffer
+  std::string_view appended;  // raw appended bytes (after the '_'), into the caller's buffer
 
   std::array<std::int64_t, 3> dims() const {
     return {extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1};

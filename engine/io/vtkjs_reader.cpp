@@ -83,9 +83,11 @@ VtkJsIndex parseVtkJsIndex(std::string_view text) {
   if (!arrays.is_array() || arrays.empty()) fail("pointData.arrays: no arrays");
   const json* chosen = nullptr;
   for (const json& entry : arrays) {
-    if (!entry.is_object() || !entry.contains("data") || !entry["data"].is_object()) fail("pointData.arrays: expected {\"data\": {...}} entries");
+    if (!entry.is_object() || !entry.contains("data") || !entry["data"].is_object())
+      fail("pointData.arrays: expected {\"data\": {...}} entries");
     const json& data = entry["data"];
-    const bool scalars = data.contains("ref") && data["ref"].is_object() && data["ref"].value("registration", "") == "setScalars";
+    const bool scalars =
+        data.contains("ref") && data["ref"].is_object() && data["ref"].value("registration", "") == "setScalars";
     if (!chosen || scalars) chosen = &data;
     if (scalars) break;
   }
@@ -96,7 +98,8 @@ VtkJsIndex parseVtkJsIndex(std::string_view text) {
   index.type = *sample;
   if (data.contains("numberOfComponents")) {
     const json& n = data["numberOfComponents"];
-    if (!n.is_number_integer() || n.get<int64_t>() < 1 || n.get<int64_t>() > 64) fail("numberOfComponents: expected 1 to 64");
+    if (!n.is_number_integer() || n.get<int64_t>() < 1 || n.get<int64_t>() > 64)
+      fail("numberOfComponents: expected 1 to 64");
     index.components = n.get<int>();
   }
   if (!data.contains("size") || !data["size"].is_number_unsigned()) fail("size: expected a non-negative integer");
@@ -109,7 +112,8 @@ VtkJsIndex parseVtkJsIndex(std::string_view text) {
   if (data.contains("name") && data["name"].is_string()) index.name = data["name"].get<std::string>();
   // The id names a file inside the folder: nothing that climbs out of it.
   for (const std::string* part : {&index.id, &index.basepath}) {
-    if (part->find("..") != std::string::npos || (!part->empty() && part->front() == '/')) fail("ref: the path \"", *part, "\" leaves the data set's folder");
+    if (part->find("..") != std::string::npos || (!part->empty() && part->front() == '/'))
+      fail("ref: the path \"", *part, "\" leaves the data set's folder");
   }
   return index;
 }
@@ -131,7 +135,8 @@ LoadedVolume readVtkJs(const std::filesystem::path& path, const ReadOptions& opt
   }
   const std::array<std::int64_t, 3> dims{index.extent[1] - index.extent[0] + 1, index.extent[3] - index.extent[2] + 1,
                                          index.extent[5] - index.extent[4] + 1};
-  SampleLayout layout{.type = index.type, .components = index.components, .swapBytes = index.bigEndian && sampleSize(index.type) > 1};
+  SampleLayout layout{
+      .type = index.type, .components = index.components, .swapBytes = index.bigEndian && sampleSize(index.type) > 1};
   layout.component = pickComponent(indexFile, index.components, options);
   const std::uint64_t needed = checkVolumeSize(indexFile, dims, layout.voxelBytes());
   if (index.size * sampleSize(index.type) != needed) {
@@ -148,7 +153,8 @@ LoadedVolume readVtkJs(const std::filesystem::path& path, const ReadOptions& opt
   const VoxelType target = storageType(index.type);
   Volume volume = allocateVolume(indexFile, dims, target, readVoxelsScratchBytes(layout, target, needed));
   auto stream = openByteStream(data, 0, compressed);
-  readVoxels(*stream, layout, volume, concat("the index's ", dims[0], "x", dims[1], "x", dims[2], " ", sampleTypeName(index.type)));
+  readVoxels(*stream, layout, volume,
+             concat("the index's ", dims[0], "x", dims[1], "x", dims[2], " ", sampleTypeName(index.type)));
   if (stream->finish() > 0) fail("vtk.js array file ", quoted(data), " holds more data than its index says");
   volume.spacing = index.spacing;
   volume.direction = index.direction;

@@ -65,11 +65,13 @@ RawVolumeInfo parseVvd(std::string_view text, const std::filesystem::path& folde
   const char* axes[] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     int64_t n = 0;
-    if (raw->QueryInt64Attribute(axes[i], &n) != tinyxml2::XML_SUCCESS) fail("RawData ", axes[i], " is missing or not an integer");
+    if (raw->QueryInt64Attribute(axes[i], &n) != tinyxml2::XML_SUCCESS)
+      fail("RawData ", axes[i], " is missing or not an integer");
     info.dims[i] = n;
   }
   if (const XMLElement* meta = volume->FirstChildElement("MetaData")) {
-    for (const XMLElement* item = meta->FirstChildElement("MetaItem"); item; item = item->NextSiblingElement("MetaItem")) {
+    for (const XMLElement* item = meta->FirstChildElement("MetaItem"); item;
+         item = item->NextSiblingElement("MetaItem")) {
       const char* name = item->Attribute("name");
       if (!name) continue;
       if (std::string_view(name) == "Spacing") info.spacing = vec3Value(item, "Spacing");

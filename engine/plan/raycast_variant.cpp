@@ -8,7 +8,8 @@ namespace {
 // The shader's constants are the scene's enumerations: the variant passes them on as ints.
 static_assert(int(BlendMode::kComposite) == shader::kModeComposite && int(BlendMode::kMip) == shader::kModeMip &&
               int(BlendMode::kMinip) == shader::kModeMinip && int(BlendMode::kAverage) == shader::kModeAverage &&
-              int(BlendMode::kAdditive) == shader::kModeAdditive && int(BlendMode::kIsosurface) == shader::kModeIsosurface);
+              int(BlendMode::kAdditive) == shader::kModeAdditive &&
+              int(BlendMode::kIsosurface) == shader::kModeIsosurface);
 static_assert(int(Classification::kPost) == shader::kClassificationPost &&
               int(Classification::kPre) == shader::kClassificationPre &&
               int(Classification::kPreintegrated) == shader::kClassificationPreintegrated);

@@ -30,7 +30,8 @@ double volumeOf(glm::dvec3 extent) { return extent.x * extent.y * extent.z; }
 
 // Bytes per texel of the atlases a voxel (not corner) value atlas needs.
 double voxelAtlasTexelBytes(const Volume& volume, const RaycastVariant& variant) {
-  const double value = double(texelBytes(valueEncoding(volume.type(), variant.gradientSource == shader::kGradientStored)));
+  const double value =
+      double(texelBytes(valueEncoding(volume.type(), variant.gradientSource == shader::kGradientStored)));
   return variant.classification == shader::kClassificationPre
              ? std::max(value, double(texelBytes(AtlasEncoding::kClassified16)))
              : value;
@@ -55,7 +56,8 @@ std::string wholeVolumeObstacle(const PlanInputs& in, const RaycastVariant& vari
 // Whether one slot holds the whole volume, given the texels of the resident bricks' own
 // slots in the layout it would replace (computed only when the answer depends on them).
 template <typename ResidentTexels>
-bool chooseWholeVolumeSlot(const PlanInputs& in, const RaycastVariant& variant, int apron, ResidentTexels residentTexels) {
+bool chooseWholeVolumeSlot(const PlanInputs& in, const RaycastVariant& variant, int apron,
+                           ResidentTexels residentTexels) {
   if (in.scene.atlasSlots == AtlasSlots::kPerBrick) return false;
   const std::string obstacle = wholeVolumeObstacle(in, variant, apron);
   if (in.scene.atlasSlots == AtlasSlots::kWholeVolume) {
@@ -96,13 +98,16 @@ int autoBrickSize(const PlanInputs& in, const RaycastVariant& variant, int apron
 // pre-classification interpolates colours.
 std::string cornerAtlasObstacle(const PlanInputs& in, const RaycastVariant& variant) {
   if (!cornerEncoding(in.volume.type())) {
-    return concat("it holds uint8, uint16 and int16 volumes only (the volume is ", voxelTypeName(in.volume.type()), ")");
+    return concat("it holds uint8, uint16 and int16 volumes only (the volume is ", voxelTypeName(in.volume.type()),
+                  ")");
   }
   if (in.scene.interpolation != Interpolation::kTrilinear) return "it serves trilinear interpolation only";
   if (variant.gradientSource == shader::kGradientStored) {
-    return "shading and gradient opacity with stored gradients need them in the atlas (gradient \"on_the_fly\" reads corners)";
+    return "shading and gradient opacity with stored gradients need them in the atlas (gradient \"on_the_fly\" reads "
+           "corners)";
   }
-  if (variant.classification == shader::kClassificationPre) return "pre-classification interpolates colours, not values";
+  if (variant.classification == shader::kClassificationPre)
+    return "pre-classification interpolates colours, not values";
   return {};
 }
 
@@ -119,8 +124,9 @@ ValueAtlas chooseValueAtlas(const PlanInputs& in, const RaycastVariant& variant,
   if (in.scene.valueAtlas == ValueAtlas::kCorners) {
     if (!obstacle.empty()) fail("value_atlas \"corners\" does not apply to this scene: ", obstacle);
     if (bytes > largest) {
-      fail("value_atlas \"corners\" would take ", std::llround(bytes / (1 << 20)), " MiB with every brick resident, more than the ",
-           std::llround(largest / (1 << 20)), " MiB the device allocates at once; use \"voxels\"");
+      fail("value_atlas \"corners\" would take ", std::llround(bytes / (1 << 20)),
+           " MiB with every brick resident, more than the ", std::llround(largest / (1 << 20)),
+           " MiB the device allocates at once; use \"voxels\"");
     }
     return ValueAtlas::kCorners;
   }
@@ -164,8 +170,9 @@ ScenePlan planScene(const PlanInputs& in) {
   // The atlases this variant reads: value (+gradient when stored), or pre-classified
   // colour plus a value(+gradient) atlas when shading needs a gradient.
   const bool storedGradient = wanted.gradientSource == shader::kGradientStored;
-  const AtlasEncoding valueAtlas = plan.valueAtlas == ValueAtlas::kCorners ? *cornerEncoding(in.volume.type())
-                                                                          : valueEncoding(in.volume.type(), storedGradient);
+  const AtlasEncoding valueAtlas = plan.valueAtlas == ValueAtlas::kCorners
+                                       ? *cornerEncoding(in.volume.type())
+                                       : valueEncoding(in.volume.type(), storedGradient);
   if (wanted.classification == shader::kClassificationPre) {
     plan.encodings.push_back(AtlasEncoding::kClassified16);
     if (wanted.gradientSource != shader::kGradientNone) plan.encodings.push_back(valueAtlas);
@@ -176,7 +183,8 @@ ScenePlan planScene(const PlanInputs& in) {
   // lavapipe filters an 8-bit atlas with 8-bit weights (up to 9/255 off in a composite);
   // clamp-to-border keeps it on its float path, as for R16, at 2-3% of the frame (measured
   // on the bench workload), so only R8 atlases get it.
-  plan.clampToBorder = std::find(plan.encodings.begin(), plan.encodings.end(), AtlasEncoding::kValue8) != plan.encodings.end();
+  plan.clampToBorder =
+      std::find(plan.encodings.begin(), plan.encodings.end(), AtlasEncoding::kValue8) != plan.encodings.end();
   plan.variant = plannedVariant(in.scene, in.tables.rampsOrNull(), plan);
   return plan;
 }

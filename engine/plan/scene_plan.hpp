@@ -34,14 +34,14 @@ struct PlanInputs {
 };
 
 struct ScenePlan {
-  BrickLayout bricks;                    // brick size, apron, whole-volume slot
+  BrickLayout bricks;                           // brick size, apron, whole-volume slot
   ValueAtlas valueAtlas = ValueAtlas::kVoxels;  // voxels or corners, never auto
   // The atlases the variant reads: the sampled or loaded one first; pre-classified
   // shading adds the value(+gradient) atlas its gradients come from.
   std::vector<AtlasEncoding> encodings;
   // The sampler's addressing: clamp-to-border for R8 atlases (see scene_plan.cpp).
   bool clampToBorder = false;
-  RaycastVariant variant;                // for the scene as planned
+  RaycastVariant variant;  // for the scene as planned
 };
 
 // Throws voltra::Error, naming the setting, where the scene cannot be rendered as asked

@@ -13,7 +13,8 @@ void accumulate(const TraceContext& context, RayState& state, glm::dvec3 p, doub
   switch (scene.mode) {
     case BlendMode::kComposite: {
       glm::dvec2 terms;
-      const glm::dvec4 c = classifiedSample(context, p, view, ratio, {state.front, state.frontTerms, constantSlab}, terms);
+      const glm::dvec4 c =
+          classifiedSample(context, p, view, ratio, {state.front, state.frontTerms, constantSlab}, terms);
       if (context.preintegrated) {
         state.front = context.windowed(p);
         state.frontTerms = terms;
@@ -67,8 +68,9 @@ void finishRay(const TraceContext& context, RayState& state, double rayLength, d
     case BlendMode::kAverage:
     case BlendMode::kAdditive: {
       const double step = context.geometry.stepWorld;
-      const double integral = context.scene.mode == BlendMode::kAverage ? state.value * step / rayLength
-                                                                        : state.value * step / context.geometry.voxelUnit;
+      const double integral = context.scene.mode == BlendMode::kAverage
+                                  ? state.value * step / rayLength
+                                  : state.value * step / context.geometry.voxelUnit;
       const glm::dvec4 c = context.lut.lookup(std::clamp(integral, 0.0, 1.0));
       state.color = glm::dvec4(glm::dvec3(c) * c.a, c.a);
       state.depth = tExit;

@@ -24,7 +24,8 @@ glm::dvec4 classifiedSample(const TraceContext& context, glm::dvec3 p, glm::dvec
       premultiplied = context.sampler.classified(p, context.lut, context.window);
     }
     if (scene.shading.enabled) {
-      premultiplied = glm::dvec4(shadePremultiplied(glm::dvec3(premultiplied), premultiplied.a, slabTerms), premultiplied.a);
+      premultiplied =
+          glm::dvec4(shadePremultiplied(glm::dvec3(premultiplied), premultiplied.a, slabTerms), premultiplied.a);
     }
   } else {
     const double w = context.windowed(p);
@@ -33,8 +34,8 @@ glm::dvec4 classifiedSample(const TraceContext& context, glm::dvec3 p, glm::dvec
     premultiplied = glm::dvec4(color * c.a, c.a);
   }
   if (scene.gradientOpacity > 0.0) {
-    ratio *= std::clamp(glm::length(context.geometry.gradientToWorld * g) * context.window.scale * scene.gradientOpacity,
-                        0.0, 1.0);
+    ratio *= std::clamp(
+        glm::length(context.geometry.gradientToWorld * g) * context.window.scale * scene.gradientOpacity, 0.0, 1.0);
   }
   if (ratio != 1.0) {
     const double alpha = opacityForLength(premultiplied.a, ratio);

@@ -49,7 +49,8 @@ glm::dvec4 traceRay(const TraceContext& context, int x, int y, double& depth) {
       const double ratio = slabs ? 1.0 - xi + xi * s.lastLength / s.step : s.lastLength / s.step;
       accumulate(context, state, at(s.tLast), s.tLast, view, ratio, false);
     }
-    if (!state.done && slabs) accumulate(context, state, at(s.tLast), s.tLast, view, (1.0 - xi) * s.lastLength / s.step, true);
+    if (!state.done && slabs)
+      accumulate(context, state, at(s.tLast), s.tLast, view, (1.0 - xi) * s.lastLength / s.step, true);
 
     finishRay(context, state, rayLength, span->y);
     if (scene.mode == BlendMode::kIsosurface && state.done) {

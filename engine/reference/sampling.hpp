@@ -23,7 +23,7 @@ class VolumeSampler {
  public:
   VolumeSampler(const Volume& volume, Interpolation interpolation, GradientMethod gradient);
 
-  double value(glm::dvec3 p) const;       // storage value
+  double value(glm::dvec3 p) const;         // storage value
   glm::dvec3 gradient(glm::dvec3 p) const;  // storage units per voxel
   // Pre-classification: (c alpha, alpha) classified per voxel, then interpolated.
   glm::dvec4 classified(glm::dvec3 p, const TransferLut& lut, const WindowMap& window) const;

@@ -24,7 +24,9 @@ inline glm::dvec2 blinnPhongTerms(glm::dvec3 gradientWorld, bool hasSurface, glm
   return {k.ka + k.kd * diffuse, k.ks * specular};
 }
 
-inline glm::dvec3 shadeColor(glm::dvec3 color, glm::dvec2 terms) { return glm::min(color * terms.x + terms.y, glm::dvec3(1.0)); }
+inline glm::dvec3 shadeColor(glm::dvec3 color, glm::dvec2 terms) {
+  return glm::min(color * terms.x + terms.y, glm::dvec3(1.0));
+}
 
 inline glm::dvec3 shadePremultiplied(glm::dvec3 color, double alpha, glm::dvec2 terms) {
   return glm::min(color * terms.x + alpha * terms.y, glm::dvec3(alpha));

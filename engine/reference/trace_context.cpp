@@ -17,7 +17,8 @@ TraceContext::TraceContext(const Scene& scene_, const Volume& volume, const Came
 }
 
 glm::dvec2 TraceContext::shadingTerms(glm::dvec3 g, glm::dvec3 view) const {
-  return blinnPhongTerms(geometry.gradientToWorld * g, glm::length(g) > kZeroGradient, view, light(view), scene.shading);
+  return blinnPhongTerms(geometry.gradientToWorld * g, glm::length(g) > kZeroGradient, view, light(view),
+                         scene.shading);
 }
 
 }  // namespace voltra::reference

@@ -34,7 +34,9 @@ struct TraceContext {
   bool needsGradient;
 
   double windowed(glm::dvec3 p) const { return window.apply(sampler.value(p)); }
-  glm::dvec3 light(glm::dvec3 view) const { return scene.light.type == LightType::kHeadlight ? view : scene.light.direction; }
+  glm::dvec3 light(glm::dvec3 view) const {
+    return scene.light.type == LightType::kHeadlight ? view : scene.light.direction;
+  }
   // Blinn-Phong terms of a sample with index-space gradient g seen along `view`.
   glm::dvec2 shadingTerms(glm::dvec3 g, glm::dvec3 view) const;
 };

@@ -26,7 +26,8 @@ vk::Format atlasFormat(AtlasEncoding encoding) {
     case AtlasEncoding::kValue8: return vk::Format::eR8Unorm;
     case AtlasEncoding::kValue16: return vk::Format::eR16Unorm;
     case AtlasEncoding::kValueFloat: return vk::Format::eR32Sfloat;
-    case AtlasEncoding::kValueGradient16: case AtlasEncoding::kClassified16: return vk::Format::eR16G16B16A16Unorm;
+    case AtlasEncoding::kValueGradient16:
+    case AtlasEncoding::kClassified16: return vk::Format::eR16G16B16A16Unorm;
     case AtlasEncoding::kValueGradientFloat: return vk::Format::eR32G32B32A32Sfloat;
     case AtlasEncoding::kCorners8: return vk::Format::eR16G16B16A16Uint;
     case AtlasEncoding::kCorners16: return vk::Format::eR32G32B32A32Uint;
@@ -62,17 +63,21 @@ gpu::ImageState readState(AtlasEncoding encoding) {
 void DeviceVolume::createPlaceholders() {
   auto make = [&](vk::Format format, std::size_t bytes, bool storage, const char* name) {
     auto image = std::make_unique<gpu::Image>(
-        context_, gpu::ImageDesc{.type = vk::ImageType::e3D,
-                                 .format = format,
-                                 .extent = {1, 1, 1},
-                                 .usage = (storage ? vk::ImageUsageFlagBits::eStorage : vk::ImageUsageFlagBits::eSampled) |
-                                          vk::ImageUsageFlagBits::eTransferDst,
-                                 .name = name});
-    const gpu::ImageRegionUpload region{.offset = {0, 0, 0}, .extent = {1, 1, 1},
-                                        .fill = [bytes](std::span<std::byte> out) { std::fill_n(out.data(), bytes, std::byte{0}); }};
-    gpu::uploadImageRegions(context_, submitter_, *image, {vk::ImageLayout::eUndefined, gpu::access::kNone},
-                            {storage ? vk::ImageLayout::eGeneral : vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead},
-                            std::span(&region, 1));
+        context_,
+        gpu::ImageDesc{.type = vk::ImageType::e3D,
+                       .format = format,
+                       .extent = {1, 1, 1},
+                       .usage = (storage ? vk::ImageUsageFlagBits::eStorage : vk::ImageUsageFlagBits::eSampled) |
+                                vk::ImageUsageFlagBits::eTransferDst,
+                       .name = name});
+    const gpu::ImageRegionUpload region{
+        .offset = {0, 0, 0}, .extent = {1, 1, 1}, .fill = [bytes](std::span<std::byte> out) {
+          std::fill_n(out.data(), bytes, std::byte{0});
+        }};
+    gpu::uploadImageRegions(
+        context_, submitter_, *image, {vk::ImageLayout::eUndefined, gpu::access::kNone},
+        {storage ? vk::ImageLayout::eGeneral : vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead},
+        std::span(&region, 1));
     return image;
   };
   placeholders_.sampled = make(vk::Format::eR8Unorm, 1, false, "sampled atlas placeholder");
@@ -159,9 +164,10 @@ void DeviceVolume::uploadSlots(const std::vector<std::size_t>& bricks, const Pre
 
 void DeviceVolume::uploadPageTable(const BrickPlan& plan) {
   if (!pageTable_) {
-    pageTable_ = std::make_unique<gpu::Buffer>(context_, vk::DeviceSize(layout_.brickCount()) * 4 * sizeof(uint32_t),
-                                               vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
-                                               gpu::MemoryUsage::kDeviceLocal, "page table");
+    pageTable_ =
+        std::make_unique<gpu::Buffer>(context_, vk::DeviceSize(layout_.brickCount()) * 4 * sizeof(uint32_t),
+                                      vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst,
+                                      gpu::MemoryUsage::kDeviceLocal, "page table");
   }
   std::vector<uint32_t> texels(layout_.brickCount() * 4, 0);
   // MIP and MinIP read the brick's value bounds, isosurface its side of the iso value, and

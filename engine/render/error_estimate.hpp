@@ -17,7 +17,7 @@ struct ErrorEstimate {
   double maxAbs = 0.0;   // estimated max abs error of any RGB channel
   double extraMs = 0.0;  // wall time the estimate cost (re-baking, render, read-back)
   double extraGpuMs = 0.0;
-  double step = 0.0;     // the step of the second render
+  double step = 0.0;  // the step of the second render
 };
 
 inline constexpr double kRichardsonFactor = 4.0 / 3.0;

@@ -15,7 +15,9 @@ gpu::ImageDesc targetDesc(glm::ivec2 size, const char* name) {
 }  // namespace
 
 FrameTargets::FrameTargets(gpu::Context& context, glm::ivec2 size)
-    : size_(size), color_(context, targetDesc(size, "colour target")), rayInfo_(context, targetDesc(size, "ray info target")) {}
+    : size_(size),
+      color_(context, targetDesc(size, "colour target")),
+      rayInfo_(context, targetDesc(size, "ray info target")) {}
 
 vk::DeviceSize FrameTargets::bytes() const { return vk::DeviceSize(size_.x) * size_.y * 4 * sizeof(float); }
 

@@ -5,8 +5,8 @@
 #include "core/error.hpp"
 #include "render/device_volume.hpp"
 #include "render/transfer_table.hpp"
-#include "volume/transfer_ramps.hpp"
 #include "shaders/raycast_comp.spv.h"
+#include "volume/transfer_ramps.hpp"
 
 namespace voltra::render {
 
@@ -15,52 +15,57 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
     : variant_(variant),
       resources_(resources),
       targets_(targets),
-      pipeline_(context,
-                [&] {
-                  using vk::DescriptorType;
-                  const auto stage = vk::ShaderStageFlagBits::eCompute;
-                  gpu::ComputePipelineDesc desc{.name = "raycast " + std::to_string(variant.mode),
-                                                .spirv = kRaycastCompSpirv,
-                                                .bindings = {{shader::kBindingParams, DescriptorType::eUniformBuffer, 1, stage},
-                                                             {shader::kBindingAtlas, DescriptorType::eCombinedImageSampler, 1, stage},
-                                                             {shader::kBindingPageTable, DescriptorType::eStorageBuffer, 1, stage},
-                                                             {shader::kBindingTransferLut, DescriptorType::eCombinedImageSampler, 1, stage},
-                                                             {shader::kBindingColor, DescriptorType::eStorageImage, 1, stage},
-                                                             {shader::kBindingRayInfo, DescriptorType::eStorageImage, 1, stage},
-                                                             {shader::kBindingGradientAtlas, DescriptorType::eCombinedImageSampler, 1, stage},
-                                                             {shader::kBindingPreintegrationTable, DescriptorType::eCombinedImageSampler, 1, stage},
-                                                             {shader::kBindingTiles, DescriptorType::eStorageBuffer, 1, stage},
-                                                             {shader::kBindingCornerAtlas8, DescriptorType::eStorageImage, 1, stage},
-                                                             {shader::kBindingCornerAtlas16, DescriptorType::eStorageImage, 1, stage}},
-                                                .localSize = {uint32_t(variant.tile.x), uint32_t(variant.tile.y), 1}};
-                  auto& c = desc.constants;
-                  c.setInt(shader::kSpecMode, variant.mode);
-                  c.setBool(shader::kSpecShading, variant.shading);
-                  c.setInt(shader::kSpecGradientSource, variant.gradientSource);
-                  c.setBool(shader::kSpecJitter, variant.jitter);
-                  c.setBool(shader::kSpecSkipping, variant.skipping);
-                  c.setInt(shader::kSpecClassification, variant.classification);
-                  c.setBool(shader::kSpecGradientOpacity, variant.gradientOpacity);
-                  c.setBool(shader::kSpecPerspective, variant.perspective);
-                  c.setBool(shader::kSpecHeadlight, variant.headlight);
-                  c.setBool(shader::kSpecEarlyTermination, variant.earlyTermination);
-                  c.setBool(shader::kSpecExactTransfer, variant.exactTransfer);
-                  c.setInt(shader::kSpecAlphaRamps, variant.alphaRamps);
-                  c.setInt(shader::kSpecColorRamps, variant.colorRamps);
-                  c.setInt(shader::kSpecStepExponent, variant.stepExponent);
-                  c.setInt(shader::kSpecShininessPower, variant.shininessPower);
-                  c.setBool(shader::kSpecOccupancyParts, variant.occupancyParts);
-                  c.setInt(shader::kSpecCornerBits, variant.cornerBits);
-                  c.setBool(shader::kSpecWholeVolumeAtlas, variant.wholeVolumeAtlas);
-                  return desc;
-                }()),
+      pipeline_(
+          context,
+          [&] {
+            using vk::DescriptorType;
+            const auto stage = vk::ShaderStageFlagBits::eCompute;
+            gpu::ComputePipelineDesc desc{
+                .name = "raycast " + std::to_string(variant.mode),
+                .spirv = kRaycastCompSpirv,
+                .bindings = {{shader::kBindingParams, DescriptorType::eUniformBuffer, 1, stage},
+                             {shader::kBindingAtlas, DescriptorType::eCombinedImageSampler, 1, stage},
+                             {shader::kBindingPageTable, DescriptorType::eStorageBuffer, 1, stage},
+                             {shader::kBindingTransferLut, DescriptorType::eCombinedImageSampler, 1, stage},
+                             {shader::kBindingColor, DescriptorType::eStorageImage, 1, stage},
+                             {shader::kBindingRayInfo, DescriptorType::eStorageImage, 1, stage},
+                             {shader::kBindingGradientAtlas, DescriptorType::eCombinedImageSampler, 1, stage},
+                             {shader::kBindingPreintegrationTable, DescriptorType::eCombinedImageSampler, 1, stage},
+                             {shader::kBindingTiles, DescriptorType::eStorageBuffer, 1, stage},
+                             {shader::kBindingCornerAtlas8, DescriptorType::eStorageImage, 1, stage},
+                             {shader::kBindingCornerAtlas16, DescriptorType::eStorageImage, 1, stage}},
+                .localSize = {uint32_t(variant.tile.x), uint32_t(variant.tile.y), 1}};
+            auto& c = desc.constants;
+            c.setInt(shader::kSpecMode, variant.mode);
+            c.setBool(shader::kSpecShading, variant.shading);
+            c.setInt(shader::kSpecGradientSource, variant.gradientSource);
+            c.setBool(shader::kSpecJitter, variant.jitter);
+            c.setBool(shader::kSpecSkipping, variant.skipping);
+            c.setInt(shader::kSpecClassification, variant.classification);
+            c.setBool(shader::kSpecGradientOpacity, variant.gradientOpacity);
+            c.setBool(shader::kSpecPerspective, variant.perspective);
+            c.setBool(shader::kSpecHeadlight, variant.headlight);
+            c.setBool(shader::kSpecEarlyTermination, variant.earlyTermination);
+            c.setBool(shader::kSpecExactTransfer, variant.exactTransfer);
+            c.setInt(shader::kSpecAlphaRamps, variant.alphaRamps);
+            c.setInt(shader::kSpecColorRamps, variant.colorRamps);
+            c.setInt(shader::kSpecStepExponent, variant.stepExponent);
+            c.setInt(shader::kSpecShininessPower, variant.shininessPower);
+            c.setBool(shader::kSpecOccupancyParts, variant.occupancyParts);
+            c.setInt(shader::kSpecCornerBits, variant.cornerBits);
+            c.setBool(shader::kSpecWholeVolumeAtlas, variant.wholeVolumeAtlas);
+            return desc;
+          }()),
       descriptors_(context, pipeline_),
-      params_(context, sizeof(shader::RaycastParams), vk::BufferUsageFlagBits::eUniformBuffer, gpu::MemoryUsage::kUpload,
-              "raycast parameters"),
-      tiles_(context, [&] {
-               const glm::ivec2 grid = tileGrid(targets.size(), variant.tile);
-               return vk::DeviceSize(std::max(grid.x * grid.y, 1)) * sizeof(uint32_t);
-             }(), vk::BufferUsageFlagBits::eStorageBuffer, gpu::MemoryUsage::kUpload, "raycast tile list") {
+      params_(context, sizeof(shader::RaycastParams), vk::BufferUsageFlagBits::eUniformBuffer,
+              gpu::MemoryUsage::kUpload, "raycast parameters"),
+      tiles_(
+          context,
+          [&] {
+            const glm::ivec2 grid = tileGrid(targets.size(), variant.tile);
+            return vk::DeviceSize(std::max(grid.x * grid.y, 1)) * sizeof(uint32_t);
+          }(),
+          vk::BufferUsageFlagBits::eStorageBuffer, gpu::MemoryUsage::kUpload, "raycast tile list") {
   static_assert(shader::kMaxRamps == kMaxTransferRamps, "the shader unrolls up to kMaxTransferRamps ramps");
   descriptors_.bindUniformBuffer(shader::kBindingParams, params_.handle());
   descriptors_.bindStorageBuffer(shader::kBindingTiles, tiles_.handle());
@@ -81,8 +86,10 @@ void RaycastPass::bindVolume() {
   // shader declares: the volume's placeholders stand in for the atlases it does not have.
   const DeviceVolume::Placeholders& placeholders = volume.placeholders();
   const int bits = variant_.cornerBits;
-  descriptors_.bindStorageImage(shader::kBindingCornerAtlas8, (bits == 8 ? volume.atlas(0) : *placeholders.corners8).view());
-  descriptors_.bindStorageImage(shader::kBindingCornerAtlas16, (bits == 16 ? volume.atlas(0) : *placeholders.corners16).view());
+  descriptors_.bindStorageImage(shader::kBindingCornerAtlas8,
+                                (bits == 8 ? volume.atlas(0) : *placeholders.corners8).view());
+  descriptors_.bindStorageImage(shader::kBindingCornerAtlas16,
+                                (bits == 16 ? volume.atlas(0) : *placeholders.corners16).view());
   const gpu::Image& sampled = bits != 0 ? *placeholders.sampled : volume.atlas(0);
   descriptors_.bindSampledImage(shader::kBindingAtlas, sampled.view(), volumeSampler);
   // Only pre-classified shading reads a second atlas.
@@ -116,8 +123,8 @@ void RaycastPass::warmUp(gpu::CommandSubmitter& submitter) {
   setFrame(empty, one);
   submitter.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
     for (const gpu::Image* image : {&targets_.color(), &targets_.rayInfo()}) {
-      gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral, gpu::access::kNone,
-                        gpu::access::kComputeWrite);
+      gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral,
+                        gpu::access::kNone, gpu::access::kComputeWrite);
     }
     record(cmd);
   });

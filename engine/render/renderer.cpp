@@ -42,13 +42,15 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
                      .limits = planLimits(context_),
                      .expectedFrames = options.expectedFrames});
   const BrickPlan occupancy = planOccupancy();
-  resources_ = std::make_unique<SceneResources>(context_, submitter_, volume_, plan_, tables_, scene_.interpolation, occupancy);
+  resources_ =
+      std::make_unique<SceneResources>(context_, submitter_, volume_, plan_, tables_, scene_.interpolation, occupancy);
   stats_.uploadMs = upload.elapsedMs();
   useRaycastPass(plan_.variant);
   contributingBoxes_ = contributingBoxes(occupancy);
   updateStats();
   log::info("bricks: ", stats_.bricksResident, " of ", stats_.bricksTotal, " resident; device memory ",
-            stats_.deviceBytes >> 20, " MiB; upload ", stats_.uploadMs, " ms; pipeline warm-up ", stats_.warmUpMs, " ms");
+            stats_.deviceBytes >> 20, " MiB; upload ", stats_.uploadMs, " ms; pipeline warm-up ", stats_.warmUpMs,
+            " ms");
 }
 
 BrickPlan Renderer::planOccupancy() const {
@@ -66,7 +68,8 @@ BrickPlan Renderer::planOccupancy() const {
 // table's colour at 0, a crossing at a brick face), so they use the volume's box.
 std::vector<IndexBox> Renderer::contributingBoxes(const BrickPlan& occupancy) const {
   const RaycastVariant& variant = raycast_->variant();
-  if (tilesByBricks(variant)) return residentBrickBoxes(plan_.bricks, occupancy, variant.mode == shader::kModeComposite);
+  if (tilesByBricks(variant))
+    return residentBrickBoxes(plan_.bricks, occupancy, variant.mode == shader::kModeComposite);
   return {IndexBox{glm::dvec3(0.0), glm::dvec3(volume_.dims())}};
 }
 

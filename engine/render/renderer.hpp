@@ -25,8 +25,8 @@
 namespace voltra::render {
 
 struct RendererStats {
-  double uploadMs = 0.0;       // bricking, staging and upload, warm-up excluded
-  double warmUpMs = 0.0;       // pipeline creation and the compile-triggering dispatch
+  double uploadMs = 0.0;  // bricking, staging and upload, warm-up excluded
+  double warmUpMs = 0.0;  // pipeline creation and the compile-triggering dispatch
   std::size_t bricksTotal = 0;
   std::size_t bricksResident = 0;
   vk::DeviceSize deviceBytes = 0;

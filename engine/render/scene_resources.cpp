@@ -3,17 +3,19 @@
 namespace voltra::render {
 
 SceneResources::SceneResources(gpu::Context& context, gpu::CommandSubmitter& submitter, const Volume& volume,
-                               const ScenePlan& plan, const ClassificationTables& tables, const Interpolation interpolation,
-                               const BrickPlan& occupancy)
-    : volumeSampler_(context, interpolation == Interpolation::kNearest ? vk::Filter::eNearest : vk::Filter::eLinear,
-                     "volume sampler",
-                     plan.clampToBorder ? vk::SamplerAddressMode::eClampToBorder : vk::SamplerAddressMode::eClampToEdge),
+                               const ScenePlan& plan, const ClassificationTables& tables,
+                               const Interpolation interpolation, const BrickPlan& occupancy)
+    : volumeSampler_(
+          context, interpolation == Interpolation::kNearest ? vk::Filter::eNearest : vk::Filter::eLinear,
+          "volume sampler",
+          plan.clampToBorder ? vk::SamplerAddressMode::eClampToBorder : vk::SamplerAddressMode::eClampToEdge),
       tableSampler_(context, vk::Filter::eLinear, "table sampler"),
       volume_(std::make_unique<DeviceVolume>(context, submitter, volume, plan.bricks, plan.encodings, occupancy,
                                              Preclassification{&tables.lut, tables.window})),
       transfer_(std::make_unique<TransferTable>(context, submitter, tables.lut)),
-      preintegration_(tables.preintegration ? std::make_unique<TransferTable>(context, submitter, *tables.preintegration)
-                                            : TransferTable::placeholder2D(context, submitter)) {}
+      preintegration_(tables.preintegration
+                          ? std::make_unique<TransferTable>(context, submitter, *tables.preintegration)
+                          : TransferTable::placeholder2D(context, submitter)) {}
 
 void SceneResources::update(const ClassificationTables& tables, const BrickPlan& occupancy, bool refillClassified) {
   volume_->update(occupancy, Preclassification{&tables.lut, tables.window}, refillClassified);

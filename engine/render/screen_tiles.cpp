@@ -17,7 +17,8 @@ std::vector<IndexBox> mergeIntoBlocks(const BrickLayout& layout, const std::vect
   for (std::size_t b = 0; b < boxOfBrick.size(); ++b) {
     if (!present[b]) continue;
     const glm::ivec3 block = layout.brickCoord(b) / blockBricks;
-    const std::size_t i = std::size_t(block.x) + std::size_t(blocks.x) * (std::size_t(block.y) + std::size_t(blocks.y) * block.z);
+    const std::size_t i =
+        std::size_t(block.x) + std::size_t(blocks.x) * (std::size_t(block.y) + std::size_t(blocks.y) * block.z);
     if (!used[i]) {
       merged[i] = boxOfBrick[b];
       used[i] = 1;
@@ -72,7 +73,8 @@ double cross(glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) { return (a.x - o.x) * (b
 // (monotone chain); collinear points dropped. Buffers are the caller's: this runs per box
 // per frame.
 void convexHull(std::vector<glm::dvec2>& points, std::vector<glm::dvec2>& hull) {
-  std::sort(points.begin(), points.end(), [](glm::dvec2 a, glm::dvec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(points.begin(), points.end(),
+            [](glm::dvec2 a, glm::dvec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   hull.resize(2 * points.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {

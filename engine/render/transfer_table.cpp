@@ -40,12 +40,12 @@ std::unique_ptr<TransferTable> TransferTable::placeholder2D(gpu::Context& contex
 void TransferTable::upload(const std::vector<float>& rgba) {
   const vk::Extent3D extent = image_.extent();
   if (rgba.size() != std::size_t(extent.width) * extent.height * 4) fail("transfer function table size changed");
-  const gpu::ImageRegionUpload region{
-      .offset = {0, 0, 0},
-      .extent = extent,
-      .fill = [&](std::span<std::byte> out) { std::memcpy(out.data(), rgba.data(), out.size()); }};
-  const gpu::ImageState before = written_ ? gpu::ImageState{vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead}
-                                          : gpu::ImageState{vk::ImageLayout::eUndefined, gpu::access::kNone};
+  const gpu::ImageRegionUpload region{.offset = {0, 0, 0}, .extent = extent, .fill = [&](std::span<std::byte> out) {
+                                        std::memcpy(out.data(), rgba.data(), out.size());
+                                      }};
+  const gpu::ImageState before =
+      written_ ? gpu::ImageState{vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead}
+               : gpu::ImageState{vk::ImageLayout::eUndefined, gpu::access::kNone};
   gpu::uploadImageRegions(context_, submitter_, image_, before,
                           {vk::ImageLayout::eShaderReadOnlyOptimal, gpu::access::kComputeRead}, std::span(&region, 1));
   written_ = true;

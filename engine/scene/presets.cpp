@@ -53,7 +53,8 @@ TransferPreset parseTransferPreset(const std::string& name, const std::string& t
 const std::vector<TransferPreset>& transferPresets() {
   static const std::vector<TransferPreset> presets = [] {
     std::vector<TransferPreset> all;
-    for (const embedded::TextFile& file : embedded::kPresetFiles) all.push_back(parseTransferPreset(file.name, file.text));
+    for (const embedded::TextFile& file : embedded::kPresetFiles)
+      all.push_back(parseTransferPreset(file.name, file.text));
     std::sort(all.begin(), all.end(), [](const TransferPreset& a, const TransferPreset& b) { return a.name < b.name; });
     return all;
   }();

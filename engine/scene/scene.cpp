@@ -121,7 +121,8 @@ void resolveDefaults(Scene& scene, const Volume& volume) {
   const PatientView patientDefault = patientView(extent);
   if (!camera.eye) {
     // Frame the bounding sphere.
-    const double distance = camera.projection == Projection::kPerspective ? 1.05 * radius / std::sin(halfFov) : 2.0 * radius;
+    const double distance =
+        camera.projection == Projection::kPerspective ? 1.05 * radius / std::sin(halfFov) : 2.0 * radius;
     camera.eye = *camera.target + distance * (patient ? patientDefault.towardsEye : glm::dvec3(0.0, 0.0, 1.0));
   }
   if (!camera.orthoHeight) camera.orthoHeight = 2.1 * radius;
@@ -134,8 +135,9 @@ void resolveDefaults(Scene& scene, const Volume& volume) {
     // A given eye keeps the default view's up where it can: superior for a patient
     // (anterior when looking along the body axis), else +y (-z when looking along y).
     const glm::dvec3 preferred = patient ? patientDefault.up : glm::dvec3(0.0, 1.0, 0.0);
-    const glm::dvec3 fallback = patient ? (patientDefault.up.z != 0.0 ? glm::dvec3(0.0, -1.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0))
-                                        : glm::dvec3(0.0, 0.0, -1.0);
+    const glm::dvec3 fallback =
+        patient ? (patientDefault.up.z != 0.0 ? glm::dvec3(0.0, -1.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0))
+                : glm::dvec3(0.0, 0.0, -1.0);
     camera.up = parallelToView(preferred) ? fallback : preferred;
   }
   if (parallelToView(*camera.up)) fail("camera: up is parallel to the viewing direction");

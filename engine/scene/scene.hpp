@@ -24,13 +24,13 @@ struct VolumeSource {
   std::filesystem::path file;
   // Headerless raw files: dims and type (the type as stored: "int8", "float64", ...),
   // from the scene or a sidecar; both are required together. Other formats have a header.
-  glm::ivec3 dims{0};                     // also the size of a generated volume
-  VoxelType type = VoxelType::kFloat32;   // in memory (raw: what rawType converts to)
-  std::string rawType;                    // raw: the stored type; empty: not raw or from the sidecar
-  std::optional<bool> bigEndian;          // raw: "endianness"; default little
-  std::optional<uint64_t> headerBytes;    // raw: "header_bytes" to skip before the voxels
-  std::optional<int> component;           // multi-component and multi-frame files: which one
-  std::string modality;                   // "CT" selects the CT window; empty: from the header
+  glm::ivec3 dims{0};                    // also the size of a generated volume
+  VoxelType type = VoxelType::kFloat32;  // in memory (raw: what rawType converts to)
+  std::string rawType;                   // raw: the stored type; empty: not raw or from the sidecar
+  std::optional<bool> bigEndian;         // raw: "endianness"; default little
+  std::optional<uint64_t> headerBytes;   // raw: "header_bytes" to skip before the voxels
+  std::optional<int> component;          // multi-component and multi-frame files: which one
+  std::string modality;                  // "CT" selects the CT window; empty: from the header
   // World axes are the patient's LPS axes (+x left, +y posterior, +z superior), as medical
   // headers say: the default view is then from the front, head up. Unset: from the header.
   std::optional<bool> patientFrame;
@@ -39,8 +39,8 @@ struct VolumeSource {
   double value = 1.0;
   // Geometry: overrides what the file says; generated volumes default to 1 and 0.
   std::optional<glm::dvec3> spacing;
-  std::optional<glm::dvec3> origin;       // corner of voxel 0
-  std::optional<glm::dmat3> direction;    // columns: world directions of the index axes
+  std::optional<glm::dvec3> origin;     // corner of voxel 0
+  std::optional<glm::dmat3> direction;  // columns: world directions of the index axes
   bool isGenerated() const { return !generator.empty(); }
   bool isRaw() const { return !rawType.empty(); }
 };
@@ -75,8 +75,8 @@ struct Scene {
   // Raw values: the scene's, else its transfer function preset's, else from the data (resolveDefaults).
   std::optional<glm::dvec2> window;
   BlendMode mode = BlendMode::kComposite;
-  double iso = 0.5;                  // windowed value
-  double step = 0.5;                 // voxel units
+  double iso = 0.5;   // windowed value
+  double step = 0.5;  // voxel units
   Interpolation interpolation = Interpolation::kTrilinear;
   bool jitter = false;
   uint32_t jitterSeed = 0;
@@ -88,15 +88,15 @@ struct Scene {
   ImageSettings image;
   Classification classification = Classification::kPost;
   GradientMethod gradient = GradientMethod::kStored;
-  double gradientOpacity = 0.0;      // 0: off; else opacity scale per windowed gradient unit
-  std::optional<int> brickSize;     // empty: "auto", chosen per scene (volume/brick_size.hpp)
+  double gradientOpacity = 0.0;  // 0: off; else opacity scale per windowed gradient unit
+  std::optional<int> brickSize;  // empty: "auto", chosen per scene (volume/brick_size.hpp)
   bool emptySpaceSkipping = true;
   glm::ivec2 tile{8, 8};
   int lutSize = 4096;
   TransferEvaluation transferEvaluation = TransferEvaluation::kAuto;
   ValueAtlas valueAtlas = ValueAtlas::kAuto;  // the renderer's scene() holds the choice made
   AtlasSlots atlasSlots = AtlasSlots::kAuto;  // the same
-  int preintegrationSize = 256;      // entries per axis of the pre-integration table
+  int preintegrationSize = 256;               // entries per axis of the pre-integration table
 };
 
 // The opacity exponent the transfer function table is baked with: composite integrates

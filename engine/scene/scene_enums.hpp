@@ -42,9 +42,9 @@ struct EnumNames;
 
 template <>
 struct EnumNames<BlendMode> {
-  static constexpr NamedValue<BlendMode> kTable[] = {{BlendMode::kComposite, "composite"}, {BlendMode::kMip, "mip"},
-                                                     {BlendMode::kMinip, "minip"},         {BlendMode::kAverage, "average"},
-                                                     {BlendMode::kAdditive, "additive"},   {BlendMode::kIsosurface, "isosurface"}};
+  static constexpr NamedValue<BlendMode> kTable[] = {
+      {BlendMode::kComposite, "composite"}, {BlendMode::kMip, "mip"},           {BlendMode::kMinip, "minip"},
+      {BlendMode::kAverage, "average"},     {BlendMode::kAdditive, "additive"}, {BlendMode::kIsosurface, "isosurface"}};
 };
 template <>
 struct EnumNames<Interpolation> {
@@ -133,8 +133,10 @@ constexpr bool tableIsComplete(int count) {
   }
   return true;
 }
-static_assert(tableIsComplete<BlendMode>(6) && tableIsComplete<Interpolation>(2) && tableIsComplete<Classification>(3) &&
-              tableIsComplete<GradientMethod>(2) && tableIsComplete<Projection>(2) && tableIsComplete<LightType>(2) &&
-              tableIsComplete<TransferEvaluation>(3) && tableIsComplete<ValueAtlas>(3) && tableIsComplete<AtlasSlots>(3));
+static_assert(tableIsComplete<BlendMode>(6) && tableIsComplete<Interpolation>(2) &&
+              tableIsComplete<Classification>(3) && tableIsComplete<GradientMethod>(2) &&
+              tableIsComplete<Projection>(2) && tableIsComplete<LightType>(2) &&
+              tableIsComplete<TransferEvaluation>(3) && tableIsComplete<ValueAtlas>(3) &&
+              tableIsComplete<AtlasSlots>(3));
 
 }  // namespace voltra

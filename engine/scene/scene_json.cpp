@@ -38,7 +38,9 @@ class ObjectReader {
   }
   std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
-  double number(const std::string& key, double fallback) { return has(key) ? numberValue(raw(key), child(key)) : fallback; }
+  double number(const std::string& key, double fallback) {
+    return has(key) ? numberValue(raw(key), child(key)) : fallback;
+  }
   double requireNumber(const std::string& key) {
     if (!has(key)) fail(child(key), ": missing");
     return numberValue(raw(key), child(key));
@@ -141,9 +143,11 @@ VolumeSource parseVolume(ObjectReader reader, const std::filesystem::path& baseD
   if (reader.has("direction")) {
     const json& columns = reader.raw("direction");
     const std::string path = reader.child("direction");
-    if (!columns.is_array() || columns.size() != 3) fail(path, ": expected 3 columns of 3 numbers (the index axes in world space)");
+    if (!columns.is_array() || columns.size() != 3)
+      fail(path, ": expected 3 columns of 3 numbers (the index axes in world space)");
     glm::dmat3 direction;
-    for (int c = 0; c < 3; ++c) direction[c] = ObjectReader::vectorValue<3>(columns[c], path + "[" + std::to_string(c) + "]");
+    for (int c = 0; c < 3; ++c)
+      direction[c] = ObjectReader::vectorValue<3>(columns[c], path + "[" + std::to_string(c) + "]");
     require(std::abs(glm::determinant(direction)) > 1e-12, path, "the columns are degenerate (determinant 0)");
     source.direction = direction;
   }
@@ -194,7 +198,8 @@ VolumeSource parseVolume(ObjectReader reader, const std::filesystem::path& baseD
     source.value = reader.number("value", 1.0);
     const std::string typeName = reader.string("type", "float32");
     const auto type = parseVoxelType(typeName);
-    if (!type) fail(reader.child("type"), ": \"", typeName, "\" is not one of \"uint8\", \"uint16\", \"int16\", \"float32\"");
+    if (!type)
+      fail(reader.child("type"), ": \"", typeName, "\" is not one of \"uint8\", \"uint16\", \"int16\", \"float32\"");
     source.type = *type;
     source.dims = parseDims(reader, "size", glm::dvec3(64.0));
   }
@@ -212,7 +217,8 @@ struct ParsedTransfer {
 ParsedTransfer parseTransferFunction(ObjectReader reader) {
   const bool preset = reader.has("preset"), points = reader.has("points");
   if (preset && points) {
-    fail(reader.child("preset"), " and ", reader.child("points"), ": give one, not both (a preset brings its own points; "
+    fail(reader.child("preset"), " and ", reader.child("points"),
+         ": give one, not both (a preset brings its own points; "
          "--set 'transfer_function={\"preset\": \"NAME\"}' replaces a scene's points)");
   }
   if (preset) {
@@ -236,7 +242,8 @@ TransferFunction parseTransferPoints(const nlohmann::json& points, const std::st
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string pointPath = path + "[" + std::to_string(i) + "]";
     const json& point = points[i];
-    if (!point.is_array() || point.size() != 5) fail(pointPath, ": expected [value, r, g, b, a], got ", describe(point));
+    if (!point.is_array() || point.size() != 5)
+      fail(pointPath, ": expected [value, r, g, b, a], got ", describe(point));
     ControlPoint cp;
     cp.value = ObjectReader::numberValue(point[0], pointPath);
     for (int c = 0; c < 4; ++c) cp.rgba[c] = ObjectReader::numberValue(point[c + 1], pointPath);
@@ -445,7 +452,9 @@ nlohmann::json sceneToJson(const Scene& scene) {
   json volume;
   const VolumeSource& source = scene.volume;
   if (source.isGenerated()) {
-    volume = {{"generate", source.generator}, {"size", vec(source.dims)}, {"value", source.value},
+    volume = {{"generate", source.generator},
+              {"size", vec(source.dims)},
+              {"value", source.value},
               {"type", std::string(voxelTypeName(source.type))}};
   } else {
     volume = {{"file", source.file.string()}};
@@ -461,9 +470,11 @@ nlohmann::json sceneToJson(const Scene& scene) {
   }
   if (source.spacing) volume["spacing"] = vec(*source.spacing);
   if (source.origin) volume["origin"] = vec(*source.origin);
-  if (source.direction) volume["direction"] = {vec((*source.direction)[0]), vec((*source.direction)[1]), vec((*source.direction)[2])};
+  if (source.direction)
+    volume["direction"] = {vec((*source.direction)[0]), vec((*source.direction)[1]), vec((*source.direction)[2])};
   json points = json::array();
-  for (const auto& p : scene.transferFunction.points()) points.push_back({p.value, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
+  for (const auto& p : scene.transferFunction.points())
+    points.push_back({p.value, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
   json out = {
       {"volume", volume},
       {"mode", nameOf(scene.mode)},
@@ -475,10 +486,13 @@ nlohmann::json sceneToJson(const Scene& scene) {
       {"early_termination", scene.earlyTermination ? json(*scene.earlyTermination) : json(false)},
       {"transfer_function", {{"points", points}}},
       {"light", {{"type", nameOf(scene.light.type)}, {"direction", vec(scene.light.direction)}}},
-      {"shading", scene.shading.enabled ? json{{"ka", scene.shading.ka}, {"kd", scene.shading.kd}, {"ks", scene.shading.ks},
-                                                {"shininess", scene.shading.shininess}}
+      {"shading", scene.shading.enabled ? json{{"ka", scene.shading.ka},
+                                               {"kd", scene.shading.kd},
+                                               {"ks", scene.shading.ks},
+                                               {"shininess", scene.shading.shininess}}
                                         : json(false)},
-      {"image", {{"width", scene.image.width}, {"height", scene.image.height}, {"background", vec(scene.image.background)}}},
+      {"image",
+       {{"width", scene.image.width}, {"height", scene.image.height}, {"background", vec(scene.image.background)}}},
       {"classification", nameOf(scene.classification)},
       {"gradient", nameOf(scene.gradient)},
       {"gradient_opacity", scene.gradientOpacity},
@@ -492,8 +506,7 @@ nlohmann::json sceneToJson(const Scene& scene) {
       {"preintegration_size", scene.preintegrationSize},
   };
   if (scene.window) out["window"] = vec(*scene.window);
-  json camera = {{"projection", nameOf(scene.camera.projection)},
-                 {"fov_deg", scene.camera.fovDeg}};
+  json camera = {{"projection", nameOf(scene.camera.projection)}, {"fov_deg", scene.camera.fovDeg}};
   if (scene.camera.up) camera["up"] = vec(*scene.camera.up);
   if (scene.camera.eye) camera["eye"] = vec(*scene.camera.eye);
   if (scene.camera.target) camera["target"] = vec(*scene.camera.target);

@@ -18,7 +18,8 @@ ViewFrame makeViewFrame(const CameraSettings& camera, int width, int height) {
   frame.right = glm::normalize(glm::cross(frame.forward, *camera.up));
   frame.up = glm::cross(frame.right, frame.forward);
   const double aspect = double(width) / double(height);
-  const double halfHeight = frame.perspective ? std::tan(camera.fovDeg * std::numbers::pi / 360.0) : 0.5 * *camera.orthoHeight;
+  const double halfHeight =
+      frame.perspective ? std::tan(camera.fovDeg * std::numbers::pi / 360.0) : 0.5 * *camera.orthoHeight;
   frame.halfExtent = {halfHeight * aspect, halfHeight};
   return frame;
 }
@@ -26,7 +27,8 @@ ViewFrame makeViewFrame(const CameraSettings& camera, int width, int height) {
 CameraSettings orbitCamera(const CameraSettings& camera, double degrees) {
   CameraSettings orbited = camera;
   if (!camera.eye || !camera.target || !camera.up) fail("camera defaults are not resolved");
-  const glm::dmat4 rotation = glm::rotate(glm::dmat4(1.0), degrees * std::numbers::pi / 180.0, glm::normalize(*camera.up));
+  const glm::dmat4 rotation =
+      glm::rotate(glm::dmat4(1.0), degrees * std::numbers::pi / 180.0, glm::normalize(*camera.up));
   orbited.eye = *camera.target + glm::dvec3(rotation * glm::dvec4(*camera.eye - *camera.target, 0.0));
   return orbited;
 }

@@ -98,8 +98,8 @@ BrickSizeEstimate estimate(const BrickBoxes& boxes, double step) {
 
 }  // namespace
 
-BrickSizeChoice chooseBrickSize(glm::ivec3 volumeDims, int apron, const CellRanges& cells,
-                                const SkipCriteria& criteria, bool skipping, double step) {
+BrickSizeChoice chooseBrickSize(glm::ivec3 volumeDims, int apron, const CellRanges& cells, const SkipCriteria& criteria,
+                                bool skipping, double step) {
   if (!(step > 0.0)) fail("chooseBrickSize: step must be positive, got ", step);
   if (kSmallestCandidate % cells.cellSize != 0) {
     fail("chooseBrickSize: cell size ", cells.cellSize, " does not divide ", kSmallestCandidate);

@@ -23,24 +23,24 @@ namespace voltra {
 
 struct BrickSizeEstimate {
   int brickSize = 32;
-  double sampleVolume = 0.0;  // voxels^3 of resident occupancy boxes, clipped to the volume
-  double crossingArea = 0.0;  // voxels^2: mean projected area summed over every brick
+  double sampleVolume = 0.0;       // voxels^3 of resident occupancy boxes, clipped to the volume
+  double crossingArea = 0.0;       // voxels^2: mean projected area summed over every brick
   double emptyCrossingArea = 0.0;  // the part of crossingArea over bricks that are not resident
-  double residentTexels = 0.0;  // atlas texels of the resident slots, aprons included
-  double cost = 0.0;          // in samples per unit of image area
-  bool withinMemory = true;   // residentTexels within the limit of brick_size.cpp
+  double residentTexels = 0.0;     // atlas texels of the resident slots, aprons included
+  double cost = 0.0;               // in samples per unit of image area
+  bool withinMemory = true;        // residentTexels within the limit of brick_size.cpp
 };
 
 struct BrickSizeChoice {
   int brickSize = 32;
   std::vector<BrickSizeEstimate> candidates;  // smallest first
-  BrickPlan smallestPlan;  // the plan of 32^3 bricks, the caller's when it is the choice
+  BrickPlan smallestPlan;                     // the plan of 32^3 bricks, the caller's when it is the choice
 };
 
 // Candidates are the powers of two from 32 up to the first that holds the volume's
 // longest side (at most 256). `skipping` as the raycaster will run it; `cells` at a cell
 // size dividing 32.
-BrickSizeChoice chooseBrickSize(glm::ivec3 volumeDims, int apron, const CellRanges& cells,
-                                const SkipCriteria& criteria, bool skipping, double step);
+BrickSizeChoice chooseBrickSize(glm::ivec3 volumeDims, int apron, const CellRanges& cells, const SkipCriteria& criteria,
+                                bool skipping, double step);
 
 }  // namespace voltra

@@ -69,29 +69,30 @@ CellRanges computeCellRanges(const Volume& volume, int cellSize, int margin) {
   // Each cell scans its widened footprint [c*C - margin, (c+1)*C - 1 + margin]; cells are
   // independent.
 #pragma omp parallel for schedule(dynamic)
-  for (int cz = 0; cz < ranges.grid.z; ++cz) {
-    const int z0 = std::max(cz * cellSize - margin, 0), z1 = std::min((cz + 1) * cellSize - 1 + margin, dims.z - 1);
-    for (int cy = 0; cy < ranges.grid.y; ++cy) {
-      const int y0 = std::max(cy * cellSize - margin, 0), y1 = std::min((cy + 1) * cellSize - 1 + margin, dims.y - 1);
-      for (int cx = 0; cx < ranges.grid.x; ++cx) {
-        const int x0 = std::max(cx * cellSize - margin, 0), x1 = std::min((cx + 1) * cellSize - 1 + margin, dims.x - 1);
-        double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
-        for (int z = z0; z <= z1; ++z) {
-          for (int y = y0; y <= y1; ++y) {
-            const std::size_t row = volume.index(0, y, z);
-            for (int x = x0; x <= x1; ++x) {
-              const double s = double(voxels[row + x]);
-              lo = std::min(lo, s);
-              hi = std::max(hi, s);
+    for (int cz = 0; cz < ranges.grid.z; ++cz) {
+      const int z0 = std::max(cz * cellSize - margin, 0), z1 = std::min((cz + 1) * cellSize - 1 + margin, dims.z - 1);
+      for (int cy = 0; cy < ranges.grid.y; ++cy) {
+        const int y0 = std::max(cy * cellSize - margin, 0), y1 = std::min((cy + 1) * cellSize - 1 + margin, dims.y - 1);
+        for (int cx = 0; cx < ranges.grid.x; ++cx) {
+          const int x0 = std::max(cx * cellSize - margin, 0),
+                    x1 = std::min((cx + 1) * cellSize - 1 + margin, dims.x - 1);
+          double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
+          for (int z = z0; z <= z1; ++z) {
+            for (int y = y0; y <= y1; ++y) {
+              const std::size_t row = volume.index(0, y, z);
+              for (int x = x0; x <= x1; ++x) {
+                const double s = double(voxels[row + x]);
+                lo = std::min(lo, s);
+                hi = std::max(hi, s);
+              }
             }
           }
+          const std::size_t c = ranges.cellIndex({cx, cy, cz});
+          ranges.min[c] = static_cast<float>((lo - offset) * inverseScale);
+          ranges.max[c] = static_cast<float>((hi - offset) * inverseScale);
         }
-        const std::size_t c = ranges.cellIndex({cx, cy, cz});
-        ranges.min[c] = static_cast<float>((lo - offset) * inverseScale);
-        ranges.max[c] = static_cast<float>((hi - offset) * inverseScale);
       }
     }
-  }
   });
   return ranges;
 }
@@ -99,8 +100,8 @@ CellRanges computeCellRanges(const Volume& volume, int cellSize, int margin) {
 AtlasLayout makeAtlasLayout(std::size_t slotCount, glm::ivec3 slotExtent, int maxDimension) {
   const glm::ivec3 perAxis = glm::min(glm::ivec3(maxDimension) / slotExtent, glm::ivec3(kMaxSlotsPerAxis));
   if (perAxis.x < 1 || perAxis.y < 1 || perAxis.z < 1) {
-    fail("an atlas slot of ", slotExtent.x, "x", slotExtent.y, "x", slotExtent.z, " texels exceeds maxImageDimension3D=",
-         maxDimension);
+    fail("an atlas slot of ", slotExtent.x, "x", slotExtent.y, "x", slotExtent.z,
+         " texels exceeds maxImageDimension3D=", maxDimension);
   }
   slotCount = std::max<std::size_t>(slotCount, 1);
   AtlasLayout layout;
@@ -118,7 +119,8 @@ AtlasLayout makeAtlasLayout(std::size_t slotCount, glm::ivec3 slotExtent, int ma
 }
 
 AtlasEncoding valueEncoding(VoxelType type, bool withGradient) {
-  if (type == VoxelType::kFloat32) return withGradient ? AtlasEncoding::kValueGradientFloat : AtlasEncoding::kValueFloat;
+  if (type == VoxelType::kFloat32)
+    return withGradient ? AtlasEncoding::kValueGradientFloat : AtlasEncoding::kValueFloat;
   // Half the memory of R16 for the same filtered values: the volume sampler addresses with
   // clamp-to-border (see Renderer), which keeps lavapipe on its float filtering path.
   if (type == VoxelType::kUint8 && !withGradient) return AtlasEncoding::kValue8;
@@ -175,10 +177,14 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
   }
   auto storage = [&](std::size_t i) { return (double(voxels[i]) - offset) * inverseScale; };
   auto code16 = [&](std::size_t i) -> uint16_t {
-    if constexpr (std::is_same_v<T, uint8_t>) return static_cast<uint16_t>(voxels[i] * 257u);
-    else if constexpr (std::is_same_v<T, uint16_t>) return voxels[i];
-    else if constexpr (std::is_same_v<T, int16_t>) return static_cast<uint16_t>(int(voxels[i]) + 32768);
-    else return unorm16(storage(i));
+    if constexpr (std::is_same_v<T, uint8_t>)
+      return static_cast<uint16_t>(voxels[i] * 257u);
+    else if constexpr (std::is_same_v<T, uint16_t>)
+      return voxels[i];
+    else if constexpr (std::is_same_v<T, int16_t>)
+      return static_cast<uint16_t>(int(voxels[i]) + 32768);
+    else
+      return unorm16(storage(i));
   };
   constexpr std::size_t kTexel = texelBytes(kEncoding);
   for (int tz = layers.begin; tz < layers.end; ++tz) {
@@ -219,7 +225,8 @@ void fillSlotTyped(const VoxelWindow<T>& window, glm::ivec3 dims, glm::ivec3 fir
                                0.5 * (storage(x + above[1][ty] + z) - storage(x + below[1][ty] + z)),
                                0.5 * (storage(x + y + above[2][tz]) - storage(x + y + below[2][tz]))};
           if constexpr (kEncoding == AtlasEncoding::kValueGradient16) {
-            const uint16_t codes[4] = {code16(i), encodeGradient16(g[0]), encodeGradient16(g[1]), encodeGradient16(g[2])};
+            const uint16_t codes[4] = {code16(i), encodeGradient16(g[0]), encodeGradient16(g[1]),
+                                       encodeGradient16(g[2])};
             std::memcpy(out, codes, 8);
           } else {
             const float values[4] = {float(storage(i)), float(g[0]), float(g[1]), float(g[2])};
@@ -247,7 +254,8 @@ void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 
   if (out.size() != std::size_t(slot.x) * slot.y * std::size_t(layers.end - layers.begin) * texelBytes(encoding)) {
     fail("fillSlot: wrong slot buffer size");
   }
-  if (encoding == AtlasEncoding::kClassified16 && !classification.lut) fail("fillSlot: pre-classification without a table");
+  if (encoding == AtlasEncoding::kClassified16 && !classification.lut)
+    fail("fillSlot: pre-classification without a table");
   const glm::ivec3 first = layout.slotFirstVoxel(brick);
   const double offset = volume.storageOffset();
   const double inverseScale = 1.0 / volume.storageScale();
@@ -266,8 +274,10 @@ void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 
         if (cornerEncoding(volume.type()) != encoding) {
           fail("fillSlot: that corner atlas does not hold ", voxelTypeName(volume.type()), " volumes (cornerEncoding)");
         }
-        if (encoding == AtlasEncoding::kCorners8) run.template operator()<AtlasEncoding::kCorners8>();
-        else run.template operator()<AtlasEncoding::kCorners16>();
+        if (encoding == AtlasEncoding::kCorners8)
+          run.template operator()<AtlasEncoding::kCorners8>();
+        else
+          run.template operator()<AtlasEncoding::kCorners16>();
         break;
       case AtlasEncoding::kValue16: run.template operator()<AtlasEncoding::kValue16>(); break;
       case AtlasEncoding::kValueFloat: run.template operator()<AtlasEncoding::kValueFloat>(); break;
@@ -282,7 +292,8 @@ void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 
     // out for the differences, clamped again.
     const glm::ivec3 last = volume.dims() - 1;
     const glm::ivec3 firstVoxel = glm::clamp(first + glm::ivec3(0, 0, layers.begin), glm::ivec3(0), last);
-    const glm::ivec3 lastVoxel = glm::clamp(first + glm::ivec3(slot.x - 1, slot.y - 1, layers.end - 1), glm::ivec3(0), last);
+    const glm::ivec3 lastVoxel =
+        glm::clamp(first + glm::ivec3(slot.x - 1, slot.y - 1, layers.end - 1), glm::ivec3(0), last);
     const glm::ivec3 lo = glm::clamp(firstVoxel - 1, glm::ivec3(0), last);
     const glm::ivec3 hi = glm::clamp(lastVoxel + 1, glm::ivec3(0), last);
     const glm::ivec3 size = hi - lo + 1;
@@ -291,7 +302,9 @@ void fillSlotLayers(const Volume& volume, const BrickLayout& layout, glm::ivec3 
     fill(VoxelWindow<float>{box, lo, size});
     return;
   }
-  volume.visit([&]<typename T>(std::span<const T> voxels) { fill(VoxelWindow<T>{voxels, glm::ivec3(0), volume.dims()}); });
+  volume.visit([&]<typename T>(std::span<const T> voxels) {
+    fill(VoxelWindow<T>{voxels, glm::ivec3(0), volume.dims()});
+  });
 }
 
 }  // namespace voltra

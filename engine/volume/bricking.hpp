@@ -24,17 +24,21 @@ struct BrickLayout {
   glm::ivec3 volumeDims{0};
   int brickSize = 32;
   int apron = 1;
-  glm::ivec3 grid{0};  // bricks per axis
+  glm::ivec3 grid{0};        // bricks per axis
   bool wholeVolume = false;  // one atlas slot holds every brick
 
   int slotSize() const { return brickSize + 2 * apron; }  // of one brick
   // The texels of the slot that holds a brick, and the voxel at its first texel.
   glm::ivec3 slotExtent() const { return wholeVolume ? volumeDims + 2 * apron : glm::ivec3(slotSize()); }
-  glm::ivec3 slotFirstVoxel(glm::ivec3 brick) const { return wholeVolume ? glm::ivec3(-apron) : brick * brickSize - apron; }
+  glm::ivec3 slotFirstVoxel(glm::ivec3 brick) const {
+    return wholeVolume ? glm::ivec3(-apron) : brick * brickSize - apron;
+  }
   // Slots with every brick resident.
   std::size_t slotCount() const { return wholeVolume ? 1 : brickCount(); }
   std::size_t brickCount() const { return std::size_t(grid.x) * grid.y * grid.z; }
-  std::size_t brickIndex(glm::ivec3 b) const { return std::size_t(b.x) + std::size_t(grid.x) * (std::size_t(b.y) + std::size_t(grid.y) * b.z); }
+  std::size_t brickIndex(glm::ivec3 b) const {
+    return std::size_t(b.x) + std::size_t(grid.x) * (std::size_t(b.y) + std::size_t(grid.y) * b.z);
+  }
   glm::ivec3 brickCoord(std::size_t index) const {
     return {int(index % grid.x), int((index / grid.x) % grid.y), int(index / (std::size_t(grid.x) * grid.y))};
   }
@@ -53,7 +57,9 @@ struct CellRanges {
   glm::ivec3 grid{0};
   std::vector<float> min;
   std::vector<float> max;
-  std::size_t cellIndex(glm::ivec3 c) const { return std::size_t(c.x) + std::size_t(grid.x) * (std::size_t(c.y) + std::size_t(grid.y) * c.z); }
+  std::size_t cellIndex(glm::ivec3 c) const {
+    return std::size_t(c.x) + std::size_t(grid.x) * (std::size_t(c.y) + std::size_t(grid.y) * c.z);
+  }
 };
 
 CellRanges computeCellRanges(const Volume& volume, int cellSize, int margin = 1);
@@ -77,16 +83,16 @@ AtlasLayout makeAtlasLayout(std::size_t slotCount, glm::ivec3 slotExtent, int ma
 
 // What an atlas texel holds.
 enum class AtlasEncoding {
-  kValue8,             // R8 unorm: storage value of a uint8 volume (exact)
-  kValue16,            // R16 unorm: storage value
-  kValueFloat,         // R32 float: storage value
-  kValueGradient16,    // RGBA16 unorm: value and central differences, 0 at 32767
-  kValueGradientFloat, // RGBA32 float: value and central differences
-  kClassified16,       // RGBA16 unorm: premultiplied colour and step opacity (pre-classification)
-  kCorners8,           // RGBA16 uint: the eight uint8 voxels of the cell whose lowest corner this texel is,
-                       // byte i = voxel (x + (i & 1), y + (i >> 1 & 1), z + (i >> 2)): one load per
-                       // trilinear sample (shaders/lib/brick_sampling.glsl, cornersTrilinear)
-  kCorners16,          // RGBA32 uint: the same for uint16 and int16 volumes, 16-bit codes as kValue16's
+  kValue8,              // R8 unorm: storage value of a uint8 volume (exact)
+  kValue16,             // R16 unorm: storage value
+  kValueFloat,          // R32 float: storage value
+  kValueGradient16,     // RGBA16 unorm: value and central differences, 0 at 32767
+  kValueGradientFloat,  // RGBA32 float: value and central differences
+  kClassified16,        // RGBA16 unorm: premultiplied colour and step opacity (pre-classification)
+  kCorners8,            // RGBA16 uint: the eight uint8 voxels of the cell whose lowest corner this texel is,
+                        // byte i = voxel (x + (i & 1), y + (i >> 1 & 1), z + (i >> 2)): one load per
+                        // trilinear sample (shaders/lib/brick_sampling.glsl, cornersTrilinear)
+  kCorners16,           // RGBA32 uint: the same for uint16 and int16 volumes, 16-bit codes as kValue16's
 };
 constexpr bool isCornerAtlas(AtlasEncoding encoding) {
   return encoding == AtlasEncoding::kCorners8 || encoding == AtlasEncoding::kCorners16;
@@ -99,7 +105,8 @@ constexpr std::size_t texelBytes(AtlasEncoding encoding) {
     case AtlasEncoding::kValue8: return 1;
     case AtlasEncoding::kValue16: return 2;
     case AtlasEncoding::kValueFloat: return 4;
-    case AtlasEncoding::kValueGradient16: case AtlasEncoding::kClassified16: return 8;
+    case AtlasEncoding::kValueGradient16:
+    case AtlasEncoding::kClassified16: return 8;
     case AtlasEncoding::kValueGradientFloat: return 16;
     case AtlasEncoding::kCorners8: return 8;
     case AtlasEncoding::kCorners16: return 16;

@@ -237,7 +237,8 @@ std::array<VoxelBox, 2> unpackOccupancyParts(const std::array<uint32_t, 3>& word
 }
 
 BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const SkipCriteria& criteria, bool skipping) {
-  if (layout.brickSize % cells.cellSize != 0) fail("cell size ", cells.cellSize, " must divide brick size ", layout.brickSize);
+  if (layout.brickSize % cells.cellSize != 0)
+    fail("cell size ", cells.cellSize, " must divide brick size ", layout.brickSize);
   const bool needsLut = criteria.rule == SkipRule::kTransparent || criteria.rule == SkipRule::kTransparentBelowMax ||
                         criteria.rule == SkipRule::kTransparentAboveMin;
   if (skipping && needsLut && !criteria.lut) fail("planBricks: skip rule needs a transfer function table");
@@ -271,7 +272,8 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
           brickMax = std::max(brickMax, double(cells.max[c]));
           if (skipping && !cellContributes(criteria, cells.min[c], cells.max[c])) continue;
           any = true;
-          contributes[std::size_t(x) + std::size_t(cellsPerBrick) * (std::size_t(y) + std::size_t(cellsPerBrick) * z)] = 1;
+          contributes[std::size_t(x) + std::size_t(cellsPerBrick) * (std::size_t(y) + std::size_t(cellsPerBrick) * z)] =
+              1;
         }
       }
     }
@@ -291,7 +293,8 @@ BrickPlan planBricks(const BrickLayout& layout, const CellRanges& cells, const S
     if (clipsRays && skipping) {
       const std::array<CellBox, 2> split = splitContributingCells(contributes, cellsPerBrick);
       for (int i = 0; i < 2; ++i) {
-        parts[i] = {2 * cells.cellSize * split[i].lo, glm::min(2 * cells.cellSize * split[i].hi, glm::ivec3(fullBrick))};
+        parts[i] = {2 * cells.cellSize * split[i].lo,
+                    glm::min(2 * cells.cellSize * split[i].hi, glm::ivec3(fullBrick))};
       }
     } else {
       parts.fill({glm::ivec3(0), glm::ivec3(fullBrick)});  // only composite clips rays to the occupied cells

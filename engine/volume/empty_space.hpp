@@ -16,14 +16,14 @@
 namespace voltra {
 
 enum class SkipRule {
-  kNever,               // average: every sample counts
-  kTransparent,         // composite: step opacity is zero over the cell's value range
-  kTransparentBelowMax, // MIP: the opacity is zero from 0 up to the cell's max
-  kTransparentAboveMin, // MinIP: the opacity is zero from the cell's min up to 1
-  kZero,                // additive: the windowed values are all 0
-  kIsoRange,            // isosurface: the iso value is outside the cell's range
-  kPreintegrated,       // composite, pre-integrated: every slab between two values of the
-                        // cell's range (widened by a step) is transparent
+  kNever,                // average: every sample counts
+  kTransparent,          // composite: step opacity is zero over the cell's value range
+  kTransparentBelowMax,  // MIP: the opacity is zero from 0 up to the cell's max
+  kTransparentAboveMin,  // MinIP: the opacity is zero from the cell's min up to 1
+  kZero,                 // additive: the windowed values are all 0
+  kIsoRange,             // isosurface: the iso value is outside the cell's range
+  kPreintegrated,        // composite, pre-integrated: every slab between two values of the
+                         // cell's range (widened by a step) is transparent
 };
 
 struct SkipCriteria {
@@ -50,10 +50,10 @@ struct HalfVoxelBox {
 using OccupancyParts = std::array<HalfVoxelBox, 2>;
 
 struct BrickPlan {
-  SkipRule rule = SkipRule::kNever;    // what `skipping` was planned for (kNever when off)
-  std::vector<uint8_t> resident;       // per brick: must be in the atlas
+  SkipRule rule = SkipRule::kNever;            // what `skipping` was planned for (kNever when off)
+  std::vector<uint8_t> resident;               // per brick: must be in the atlas
   std::vector<OccupancyParts> occupancyParts;  // per brick (whole brick when not clipped)
-  std::vector<uint8_t> aboveIso;       // per skipped brick (isosurface): values above iso
+  std::vector<uint8_t> aboveIso;               // per skipped brick (isosurface): values above iso
   // Per brick, apron included: bounds of its stored values (storage units, as the atlas
   // holds them), widened by a unorm16 step so that quantised atlas texels stay inside.
   // MIP and MinIP rays skip a brick that cannot beat their current extreme.

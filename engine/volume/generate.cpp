@@ -29,8 +29,10 @@ double blobsField(glm::dvec3 x) {
     glm::dvec3 centre;
     double sigma, amplitude;
   };
-  static constexpr Blob kBlobs[] = {{{0.35, 0.20, -0.10}, 0.18, 1.00}, {{-0.30, -0.25, 0.20}, 0.22, 0.85},
-                                    {{0.05, -0.40, -0.35}, 0.12, 0.95}, {{-0.15, 0.40, 0.35}, 0.15, 0.75},
+  static constexpr Blob kBlobs[] = {{{0.35, 0.20, -0.10}, 0.18, 1.00},
+                                    {{-0.30, -0.25, 0.20}, 0.22, 0.85},
+                                    {{0.05, -0.40, -0.35}, 0.12, 0.95},
+                                    {{-0.15, 0.40, 0.35}, 0.15, 0.75},
                                     {{0.00, 0.00, 0.00}, 0.30, 0.55}};
   const double pi = std::numbers::pi;
   double v = 0.0;
@@ -61,11 +63,16 @@ Volume generateVolume(const std::string& name, glm::ivec3 size, double value, Vo
         for (int xi = 0; xi < size.x; ++xi) {
           const glm::dvec3 x = 2.0 * (glm::dvec3(xi, y, z) + 0.5) / glm::dvec3(size) - 1.0;
           double v = 0.0;
-          if (name == "sphere") v = sphereProfile(x);
-          else if (name == "marschner-lobb") v = marschnerLobb(x);
-          else if (name == "ramp") v = (x.x + 1.0) / 2.0;
-          else if (name == "constant") v = value;
-          else v = std::clamp(blobsField(x), 0.0, 1.0);
+          if (name == "sphere")
+            v = sphereProfile(x);
+          else if (name == "marschner-lobb")
+            v = marschnerLobb(x);
+          else if (name == "ramp")
+            v = (x.x + 1.0) / 2.0;
+          else if (name == "constant")
+            v = value;
+          else
+            v = std::clamp(blobsField(x), 0.0, 1.0);
           voxels[volume.index(xi, y, z)] = saturateTo<T>(v * scale + offset);
         }
       }

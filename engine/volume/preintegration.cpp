@@ -18,7 +18,8 @@ glm::dvec4 PreintegrationTable::lookup(double front, double back) const {
   const double y = std::clamp(front, 0.0, 1.0) * (size - 1);
   const int i = std::min(int(x), size - 2), j = std::min(int(y), size - 2);
   const double fx = x - i, fy = y - j;
-  return (1 - fy) * ((1 - fx) * entry(j, i) + fx * entry(j, i + 1)) + fy * ((1 - fx) * entry(j + 1, i) + fx * entry(j + 1, i + 1));
+  return (1 - fy) * ((1 - fx) * entry(j, i) + fx * entry(j, i + 1)) +
+         fy * ((1 - fx) * entry(j + 1, i) + fx * entry(j + 1, i + 1));
 }
 
 double PreintegrationTable::maxOpacity(double lo, double hi) const {

@@ -17,9 +17,9 @@
 namespace voltra {
 
 struct PreintegrationTable {
-  int size = 0;               // entries per axis, at windowed values i / (size - 1)
-  double stepRatio = 1.0;     // slab length in voxel units
-  std::vector<float> rgba;    // size * size * 4; row = front value, column = back value
+  int size = 0;             // entries per axis, at windowed values i / (size - 1)
+  double stepRatio = 1.0;   // slab length in voxel units
+  std::vector<float> rgba;  // size * size * 4; row = front value, column = back value
 
   // Bilinear lookup in double: the C++ twin of the shader's texture lookup.
   glm::dvec4 lookup(double front, double back) const;

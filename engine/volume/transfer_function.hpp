@@ -35,8 +35,8 @@ class TransferFunction {
 
 struct TransferLut {
   int size = 0;
-  double stepRatio = 1.0;    // the alphas are 1 - (1 - alpha)^stepRatio
-  std::vector<float> rgba;   // size * 4, entry i at windowed value i / (size - 1)
+  double stepRatio = 1.0;   // the alphas are 1 - (1 - alpha)^stepRatio
+  std::vector<float> rgba;  // size * 4, entry i at windowed value i / (size - 1)
 
   // What the shader's linear texture lookup returns, in double: the C++ twin of
   // lookupTransfer() in shaders/lib/classification.glsl.

@@ -14,7 +14,8 @@ namespace {
 // The ramp that takes a channel group from point a to point b.
 TransferRamp rampBetween(const ControlPoint& a, const ControlPoint& b, glm::dvec4 delta) {
   const double width = b.value - a.value;
-  return {.start = a.value, .rate = width > 0.0 ? 1.0 / width : kJumpRate, .bias = width > 0.0 ? 0.0 : 1.0, .delta = delta};
+  return {
+      .start = a.value, .rate = width > 0.0 ? 1.0 / width : kJumpRate, .bias = width > 0.0 ? 0.0 : 1.0, .delta = delta};
 }
 
 // Do the colours of points (first, last) lie within the tolerance of the straight line
@@ -62,7 +63,8 @@ TransferRamps makeTransferRamps(const TransferFunction& function, int stepExpone
     std::size_t last = first + 1;
     while (last + 1 < points.size() && colorsOnChord(points, first, last + 1)) ++last;
     const glm::dvec3 change = glm::dvec3(points[last].rgba) - glm::dvec3(points[first].rgba);
-    if (change != glm::dvec3(0.0)) ramps.color.push_back(rampBetween(points[first], points[last], glm::dvec4(change, 0.0)));
+    if (change != glm::dvec3(0.0))
+      ramps.color.push_back(rampBetween(points[first], points[last], glm::dvec4(change, 0.0)));
     first = last;
   }
   return ramps;
@@ -113,8 +115,8 @@ void boundOpacityForSkipping(TransferLut& lut, const TransferFunction& function)
   std::vector<double> bound(size);
   for (int i = 0; i < size; ++i) bound[i] = lut.rgba[4 * std::size_t(i) + 3];
   for (int i = 0; i + 1 < size; ++i) {
-    const double supremum = opacityForLength(function.maxAlpha(double(i) / (size - 1), double(i + 1) / (size - 1)),
-                                             lut.stepRatio);
+    const double supremum =
+        opacityForLength(function.maxAlpha(double(i) / (size - 1), double(i + 1) / (size - 1)), lut.stepRatio);
     if (supremum <= std::max(bound[i], bound[i + 1])) continue;
     bound[bound[i] > bound[i + 1] ? i : i + 1] = supremum;
   }

@@ -17,7 +17,8 @@ T saturateTo(double value) {
   } else {
     if (std::isnan(value)) return T(0);  // an integer has no NaN; casting one is undefined
     const double rounded = std::nearbyint(value);
-    return static_cast<T>(std::clamp(rounded, double(std::numeric_limits<T>::lowest()), double(std::numeric_limits<T>::max())));
+    return static_cast<T>(
+        std::clamp(rounded, double(std::numeric_limits<T>::lowest()), double(std::numeric_limits<T>::max())));
   }
 }
 template uint8_t saturateTo<uint8_t>(double);
@@ -31,14 +32,15 @@ Volume::Volume(glm::ivec3 dims, VoxelType type) : dims_(dims), type_(type) {
   }
   const uint64_t plane = uint64_t(dims.x) * uint64_t(dims.y);  // < 2^62
   const uint64_t limit = (uint64_t(1) << 62) / voxelSize(type);
-  if (plane > limit / uint64_t(dims.z)) fail("volume of ", dims.x, "x", dims.y, "x", dims.z, " voxels is too large to address");
+  if (plane > limit / uint64_t(dims.z))
+    fail("volume of ", dims.x, "x", dims.y, "x", dims.z, " voxels is too large to address");
   voxelCount_ = static_cast<std::size_t>(plane * uint64_t(dims.z));
   const uint64_t bytes = voxelCount_ * voxelSize(type);
   try {
     data_.resize(static_cast<std::size_t>(bytes));
   } catch (const std::bad_alloc&) {
-    fail("cannot allocate ", static_cast<std::size_t>(bytes) >> 20, " MiB for a ", dims.x, "x", dims.y, "x", dims.z, " ",
-         voxelTypeName(type), " volume");
+    fail("cannot allocate ", static_cast<std::size_t>(bytes) >> 20, " MiB for a ", dims.x, "x", dims.y, "x", dims.z,
+         " ", voxelTypeName(type), " volume");
   }
 }
 
@@ -58,7 +60,8 @@ Volume Volume::sparse(glm::ivec3 dims, float background) {
     blocks.stored.assign(count, -1);
     blocks.constant.assign(count, background);
   } catch (const std::bad_alloc&) {
-    fail("cannot allocate the block table of a sparse ", dims.x, "x", dims.y, "x", dims.z, " volume (", count, " blocks)");
+    fail("cannot allocate the block table of a sparse ", dims.x, "x", dims.y, "x", dims.z, " volume (", count,
+         " blocks)");
   }
   return Volume(dims, std::move(blocks));
 }
@@ -131,8 +134,7 @@ void Volume::readRawBox(glm::ivec3 lo, glm::ivec3 size, std::span<float> out) co
       for (int y = from.y; y <= to.y; ++y) {
         for (int x = from.x; x <= to.x; ++x) {
           const glm::ivec3 o = glm::ivec3(x, y, z) - b * kSparseBlock;
-          at({x, y, z}) = values ? values[SparseBlocks::voxelInBlock(o)]
-                                 : s.constant[block];
+          at({x, y, z}) = values ? values[SparseBlocks::voxelInBlock(o)] : s.constant[block];
         }
       }
     }
@@ -315,7 +317,8 @@ std::size_t Volume::sanitizeNonFinite() {
 double Volume::storageScale() const {
   switch (type_) {
     case VoxelType::kUint8: return 255.0;
-    case VoxelType::kUint16: case VoxelType::kInt16: return 65535.0;
+    case VoxelType::kUint16:
+    case VoxelType::kInt16: return 65535.0;
     case VoxelType::kFloat32: {
       const auto r = range();
       return r.max > r.min ? r.max - r.min : 1.0;
@@ -326,7 +329,8 @@ double Volume::storageScale() const {
 
 double Volume::storageOffset() const {
   switch (type_) {
-    case VoxelType::kUint8: case VoxelType::kUint16: return 0.0;
+    case VoxelType::kUint8:
+    case VoxelType::kUint16: return 0.0;
     case VoxelType::kInt16: return -32768.0;
     case VoxelType::kFloat32: return range().min;
   }

@@ -41,7 +41,9 @@ class Volume {
   VoxelType type() const { return type_; }
   std::size_t voxelCount() const { return voxelCount_; }
   std::size_t index(int x, int y, int z) const {
-    return static_cast<std::size_t>(x) + static_cast<std::size_t>(dims_.x) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(dims_.y) * static_cast<std::size_t>(z));
+    return static_cast<std::size_t>(x) +
+           static_cast<std::size_t>(dims_.x) *
+               (static_cast<std::size_t>(y) + static_cast<std::size_t>(dims_.y) * static_cast<std::size_t>(z));
   }
 
   glm::dvec3 spacing{1.0};
@@ -95,7 +97,9 @@ class Volume {
   // Bytes of the block table of a sparse volume of `dims` (what it costs before any voxel is
   // stored); a double, since the block count of a huge box overflows 64 bits.
   static double sparseTableBytes(glm::ivec3 dims);
-  std::optional<float> sparseBackground() const { return sparse_ ? std::optional<float>(sparse_->background) : std::nullopt; }
+  std::optional<float> sparseBackground() const {
+    return sparse_ ? std::optional<float>(sparse_->background) : std::nullopt;
+  }
 
   double rawValue(std::size_t i) const;
   // Rounds and saturates for integer types. Not thread-safe: parallel writers use as<T>()
@@ -138,10 +142,10 @@ class Volume {
 
  private:
   struct SparseBlocks {
-    glm::ivec3 grid{0};               // blocks per axis
+    glm::ivec3 grid{0};  // blocks per axis
     float background = 0.0f;
-    std::vector<int32_t> stored;      // per block: index into `blocks`, or -1 (constant)
-    std::vector<float> constant;      // per block: its value while not stored
+    std::vector<int32_t> stored;             // per block: index into `blocks`, or -1 (constant)
+    std::vector<float> constant;             // per block: its value while not stored
     std::vector<std::vector<float>> blocks;  // kSparseBlock^3 values each, x fastest
     std::size_t blockIndex(glm::ivec3 b) const {
       return std::size_t(b.x) + std::size_t(grid.x) * (std::size_t(b.y) + std::size_t(grid.y) * std::size_t(b.z));
@@ -194,8 +198,7 @@ void Volume::forEachValue(F&& f) const {
         for (int z = lo.z; z < hi.z; ++z) {
           for (int y = lo.y; y < hi.y; ++y) {
             for (int x = lo.x; x < hi.x; ++x) {
-              f(double(values[SparseBlocks::voxelInBlock(glm::ivec3(x, y, z) - lo)]),
-                std::uint64_t(1));
+              f(double(values[SparseBlocks::voxelInBlock(glm::ivec3(x, y, z) - lo)]), std::uint64_t(1));
             }
           }
         }

@@ -5,7 +5,8 @@ namespace voltra {
 std::size_t voxelSize(VoxelType type) {
   switch (type) {
     case VoxelType::kUint8: return 1;
-    case VoxelType::kUint16: case VoxelType::kInt16: return 2;
+    case VoxelType::kUint16:
+    case VoxelType::kInt16: return 2;
     case VoxelType::kFloat32: return 4;
   }
   return 0;

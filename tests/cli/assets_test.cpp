@@ -7,9 +7,9 @@
 #include <set>
 #include <vector>
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <OpenImageIO/imageio.h>
 
 #include "run_voltra.hpp"
 #include "support/gpu_fixture.hpp"
@@ -84,9 +84,9 @@ TEST_F(Assets, EveryExampleSceneRenders) {
 TEST_F(Assets, CtPresetRendersAHeadCt) {
   const std::string head = std::string(VOLTRA_SHARED_DATA_DIR) + "/shear.nii.gz";
   const fs::path image = directory_ / "bone.exr", report = directory_ / "report.json";
-  const CommandResult run = runVoltra("render " + head + " --set transfer_function.preset=ct-bone -o " + image.string() +
-                                      " --report " + report.string() +
-                                      " --set image.width=48 --set image.height=48 --set shading=true --validation");
+  const CommandResult run =
+      runVoltra("render " + head + " --set transfer_function.preset=ct-bone -o " + image.string() + " --report " +
+                report.string() + " --set image.width=48 --set image.height=48 --set shading=true --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   expectAVolumeShows(readPixels(image));
   const auto settings = nlohmann::json::parse(std::ifstream(report))["settings"];
@@ -96,9 +96,9 @@ TEST_F(Assets, CtPresetRendersAHeadCt) {
   EXPECT_EQ(settings["window"], (*bone)["window"]);
   EXPECT_EQ(settings["transfer_function"]["points"], (*bone)["points"]) << "settings hold the expanded points";
   // An explicit window wins over the preset's.
-  const CommandResult windowed = runVoltra("render " + head + " --set transfer_function.preset=ct-bone --set window=[0,800] -o " +
-                                           image.string() + " --report " + report.string() +
-                                           " --set image.width=16 --set image.height=16 --validation");
+  const CommandResult windowed =
+      runVoltra("render " + head + " --set transfer_function.preset=ct-bone --set window=[0,800] -o " + image.string() +
+                " --report " + report.string() + " --set image.width=16 --set image.height=16 --validation");
   ASSERT_EQ(windowed.exitCode, 0) << windowed.output;
   EXPECT_EQ(nlohmann::json::parse(std::ifstream(report))["settings"]["window"], nlohmann::json({0.0, 800.0}));
 }
@@ -133,15 +133,18 @@ TEST(PresetsCommand, ListsEveryPreset) {
 TEST(PresetsCommand, BadPresetsAreRefused) {
   const std::string nucleon = std::string(VOLTRA_SHARED_DATA_DIR) + "/nucleon/nucleon.nrrd";
   const fs::path out = fs::temp_directory_path() / ("voltra-presets-" + std::to_string(::getpid()) + ".png");
-  const CommandResult unknown = runVoltra("render " + nucleon + " --set transfer_function.preset=ct-bones -o " + out.string());
+  const CommandResult unknown =
+      runVoltra("render " + nucleon + " --set transfer_function.preset=ct-bones -o " + out.string());
   EXPECT_EQ(unknown.exitCode, 1);
-  EXPECT_NE(unknown.output.find("voltra: error: transfer_function.preset: \"ct-bones\" is not a preset; presets: ct-bone, "),
-            std::string::npos)
+  EXPECT_NE(
+      unknown.output.find("voltra: error: transfer_function.preset: \"ct-bones\" is not a preset; presets: ct-bone, "),
+      std::string::npos)
       << unknown.output;
   // The demo scene has points: a preset beside them is an error; replacing the object is not.
   const CommandResult both = runVoltra("render --set transfer_function.preset=ct-bone -o " + out.string());
   EXPECT_EQ(both.exitCode, 1);
-  EXPECT_NE(both.output.find("transfer_function.preset and transfer_function.points"), std::string::npos) << both.output;
+  EXPECT_NE(both.output.find("transfer_function.preset and transfer_function.points"), std::string::npos)
+      << both.output;
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -7,12 +7,12 @@
 #include <fstream>
 #include <limits>
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <OpenImageIO/imageio.h>
 
-#include "support/gpu_fixture.hpp"
 #include "run_voltra.hpp"
+#include "support/gpu_fixture.hpp"
 
 namespace voltra::test {
 namespace {
@@ -66,8 +66,9 @@ class Cli : public GpuTest {
 };
 
 TEST_F(Cli, RendersTheDemoWithAReport) {
-  const CommandResult run = voltra("render -o " + file("demo.png").string() + " --report " + file("report.json").string() +
-                         " --set image.width=64 --set image.height=48 --validation");
+  const CommandResult run =
+      voltra("render -o " + file("demo.png").string() + " --report " + file("report.json").string() +
+             " --set image.width=64 --set image.height=48 --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   auto input = OIIO::ImageInput::open(file("demo.png").string());
   ASSERT_TRUE(input);
@@ -90,8 +91,9 @@ TEST_F(Cli, RendersTheDemoWithAReport) {
 }
 
 TEST_F(Cli, FramesReportPerFrameTimesAndTheirMedian) {
-  const CommandResult run = voltra("render -o " + file("orbit.exr").string() + " --report " + file("report.json").string() +
-                         " --frames 3 --orbit-deg 10 --set image.width=32 --set image.height=32 --validation");
+  const CommandResult run =
+      voltra("render -o " + file("orbit.exr").string() + " --report " + file("report.json").string() +
+             " --frames 3 --orbit-deg 10 --set image.width=32 --set image.height=32 --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
   ASSERT_EQ(report["frames"].size(), 3u);
@@ -116,12 +118,14 @@ TEST_F(Cli, ErrorEstimateIsReported) {
 // (their upload costs more than one frame saves); asked for, corners are used anyway.
 TEST_F(Cli, OneFrameRendersTakeTheVoxelAtlas) {
   const std::string nucleon = std::string(VOLTRA_SHARED_DATA_DIR) + "/nucleon/nucleon.nrrd";  // uint8
-  const std::pair<std::string, std::string> expectations[] = {
-      {"", "voxels"}, {" --frames 2", "corners"}, {" --error-estimate", "corners"}, {" --set value_atlas=corners", "corners"}};
+  const std::pair<std::string, std::string> expectations[] = {{"", "voxels"},
+                                                              {" --frames 2", "corners"},
+                                                              {" --error-estimate", "corners"},
+                                                              {" --set value_atlas=corners", "corners"}};
   for (const auto& [arguments, atlas] : expectations) {
-    const CommandResult run = voltra("render " + nucleon + " -o " + file("n.png").string() + " --report " +
-                                     file("report.json").string() + " --set image.width=16 --set image.height=16" +
-                                     arguments + " --validation");
+    const CommandResult run =
+        voltra("render " + nucleon + " -o " + file("n.png").string() + " --report " + file("report.json").string() +
+               " --set image.width=16 --set image.height=16" + arguments + " --validation");
     ASSERT_EQ(run.exitCode, 0) << run.output;
     const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
     EXPECT_EQ(report["settings"]["value_atlas"], atlas) << arguments;
@@ -130,8 +134,9 @@ TEST_F(Cli, OneFrameRendersTakeTheVoxelAtlas) {
 
 TEST_F(Cli, RendersAVolumeFileGivenInsteadOfAScene) {
   const std::string nucleon = std::string(VOLTRA_SHARED_DATA_DIR) + "/nucleon/nucleon.nrrd";
-  const CommandResult run = voltra("render " + nucleon + " -o " + file("nucleon.png").string() + " --report " +
-                                   file("report.json").string() + " --set image.width=32 --set image.height=32 --validation");
+  const CommandResult run =
+      voltra("render " + nucleon + " -o " + file("nucleon.png").string() + " --report " + file("report.json").string() +
+             " --set image.width=32 --set image.height=32 --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
   EXPECT_EQ(report["settings"]["volume"]["file"], fs::absolute(nucleon).string());
@@ -179,8 +184,8 @@ TEST_F(Cli, NanVoxelsAreReportedAndNeverReachTheImage) {
   const fs::path raw = writeRaw("nan.raw", voxels.size() * 4, voxels.data());
   nlohmann::json scene = rawScene(raw, {16, 16, 16}, "float32");
   scene["shading"] = true;
-  const CommandResult run = voltra("render " + writeScene(scene).string() + " -o " + file("nan.exr").string() + " --report " +
-                         file("report.json").string() + " --validation");
+  const CommandResult run = voltra("render " + writeScene(scene).string() + " -o " + file("nan.exr").string() +
+                                   " --report " + file("report.json").string() + " --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_NE(run.output.find("2 NaN or infinite voxels"), std::string::npos) << run.output;
   const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));

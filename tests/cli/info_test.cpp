@@ -24,8 +24,8 @@ std::string data(const std::string& relative) { return std::string(VOLTRA_SHARED
 TEST(InfoCommand, DescribesADatasetAsText) {
   const CommandResult run = voltra("info " + data("mha.mha"));
   ASSERT_EQ(run.exitCode, 0) << run.output;
-  for (const char* needle : {"MetaImage", "64 x 64 x 37", "int16", "3.4375 3.4375 3.8", "0 .. 6690", "0 NaN/Inf", "histogram",
-                             "load", "direction    [1 0 0] [0 -1 0] [0 0 1]"}) {
+  for (const char* needle : {"MetaImage", "64 x 64 x 37", "int16", "3.4375 3.4375 3.8", "0 .. 6690", "0 NaN/Inf",
+                             "histogram", "load", "direction    [1 0 0] [0 -1 0] [0 0 1]"}) {
     EXPECT_NE(run.output.find(needle), std::string::npos) << "expected '" << needle << "' in:\n" << run.output;
   }
 }
@@ -44,7 +44,8 @@ TEST(InfoCommand, JsonHasEveryField) {
   EXPECT_EQ(info["non_finite_voxels"], 0);
   EXPECT_EQ(info["memory_bytes"], 306 * 422 * 54 * 4);
   EXPECT_EQ(info["default_window"], nlohmann::json({-100.0, 1500.0}));
-  for (const char* key : {"spacing", "origin", "direction", "bounds", "histogram", "load_ms", "peak_rss_growth_bytes", "notes"}) {
+  for (const char* key :
+       {"spacing", "origin", "direction", "bounds", "histogram", "load_ms", "peak_rss_growth_bytes", "notes"}) {
     EXPECT_TRUE(info.contains(key)) << key;
   }
   EXPECT_GT(info["load_ms"].get<double>(), 0.0);
@@ -91,7 +92,8 @@ TEST(InfoCommand, RawNeedsItsDimensionsWhichSetGives) {
 }
 
 TEST(InfoCommand, BadInputIsOneLineAndExitOne) {
-  for (const std::string& path : {std::string("/no/such/volume.nrrd"), fs::temp_directory_path().string() + "/voltra-missing.mgz"}) {
+  for (const std::string& path :
+       {std::string("/no/such/volume.nrrd"), fs::temp_directory_path().string() + "/voltra-missing.mgz"}) {
     const CommandResult run = voltra("info " + path);
     EXPECT_EQ(run.exitCode, 1) << run.output;
     EXPECT_NE(run.output.find("voltra: error: "), std::string::npos) << run.output;

@@ -31,8 +31,8 @@ inline CommandResult runVoltra(const std::string& arguments) {
 // A fresh folder per test, named after it, removed afterwards.
 inline std::filesystem::path makeTestDirectory(const std::string& prefix) {
   const std::filesystem::path directory =
-      std::filesystem::temp_directory_path() / (prefix + std::to_string(::getpid()) + "-" +
-                                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+      std::filesystem::temp_directory_path() /
+      (prefix + std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::remove_all(directory);
   std::filesystem::create_directories(directory);
   return directory;

@@ -8,12 +8,12 @@
 #include <fstream>
 #include <sstream>
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <OpenImageIO/imageio.h>
 
-#include "support/gpu_fixture.hpp"
 #include "run_voltra.hpp"
+#include "support/gpu_fixture.hpp"
 
 namespace voltra::test {
 namespace {
@@ -49,11 +49,10 @@ class StudyCommand : public GpuTest {
   // A smooth 16^3 scene on a 16^2 image, without early termination so that nothing but
   // the step separates an image from the reference.
   fs::path tinyScene() {
-    const nlohmann::json scene = {
-        {"volume", {{"generate", "sphere"}, {"size", {16, 16, 16}}}},
-        {"image", {{"width", 16}, {"height", 16}}},
-        {"early_termination", false},
-        {"transfer_function", {{"points", {{0, 0, 0, 0, 0}, {1, 1, 0.8, 0.6, 0.3}}}}}};
+    const nlohmann::json scene = {{"volume", {{"generate", "sphere"}, {"size", {16, 16, 16}}}},
+                                  {"image", {{"width", 16}, {"height", 16}}},
+                                  {"early_termination", false},
+                                  {"transfer_function", {{"points", {{0, 0, 0, 0, 0}, {1, 1, 0.8, 0.6, 0.3}}}}}};
     const fs::path path = directory_ / "tiny.json";
     std::ofstream(path) << scene.dump();
     return path;
@@ -66,7 +65,8 @@ class StudyCommand : public GpuTest {
     EXPECT_EQ(run.exitCode, 1) << run.output;
     EXPECT_NE(run.output.find("voltra: error: "), std::string::npos) << run.output;
     EXPECT_NE(run.output.find(needle), std::string::npos) << "expected '" << needle << "' in: " << run.output;
-    for (const char* name : {"study.csv", "study.json", "error_vs_time.png"}) EXPECT_FALSE(fs::exists(out() / name)) << name;
+    for (const char* name : {"study.csv", "study.json", "error_vs_time.png"})
+      EXPECT_FALSE(fs::exists(out() / name)) << name;
     for (const auto& entry : fs::recursive_directory_iterator(directory_)) {
       EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << "left " << entry.path();
     }
@@ -76,14 +76,14 @@ class StudyCommand : public GpuTest {
 };
 
 TEST_F(StudyCommand, WritesTablesAndPlotWithErrorsFallingWithTheStep) {
-  const CommandResult run = voltra("study " + tinyScene().string() + " --sweep step=1,0.5,0.25,0.125 --frames 2 -o " + out().string() +
-                         " --validation");
+  const CommandResult run = voltra("study " + tinyScene().string() + " --sweep step=1,0.5,0.25,0.125 --frames 2 -o " +
+                                   out().string() + " --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
 
   const auto csv = readCsv(out() / "study.csv");
   ASSERT_EQ(csv.size(), 5u);
-  EXPECT_EQ(csv[0], (std::vector<std::string>{"step", "method", "gpu_ms", "rmse", "rmse_rgb", "max_abs", "psnr", "samples",
-                                              "pareto"}));
+  EXPECT_EQ(csv[0], (std::vector<std::string>{"step", "method", "gpu_ms", "rmse", "rmse_rgb", "max_abs", "psnr",
+                                              "samples", "pareto"}));
   EXPECT_EQ(csv[1][0], "1");
   EXPECT_EQ(csv[4][0], "0.125");
 
@@ -119,7 +119,8 @@ TEST_F(StudyCommand, WritesTablesAndPlotWithErrorsFallingWithTheStep) {
   // A rerun finds the reference in the folder.
   const std::string key = study["references"][0]["key"];
   EXPECT_TRUE(fs::exists(out() / ("reference-" + key + ".exr")));
-  const CommandResult again = voltra("study " + tinyScene().string() + " --sweep step=1 --frames 1 -o " + out().string());
+  const CommandResult again =
+      voltra("study " + tinyScene().string() + " --sweep step=1 --frames 1 -o " + out().string());
   ASSERT_EQ(again.exitCode, 0) << again.output;
   EXPECT_NE(again.output.find("reused"), std::string::npos) << again.output;
 }
@@ -128,8 +129,9 @@ TEST_F(StudyCommand, WritesTablesAndPlotWithErrorsFallingWithTheStep) {
 // keeps what the base scene took from the header (the CT window, the patient's front view).
 TEST_F(StudyCommand, StudiesAVolumeFileWithItsHeaderDefaults) {
   const std::string ct = std::string(VOLTRA_SHARED_DATA_DIR) + "/shear.nii.gz";
-  const CommandResult run = voltra("study " + ct + " --set image.width=16 --set image.height=16 --sweep step=2,1 --frames 2 -o " +
-                                   out().string() + " --validation");
+  const CommandResult run =
+      voltra("study " + ct + " --set image.width=16 --set image.height=16 --sweep step=2,1 --frames 2 -o " +
+             out().string() + " --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto study = nlohmann::json::parse(std::ifstream(out() / "study.json"));
   EXPECT_EQ(study["rows"].size(), 2u);
@@ -141,8 +143,9 @@ TEST_F(StudyCommand, StudiesAVolumeFileWithItsHeaderDefaults) {
 }
 
 TEST_F(StudyCommand, MethodsAreConfigurationsWithoutTheStep) {
-  const CommandResult run = voltra("study " + tinyScene().string() + " --sweep interpolation=trilinear,nearest --sweep step=1,0.5 " +
-                         "--frames 1 --plot-metric rmse --target 1:1e-3 -o " + out().string() + " --validation");
+  const CommandResult run =
+      voltra("study " + tinyScene().string() + " --sweep interpolation=trilinear,nearest --sweep step=1,0.5 " +
+             "--frames 1 --plot-metric rmse --target 1:1e-3 -o " + out().string() + " --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto csv = readCsv(out() / "study.csv");
   ASSERT_EQ(csv.size(), 5u);
@@ -159,7 +162,8 @@ TEST_F(StudyCommand, MethodsAreConfigurationsWithoutTheStep) {
 }
 
 TEST_F(StudyCommand, DefaultDesignGivesEveryMethodACurve) {
-  const CommandResult run = voltra("study " + tinyScene().string() + " --steps 1,0.5 --frames 1 -o " + out().string() + " --validation");
+  const CommandResult run =
+      voltra("study " + tinyScene().string() + " --steps 1,0.5 --frames 1 -o " + out().string() + " --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto study = nlohmann::json::parse(std::ifstream(out() / "study.json"));
   EXPECT_EQ(study["design"], "one-factor-at-a-time");
@@ -182,20 +186,20 @@ TEST_F(StudyCommand, MeasuresPeersImagesAgainstTheReference) {
     ASSERT_TRUE(output->write_image(OIIO::TypeDesc::UINT8, grey.data()));
     output->close();
   }
-  const nlohmann::json peers = {{"points",
-                                 {{{"renderer", "grey"}, {"setting", "flat"}, {"ms", 3.0}, {"image", "peer.png"},
-                                   {"frames_ms", {3.5, 3.0}}},
-                                  {{"renderer", "quoted"}, {"ms", 7.7}, {"rmse_rgb", 1.5e-2}}}}};
+  const nlohmann::json peers = {
+      {"points",
+       {{{"renderer", "grey"}, {"setting", "flat"}, {"ms", 3.0}, {"image", "peer.png"}, {"frames_ms", {3.5, 3.0}}},
+        {{"renderer", "quoted"}, {"ms", 7.7}, {"rmse_rgb", 1.5e-2}}}}};
   std::ofstream(directory_ / "peers.json") << peers.dump();
   // The scene after a --sweep: one value per --sweep, the scene stays the scene.
   const CommandResult run = voltra("study --sweep step=1 " + tinyScene().string() + " --frames 1 --peers " +
-                         (directory_ / "peers.json").string() + " -o " + out().string() + " --validation");
+                                   (directory_ / "peers.json").string() + " -o " + out().string() + " --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto study = nlohmann::json::parse(std::ifstream(out() / "study.json"));
   ASSERT_EQ(study["peers"].size(), 2u);
   EXPECT_TRUE(study["peers"][0]["measured"].get<bool>());
   EXPECT_GT(study["peers"][0]["rmse_rgb"].get<double>(), 0.05);  // a grey image is far from the sphere
-  EXPECT_EQ(study["peers"][0]["frames_ms"].size(), 2u);             // other fields are carried through
+  EXPECT_EQ(study["peers"][0]["frames_ms"].size(), 2u);          // other fields are carried through
   EXPECT_FALSE(study["peers"][1]["measured"].get<bool>());
   EXPECT_DOUBLE_EQ(study["peers"][1]["rmse_rgb"].get<double>(), 1.5e-2);
 }

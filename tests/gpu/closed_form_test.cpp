@@ -23,14 +23,18 @@ using nlohmann::json;
 // Constant medium, 8 x 8 x `depth` voxels, viewed orthographically down -z, one pixel per
 // voxel column, so every ray runs the full depth.
 json constantMedium(double depthVoxels, double spacingZ, double step) {
-  return {{"volume", {{"generate", "constant"}, {"size", {8, 8, int(depthVoxels)}}, {"value", 1.0},
-                      {"spacing", {1.0, 1.0, spacingZ}}}},
-          {"window", {0.0, 1.0}},
-          {"step", step},
-          {"early_termination", false},
-          {"transfer_function", {{"points", {{0.0, 0.8, 0.4, 0.2, 0.3}, {1.0, 0.8, 0.4, 0.2, 0.3}}}}},
-          {"camera", {{"projection", "orthographic"}, {"eye", {4, 4, 1000}}, {"target", {4, 4, 0}}, {"ortho_height", 8}}},
-          {"image", {{"width", 8}, {"height", 8}, {"background", {0, 0, 0, 1}}}}};
+  return {
+      {"volume",
+       {{"generate", "constant"},
+        {"size", {8, 8, int(depthVoxels)}},
+        {"value", 1.0},
+        {"spacing", {1.0, 1.0, spacingZ}}}},
+      {"window", {0.0, 1.0}},
+      {"step", step},
+      {"early_termination", false},
+      {"transfer_function", {{"points", {{0.0, 0.8, 0.4, 0.2, 0.3}, {1.0, 0.8, 0.4, 0.2, 0.3}}}}},
+      {"camera", {{"projection", "orthographic"}, {"eye", {4, 4, 1000}}, {"target", {4, 4, 0}}, {"ortho_height", 8}}},
+      {"image", {{"width", 8}, {"height", 8}, {"background", {0, 0, 0, 1}}}}};
 }
 
 class ConstantMedium : public GpuTest, public ::testing::WithParamInterface<double> {};
@@ -38,25 +42,26 @@ class ConstantMedium : public GpuTest, public ::testing::WithParamInterface<doub
 TEST_P(ConstantMedium, GivesTheClosedFormForAnyStep) {
   const double step = GetParam();
   for (const char* classification : {"post", "preintegrated"})
-  for (double spacingZ : {1.0, 1.3}) {
-    json document = constantMedium(12, spacingZ, step);
-    document["classification"] = classification;
-    TestScene test = buildScene(document);
-    render::Renderer renderer(context(), test.scene, test.volume.volume);
-    const render::Frame frame = renderer.render();
-    const reference::ReferenceImage reference = reference::renderReference(test.scene, test.volume.volume);
-    const double length = 12 * spacingZ;  // voxel units: the voxel unit is the x spacing, 1
-    const double expected = 1.0 - std::pow(1.0 - 0.3, length);
-    for (int i = 0; i < 64; ++i) {
-      const double color[3] = {0.8, 0.4, 0.2};
-      for (int c = 0; c < 3; ++c) {
-        // float32 compositing of up to 62 steps: a few ulp per step.
-        ASSERT_NEAR(frame.rgba[4 * i + c], color[c] * expected, 2e-6) << classification << " step " << step << " pixel " << i;
-        // The reference reads the same float32 table: its opacity carries float rounding.
-        ASSERT_NEAR(reference.rgba[i][c], color[c] * expected, 1e-7);
+    for (double spacingZ : {1.0, 1.3}) {
+      json document = constantMedium(12, spacingZ, step);
+      document["classification"] = classification;
+      TestScene test = buildScene(document);
+      render::Renderer renderer(context(), test.scene, test.volume.volume);
+      const render::Frame frame = renderer.render();
+      const reference::ReferenceImage reference = reference::renderReference(test.scene, test.volume.volume);
+      const double length = 12 * spacingZ;  // voxel units: the voxel unit is the x spacing, 1
+      const double expected = 1.0 - std::pow(1.0 - 0.3, length);
+      for (int i = 0; i < 64; ++i) {
+        const double color[3] = {0.8, 0.4, 0.2};
+        for (int c = 0; c < 3; ++c) {
+          // float32 compositing of up to 62 steps: a few ulp per step.
+          ASSERT_NEAR(frame.rgba[4 * i + c], color[c] * expected, 2e-6)
+              << classification << " step " << step << " pixel " << i;
+          // The reference reads the same float32 table: its opacity carries float rounding.
+          ASSERT_NEAR(reference.rgba[i][c], color[c] * expected, 1e-7);
+        }
       }
     }
-  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Steps, ConstantMedium, ::testing::Values(1.0, 0.5, 0.25, 0.7));
@@ -67,16 +72,18 @@ INSTANTIATE_TEST_SUITE_P(Steps, ConstantMedium, ::testing::Values(1.0, 0.5, 0.25
 // integrates the spike for every slab that crosses it.
 TEST_F(GpuTest, PreintegrationResolvesFeaturesThinnerThanAStep) {
   auto scene = [](const char* classification, double step) {
-    return json{{"volume", {{"generate", "ramp"}, {"size", {64, 8, 8}}}},
-                {"window", {0, 1}},
-                {"step", step},
-                {"classification", classification},
-                {"early_termination", false},
-                {"transfer_function", {{"points", {{0.0, 1, 1, 1, 0}, {0.495, 1, 1, 1, 0}, {0.5, 1, 0.5, 0.2, 0.9},
-                                                   {0.505, 1, 1, 1, 0}, {1.0, 1, 1, 1, 0}}}}},
-                {"camera", {{"projection", "orthographic"}, {"eye", {100, 4.2, 4.3}}, {"target", {0, 4.2, 4.3}},
-                            {"ortho_height", 6}}},
-                {"image", {{"width", 8}, {"height", 8}}}};
+    return json{
+        {"volume", {{"generate", "ramp"}, {"size", {64, 8, 8}}}},
+        {"window", {0, 1}},
+        {"step", step},
+        {"classification", classification},
+        {"early_termination", false},
+        {"transfer_function",
+         {{"points",
+           {{0.0, 1, 1, 1, 0}, {0.495, 1, 1, 1, 0}, {0.5, 1, 0.5, 0.2, 0.9}, {0.505, 1, 1, 1, 0}, {1.0, 1, 1, 1, 0}}}}},
+        {"camera",
+         {{"projection", "orthographic"}, {"eye", {100, 4.2, 4.3}}, {"target", {0, 4.2, 4.3}}, {"ortho_height", 6}}},
+        {"image", {{"width", 8}, {"height", 8}}}};
   };
   TestScene converged = buildScene(scene("post", 1.0 / 64));
   const reference::ReferenceImage truth = reference::renderReference(converged.scene, converged.volume.volume);
@@ -85,7 +92,8 @@ TEST_F(GpuTest, PreintegrationResolvesFeaturesThinnerThanAStep) {
     render::Renderer renderer(context(), test.scene, test.volume.volume);
     const render::Frame frame = renderer.render();
     double worst = 0.0;
-    for (std::size_t i = 0; i < truth.rgba.size(); ++i) worst = std::max(worst, std::abs(frame.rgba[4 * i] - truth.rgba[i].r));
+    for (std::size_t i = 0; i < truth.rgba.size(); ++i)
+      worst = std::max(worst, std::abs(frame.rgba[4 * i] - truth.rgba[i].r));
     return worst;
   };
   const double post = error("post");
@@ -136,16 +144,20 @@ TEST_F(GpuTest, RampThroughPiecewiseLinearOpacityMatchesTheClosedForm) {
 
   double previous = 1.0;
   for (double step : {2.0, 1.0, 0.5, 0.25, 1.0 / 16}) {
-    TestScene test = buildScene({{"volume", {{"generate", "ramp"}, {"size", {n, 4, 4}}}},
-                                 {"window", {0, 1}},
-                                 {"step", step},
-                                 {"early_termination", false},
-                                 {"lut_size", 4097},  // entries at multiples of 1/4096: the breakpoints are nodes
-                                 {"transfer_function", {{"points", {{0.0, 0.9, 0.9, 0.9, 0.0}, {0.25, 0.9, 0.9, 0.9, 0.0},
-                                                                    {0.75, 0.9, 0.9, 0.9, 0.4}, {1.0, 0.9, 0.9, 0.9, 0.1}}}}},
-                                 {"camera", {{"projection", "orthographic"}, {"eye", {100, 2, 2}}, {"target", {0, 2, 2}},
-                                             {"ortho_height", 4}}},
-                                 {"image", {{"width", 4}, {"height", 4}}}});
+    TestScene test = buildScene(
+        {{"volume", {{"generate", "ramp"}, {"size", {n, 4, 4}}}},
+         {"window", {0, 1}},
+         {"step", step},
+         {"early_termination", false},
+         {"lut_size", 4097},  // entries at multiples of 1/4096: the breakpoints are nodes
+         {"transfer_function",
+          {{"points",
+            {{0.0, 0.9, 0.9, 0.9, 0.0},
+             {0.25, 0.9, 0.9, 0.9, 0.0},
+             {0.75, 0.9, 0.9, 0.9, 0.4},
+             {1.0, 0.9, 0.9, 0.9, 0.1}}}}},
+         {"camera", {{"projection", "orthographic"}, {"eye", {100, 2, 2}}, {"target", {0, 2, 2}}, {"ortho_height", 4}}},
+         {"image", {{"width", 4}, {"height", 4}}}});
     render::Renderer renderer(context(), test.scene, test.volume.volume);
     const double error = std::abs(renderer.render().rgba[0] - expected);
     std::printf("ramp through piecewise-linear opacity, step %g: error %.3g\n", step, error);
@@ -164,15 +176,16 @@ TEST_F(GpuTest, OrthographicMipIsTheColumnMaximum) {
   for (const char* interpolation : {"nearest", "trilinear"}) {
     // Trilinear at step 1 samples exactly at voxel centres; nearest at step 0.5 visits every voxel.
     const double step = std::string(interpolation) == "nearest" ? 0.5 : 1.0;
-    TestScene test = buildScene({{"volume", {{"generate", "blobs"}, {"size", {16, 12, 20}}, {"type", "uint8"}}},
-                                 {"mode", "mip"},
-                                 {"window", {0, 255}},
-                                 {"interpolation", interpolation},
-                                 {"step", step},
-                                 {"transfer_function", {{"points", {{0, 0, 0, 0, 1}, {1, 1, 1, 1, 1}}}}},
-                                 {"camera", {{"projection", "orthographic"}, {"eye", {8, 6, 500}}, {"target", {8, 6, 0}},
-                                             {"ortho_height", 12}}},
-                                 {"image", {{"width", 16}, {"height", 12}}}});
+    TestScene test = buildScene(
+        {{"volume", {{"generate", "blobs"}, {"size", {16, 12, 20}}, {"type", "uint8"}}},
+         {"mode", "mip"},
+         {"window", {0, 255}},
+         {"interpolation", interpolation},
+         {"step", step},
+         {"transfer_function", {{"points", {{0, 0, 0, 0, 1}, {1, 1, 1, 1, 1}}}}},
+         {"camera",
+          {{"projection", "orthographic"}, {"eye", {8, 6, 500}}, {"target", {8, 6, 0}}, {"ortho_height", 12}}},
+         {"image", {{"width", 16}, {"height", 12}}}});
     const Volume& volume = test.volume.volume;
     render::Renderer renderer(context(), test.scene, volume);
     const render::Frame frame = renderer.render();
@@ -180,8 +193,10 @@ TEST_F(GpuTest, OrthographicMipIsTheColumnMaximum) {
       for (int x = 0; x < 16; ++x) {
         int columnMax = 0;
         // Image row 0 is the top: world y = 11 - row.
-        for (int z = 0; z < 20; ++z) columnMax = std::max(columnMax, int(volume.as<uint8_t>()[volume.index(x, 11 - y, z)]));
-        ASSERT_NEAR(frame.rgba[4 * (y * 16 + x)], columnMax / 255.0, 1e-6) << interpolation << " pixel " << x << "," << y;
+        for (int z = 0; z < 20; ++z)
+          columnMax = std::max(columnMax, int(volume.as<uint8_t>()[volume.index(x, 11 - y, z)]));
+        ASSERT_NEAR(frame.rgba[4 * (y * 16 + x)], columnMax / 255.0, 1e-6)
+            << interpolation << " pixel " << x << "," << y;
       }
     }
   }
@@ -194,17 +209,18 @@ TEST_F(GpuTest, ExtremeRaysSkipBricksThatCannotBeatThem) {
   for (const char* mode : {"mip", "minip"}) {
     const bool mip = std::string(mode) == "mip";
     auto scene = [&](bool skipping) {
-      return buildScene({{"volume", {{"generate", "constant"}, {"size", {16, 16, 32}}, {"type", "uint8"}}},
-                         {"mode", mode},
-                         {"window", {0, 255}},
-                         {"interpolation", "nearest"},
-                         {"step", 0.5},
-                         {"brick_size", 8},
-                         {"empty_space_skipping", skipping},
-                         {"transfer_function", {{"points", {{0, 0, 0, 0, 1}, {1, 1, 1, 1, 1}}}}},
-                         {"camera", {{"projection", "orthographic"}, {"eye", {8, 8, 500}}, {"target", {8, 8, 0}},
-                                     {"ortho_height", 16}}},
-                         {"image", {{"width", 16}, {"height", 16}}}});
+      return buildScene(
+          {{"volume", {{"generate", "constant"}, {"size", {16, 16, 32}}, {"type", "uint8"}}},
+           {"mode", mode},
+           {"window", {0, 255}},
+           {"interpolation", "nearest"},
+           {"step", 0.5},
+           {"brick_size", 8},
+           {"empty_space_skipping", skipping},
+           {"transfer_function", {{"points", {{0, 0, 0, 0, 1}, {1, 1, 1, 1, 1}}}}},
+           {"camera",
+            {{"projection", "orthographic"}, {"eye", {8, 8, 500}}, {"target", {8, 8, 0}}, {"ortho_height", 16}}},
+           {"image", {{"width", 16}, {"height", 16}}}});
     };
     // A slab of 200 (MinIP: 20) at the front of the left half (x < 8), z in [26, 30);
     // everywhere else values strictly inside (20, 200) that vary per voxel, so that the
@@ -263,16 +279,17 @@ TEST_F(GpuTest, ExtremeRaysSkipBricksThatCannotBeatThem) {
 // rays take 58 samples. The images are the one rendered without skipping.
 TEST_F(GpuTest, CompositeRaysSampleOnlyTheOccupancyParts) {
   auto scene = [&](bool skipping, int brickSize) {
-    TestScene test = buildScene({{"volume", {{"generate", "constant"}, {"size", {32, 32, 32}}, {"type", "uint8"}}},
-                                 {"window", {0, 255}},
-                                 {"step", 0.5},
-                                 {"brick_size", brickSize},
-                                 {"early_termination", false},
-                                 {"empty_space_skipping", skipping},
-                                 {"transfer_function", {{"points", {{0, 1, 0.5, 0.2, 0}, {1, 1, 0.5, 0.2, 0.5}}}}},
-                                 {"camera", {{"projection", "orthographic"}, {"eye", {16, 16, 500}}, {"target", {16, 16, 0}},
-                                             {"ortho_height", 32}}},
-                                 {"image", {{"width", 32}, {"height", 32}}}});
+    TestScene test = buildScene(
+        {{"volume", {{"generate", "constant"}, {"size", {32, 32, 32}}, {"type", "uint8"}}},
+         {"window", {0, 255}},
+         {"step", 0.5},
+         {"brick_size", brickSize},
+         {"early_termination", false},
+         {"empty_space_skipping", skipping},
+         {"transfer_function", {{"points", {{0, 1, 0.5, 0.2, 0}, {1, 1, 0.5, 0.2, 0.5}}}}},
+         {"camera",
+          {{"projection", "orthographic"}, {"eye", {16, 16, 500}}, {"target", {16, 16, 0}}, {"ortho_height", 32}}},
+         {"image", {{"width", 32}, {"height", 32}}}});
     Volume& volume = test.volume.volume;
     auto v = volume.as<uint8_t>();
     for (int z = 0; z < 32; ++z)
@@ -297,7 +314,8 @@ TEST_F(GpuTest, CompositeRaysSampleOnlyTheOccupancyParts) {
     for (int row = 0; row < 32; ++row) {
       for (int x = 0; x < 32; ++x) {
         const int y = 31 - row;  // image row 0 is the top of the view
-        const bool low = inPart(x, 1.5, 6.5) && inPart(y, 1.5, 6.5), high = inPart(x, 25.5, 30.5) && inPart(y, 25.5, 30.5);
+        const bool low = inPart(x, 1.5, 6.5) && inPart(y, 1.5, 6.5),
+                   high = inPart(x, 25.5, 30.5) && inPart(y, 25.5, 30.5);
         const bool hull = inPart(x, 1.5, 30.5) && inPart(y, 1.5, 30.5);
         const float expected = brickSize == 32 ? (low || high ? 11.0f : 1.0f) : (hull ? 59.0f : 1.0f);
         const std::size_t p = 4 * std::size_t(row * 32 + x);
@@ -326,13 +344,13 @@ TEST_F(GpuTest, AdditiveIntegratesPerVoxelLength) {
 TEST_F(GpuTest, AverageOfARampIsItsMean) {
   // The reconstructed ramp is linear inside and constant in the outer half voxels; the
   // midpoint rule at step 0.5 from the box face is exact for it, and the mean is 1/2.
-  TestScene test = buildScene({{"volume", {{"generate", "ramp"}, {"size", {16, 4, 4}}}},
-                               {"mode", "average"},
-                               {"window", {0, 1}},
-                               {"transfer_function", {{"points", {{0, 0, 0, 0, 0}, {1, 1, 1, 1, 1}}}}},
-                               {"camera", {{"projection", "orthographic"}, {"eye", {100, 2, 2}}, {"target", {0, 2, 2}},
-                                           {"ortho_height", 4}}},
-                               {"image", {{"width", 4}, {"height", 4}}}});
+  TestScene test = buildScene(
+      {{"volume", {{"generate", "ramp"}, {"size", {16, 4, 4}}}},
+       {"mode", "average"},
+       {"window", {0, 1}},
+       {"transfer_function", {{"points", {{0, 0, 0, 0, 0}, {1, 1, 1, 1, 1}}}}},
+       {"camera", {{"projection", "orthographic"}, {"eye", {100, 2, 2}}, {"target", {0, 2, 2}}, {"ortho_height", 4}}},
+       {"image", {{"width", 4}, {"height", 4}}}});
   render::Renderer renderer(context(), test.scene, test.volume.volume);
   const render::Frame frame = renderer.render();
   for (int i = 0; i < 16; ++i) EXPECT_NEAR(frame.rgba[4 * i], 0.25, 1e-6) << "pixel " << i;
@@ -356,13 +374,13 @@ TEST_F(GpuTest, EarlyTerminationStopsWhereTheClosedFormSays) {
 }
 
 TEST_F(GpuTest, IsosurfaceHitsWhereTheRampCrosses) {
-  TestScene test = buildScene({{"volume", {{"generate", "ramp"}, {"size", {32, 4, 4}}}},
-                               {"mode", "isosurface"},
-                               {"iso", 0.3},
-                               {"window", {0, 1}},
-                               {"camera", {{"projection", "orthographic"}, {"eye", {100, 2, 2}}, {"target", {0, 2, 2}},
-                                           {"ortho_height", 4}}},
-                               {"image", {{"width", 4}, {"height", 4}}}});
+  TestScene test = buildScene(
+      {{"volume", {{"generate", "ramp"}, {"size", {32, 4, 4}}}},
+       {"mode", "isosurface"},
+       {"iso", 0.3},
+       {"window", {0, 1}},
+       {"camera", {{"projection", "orthographic"}, {"eye", {100, 2, 2}}, {"target", {0, 2, 2}}, {"ortho_height", 4}}},
+       {"image", {{"width", 4}, {"height", 4}}}});
   render::Renderer renderer(context(), test.scene, test.volume.volume);
   const render::Frame frame = renderer.render();
   // f(x) = x / 32 inside the ramp: the surface is at x = 9.6, 90.4 from the eye.

@@ -31,8 +31,12 @@ void expectFinite(const render::Frame& frame, const std::string& what) {
 }
 
 json warmTransfer() {
-  return {{"points", {{0.0, 0.1, 0.2, 0.9, 0.0}, {0.2, 0.1, 0.3, 1.0, 0.0}, {0.45, 0.3, 0.8, 0.6, 0.08},
-                      {0.7, 1.0, 0.6, 0.2, 0.3}, {1.0, 1.0, 1.0, 0.9, 0.9}}}};
+  return {{"points",
+           {{0.0, 0.1, 0.2, 0.9, 0.0},
+            {0.2, 0.1, 0.3, 1.0, 0.0},
+            {0.45, 0.3, 0.8, 0.6, 0.08},
+            {0.7, 1.0, 0.6, 0.2, 0.3},
+            {1.0, 1.0, 1.0, 0.9, 0.9}}}};
 }
 
 class Extreme : public GpuTest {
@@ -66,8 +70,11 @@ class Extreme : public GpuTest {
 
 // Orthographic, down -z, one pixel per voxel column: every ray crosses the full depth.
 json columnView(glm::ivec3 dims, double zLength) {
-  return {{"camera", {{"projection", "orthographic"}, {"eye", {dims.x / 2.0, dims.y / 2.0, zLength + 1e3}},
-                      {"target", {dims.x / 2.0, dims.y / 2.0, 0}}, {"ortho_height", double(dims.y)}}},
+  return {{"camera",
+           {{"projection", "orthographic"},
+            {"eye", {dims.x / 2.0, dims.y / 2.0, zLength + 1e3}},
+            {"target", {dims.x / 2.0, dims.y / 2.0, 0}},
+            {"ortho_height", double(dims.y)}}},
           {"image", {{"width", dims.x}, {"height", dims.y}}}};
 }
 
@@ -111,8 +118,10 @@ TEST_F(Extreme, SpikeNarrowerThanTheTable) {
   document["volume"] = {{"generate", "constant"}, {"size", {4, 4, 8}}, {"value", centre}};
   document["window"] = {0.0, 1.0};
   document["early_termination"] = false;
-  document["transfer_function"] = {{"points", {{centre - 0.3 * spacing, 0.8, 0.4, 0.2, 0.0}, {centre, 0.8, 0.4, 0.2, 0.1},
-                                               {centre + 0.3 * spacing, 0.8, 0.4, 0.2, 0.0}}}};
+  document["transfer_function"] = {{"points",
+                                    {{centre - 0.3 * spacing, 0.8, 0.4, 0.2, 0.0},
+                                     {centre, 0.8, 0.4, 0.2, 0.1},
+                                     {centre + 0.3 * spacing, 0.8, 0.4, 0.2, 0.0}}}};
   const render::Frame frame = renderAndCompare("spike", document);
   // Float windowed values are 3e-8 apart near 0.49, 4e-4 of the spike's half width: the
   // peak's opacity may be that much lower.
@@ -130,8 +139,9 @@ TEST_F(Extreme, JumpTakesTheValueAboveIt) {
   document["volume"] = {{"generate", "constant"}, {"size", {4, 4, 8}}, {"value", 0.5}};
   document["window"] = {0.0, 1.0};
   document["early_termination"] = false;
-  document["transfer_function"] = {{"points", {{0.0, 0.1, 0.1, 0.1, 0.0}, {0.5, 0.1, 0.1, 0.1, 0.0},
-                                               {0.5, 0.8, 0.4, 0.2, 0.1}, {1.0, 0.8, 0.4, 0.2, 0.1}}}};
+  document["transfer_function"] = {
+      {"points",
+       {{0.0, 0.1, 0.1, 0.1, 0.0}, {0.5, 0.1, 0.1, 0.1, 0.0}, {0.5, 0.8, 0.4, 0.2, 0.1}, {1.0, 0.8, 0.4, 0.2, 0.1}}}};
   const render::Frame frame = renderAndCompare("jump", document);
   EXPECT_NEAR(frame.rgba[0], 0.8 * (1.0 - std::pow(0.9, 8.0)), 1e-5);
 }
@@ -188,14 +198,16 @@ TEST_F(Extreme, StepsFromAThousandthToEightVoxelsConverge) {
 TEST_F(Extreme, DegenerateVolumeShapes) {
   const std::vector<std::array<int, 3>> shapes = {{1, 1, 1}, {1, 9, 9}, {9, 1, 1}, {17, 33, 5}, {2, 2, 65}};
   for (const auto& shape : shapes) {
-    const std::string name = "shape_" + std::to_string(shape[0]) + "x" + std::to_string(shape[1]) + "x" + std::to_string(shape[2]);
+    const std::string name =
+        "shape_" + std::to_string(shape[0]) + "x" + std::to_string(shape[1]) + "x" + std::to_string(shape[2]);
     json document = {{"volume", {{"generate", "marschner-lobb"}, {"size", {shape[0], shape[1], shape[2]}}}},
                      {"window", {0, 1}},
                      {"transfer_function", warmTransfer()},
                      {"shading", true},
                      {"brick_size", 8},
-                     {"camera", {{"eye", {shape[0] * 2.0 + 5, shape[1] * 1.5 + 4, shape[2] * 2.5 + 6}},
-                                 {"target", {shape[0] / 2.0, shape[1] / 2.0, shape[2] / 2.0}}}},
+                     {"camera",
+                      {{"eye", {shape[0] * 2.0 + 5, shape[1] * 1.5 + 4, shape[2] * 2.5 + 6}},
+                       {"target", {shape[0] / 2.0, shape[1] / 2.0, shape[2] / 2.0}}}},
                      {"image", {{"width", 24}, {"height", 24}}}};
     renderAndCompare(name, document);
   }
@@ -224,8 +236,10 @@ TEST_F(Extreme, WindowsOfAMillionthOfTheRange) {
   const double lo = narrow.range().min, hi = narrow.range().max;
   const double mid = 0.5 * (lo + hi);
   Scene scene = test.scene;
-  scene.transferFunction = TransferFunction(std::vector<ControlPoint>{{0.0, {0.1, 0.2, 0.9, 0.0}}, {0.2, {0.1, 0.3, 1.0, 0.0}},
-                                                                      {0.6, {1.0, 0.6, 0.2, 0.3}}, {1.0, {1.0, 1.0, 0.9, 0.9}}});
+  scene.transferFunction = TransferFunction(std::vector<ControlPoint>{{0.0, {0.1, 0.2, 0.9, 0.0}},
+                                                                      {0.2, {0.1, 0.3, 1.0, 0.0}},
+                                                                      {0.6, {1.0, 0.6, 0.2, 0.3}},
+                                                                      {1.0, {1.0, 1.0, 0.9, 0.9}}});
   scene.window = glm::dvec2(mid - 0.5e-6 * (hi - lo) * 1e3, mid + 0.5e-6 * (hi - lo) * 1e3);
   scene.camera.eye = glm::dvec3(40, 30, 50);
   scene.camera.target = glm::dvec3(8, 8, 8);
@@ -241,7 +255,8 @@ TEST_F(Extreme, WindowsOfAMillionthOfTheRange) {
   // (s - lo) * scale, exact in the subtraction, so the windowed value keeps that 6e-5,
   // which the steepest slope of this transfer function (1.5 per window) turns into 1e-4
   // of opacity per sample, below 2/255 for the image.
-  const std::string failure = checkImages("narrow_window", frame, reference::renderReference(scene, narrow), kMaxAbs, kRmse);
+  const std::string failure =
+      checkImages("narrow_window", frame, reference::renderReference(scene, narrow), kMaxAbs, kRmse);
   EXPECT_TRUE(failure.empty()) << failure;
 }
 
@@ -258,7 +273,8 @@ TEST_F(Extreme, NonFiniteVoxelsDoNotPoisonTheirNeighbours) {
   for (std::size_t i : {centre, centre + 1, centre + 16}) cleaned.as<float>()[i] = float(cleaned.range().min);
   Scene scene = test.scene;
   scene.shading.enabled = true;
-  scene.transferFunction = TransferFunction(std::vector<ControlPoint>{{0.0, {1.0, 0.5, 0.2, 0.2}}, {1.0, {0.2, 0.5, 1.0, 0.6}}});
+  scene.transferFunction =
+      TransferFunction(std::vector<ControlPoint>{{0.0, {1.0, 0.5, 0.2, 0.2}}, {1.0, {0.2, 0.5, 1.0, 0.6}}});
   scene.camera.eye = glm::dvec3(8, 8, 60);
   render::Renderer poisonedRenderer(context(), scene, poisoned);
   render::Renderer cleanedRenderer(context(), scene, cleaned);
@@ -271,16 +287,18 @@ TEST_F(Extreme, NonFiniteVoxelsDoNotPoisonTheirNeighbours) {
 TEST_F(Extreme, RaysAlongFacesEdgesAndThroughCorners) {
   // 9 pixels across an 8-voxel box, 9 world units wide: pixel centres at x = 0..8 exactly,
   // so the outer rays run in the faces x = 0 and x = 8, and the corner rays along edges.
-  json document = {{"volume", {{"generate", "marschner-lobb"}, {"size", {8, 8, 8}}}},
-                   {"window", {0, 1}},
-                   {"transfer_function", warmTransfer()},
-                   {"shading", true},
-                   {"camera", {{"projection", "orthographic"}, {"eye", {4, 4, 100}}, {"target", {4, 4, 0}}, {"ortho_height", 9}}},
-                   {"image", {{"width", 9}, {"height", 9}}}};
+  json document = {
+      {"volume", {{"generate", "marschner-lobb"}, {"size", {8, 8, 8}}}},
+      {"window", {0, 1}},
+      {"transfer_function", warmTransfer()},
+      {"shading", true},
+      {"camera", {{"projection", "orthographic"}, {"eye", {4, 4, 100}}, {"target", {4, 4, 0}}, {"ortho_height", 9}}},
+      {"image", {{"width", 9}, {"height", 9}}}};
   const render::Frame faces = renderAndCompare("face_rays", document);
   EXPECT_GT(faces.rgba[0] + faces.rgba[1] + faces.rgba[2], 0.0) << "the corner ray lies in the closed box";
   // A perspective ray through the corner (0, 0, 0) along the diagonal.
-  document["camera"] = {{"projection", "perspective"}, {"eye", {-10, -10, -10}}, {"target", {0, 0, 0}}, {"fov_deg", 20}};
+  document["camera"] = {
+      {"projection", "perspective"}, {"eye", {-10, -10, -10}}, {"target", {0, 0, 0}}, {"fov_deg", 20}};
   renderAndCompare("corner_ray", document);
   // Axis-parallel perspective rays exactly through voxel centres and faces.
   document["camera"] = {{"projection", "perspective"}, {"eye", {4, 4, 30}}, {"target", {4, 4, 0}}, {"fov_deg", 30}};
@@ -292,11 +310,14 @@ TEST_F(Extreme, RaysAlongFacesEdgesAndThroughCorners) {
   document["shading"] = false;
   document["value_atlas"] = "corners";
   renderAndCompare("axis_rays_corners", document);
-  document["camera"] = {{"projection", "perspective"}, {"eye", {-10, -10, -10}}, {"target", {0, 0, 0}}, {"fov_deg", 20}};
+  document["camera"] = {
+      {"projection", "perspective"}, {"eye", {-10, -10, -10}}, {"target", {0, 0, 0}}, {"fov_deg", 20}};
   renderAndCompare("corner_ray_corners", document);
-  document["camera"] = {{"projection", "orthographic"}, {"eye", {4, 4, 100}}, {"target", {4, 4, 0}}, {"ortho_height", 9}};
+  document["camera"] = {
+      {"projection", "orthographic"}, {"eye", {4, 4, 100}}, {"target", {4, 4, 0}}, {"ortho_height", 9}};
   const render::Frame cornerFaces = renderAndCompare("face_rays_corners", document);
-  EXPECT_GT(cornerFaces.rgba[0] + cornerFaces.rgba[1] + cornerFaces.rgba[2], 0.0) << "the corner ray lies in the closed box";
+  EXPECT_GT(cornerFaces.rgba[0] + cornerFaces.rgba[1] + cornerFaces.rgba[2], 0.0)
+      << "the corner ray lies in the closed box";
 }
 
 TEST_F(Extreme, CameraOnAFaceInsideAndFarAway) {
@@ -309,7 +330,8 @@ TEST_F(Extreme, CameraOnAFaceInsideAndFarAway) {
   onFace["camera"] = {{"eye", {8, 8, 16}}, {"target", {8, 8, 0}}, {"fov_deg", 60}};
   renderAndCompare("eye_on_face", onFace);
   json orthoOnFace = base;
-  orthoOnFace["camera"] = {{"projection", "orthographic"}, {"eye", {8, 8, 16}}, {"target", {8, 8, 0}}, {"ortho_height", 16}};
+  orthoOnFace["camera"] = {
+      {"projection", "orthographic"}, {"eye", {8, 8, 16}}, {"target", {8, 8, 0}}, {"ortho_height", 16}};
   renderAndCompare("ortho_eye_on_face", orthoOnFace);
   json inside = base;
   inside["camera"] = {{"eye", {5.5, 6.25, 7}}, {"target", {16, 16, 0}}, {"fov_deg", 100}};
@@ -318,7 +340,8 @@ TEST_F(Extreme, CameraOnAFaceInsideAndFarAway) {
   // are moved next to the volume in double precision, so float keeps a fraction of a voxel.
   const double distance = 16e6;
   json far = base;
-  far["camera"] = {{"eye", {8 + distance * 0.6, 8 + distance * 0.48, 8 + distance * 0.64}}, {"target", {8, 8, 8}},
+  far["camera"] = {{"eye", {8 + distance * 0.6, 8 + distance * 0.48, 8 + distance * 0.64}},
+                   {"target", {8, 8, 8}},
                    {"fov_deg", 2.0 * std::atan(14.0 / distance) * 180.0 / 3.14159265358979}};
   const render::Frame farFrame = renderAndCompare("far_perspective", far);
   json farOrtho = far;
@@ -331,29 +354,35 @@ TEST_F(Extreme, CameraOnAFaceInsideAndFarAway) {
 TEST_F(Extreme, TinyAndWideFieldsOfView) {
   for (double fov : {1e-3, 0.5, 120.0, 179.0}) {
     const double distance = 10.0 / std::tan(fov * 3.14159265358979 / 360.0);
-    json document = {{"volume", {{"generate", "marschner-lobb"}, {"size", {16, 16, 16}}}},
-                     {"window", {0, 1}},
-                     {"transfer_function", warmTransfer()},
-                     {"camera", {{"eye", {8, 8, 8 + std::max(distance, 9.0)}}, {"target", {8, 8, 8}}, {"fov_deg", fov}}},
-                     {"image", {{"width", 16}, {"height", 16}}}};
+    json document = {
+        {"volume", {{"generate", "marschner-lobb"}, {"size", {16, 16, 16}}}},
+        {"window", {0, 1}},
+        {"transfer_function", warmTransfer()},
+        {"camera", {{"eye", {8, 8, 8 + std::max(distance, 9.0)}}, {"target", {8, 8, 8}}, {"fov_deg", fov}}},
+        {"image", {{"width", 16}, {"height", 16}}}};
     renderAndCompare("fov_" + std::to_string(fov), document);
   }
 }
 
 TEST_F(Extreme, SpacingsFromAMillionthToAMillionAndThousandToOneAspect) {
-  for (const auto& spacing : std::vector<glm::dvec3>{{1e-6, 1e-6, 1e-6}, {1e6, 1e6, 1e6}, {1e-3, 1e-3, 1.0}, {1.0, 1000.0, 1.0}}) {
+  for (const auto& spacing :
+       std::vector<glm::dvec3>{{1e-6, 1e-6, 1e-6}, {1e6, 1e6, 1e6}, {1e-3, 1e-3, 1.0}, {1.0, 1000.0, 1.0}}) {
     const glm::dvec3 size(16.0, 16.0, 16.0);
     const glm::dvec3 extent = size * spacing;
     const glm::dvec3 centre = 0.5 * extent;
     const double radius = 0.5 * glm::length(extent);
-    json document = {{"volume", {{"generate", "marschner-lobb"}, {"size", {16, 16, 16}}, {"spacing", {spacing.x, spacing.y, spacing.z}}}},
-                     {"window", {0, 1}},
-                     {"transfer_function", warmTransfer()},
-                     {"shading", true},
-                     {"step", 0.5},
-                     {"camera", {{"eye", {centre.x + 2.2 * radius, centre.y + 1.1 * radius, centre.z + 3.1 * radius}},
-                                 {"target", {centre.x, centre.y, centre.z}}, {"fov_deg", 30}}},
-                     {"image", {{"width", 24}, {"height", 24}}}};
+    json document = {
+        {"volume",
+         {{"generate", "marschner-lobb"}, {"size", {16, 16, 16}}, {"spacing", {spacing.x, spacing.y, spacing.z}}}},
+        {"window", {0, 1}},
+        {"transfer_function", warmTransfer()},
+        {"shading", true},
+        {"step", 0.5},
+        {"camera",
+         {{"eye", {centre.x + 2.2 * radius, centre.y + 1.1 * radius, centre.z + 3.1 * radius}},
+          {"target", {centre.x, centre.y, centre.z}},
+          {"fov_deg", 30}}},
+        {"image", {{"width", 24}, {"height", 24}}}};
     renderAndCompare("spacing_" + std::to_string(spacing.x) + "_" + std::to_string(spacing.y), document);
   }
 }
@@ -361,12 +390,13 @@ TEST_F(Extreme, SpacingsFromAMillionthToAMillionAndThousandToOneAspect) {
 TEST_F(Extreme, RaysOf4096VoxelsKeepTheirPositions) {
   // The mean of the reconstructed ramp along 4096 voxels is exactly 1/2 (see
   // AverageOfARampIsItsMean); float positions along the ray drift by ~4096 * 6e-8.
-  json document = {{"volume", {{"generate", "ramp"}, {"size", {4096, 2, 2}}}},
-                   {"mode", "average"},
-                   {"window", {0, 1}},
-                   {"transfer_function", {{"points", {{0, 0, 0, 0, 0}, {1, 1, 1, 1, 1}}}}},
-                   {"camera", {{"projection", "orthographic"}, {"eye", {5000, 1, 1}}, {"target", {0, 1, 1}}, {"ortho_height", 2}}},
-                   {"image", {{"width", 2}, {"height", 2}}}};
+  json document = {
+      {"volume", {{"generate", "ramp"}, {"size", {4096, 2, 2}}}},
+      {"mode", "average"},
+      {"window", {0, 1}},
+      {"transfer_function", {{"points", {{0, 0, 0, 0, 0}, {1, 1, 1, 1, 1}}}}},
+      {"camera", {{"projection", "orthographic"}, {"eye", {5000, 1, 1}}, {"target", {0, 1, 1}}, {"ortho_height", 2}}},
+      {"image", {{"width", 2}, {"height", 2}}}};
   TestScene test = buildScene(document);
   render::Renderer renderer(context(), test.scene, test.volume.volume);
   const render::Frame frame = renderer.render();

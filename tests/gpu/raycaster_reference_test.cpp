@@ -2,9 +2,9 @@
 // a real dataset: every blend mode, both projections, shading, both gradient methods,
 // both classification orders, jitter, nearest and trilinear, skipping on and off, bricks
 // that do not divide the volume; composite scenes with both atlas layouts (a slot per
-// brick, and the whole volume in one slot, which "auto" takes for these small volumes). Tolerances: max abs error 2/255 and RMSE 0.5/255 per
-// channel (float32 on the GPU against double on the CPU; the sampler's weights on
-// lavapipe are float).
+// brick, and the whole volume in one slot, which "auto" takes for these small volumes). Tolerances: max abs error 2/255
+// and RMSE 0.5/255 per channel (float32 on the GPU against double on the CPU; the sampler's weights on lavapipe are
+// float).
 #include <algorithm>
 #include <cmath>
 
@@ -22,7 +22,8 @@ namespace {
 constexpr double kMaxAbs = 2.0 / 255.0;
 constexpr double kRmse = 0.5 / 255.0;
 
-const char* kWarmTransfer = R"({"points": [[0.0, 0.1, 0.2, 0.9, 0.0], [0.2, 0.1, 0.3, 1.0, 0.0], [0.45, 0.3, 0.8, 0.6, 0.08],
+const char* kWarmTransfer =
+    R"({"points": [[0.0, 0.1, 0.2, 0.9, 0.0], [0.2, 0.1, 0.3, 1.0, 0.0], [0.45, 0.3, 0.8, 0.6, 0.08],
                                             [0.7, 1.0, 0.6, 0.2, 0.3], [1.0, 1.0, 1.0, 0.9, 0.9]]})";
 
 struct Case {
@@ -80,7 +81,8 @@ const std::vector<Case> kCases = {
                     "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.5, 1, 0.8, 0.5, 1]]}})"},
     {"additive", R"({"mode": "additive", "camera": {"eye": [10, 70, 50], "target": [16, 16, 16]},
                      "window": [0, 30], "transfer_function": {"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]}})"},
-    {"isosurface_shaded", R"({"mode": "isosurface", "iso": 0.45, "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
+    {"isosurface_shaded",
+     R"({"mode": "isosurface", "iso": 0.45, "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
                               "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5], "fov_deg": 35},
                               "shading": {"ka": 0.2, "kd": 0.8, "ks": 0.3, "shininess": 12}})"},
     {"preclassified_shaded", R"({"classification": "pre", "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]},
@@ -92,10 +94,12 @@ const std::vector<Case> kCases = {
                                         "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}})"},
     {"preintegrated_no_skipping", R"({"classification": "preintegrated", "step": 2.0, "empty_space_skipping": false,
                                       "brick_size": 8, "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
-    {"jitter", R"({"jitter": true, "jitter_seed": 7, "step": 1.0, "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
+    {"jitter",
+     R"({"jitter": true, "jitter_seed": 7, "step": 1.0, "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
     {"nearest_shaded", R"({"interpolation": "nearest", "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]},
                            "shading": true})"},
-    {"on_the_fly_gradient", R"({"gradient": "on_the_fly", "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
+    {"on_the_fly_gradient",
+     R"({"gradient": "on_the_fly", "volume": {"generate": "marschner-lobb", "size": [41, 41, 41]},
                                 "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}, "shading": true})"},
     {"no_skipping", R"({"empty_space_skipping": false, "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
     // Many small bricks, with empty ones and occupancy boxes that end runs of samples
@@ -115,7 +119,8 @@ const std::vector<Case> kCases = {
                                                                       [0.5, 1, 0.9, 0.6, 0.4], [0.6, 0.3, 0.5, 1, 0],
                                                                       [1, 0.3, 0.5, 1, 0]]},
                                      "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}})"},
-    {"small_bricks_mip", R"({"brick_size": 8, "mode": "mip", "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
+    {"small_bricks_mip",
+     R"({"brick_size": 8, "mode": "mip", "camera": {"eye": [60, 40, 70], "target": [16, 16, 16]}})"},
     {"small_bricks_odd_dims", R"({"brick_size": 8, "volume": {"generate": "marschner-lobb", "size": [37, 29, 23]},
                                   "camera": {"eye": [70, 50, 60], "target": [18.5, 14.5, 11.5]}, "shading": true})"},
     {"anisotropic_spacing", R"({"volume": {"generate": "sphere", "size": [32, 32, 16], "spacing": [1, 1, 2.5]},
@@ -136,46 +141,62 @@ const std::vector<Case> kCases = {
     {"uint8_dataset_like", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
                                "value_atlas": "voxels", "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})"},
     {"uint8_corners", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
-                          "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
-    {"uint8_corners_small_bricks_odd_dims_jitter", R"({"volume": {"generate": "blobs", "size": [37, 29, 23], "type": "uint8"},
+                          "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})",
+     true},
+    {"uint8_corners_small_bricks_odd_dims_jitter",
+     R"({"volume": {"generate": "blobs", "size": [37, 29, 23], "type": "uint8"},
                                                        "brick_size": 8, "step": 0.3, "jitter": true,
                                                        "camera": {"eye": [70, 50, 60], "target": [18.5, 14.5, 11.5]}})",
      true},
     {"uint8_corners_ortho_no_skipping", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
                                             "empty_space_skipping": false, "transfer_evaluation": "table",
                                             "camera": {"projection": "orthographic", "eye": [20, 20, 90],
-                                                       "target": [20, 20, 20]}})", true},
+                                                       "target": [20, 20, 20]}})",
+     true},
     {"uint8_corners_camera_inside", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
-                                        "camera": {"eye": [20, 22, 18], "target": [20, 22, 0], "fov_deg": 80}})", true},
+                                        "camera": {"eye": [20, 22, 18], "target": [20, 22, 0], "fov_deg": 80}})",
+     true},
     {"uint8_corners_mip", R"({"mode": "mip", "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
-                              "brick_size": 8, "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
+                              "brick_size": 8, "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})",
+     true},
     {"uint8_corners_minip", R"({"mode": "minip", "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
                                 "transfer_function": {"points": [[0, 1, 1, 1, 1], [1, 0.2, 0.1, 0.0, 0.5]]},
-                                "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
-    {"uint8_corners_average", R"({"mode": "average", "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                                "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})",
+     true},
+    {"uint8_corners_average",
+     R"({"mode": "average", "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
                                   "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.5, 1, 0.8, 0.5, 1]]},
-                                  "camera": {"eye": [10, 90, 60], "target": [20, 20, 20]}})", true},
-    {"uint8_corners_additive", R"({"mode": "additive", "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                                  "camera": {"eye": [10, 90, 60], "target": [20, 20, 20]}})",
+     true},
+    {"uint8_corners_additive",
+     R"({"mode": "additive", "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
                                    "window": [0, 60], "transfer_function": {"points": [[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]]},
-                                   "camera": {"eye": [10, 90, 60], "target": [20, 20, 20]}})", true},
+                                   "camera": {"eye": [10, 90, 60], "target": [20, 20, 20]}})",
+     true},
     {"uint8_corners_isosurface", R"({"mode": "isosurface", "iso": 0.35, "brick_size": 8,
                                      "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
-                                     "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
+                                     "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})",
+     true},
     // Gradients on the fly from six more corner loads per sample (apron 2).
     {"uint8_corners_on_the_fly_shaded", R"({"volume": {"generate": "blobs", "size": [37, 29, 23], "type": "uint8"},
                                             "gradient": "on_the_fly", "shading": true, "brick_size": 8,
-                                            "camera": {"eye": [70, 50, 60], "target": [18.5, 14.5, 11.5]}})", true},
-    {"uint8_corners_on_the_fly_gradient_opacity", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
+                                            "camera": {"eye": [70, 50, 60], "target": [18.5, 14.5, 11.5]}})",
+     true},
+    {"uint8_corners_on_the_fly_gradient_opacity",
+     R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
                                                       "gradient": "on_the_fly", "gradient_opacity": 8.0, "shading": true,
                                                       "light": {"type": "directional", "direction": [1, 1, 0.2]},
-                                                      "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
-    {"int16_corners_on_the_fly_isosurface", R"({"mode": "isosurface", "iso": 0.45, "gradient": "on_the_fly", "shading": true,
+                                                      "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})",
+     true},
+    {"int16_corners_on_the_fly_isosurface",
+     R"({"mode": "isosurface", "iso": 0.45, "gradient": "on_the_fly", "shading": true,
                                                 "volume": {"generate": "marschner-lobb", "size": [41, 41, 41], "type": "int16"},
                                                 "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5], "fov_deg": 35}})",
      true},
     {"uint8_corners_preintegrated", R"({"classification": "preintegrated", "step": 0.7, "jitter": true,
                                         "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint8"},
-                                        "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
+                                        "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})",
+     true},
     // Composite post-classification evaluates the transfer function exactly at
     // power-of-two steps (volume/transfer_ramps.hpp): a jump, a quarter and a double step
     // (both branches of the step opacity), and the table at the default step.
@@ -194,19 +215,23 @@ const std::vector<Case> kCases = {
     {"uint16_dataset_like", R"({"volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint16"},
                                 "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}, "shading": true})"},
     // 16-bit corner atlases (RGBA32UI texels) of uint16 and int16 volumes.
-    {"uint16_corners_small_bricks_odd_dims", R"({"volume": {"generate": "blobs", "size": [37, 29, 23], "type": "uint16"},
+    {"uint16_corners_small_bricks_odd_dims",
+     R"({"volume": {"generate": "blobs", "size": [37, 29, 23], "type": "uint16"},
                                                  "brick_size": 8, "step": 0.3, "jitter": true,
                                                  "camera": {"eye": [70, 50, 60], "target": [18.5, 14.5, 11.5]}})",
      true},
-    {"int16_corners_mip", R"({"mode": "mip", "volume": {"generate": "marschner-lobb", "size": [41, 41, 41], "type": "int16"},
-                              "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}})", true},
+    {"int16_corners_mip",
+     R"({"mode": "mip", "volume": {"generate": "marschner-lobb", "size": [41, 41, 41], "type": "int16"},
+                              "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5]}})",
+     true},
     {"int16_corners_isosurface", R"({"mode": "isosurface", "iso": 0.45, "brick_size": 8,
                                      "volume": {"generate": "marschner-lobb", "size": [41, 41, 41], "type": "int16"},
                                      "camera": {"eye": [80, 60, 90], "target": [20.5, 20.5, 20.5], "fov_deg": 35}})",
      true},
     {"uint16_corners_preintegrated", R"({"classification": "preintegrated", "step": 0.7,
                                          "volume": {"generate": "blobs", "size": [40, 40, 40], "type": "uint16"},
-                                         "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})", true},
+                                         "camera": {"eye": [90, 70, 100], "target": [20, 20, 20]}})",
+     true},
 };
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RaycasterReference, ::testing::ValuesIn(kCases),
@@ -236,8 +261,8 @@ TEST_F(GpuTest, NucleonDatasetMatchesReference) {
       {"shading", true}};
   TestScene test = buildScene(document);
   render::Renderer renderer(context(), test.scene, test.volume.volume);
-  const std::string failure =
-      checkImages("nucleon", renderer.render(), reference::renderReference(test.scene, test.volume.volume), kMaxAbs, kRmse);
+  const std::string failure = checkImages("nucleon", renderer.render(),
+                                          reference::renderReference(test.scene, test.volume.volume), kMaxAbs, kRmse);
   EXPECT_TRUE(failure.empty()) << failure;
 }
 
@@ -264,7 +289,8 @@ TEST_F(GpuTest, EightBitAtlasFiltersLikeSixteenBit) {
     TestScene narrow = buildScene(document);
     const Volume& bytes = narrow.volume.volume;
     Volume wide(bytes.dims(), VoxelType::kUint16);
-    for (std::size_t i = 0; i < bytes.voxelCount(); ++i) wide.as<uint16_t>()[i] = uint16_t(bytes.as<uint8_t>()[i] * 257u);
+    for (std::size_t i = 0; i < bytes.voxelCount(); ++i)
+      wide.as<uint16_t>()[i] = uint16_t(bytes.as<uint8_t>()[i] * 257u);
     Scene wideScene = narrow.scene;
     wideScene.window = glm::dvec2(0.0, 65535.0);
     wideScene.valueAtlas = ValueAtlas::kVoxels;
@@ -288,7 +314,8 @@ TEST_F(GpuTest, EightBitAtlasFiltersLikeSixteenBit) {
       ASSERT_EQ(c16.plan().encodings, std::vector<AtlasEncoding>{AtlasEncoding::kCorners16});
       const render::Frame c = c16.render();
       double largest16 = 0.0;
-      for (std::size_t i = 0; i < c.rgba.size(); ++i) largest16 = std::max(largest16, double(std::abs(c.rgba[i] - b.rgba[i])));
+      for (std::size_t i = 0; i < c.rgba.size(); ++i)
+        largest16 = std::max(largest16, double(std::abs(c.rgba[i] - b.rgba[i])));
       EXPECT_LT(largest16, 1e-5) << "16-bit corners";
     }
   }

@@ -16,43 +16,46 @@ namespace {
 using nlohmann::json;
 
 TransferFunction opaqueAbove(double threshold) {
-  return TransferFunction({{0.0, {0.2, 0.5, 1.0, 0.0}}, {threshold, {0.2, 0.5, 1.0, 0.0}}, {1.0, {1.0, 0.7, 0.2, 0.6}}});
+  return TransferFunction(
+      {{0.0, {0.2, 0.5, 1.0, 0.0}}, {threshold, {0.2, 0.5, 1.0, 0.0}}, {1.0, {1.0, 0.7, 0.2, 0.6}}});
 }
 
 TEST_F(GpuTest, TransferFunctionChangesReplanBricksAndMatchTheReference) {
   // A slot per brick uploads and re-packs; the whole volume's slot rewrites the page table
   // (and, pre-classified, refills the slot).
   for (const char* slots : {"per_brick", "whole_volume"})
-  for (const char* classification : {"post", "pre"}) {
-    SCOPED_TRACE(std::string(slots) + " " + classification);
-    TestScene test = buildScene({{"volume", {{"generate", "sphere"}, {"size", {32, 32, 32}}}},
-                                 {"brick_size", 8},
-                                 {"atlas_slots", slots},
-                                 {"classification", classification},
-                                 {"shading", true},
-                                 {"transfer_function", {{"points", {{0.0, 0.2, 0.5, 1.0, 0.0}, {0.5, 0.2, 0.5, 1.0, 0.0},
-                                                                    {1.0, 1.0, 0.7, 0.2, 0.6}}}}},
-                                 {"camera", {{"eye", {60, 40, 70}}, {"target", {16, 16, 16}}}}});
-    render::Renderer renderer(context(), test.scene, test.volume.volume);
-    const std::size_t initial = renderer.stats().bricksResident;
-    const auto initialBytes = renderer.stats().deviceBytes;
-    // Wider: more bricks visible than the atlas has room for, so it re-packs.
-    for (double threshold : {0.2, 0.6, 0.05}) {
-      const TransferFunction tf = opaqueAbove(threshold);
-      renderer.setTransferFunction(tf);
-      Scene expectedScene = test.scene;
-      expectedScene.transferFunction = tf;
-      const std::string failure = checkImages(std::string("reclassify_") + classification, renderer.render(),
-                                              reference::renderReference(expectedScene, test.volume.volume), 2.0 / 255, 0.5 / 255);
-      EXPECT_TRUE(failure.empty()) << failure << " (threshold " << threshold << ")";
+    for (const char* classification : {"post", "pre"}) {
+      SCOPED_TRACE(std::string(slots) + " " + classification);
+      TestScene test =
+          buildScene({{"volume", {{"generate", "sphere"}, {"size", {32, 32, 32}}}},
+                      {"brick_size", 8},
+                      {"atlas_slots", slots},
+                      {"classification", classification},
+                      {"shading", true},
+                      {"transfer_function",
+                       {{"points", {{0.0, 0.2, 0.5, 1.0, 0.0}, {0.5, 0.2, 0.5, 1.0, 0.0}, {1.0, 1.0, 0.7, 0.2, 0.6}}}}},
+                      {"camera", {{"eye", {60, 40, 70}}, {"target", {16, 16, 16}}}}});
+      render::Renderer renderer(context(), test.scene, test.volume.volume);
+      const std::size_t initial = renderer.stats().bricksResident;
+      const auto initialBytes = renderer.stats().deviceBytes;
+      // Wider: more bricks visible than the atlas has room for, so it re-packs.
+      for (double threshold : {0.2, 0.6, 0.05}) {
+        const TransferFunction tf = opaqueAbove(threshold);
+        renderer.setTransferFunction(tf);
+        Scene expectedScene = test.scene;
+        expectedScene.transferFunction = tf;
+        const std::string failure =
+            checkImages(std::string("reclassify_") + classification, renderer.render(),
+                        reference::renderReference(expectedScene, test.volume.volume), 2.0 / 255, 0.5 / 255);
+        EXPECT_TRUE(failure.empty()) << failure << " (threshold " << threshold << ")";
+      }
+      EXPECT_GT(renderer.stats().bricksResident, initial);
+      renderer.setTransferFunction(opaqueAbove(0.9));
+      EXPECT_LT(renderer.stats().bricksResident, initial);
+      if (std::string(slots) == "whole_volume") {
+        EXPECT_EQ(renderer.stats().deviceBytes, initialBytes);
+      }
     }
-    EXPECT_GT(renderer.stats().bricksResident, initial);
-    renderer.setTransferFunction(opaqueAbove(0.9));
-    EXPECT_LT(renderer.stats().bricksResident, initial);
-    if (std::string(slots) == "whole_volume") {
-      EXPECT_EQ(renderer.stats().deviceBytes, initialBytes);
-    }
-  }
 }
 
 TEST_F(GpuTest, WindowChangesMatchTheReference) {
@@ -62,8 +65,9 @@ TEST_F(GpuTest, WindowChangesMatchTheReference) {
   renderer.setWindow({20000.0, 50000.0});
   Scene expectedScene = test.scene;
   expectedScene.window = glm::dvec2(20000.0, 50000.0);
-  const std::string failure = checkImages("rewindow", renderer.render(), reference::renderReference(expectedScene, test.volume.volume),
-                                          2.0 / 255, 0.5 / 255);
+  const std::string failure =
+      checkImages("rewindow", renderer.render(), reference::renderReference(expectedScene, test.volume.volume),
+                  2.0 / 255, 0.5 / 255);
   EXPECT_TRUE(failure.empty()) << failure;
 }
 
@@ -78,8 +82,9 @@ TEST_F(GpuTest, StepAndTransferChangesSwitchBetweenExactAndTable) {
   ASSERT_TRUE(renderer.variant().exactTransfer);
   EXPECT_EQ(renderer.variant().stepExponent, -1);
   auto matches = [&](const char* name) {
-    const std::string failure = checkImages(name, renderer.render(), reference::renderReference(renderer.scene(), test.volume.volume),
-                                            2.0 / 255, 0.5 / 255);
+    const std::string failure =
+        checkImages(name, renderer.render(), reference::renderReference(renderer.scene(), test.volume.volume),
+                    2.0 / 255, 0.5 / 255);
     EXPECT_TRUE(failure.empty()) << failure;
   };
   const render::Frame first = renderer.render();
@@ -106,8 +111,8 @@ TEST_F(GpuTest, StepAndTransferChangesSwitchBetweenExactAndTable) {
 
 // "exact" where it is not possible is refused, and the renderer keeps what it had.
 TEST_F(GpuTest, ExactTransferRefusesAStepItCannotCorrect) {
-  TestScene test = buildScene({{"volume", {{"generate", "sphere"}, {"size", {16, 16, 16}}}},
-                               {"transfer_evaluation", "exact"}});
+  TestScene test =
+      buildScene({{"volume", {{"generate", "sphere"}, {"size", {16, 16, 16}}}}, {"transfer_evaluation", "exact"}});
   render::Renderer renderer(context(), test.scene, test.volume.volume);
   EXPECT_THROW(renderer.setStep(0.3), Error);
   EXPECT_EQ(renderer.scene().step, 0.5);

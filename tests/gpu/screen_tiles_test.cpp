@@ -37,9 +37,10 @@ class ScreenTiles : public ::testing::TestWithParam<CameraCase> {};
 TEST_P(ScreenTiles, RunsEveryTileWhosePixelRaysMeetABox) {
   const int width = 61;
   const int height = 47;
-  nlohmann::json document = {{"volume", {{"generate", "sphere"}, {"size", {40, 24, 32}}, {"spacing", {1.0, 1.5, 0.75}}}},
-                             {"image", {{"width", width}, {"height", height}}},
-                             {"camera", nlohmann::json::parse(GetParam().camera)}};
+  nlohmann::json document = {
+      {"volume", {{"generate", "sphere"}, {"size", {40, 24, 32}}, {"spacing", {1.0, 1.5, 0.75}}}},
+      {"image", {{"width", width}, {"height", height}}},
+      {"camera", nlohmann::json::parse(GetParam().camera)}};
   TestScene test = buildScene(document);
   const RayGeometry g = makeRayGeometry(test.scene, test.volume.volume, test.scene.camera);
   // The whole box, a thin slab, a small box off-centre, and a box touching a face.
@@ -71,10 +72,12 @@ TEST_P(ScreenTiles, RunsEveryTileWhosePixelRaysMeetABox) {
 }
 
 const std::vector<CameraCase> kCameras = {
-    {"ortho_oblique", R"({"projection": "orthographic", "eye": [90, 60, 100], "target": [20, 18, 12], "ortho_height": 70})", true},
+    {"ortho_oblique",
+     R"({"projection": "orthographic", "eye": [90, 60, 100], "target": [20, 18, 12], "ortho_height": 70})", true},
     {"perspective_oblique", R"({"eye": [90, 60, 100], "target": [20, 18, 12], "fov_deg": 40})", true},
     // One pixel per voxel down -z: pixel rays run exactly along box faces and edges.
-    {"ortho_axis_aligned", R"({"projection": "orthographic", "eye": [20, 18, 100], "target": [20, 18, 12], "ortho_height": 47})", true},
+    {"ortho_axis_aligned",
+     R"({"projection": "orthographic", "eye": [20, 18, 100], "target": [20, 18, 12], "ortho_height": 47})", true},
     {"perspective_wide_near", R"({"eye": [20, 18, 25], "target": [20, 18, 0], "fov_deg": 150})", false},
     {"perspective_inside", R"({"eye": [20, 18, 12], "target": [40, 18, 12], "fov_deg": 70})", false},
     {"perspective_far_narrow", R"({"eye": [2e7, 1.5e7, 2.5e7], "target": [20, 18, 12], "fov_deg": 0.0003})", false},
@@ -100,7 +103,8 @@ TEST(ScreenTilesBoxes, ResidentBricksMergeIntoBlocksBeyondTheLimit) {
     const glm::dvec3 lo(layout.brickCoord(b) * 8);
     bool inside = false;
     for (const auto& box : merged) {
-      inside = inside || (glm::all(glm::greaterThanEqual(lo, box.lo)) && glm::all(glm::lessThanEqual(lo + 8.0, box.hi)));
+      inside =
+          inside || (glm::all(glm::greaterThanEqual(lo, box.lo)) && glm::all(glm::lessThanEqual(lo + 8.0, box.hi)));
     }
     EXPECT_TRUE(inside) << "brick " << b << " lost by merging";
   }
@@ -110,14 +114,16 @@ class ScreenTilesGpu : public GpuTest {};
 
 TEST_F(ScreenTilesGpu, SparseSceneRunsFewTilesAndStillMatchesTheReference) {
   // Only the sphere's core is opaque: with 8^3 bricks a few central bricks are resident.
-  for (const char* camera : {R"({"eye": [70, 50, 80], "target": [24, 24, 24], "fov_deg": 50})",
-                             R"({"projection": "orthographic", "eye": [70, 50, 80], "target": [24, 24, 24], "ortho_height": 70})"}) {
-    TestScene test = buildScene({{"volume", {{"generate", "sphere"}, {"size", {48, 48, 48}}}},
-                                 {"brick_size", 8},
-                                 {"image", {{"width", 96}, {"height", 96}, {"background", {0.2, 0.3, 0.4, 0.5}}}},
-                                 {"transfer_function", {{"points", {{0.0, 1, 0.5, 0.2, 0.0}, {0.6, 1, 0.5, 0.2, 0.0},
-                                                                    {1.0, 1, 0.9, 0.6, 0.8}}}}},
-                                 {"camera", nlohmann::json::parse(camera)}});
+  for (const char* camera :
+       {R"({"eye": [70, 50, 80], "target": [24, 24, 24], "fov_deg": 50})",
+        R"({"projection": "orthographic", "eye": [70, 50, 80], "target": [24, 24, 24], "ortho_height": 70})"}) {
+    TestScene test =
+        buildScene({{"volume", {{"generate", "sphere"}, {"size", {48, 48, 48}}}},
+                    {"brick_size", 8},
+                    {"image", {{"width", 96}, {"height", 96}, {"background", {0.2, 0.3, 0.4, 0.5}}}},
+                    {"transfer_function",
+                     {{"points", {{0.0, 1, 0.5, 0.2, 0.0}, {0.6, 1, 0.5, 0.2, 0.0}, {1.0, 1, 0.9, 0.6, 0.8}}}}},
+                    {"camera", nlohmann::json::parse(camera)}});
     render::Renderer renderer(context(), test.scene, test.volume.volume);
     const render::Frame frame = renderer.render();
     // The opaque core, 17 voxels across, spans about a third of the image's width.

@@ -63,8 +63,11 @@ TEST_F(SparseRender, BillionVoxelGridRendersFromItsStoredBlocks) {
   TestScene test = buildScene({{"volume", {{"file", file.string()}}},
                                {"window", {0.0, 1.0}},
                                {"transfer_function", {{"points", {{0.0, 1, 1, 1, 0.0}, {1.0, 1, 0.8, 0.4, 1.0}}}}},
-                               {"camera", {{"projection", "orthographic"}, {"eye", {512, 384, 5000}}, {"target", {512, 384, 640}},
-                                           {"ortho_height", 1100}}}});
+                               {"camera",
+                                {{"projection", "orthographic"},
+                                 {"eye", {512, 384, 5000}},
+                                 {"target", {512, 384, 640}},
+                                 {"ortho_height", 1100}}}});
   std::filesystem::remove(file);
   ASSERT_TRUE(test.volume.volume.isSparse());
   EXPECT_LT(test.volume.volume.storageBytes(), std::size_t(48) << 20);

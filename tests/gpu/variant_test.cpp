@@ -10,8 +10,6 @@
 namespace voltra::test {
 namespace {
 
-
-
 TEST_F(GpuTest, ScenesBuildOnlyWhatTheyUse) {
   struct Expectation {
     const char* json;
@@ -24,11 +22,15 @@ TEST_F(GpuTest, ScenesBuildOnlyWhatTheyUse) {
       {R"({"shading": false})", {AtlasEncoding::kValueFloat}, shader::kGradientNone, false},
       {R"({"shading": true})", {AtlasEncoding::kValueGradientFloat}, shader::kGradientStored, true},
       {R"({"shading": true, "gradient": "on_the_fly"})", {AtlasEncoding::kValueFloat}, shader::kGradientOnTheFly, true},
-      {R"({"shading": true, "classification": "pre"})", {AtlasEncoding::kClassified16, AtlasEncoding::kValueGradientFloat},
-       shader::kGradientStored, true},
+      {R"({"shading": true, "classification": "pre"})",
+       {AtlasEncoding::kClassified16, AtlasEncoding::kValueGradientFloat},
+       shader::kGradientStored,
+       true},
       {R"({"classification": "pre"})", {AtlasEncoding::kClassified16}, shader::kGradientNone, false},
       {R"({"mode": "isosurface", "shading": true, "volume": {"generate": "sphere", "size": [16, 16, 16], "type": "uint8"}})",
-       {AtlasEncoding::kValueGradient16}, shader::kGradientStored, true},
+       {AtlasEncoding::kValueGradient16},
+       shader::kGradientStored,
+       true},
   };
   for (const auto& expectation : expectations) {
     TestScene test = buildScene(nlohmann::json::parse(expectation.json));
@@ -82,11 +84,14 @@ TEST_F(GpuTest, CornerAtlasRefusedWhereItCannotServe) {
   const std::pair<const char*, const char*> refusals[] = {
       {R"({"value_atlas": "corners"})", "uint8, uint16 and int16 volumes only"},
       {R"({"value_atlas": "corners", "volume": {"generate": "blobs", "size": [16, 16, 16], "type": "uint8"},
-           "shading": true})", "stored gradients"},
+           "shading": true})",
+       "stored gradients"},
       {R"({"value_atlas": "corners", "volume": {"generate": "blobs", "size": [16, 16, 16], "type": "uint8"},
-           "interpolation": "nearest"})", "trilinear"},
+           "interpolation": "nearest"})",
+       "trilinear"},
       {R"({"value_atlas": "corners", "volume": {"generate": "blobs", "size": [16, 16, 16], "type": "uint8"},
-           "classification": "pre"})", "pre-classification"},
+           "classification": "pre"})",
+       "pre-classification"},
   };
   for (const auto& [json, reason] : refusals) {
     TestScene test = buildScene(nlohmann::json::parse(json));
@@ -116,7 +121,8 @@ TEST_F(GpuTest, CornerAtlasRefusedWhereItCannotServe) {
 // One slot for the whole volume serves composite scenes that fit a 3D image and one
 // allocation; forcing it elsewhere is an error that says why.
 TEST_F(GpuTest, WholeVolumeSlotWhereItFitsAndErrorsElsewhere) {
-  const std::string sphere = R"({"volume": {"generate": "sphere", "size": [24, 24, 24]}, "atlas_slots": "whole_volume")";
+  const std::string sphere =
+      R"({"volume": {"generate": "sphere", "size": [24, 24, 24]}, "atlas_slots": "whole_volume")";
   TestScene composite = buildScene(nlohmann::json::parse(sphere + "}"));
   const render::Renderer renderer(context(), composite.scene, composite.volume.volume);
   EXPECT_TRUE(renderer.variant().wholeVolumeAtlas);
@@ -137,7 +143,8 @@ TEST_F(GpuTest, WholeVolumeSlotWhereItFitsAndErrorsElsewhere) {
                     R"(, 4, 4]}, "window": [0, 1], "atlas_slots": "whole_volume"})",
                 "maxImageDimension3D");
   // "auto" keeps a slot per brick for modes other than composite.
-  TestScene mip = buildScene(nlohmann::json::parse(R"({"volume": {"generate": "sphere", "size": [24, 24, 24]}, "mode": "mip"})"));
+  TestScene mip =
+      buildScene(nlohmann::json::parse(R"({"volume": {"generate": "sphere", "size": [24, 24, 24]}, "mode": "mip"})"));
   EXPECT_FALSE(render::Renderer(context(), mip.scene, mip.volume.volume).variant().wholeVolumeAtlas);
 }
 
@@ -218,7 +225,8 @@ TEST_F(GpuTest, AutoBrickSizeResolvesPerScene) {
     EXPECT_EQ(*renderer.settings().brickSize, expectation.brickSize) << expectation.json;
     EXPECT_EQ(renderer.stats().bricksTotal, expectation.bricks) << expectation.json;
     EXPECT_EQ(renderer.variant().wholeVolumeAtlas, expectation.wholeVolume) << expectation.json;
-    EXPECT_EQ(renderer.settings().atlasSlots, expectation.wholeVolume ? AtlasSlots::kWholeVolume : AtlasSlots::kPerBrick)
+    EXPECT_EQ(renderer.settings().atlasSlots,
+              expectation.wholeVolume ? AtlasSlots::kWholeVolume : AtlasSlots::kPerBrick)
         << expectation.json;
     // The page table's form of the occupancy follows the size chosen.
     EXPECT_EQ(renderer.variant().occupancyParts, expectation.brickSize <= 64) << expectation.json;

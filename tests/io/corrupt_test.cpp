@@ -13,7 +13,8 @@ using nlohmann::json;
 class Corrupt : public ScratchTest {
  protected:
   // A copy of a dataset with its bytes changed by `edit`.
-  fs::path variant(const std::string& dataset, const std::string& name, const std::function<void(std::vector<char>&)>& edit) {
+  fs::path variant(const std::string& dataset, const std::string& name,
+                   const std::function<void(std::vector<char>&)>& edit) {
     std::vector<char> bytes = readBytes(dataPath(dataset));
     edit(bytes);
     return writeBytes(name, bytes);
@@ -40,7 +41,8 @@ class Corrupt : public ScratchTest {
 TEST_F(Corrupt, GzipNrrd) {
   expectFileError(variant("FLAIR.nrrd", "cut.nrrd", truncate(0.5)), {"truncated"});
   expectFileError(variant("FLAIR.nrrd", "flipped.nrrd", flip(600000, 64)), {"corrupt compressed data"});
-  expectFileError(variant("FLAIR.nrrd", "bigger.nrrd", replace("sizes: 124 160 140", "sizes: 124 160 150")), {"need 2976000"});
+  expectFileError(variant("FLAIR.nrrd", "bigger.nrrd", replace("sizes: 124 160 140", "sizes: 124 160 150")),
+                  {"need 2976000"});
   expectFileError(variant("FLAIR.nrrd", "zero.nrrd", replace("sizes: 124 160 140", "sizes: 124 0 140")), {"zero"});
   expectFileError(variant("FLAIR.nrrd", "type.nrrd", replace("type: unsigned char", "type: unsigned quux")), {"type"});
   expectFileError(variant("FLAIR.nrrd", "huge.nrrd", replace("sizes: 124 160 140", "sizes: 9000000 9000000 9000000")),
@@ -62,12 +64,14 @@ TEST_F(Corrupt, MetaImage) {
   expectFileError(variant("mha.mha", "flipped.mha", flip(3000, 64)), {"corrupt compressed data"});
   // The header claims one slice more than the compressed data holds.
   fs::copy_file(dataPath("frog/frogtissue.zraw"), file("frogtissue.zraw"));
-  const fs::path more = variant("frog/frogtissue.mhd", "more.mhd", replace("DimSize = 500 470 136", "DimSize = 500 470 137"));
+  const fs::path more =
+      variant("frog/frogtissue.mhd", "more.mhd", replace("DimSize = 500 470 136", "DimSize = 500 470 137"));
   expectLoadError({{"file", more.string()}}, {"frogtissue.zraw", "ends after 31960000 bytes", "needs 32195000"});
-  const fs::path overflow =
-      variant("frog/frogtissue.mhd", "overflow.mhd", replace("DimSize = 500 470 136", "DimSize = 2000000000 2000000000 2000000000"));
+  const fs::path overflow = variant("frog/frogtissue.mhd", "overflow.mhd",
+                                    replace("DimSize = 500 470 136", "DimSize = 2000000000 2000000000 2000000000"));
   expectFileError(overflow, {"overflows 64 bits"});
-  const fs::path memory = variant("frog/frogtissue.mhd", "memory.mhd", replace("DimSize = 500 470 136", "DimSize = 100000 100000 1000"));
+  const fs::path memory =
+      variant("frog/frogtissue.mhd", "memory.mhd", replace("DimSize = 500 470 136", "DimSize = 100000 100000 1000"));
   expectFileError(memory, {"of memory, more than the"});
   const fs::path type = variant("frog/frogtissue.mhd", "type.mhd", replace("MET_UCHAR", "MET_QUUX"));
   expectFileError(type, {"voxel type"});
@@ -86,20 +90,23 @@ TEST_F(Corrupt, Nifti) {
 
 TEST_F(Corrupt, LegacyVtk) {
   expectFileError(variant("ironProt.vtk", "cut.vtk", truncate(0.7)), {"truncated"});
-  expectFileError(variant("ironProt.vtk", "bigger.vtk", replace("DIMENSIONS 68 68 68", "DIMENSIONS 68 68 69")), {"DIMENSIONS"});
+  expectFileError(variant("ironProt.vtk", "bigger.vtk", replace("DIMENSIONS 68 68 68", "DIMENSIONS 68 68 69")),
+                  {"DIMENSIONS"});
 }
 
 TEST_F(Corrupt, VtkXml) {
   expectFileError(variant("hydrogen.vti", "cut.vti", truncate(0.5)), {"XML"});
-  expectFileError(variant("hydrogen.vti", "extent.vti", replace("WholeExtent=\"0 63 0 63 0 63\"", "WholeExtent=\"0 63 0 63 0 64\"")),
+  expectFileError(variant("hydrogen.vti", "extent.vti",
+                          replace("WholeExtent=\"0 63 0 63 0 63\"", "WholeExtent=\"0 63 0 63 0 64\"")),
                   {"extent"});
   // A flipped character inside the compressed blocks: zlib's checksum refuses it.
-  expectFileError(variant("hydrogen.vti", "flipped.vti", [](std::vector<char>& b) {
-                    std::string text(b.begin(), b.end());
-                    // Past the block header's base64 (35 UInt32 = 188 characters), inside block 0.
-                    const auto at = text.find('>', text.find("format=\"binary\"")) + 400;
-                    b[at] = b[at] == 'Q' ? 'R' : 'Q';
-                  }),
+  expectFileError(variant("hydrogen.vti", "flipped.vti",
+                          [](std::vector<char>& b) {
+                            std::string text(b.begin(), b.end());
+                            // Past the block header's base64 (35 UInt32 = 188 characters), inside block 0.
+                            const auto at = text.find('>', text.find("format=\"binary\"")) + 400;
+                            b[at] = b[at] == 'Q' ? 'R' : 'Q';
+                          }),
                   {"compressed"});
 }
 
@@ -126,12 +133,11 @@ TEST_F(Corrupt, VtkJsAndFreeSurferAndVoreen) {
   raw.resize(raw.size() - 2);
   writeBytes("walnut.raw", raw);
   expectLoadError({{"file", file("walnut.vvd").string()}}, {"walnut.raw", "needs 2801664"});
-  expectFileError(variant("walnut/walnut.vvd", "bad.vvd", replace("format=\"uint16\"", "format=\"uint12\"")), {"uint12"});
+  expectFileError(variant("walnut/walnut.vvd", "bad.vvd", replace("format=\"uint16\"", "format=\"uint12\"")),
+                  {"uint12"});
 }
 
-TEST_F(Corrupt, EnhancedDicom) {
-  expectFileError(variant("enh.dcm", "cut.dcm", truncate(0.8)), {"cut.dcm"});
-}
+TEST_F(Corrupt, EnhancedDicom) { expectFileError(variant("enh.dcm", "cut.dcm", truncate(0.8)), {"cut.dcm"}); }
 
 TEST_F(Corrupt, PathsAndRawDimensions) {
   expectFileError(file("missing.nrrd"), {"does not exist"});
@@ -139,14 +145,18 @@ TEST_F(Corrupt, PathsAndRawDimensions) {
   expectFileError(file("folder.nrrd"), {"is a directory"});
   const fs::path raw = writeBytes("x.raw", std::vector<char>(100, 0));
   expectFileError(raw, {"headerless raw", "volume.dims"});
-  expectLoadError({{"file", raw.string()}, {"dims", {1048576, 1048576, 1048576}}, {"type", "float64"}}, {"x.raw", "memory"});
-  expectLoadError({{"file", raw.string()}, {"dims", {10, 10, 2}}, {"type", "uint8"}}, {"x.raw", "has 100 bytes", "needs 200"});
-  expectLoadError({{"file", raw.string()}, {"dims", {5, 5, 4}}, {"type", "uint8"}, {"header_bytes", 1}}, {"x.raw", "needs 101"});
+  expectLoadError({{"file", raw.string()}, {"dims", {1048576, 1048576, 1048576}}, {"type", "float64"}},
+                  {"x.raw", "memory"});
+  expectLoadError({{"file", raw.string()}, {"dims", {10, 10, 2}}, {"type", "uint8"}},
+                  {"x.raw", "has 100 bytes", "needs 200"});
+  expectLoadError({{"file", raw.string()}, {"dims", {5, 5, 4}}, {"type", "uint8"}, {"header_bytes", 1}},
+                  {"x.raw", "needs 101"});
   writeText("x.raw.json", R"({"dims": [2147483647, 2147483647, 2147483647], "type": "float64"})");
   expectFileError(raw, {"overflows 64 bits"});
   expectLoadError({{"file", file("folder.nrrd").string()}, {"dims", {2, 2, 2}}, {"type", "uint8"}}, {"is a directory"});
   expectLoadError({{"file", dataPath("FLAIR.nrrd")}, {"endianness", "big"}}, {"volume.endianness", "only for raw"});
-  expectLoadError({{"file", dataPath("FLAIR.nrrd")}, {"component", 1}}, {"FLAIR.nrrd", "volume.component 1 is out of range"});
+  expectLoadError({{"file", dataPath("FLAIR.nrrd")}, {"component", 1}},
+                  {"FLAIR.nrrd", "volume.component 1 is out of range"});
   const fs::path unknown = writeText("data.xyz", "hello");
   expectFileError(unknown, {"unknown format"});
 }

@@ -45,7 +45,8 @@ TEST_F(DicomSeries, RoundTripWithShuffledFilesGivesHounsfieldUnits) {
   const Volume& v = loaded.volume;
   ASSERT_EQ(v.dims(), original.dims());
   ASSERT_TRUE(v.type() == VoxelType::kInt16 || v.type() == VoxelType::kFloat32) << voxelTypeName(v.type());
-  for (std::size_t i = 0; i < original.voxelCount(); ++i) ASSERT_EQ(v.rawValue(i), original.rawValue(i)) << "voxel " << i;
+  for (std::size_t i = 0; i < original.voxelCount(); ++i)
+    ASSERT_EQ(v.rawValue(i), original.rawValue(i)) << "voxel " << i;
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(v.spacing[i], original.spacing[i], 1e-4) << i;
     EXPECT_NEAR(v.origin[i], original.origin[i], 1e-3) << i;
@@ -90,15 +91,17 @@ TEST_F(DicomSeries, EmptyAndForeignFoldersAreRefused) {
 TEST_F(DicomSeries, MixedSeriesAreRefusedWithTheirList) {
   const fs::path folder = file("mixed");
   Volume first = ctVolume();
-  io::writeDicomSeries(first, folder, {.intercept = -1024.0, .seriesUid = "1.2.826.0.1.3680043.2.1125.1",
-                                       .fileNames = shuffledNames(7, 1)});
+  io::writeDicomSeries(
+      first, folder,
+      {.intercept = -1024.0, .seriesUid = "1.2.826.0.1.3680043.2.1125.1", .fileNames = shuffledNames(7, 1)});
   std::vector<std::string> other;
   for (int z = 0; z < 7; ++z) {
     std::string name = "B";  // (not "B" + ...: GCC 12 warns falsely, -Wrestrict)
     name += std::to_string(z) + ".dcm";
     other.push_back(name);
   }
-  io::writeDicomSeries(first, folder, {.intercept = -1024.0, .seriesUid = "1.2.826.0.1.3680043.2.1125.2", .fileNames = other});
+  io::writeDicomSeries(first, folder,
+                       {.intercept = -1024.0, .seriesUid = "1.2.826.0.1.3680043.2.1125.2", .fileNames = other});
   expectFileError(folder, {"mixes 2 series", "1.2.826.0.1.3680043.2.1125.1", "1.2.826.0.1.3680043.2.1125.2"});
 }
 

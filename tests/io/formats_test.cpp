@@ -55,7 +55,8 @@ TEST_F(Formats, RawTypesConvertToTheFourVolumeTypesKeepingTheRange) {
     const ValueRange range = loaded.volume.range();
     EXPECT_NEAR(range.min, c.lo, std::abs(c.lo) * 1e-6 + 1e-9) << c.type;
     EXPECT_NEAR(range.max, c.hi, std::abs(c.hi) * 1e-6) << c.type;
-    EXPECT_NEAR(loaded.volume.rawValue(n / 2), c.lo + (c.hi - c.lo) * double(n / 2) / double(n - 1), std::abs(c.hi) * 1e-6 + 1)
+    EXPECT_NEAR(loaded.volume.rawValue(n / 2), c.lo + (c.hi - c.lo) * double(n / 2) / double(n - 1),
+                std::abs(c.hi) * 1e-6 + 1)
         << c.type;
   }
 }
@@ -100,8 +101,8 @@ TEST_F(Formats, SidecarErrorsNameTheSidecarAndTheKey) {
 }
 
 // A NIfTI-2 header by the layout of nifti2.h (540 bytes, little-endian) + 4 extension bytes.
-std::vector<char> nifti2(glm::ivec3 dims, int16_t datatype, int16_t bitpix, const std::array<double, 12>& srow, double slope,
-                         double intercept) {
+std::vector<char> nifti2(glm::ivec3 dims, int16_t datatype, int16_t bitpix, const std::array<double, 12>& srow,
+                         double slope, double intercept) {
   std::vector<char> h(544, 0);
   auto put = [&](std::size_t offset, auto value) { std::memcpy(h.data() + offset, &value, sizeof(value)); };
   put(0, int32_t(540));
@@ -112,7 +113,8 @@ std::vector<char> nifti2(glm::ivec3 dims, int16_t datatype, int16_t bitpix, cons
   for (int i = 0; i < 3; ++i) put(24 + 8 * i, int64_t(dims[i]));
   for (int i = 3; i < 7; ++i) put(24 + 8 * i, int64_t(1));
   put(104, 1.0);
-  for (int i = 0; i < 3; ++i) put(112 + 8 * i, std::sqrt(srow[i] * srow[i] + srow[4 + i] * srow[4 + i] + srow[8 + i] * srow[8 + i]));
+  for (int i = 0; i < 3; ++i)
+    put(112 + 8 * i, std::sqrt(srow[i] * srow[i] + srow[4 + i] * srow[4 + i] + srow[8 + i] * srow[8 + i]));
   put(168, int64_t(544));
   put(176, slope);
   put(184, intercept);
@@ -127,7 +129,8 @@ TEST_F(Formats, Nifti2WithShearAndRescale) {
   const std::array<double, 12> srow = {2, 0, 0, 10, 0, 2, 0.5, 20, 0, 0, 3, 30};  // j axis tilted into z
   std::vector<char> bytes = nifti2(dims, 4 /* int16 */, 16, srow, 2.0, -1000.0);
   const auto values = ramp<int16_t>(60, -5, 54);
-  bytes.insert(bytes.end(), reinterpret_cast<const char*>(values.data()), reinterpret_cast<const char*>(values.data() + 60));
+  bytes.insert(bytes.end(), reinterpret_cast<const char*>(values.data()),
+               reinterpret_cast<const char*>(values.data() + 60));
   const io::LoadedVolume loaded = loadFile(writeBytes("v2.nii", bytes));
   EXPECT_EQ(loaded.info.format, "NIfTI-2");
   EXPECT_EQ(loaded.volume.type(), VoxelType::kFloat32);  // rescaled
@@ -249,7 +252,8 @@ TEST_F(Formats, ImageStackInNaturalOrder) {
   EXPECT_EQ(loaded.info.format, "image stack");
   EXPECT_EQ(loaded.info.files, 11u);
   ASSERT_EQ(loaded.volume.dims(), glm::ivec3(8, 6, 11));
-  for (int z = 0; z < 11; ++z) ASSERT_EQ(loaded.volume.as<uint16_t>()[loaded.volume.index(3, 2, z)], (z + 1) * 1000 + 19) << z;
+  for (int z = 0; z < 11; ++z)
+    ASSERT_EQ(loaded.volume.as<uint16_t>()[loaded.volume.index(3, 2, z)], (z + 1) * 1000 + 19) << z;
   EXPECT_EQ(loaded.volume.spacing.z, 2.0);
   // A slice of another size is refused, naming both.
   writeImage(stack / "slice12.png", 9, 6, std::vector<uint16_t>(54, 0));

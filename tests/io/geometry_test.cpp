@@ -10,7 +10,9 @@
 namespace voltra::test {
 namespace {
 
-glm::dvec3 voxelCentre(const Volume& v, glm::dvec3 index) { return v.origin + v.indexToWorld() * (index + glm::dvec3(0.5)); }
+glm::dvec3 voxelCentre(const Volume& v, glm::dvec3 index) {
+  return v.origin + v.indexToWorld() * (index + glm::dvec3(0.5));
+}
 
 void expectNear(glm::dvec3 actual, glm::dvec3 expected, double tolerance, const std::string& what) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(actual[i], expected[i], tolerance) << what << " [" << i << "]";
@@ -39,8 +41,10 @@ TEST(Geometry, NrrdObliqueDirections) {
   const glm::dmat3 expected(glm::dvec3(-0.99359200921208746, 0.04970492721885441, -0.10151029228632795),
                             glm::dvec3(-0.016005020190061219, -0.95093665139041228, -0.30897139733494045),
                             glm::dvec3(-0.11188725988575336, -0.30536684015686016, 0.94563858529983524));
-  for (int c = 0; c < 3; ++c) expectNear(v.indexToWorld()[c], expected[c], 1e-9, "space direction " + std::to_string(c));
-  expectNear(voxelCentre(v, glm::dvec3(0)), {64.898239135742202, 110.4311447143555, -27.92553901672364}, 1e-9, "space origin");
+  for (int c = 0; c < 3; ++c)
+    expectNear(v.indexToWorld()[c], expected[c], 1e-9, "space direction " + std::to_string(c));
+  expectNear(voxelCentre(v, glm::dvec3(0)), {64.898239135742202, 110.4311447143555, -27.92553901672364}, 1e-9,
+             "space origin");
   // Oblique, but a rotation: orthonormal columns.
   EXPECT_NEAR(glm::dot(v.direction[0], v.direction[1]), 0.0, 1e-6);
   EXPECT_NEAR(glm::determinant(v.direction), 1.0, 1e-6);

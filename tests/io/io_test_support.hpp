@@ -2,10 +2,10 @@
 // expectation that a load fails with a message naming the file and the problem.
 #pragma once
 
+#include <unistd.h>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <unistd.h>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -21,7 +21,9 @@ namespace voltra::test {
 
 namespace fs = std::filesystem;
 
-inline std::string dataPath(const std::string& relative) { return std::string(VOLTRA_SHARED_DATA_DIR) + "/" + relative; }
+inline std::string dataPath(const std::string& relative) {
+  return std::string(VOLTRA_SHARED_DATA_DIR) + "/" + relative;
+}
 
 // A fresh folder under the system's temporary directory, removed with the fixture.
 class ScratchTest : public ::testing::Test {
@@ -47,8 +49,12 @@ class ScratchTest : public ::testing::Test {
     out.write(static_cast<const char*>(data), std::streamsize(size));
     return file(name);
   }
-  fs::path writeBytes(const std::string& name, const std::vector<char>& bytes) { return writeBytes(name, bytes.data(), bytes.size()); }
-  fs::path writeText(const std::string& name, const std::string& text) { return writeBytes(name, text.data(), text.size()); }
+  fs::path writeBytes(const std::string& name, const std::vector<char>& bytes) {
+    return writeBytes(name, bytes.data(), bytes.size());
+  }
+  fs::path writeText(const std::string& name, const std::string& text) {
+    return writeBytes(name, text.data(), text.size());
+  }
 
   fs::path directory_;
 };

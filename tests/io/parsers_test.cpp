@@ -16,7 +16,9 @@
 namespace voltra::test {
 namespace {
 
-std::string text(const std::vector<std::byte>& bytes) { return {reinterpret_cast<const char*>(bytes.data()), bytes.size()}; }
+std::string text(const std::vector<std::byte>& bytes) {
+  return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
+}
 
 TEST(Base64, DecodesRunsWithPaddingInTheMiddle) {
   EXPECT_EQ(text(io::decodeBase64("aGVsbG8=")), "hello");
@@ -33,7 +35,8 @@ TEST(NrrdCheck, FindsTheGzipStream) {
   EXPECT_TRUE(a.gzip);
   EXPECT_TRUE(a.checkable);
   EXPECT_EQ(a.offset, attached.find("DATA"));
-  const io::NrrdStreamLocation detached = io::parseNrrdStreamLocation("NRRD0001\nencoding: gz\ndatafile: ./x.raw.gz\n\n");
+  const io::NrrdStreamLocation detached =
+      io::parseNrrdStreamLocation("NRRD0001\nencoding: gz\ndatafile: ./x.raw.gz\n\n");
   EXPECT_EQ(detached.dataFile, "./x.raw.gz");
   EXPECT_FALSE(io::parseNrrdStreamLocation("NRRD0004\nencoding: gzip\nbyte skip: 10\n\n").checkable);
   EXPECT_FALSE(io::parseNrrdStreamLocation("NRRD0004\nencoding: raw\n\n").gzip);
@@ -53,9 +56,10 @@ TEST(RawSidecar, ParsesEveryKey) {
   EXPECT_EQ(info.components, 2);
   EXPECT_EQ(info.direction[0], glm::dvec3(0, 1, 0));
   EXPECT_EQ(info.modality, "MR");
-  for (const char* bad : {R"({"dims": [0, 4, 5], "type": "uint8"})", R"({"dims": [3, 4, 5], "type": "uint8", "spacing": [1, 0, 1]})",
-                          R"({"dims": [3, 4, 5], "type": "uint8", "direction": [[1, 0, 0], [1, 0, 0], [0, 0, 1]]})",
-                          R"({"dims": [3, 4, 5], "type": "uint8", "endianness": "middle"})", R"([1, 2])", R"({"type": "uint8"})"}) {
+  for (const char* bad :
+       {R"({"dims": [0, 4, 5], "type": "uint8"})", R"({"dims": [3, 4, 5], "type": "uint8", "spacing": [1, 0, 1]})",
+        R"({"dims": [3, 4, 5], "type": "uint8", "direction": [[1, 0, 0], [1, 0, 0], [0, 0, 1]]})",
+        R"({"dims": [3, 4, 5], "type": "uint8", "endianness": "middle"})", R"([1, 2])", R"({"type": "uint8"})"}) {
     EXPECT_THROW(io::parseRawSidecar(bad, "a.raw.json", "a.raw"), Error) << bad;
   }
 }
@@ -72,12 +76,13 @@ TEST(NiftiHeader, RefusesWhatIsNotNifti) {
   std::memcpy(bytes.data() + 40, dims, sizeof(dims));
   const io::NiftiHeader header = io::parseNiftiHeader(bytes);
   EXPECT_EQ(header.dim[3], 2);
-  EXPECT_EQ(header.dim[4], 1);  // unused dimensions count as 1
+  EXPECT_EQ(header.dim[4], 1);                   // unused dimensions count as 1
   EXPECT_THROW(io::niftiSample(header), Error);  // datatype 0
 }
 
 TEST(VtiDocument, ParsesTheImageAndRefusesOtherData) {
-  const std::string doc = R"(<?xml version="1.0"?><VTKFile type="ImageData" byte_order="LittleEndian" header_type="UInt32">
+  const std::string doc =
+      R"(<?xml version="1.0"?><VTKFile type="ImageData" byte_order="LittleEndian" header_type="UInt32">
     <ImageData WholeExtent="0 1 0 0 0 0" Origin="1 2 3" Spacing="0.5 0.5 2" Direction="0 1 0 1 0 0 0 0 1">
     <Piece Extent="0 1 0 0 0 0"><PointData Scalars="s"><DataArray type="UInt8" Name="s" format="ascii">7 9</DataArray>
     </PointData></Piece></ImageData></VTKFile>)";
@@ -106,9 +111,10 @@ TEST(VtkJsIndex, RefusesPathsOutOfTheFolder) {
 }
 
 TEST(VoreenHeader, ReadsRawDataAndMetaItems) {
-  const io::RawVolumeInfo info = io::parseVvd(R"(<VoreenData><Volumes><Volume><RawData filename="v.raw" format="float" x="2" y="3" z="4"/>
+  const io::RawVolumeInfo info =
+      io::parseVvd(R"(<VoreenData><Volumes><Volume><RawData filename="v.raw" format="float" x="2" y="3" z="4"/>
     <MetaData><MetaItem name="Spacing"><value x="0.5" y="1" z="2"/></MetaItem></MetaData></Volume></Volumes></VoreenData>)",
-                                              "/data");
+                   "/data");
   EXPECT_EQ(info.file, fs::path("/data/v.raw"));
   EXPECT_EQ(info.type, io::SampleType::kFloat32);
   EXPECT_EQ(info.spacing, glm::dvec3(0.5, 1, 2));

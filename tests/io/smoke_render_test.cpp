@@ -15,7 +15,8 @@ namespace {
 class SmokeRender : public GpuTest, public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(SmokeRender, FileOnlySceneGivesAPicture) {
-  Scene scene = parseScene({{"volume", {{"file", sharedDataPath(GetParam())}}}, {"image", {{"width", 32}, {"height", 32}}}}, "/");
+  Scene scene =
+      parseScene({{"volume", {{"file", sharedDataPath(GetParam())}}}, {"image", {{"width", 32}, {"height", 32}}}}, "/");
   io::LoadedVolume loaded = io::loadVolume(scene.volume);
   io::adoptFileDefaults(scene.volume, loaded);
   resolveDefaults(scene, loaded.volume);
@@ -42,8 +43,9 @@ std::string name(const ::testing::TestParamInfo<const char*>& info) {
 
 INSTANTIATE_TEST_SUITE_P(SharedData, SmokeRender,
                          ::testing::Values("nucleon/nucleon.nrrd", "walnut/walnut.vvd", "ironProt.vtk", "hydrogen.vti",
-                                           "frog/frogtissue.mhd", "shear.nii.gz", "FLAIR.nrrd", "MNI152_2009_template.nii.gz",
-                                           "mha.mha", "LIDC2.vti", "brainmask.mgz", "enh.dcm"),
+                                           "frog/frogtissue.mhd", "shear.nii.gz", "FLAIR.nrrd",
+                                           "MNI152_2009_template.nii.gz", "mha.mha", "LIDC2.vti", "brainmask.mgz",
+                                           "enh.dcm"),
                          name);
 
 }  // namespace

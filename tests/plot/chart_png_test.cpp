@@ -86,9 +86,8 @@ int px(double v) { return int(std::floor(v)); }
 class ChartPng : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder_ = fs::temp_directory_path() /
-              ("voltra-plot-" + std::to_string(::getpid()) + "-" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    folder_ = fs::temp_directory_path() / ("voltra-plot-" + std::to_string(::getpid()) + "-" +
+                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(folder_);
     fs::create_directories(folder_);
   }
@@ -172,12 +171,8 @@ TEST_F(ChartPng, DrawsALegendSampleForEveryRow) {
       case LegendSample::kSeries:
         EXPECT_TRUE(png.near(c, 6.0, chart.series[row.series].color)) << chart.series[row.series].label;
         break;
-      case LegendSample::kFront:
-        EXPECT_TRUE(png.darkNear({c.x, c.y - 9.5}, 1.0));
-        break;
-      case LegendSample::kTargets:
-        EXPECT_TRUE(png.dark(px(c.x), px(c.y)));
-        break;
+      case LegendSample::kFront: EXPECT_TRUE(png.darkNear({c.x, c.y - 9.5}, 1.0)); break;
+      case LegendSample::kTargets: EXPECT_TRUE(png.dark(px(c.x), px(c.y))); break;
     }
     // The label: some ink on its first baseline's row of text.
     EXPECT_TRUE(png.darkNear({row.textOrigin.x + 4.0, row.textOrigin.y - 5.0}, 4.0));

@@ -62,8 +62,15 @@ TEST(ChartAxes, LeaveOutPointsLogAxesCannotShow) {
   LogLogChart chart;
   chart.series.push_back({"a", {{2.0, 3e-3}, {20.0, 4e-2}}, seriesColor(0)});
   const ChartAxes clean = chartAxes(chart);
-  for (const ChartPoint bad : {ChartPoint{0.0, 1e-3}, {-5.0, 1e-3}, {3.0, 0.0}, {3.0, -1.0}, {nan, 1e-3}, {3.0, nan},
-                               {inf, 1e-3}, {3.0, inf}, {1e-300, -0.0}}) {
+  for (const ChartPoint bad : {ChartPoint{0.0, 1e-3},
+                               {-5.0, 1e-3},
+                               {3.0, 0.0},
+                               {3.0, -1.0},
+                               {nan, 1e-3},
+                               {3.0, nan},
+                               {inf, 1e-3},
+                               {3.0, inf},
+                               {1e-300, -0.0}}) {
     EXPECT_FALSE(plottable(bad));
     chart.series[0].points.push_back(bad);
     chart.front.push_back(bad);

@@ -78,8 +78,8 @@ TEST(Results, CsvHasTheSweptKeysThenTheMeasures) {
     rows.push_back(row);
   }
   markPareto(rows, PlotMetric::kRmseRgb);
-  EXPECT_TRUE(rows[0].pareto);   // most accurate
-  EXPECT_TRUE(rows[3].pareto);   // fastest
+  EXPECT_TRUE(rows[0].pareto);  // most accurate
+  EXPECT_TRUE(rows[3].pareto);  // fastest
   const std::string csv = studyCsv(design, rows);
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_EQ(header, "mode,step,method,gpu_ms,rmse,rmse_rgb,max_abs,psnr,samples,pareto");

@@ -51,7 +51,8 @@ std::string checkImages(const std::string& name, const render::Frame& actual, co
   for (std::size_t i = 0; i < expected.rgba.size(); ++i) {
     for (int c = 0; c < 4; ++c) {
       expectedPixels[4 * i + c] = float(expected.rgba[i][c]);
-      difference[4 * i + c] = c == 3 ? 1.0f : std::min(1.0f, 16.0f * std::abs(actual.rgba[4 * i + c] - expectedPixels[4 * i + c]));
+      difference[4 * i + c] =
+          c == 3 ? 1.0f : std::min(1.0f, 16.0f * std::abs(actual.rgba[4 * i + c] - expectedPixels[4 * i + c]));
     }
   }
   try {

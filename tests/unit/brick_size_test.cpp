@@ -13,9 +13,9 @@ namespace {
 
 // A transfer function transparent below 0.5 and opaque above it.
 struct Classified {
-  TransferLut lut = bakeTransferLut(TransferFunction({{0.0, {1, 1, 1, 0}}, {0.5, {1, 1, 1, 0}}, {0.51, {1, 1, 1, 1}},
-                                                      {1.0, {1, 1, 1, 1}}}),
-                                    256, 1.0);
+  TransferLut lut = bakeTransferLut(
+      TransferFunction({{0.0, {1, 1, 1, 0}}, {0.5, {1, 1, 1, 0}}, {0.51, {1, 1, 1, 1}}, {1.0, {1, 1, 1, 1}}}), 256,
+      1.0);
   SkipCriteria criteria(const Volume& volume) const {
     return {.rule = SkipRule::kTransparent, .lut = &lut, .window = makeWindowMap(volume, 0.0, 1.0)};
   }
@@ -65,7 +65,8 @@ TEST(BrickSize, IntegralsOfAFullVolumeHaveClosedForms) {
   // Sides that are not multiples of the cell size: the boxes, in whole cells, are clipped
   // to the volume (rays take no samples outside it).
   const Volume odd = filled({100, 90, 70}, 1.0f);
-  for (const auto& c : chooseBrickSize(odd.dims(), 1, computeCellRanges(odd, 8), tf.criteria(odd), true, 0.5).candidates) {
+  for (const auto& c :
+       chooseBrickSize(odd.dims(), 1, computeCellRanges(odd, 8), tf.criteria(odd), true, 0.5).candidates) {
     EXPECT_DOUBLE_EQ(c.sampleVolume, 100.0 * 90 * 70) << c.brickSize;
   }
 }
@@ -128,7 +129,8 @@ TEST(BrickSize, MergedBoxesAreThoseOfPlanningEachSize) {
   // the cells must give the same sample volumes and resident counts.
   const Volume volume = generateVolume("marschner-lobb", {150, 97, 70});
   const TransferLut lut = bakeTransferLut(
-      TransferFunction({{0.0, {1, 1, 1, 0}}, {0.62, {1, 1, 1, 0}}, {0.7, {1, 1, 1, 0.5}}, {1.0, {1, 1, 1, 0.5}}}), 256, 1.0);
+      TransferFunction({{0.0, {1, 1, 1, 0}}, {0.62, {1, 1, 1, 0}}, {0.7, {1, 1, 1, 0.5}}, {1.0, {1, 1, 1, 0.5}}}), 256,
+      1.0);
   const SkipCriteria criteria{.rule = SkipRule::kTransparent, .lut = &lut, .window = makeWindowMap(volume, 0.0, 1.0)};
   const CellRanges cells = computeCellRanges(volume, 8);
   for (bool skipping : {true, false}) {

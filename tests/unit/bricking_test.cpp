@@ -113,7 +113,8 @@ TEST(FillSlot, EncodesCentralDifferencesSoThatZeroIsExact) {
     return glm::dvec4(codes[0], codes[1], codes[2], codes[3]) / 65535.0;
   };
   const glm::dvec4 inner = texel(4, 2, 2);  // voxel (3, 1, 1)
-  const double expectedGx = 0.5 * (volume.storageValue(volume.index(4, 1, 1)) - volume.storageValue(volume.index(2, 1, 1)));
+  const double expectedGx =
+      0.5 * (volume.storageValue(volume.index(4, 1, 1)) - volume.storageValue(volume.index(2, 1, 1)));
   EXPECT_NEAR(inner.y * decode.x + decode.y, expectedGx, 1e-5);
   EXPECT_EQ(inner.z * decode.x + decode.y, 0.0);  // no change along y: exactly zero
   EXPECT_EQ(inner.w * decode.x + decode.y, 0.0);
@@ -189,8 +190,10 @@ TEST(FillSlot, SixteenBitCornerAtlasHoldsTheCodesOfTheValueAtlas) {
   for (const VoxelType type : {VoxelType::kUint16, VoxelType::kInt16}) {
     Volume volume({19, 11, 7}, type);
     for (std::size_t i = 0; i < volume.voxelCount(); ++i) {
-      if (type == VoxelType::kUint16) volume.as<uint16_t>()[i] = uint16_t((i * 40503u) % 65536u);
-      else volume.as<int16_t>()[i] = int16_t(int((i * 40503u) % 65536u) - 32768);
+      if (type == VoxelType::kUint16)
+        volume.as<uint16_t>()[i] = uint16_t((i * 40503u) % 65536u);
+      else
+        volume.as<int16_t>()[i] = int16_t(int((i * 40503u) % 65536u) - 32768);
     }
     ASSERT_EQ(cornerEncoding(type), AtlasEncoding::kCorners16);
     const BrickLayout layout = makeBrickLayout(volume.dims(), 8, 1);
@@ -215,7 +218,8 @@ TEST(FillSlot, SixteenBitCornerAtlasHoldsTheCodesOfTheValueAtlas) {
             for (int i = 0; i < 8; ++i) {
               uint16_t c;
               std::memcpy(&c, &corners[16 * t + 2 * i], 2);
-              ASSERT_EQ(c, code(x + (i & 1), y + (i >> 1 & 1), z + (i >> 2))) << "brick " << b << ", texel " << t << ", corner " << i;
+              ASSERT_EQ(c, code(x + (i & 1), y + (i >> 1 & 1), z + (i >> 2)))
+                  << "brick " << b << ", texel " << t << ", corner " << i;
             }
           }
         }
@@ -254,7 +258,8 @@ TEST(FillSlot, LayersPutTogetherAreTheWholeSlot) {
           for (int begin = 0; begin < slot; begin += thickness) {
             const SlotLayers layers{begin, std::min(begin + thickness, slot)};
             fillSlotLayers(*volume, layout, brick, encoding, layers,
-                           std::span(slabs).subspan(layer * begin, layer * (layers.end - layers.begin)), classification);
+                           std::span(slabs).subspan(layer * begin, layer * (layers.end - layers.begin)),
+                           classification);
           }
           ASSERT_TRUE(slabs == whole) << (volume->isSparse() ? "sparse" : "dense") << ", encoding " << int(encoding)
                                       << ", slabs of " << thickness;
@@ -303,7 +308,8 @@ TEST(EmptySpace, SkipsBricksOnlyWhereTheTableIsTransparent) {
   const TransferLut lut =
       bakeTransferLut(TransferFunction({{0.0, {1, 1, 1, 0}}, {0.3, {1, 1, 1, 0}}, {1.0, {1, 1, 1, 1}}}), 256, 1.0);
   const WindowMap window = makeWindowMap(volume, 0.0, 1.0);
-  const BrickPlan plan = planBricks(layout, cells, {.rule = SkipRule::kTransparent, .lut = &lut, .window = window}, true);
+  const BrickPlan plan =
+      planBricks(layout, cells, {.rule = SkipRule::kTransparent, .lut = &lut, .window = window}, true);
   std::size_t resident = 0;
   for (std::size_t b = 0; b < layout.brickCount(); ++b) {
     // Brute force: does any voxel a sample in this brick reads map to non-zero opacity?
@@ -322,7 +328,8 @@ TEST(EmptySpace, SkipsBricksOnlyWhereTheTableIsTransparent) {
   EXPECT_EQ(plan.residentCount, resident);
   EXPECT_LT(resident, layout.brickCount());  // the test must skip something
   EXPECT_GT(resident, 0u);
-  const BrickPlan all = planBricks(layout, cells, {.rule = SkipRule::kTransparent, .lut = &lut, .window = window}, false);
+  const BrickPlan all =
+      planBricks(layout, cells, {.rule = SkipRule::kTransparent, .lut = &lut, .window = window}, false);
   EXPECT_EQ(all.residentCount, layout.brickCount());
 }
 

@@ -38,7 +38,9 @@ Volume blobVolume(const std::string& kind) {
         for (int x = 0; x < dims.x; ++x) volume.setSparseValue({x, y, z}, float(blobValue({x, y, z}, noise)));
     return volume;
   }
-  const VoxelType type = kind == "uint8" ? VoxelType::kUint8 : kind == "int16" ? VoxelType::kInt16 : VoxelType::kFloat32;
+  const VoxelType type = kind == "uint8"   ? VoxelType::kUint8
+                         : kind == "int16" ? VoxelType::kInt16
+                                           : VoxelType::kFloat32;
   const double scale = kind == "uint8" ? 250.0 : kind == "int16" ? 30000.0 : 1.0;
   const double offset = kind == "int16" ? -15000.0 : 0.0;
   Volume volume(dims, type);
@@ -91,12 +93,14 @@ HalfVoxelBox contributingDualCells(const BlobScene& s, glm::ivec3 brick, HalfVox
     for (int y = origin.y - 1; y <= std::min(origin.y + kBrick - 1, last.y); ++y)
       for (int x = origin.x - 1; x <= std::min(origin.x + kBrick - 1, last.x); ++x) {
         const glm::ivec3 i = glm::ivec3(x, y, z) - origin;  // spans half voxels [2 i + 1, 2 i + 3)
-        if (glm::any(glm::lessThanEqual(2 * i + 3, region.lo)) || glm::any(glm::greaterThanEqual(2 * i + 1, region.hi))) {
+        if (glm::any(glm::lessThanEqual(2 * i + 3, region.lo)) ||
+            glm::any(glm::greaterThanEqual(2 * i + 1, region.hi))) {
           continue;
         }
         double vmin = 1e300, vmax = -1e300;
         for (int c = 0; c < 8; ++c) {
-          const glm::ivec3 v = glm::clamp(glm::ivec3(x + (c & 1), y + ((c >> 1) & 1), z + ((c >> 2) & 1)), glm::ivec3(0), last);
+          const glm::ivec3 v =
+              glm::clamp(glm::ivec3(x + (c & 1), y + ((c >> 1) & 1), z + ((c >> 2) & 1)), glm::ivec3(0), last);
           vmin = std::min(vmin, s.volume.storageValueAt(v));
           vmax = std::max(vmax, s.volume.storageValueAt(v));
         }
@@ -108,7 +112,6 @@ HalfVoxelBox contributingDualCells(const BlobScene& s, glm::ivec3 brick, HalfVox
   const glm::ivec3 extent = 2 * glm::min(glm::ivec3(kBrick), s.volume.dims() - origin);  // the brick within the volume
   return {glm::max(lo, region.lo), glm::min(glm::min(hi, region.hi), extent)};
 }
-
 
 class TightBoxes : public ::testing::TestWithParam<std::string> {};
 
@@ -173,10 +176,12 @@ TEST_P(TightBoxes, HoldEverySampleWithOpacity) {
           bool inside = false;
           if (plan.resident[b]) {
             for (const VoxelBox& part : unpackOccupancyParts(packOccupancyParts(plan.occupancyParts[b]))) {
-              inside = inside || (glm::all(glm::greaterThanEqual(p, origin + part.lo)) && glm::all(glm::lessThanEqual(p, origin + part.hi)));
+              inside = inside || (glm::all(glm::greaterThanEqual(p, origin + part.lo)) &&
+                                  glm::all(glm::lessThanEqual(p, origin + part.hi)));
             }
           }
-          if (!inside && ++outside <= 5) ADD_FAILURE() << "sample at (" << p.x << ", " << p.y << ", " << p.z << ") outside brick " << b;
+          if (!inside && ++outside <= 5)
+            ADD_FAILURE() << "sample at (" << p.x << ", " << p.y << ", " << p.z << ") outside brick " << b;
         }
     EXPECT_EQ(outside, 0u);
     EXPECT_GT(visible, 1000u);
@@ -220,7 +225,8 @@ TEST(OccupancyParts, SplitAtTheCellPlaneThatLeavesLeastVolume) {
     };
     int best = boxVolume(0, 0, kCells);
     for (int axis = 0; axis < 3; ++axis)
-      for (int plane = 1; plane < kCells; ++plane) best = std::min(best, boxVolume(axis, 0, plane) + boxVolume(axis, plane, kCells));
+      for (int plane = 1; plane < kCells; ++plane)
+        best = std::min(best, boxVolume(axis, 0, plane) + boxVolume(axis, plane, kCells));
     const OccupancyParts& parts = plan.occupancyParts[b];
     auto cellsOf = [&](const HalfVoxelBox& part) {
       const glm::ivec3 e = (part.hi - part.lo + 2 * kCellSize - 1) / (2 * kCellSize);  // the last cell may be clipped
@@ -236,7 +242,8 @@ TEST(OccupancyParts, SplitAtTheCellPlaneThatLeavesLeastVolume) {
           const glm::ivec3 centre = 2 * kCellSize * glm::ivec3(x, y, z) + kCellSize;  // half voxels
           bool inPart = false;
           for (const HalfVoxelBox& part : parts) {
-            inPart = inPart || (glm::all(glm::greaterThan(centre, part.lo)) && glm::all(glm::lessThan(centre, part.hi)));
+            inPart =
+                inPart || (glm::all(glm::greaterThan(centre, part.lo)) && glm::all(glm::lessThan(centre, part.hi)));
           }
           EXPECT_TRUE(inPart) << "brick " << b << " cell " << x << "," << y << "," << z;
         }

@@ -22,7 +22,8 @@ Scene shadedScene(const std::string& classification, double step) {
     "shading": {"ka": 0.2, "kd": 0.7, "ks": 0.4, "shininess": 12},
     "camera": {"projection": "orthographic", "eye": [90, 70, 100], "target": [20.5, 20.5, 20.5], "ortho_height": 60},
     "image": {"width": 24, "height": 24}
-  })"), ".");
+  })"),
+                           ".");
   scene.classification = classification == "pre-integrated" ? Classification::kPreintegrated : Classification::kPost;
   scene.step = step;
   return scene;
@@ -47,7 +48,8 @@ TEST(PreintegrationOrder, ShadedSlabsConvergeAsTheStepSquared) {
   const reference::ReferenceImage converged = render("post", 1.0 / 32.0);
   const double coarse = rmsRgb(render("pre-integrated", 1.0), converged);
   const double fine = rmsRgb(render("pre-integrated", 0.5), converged);
-  std::printf("pre-integrated, shaded: RMSE %.3e at step 1, %.3e at step 0.5 (ratio %.2f)\n", coarse, fine, coarse / fine);
+  std::printf("pre-integrated, shaded: RMSE %.3e at step 1, %.3e at step 0.5 (ratio %.2f)\n", coarse, fine,
+              coarse / fine);
   // Second order gives a ratio near 4; first order near 2. 3 separates them with room for
   // the table's bilinear lookup and the reference's own error (both far below `fine`).
   EXPECT_GT(coarse / fine, 3.0);

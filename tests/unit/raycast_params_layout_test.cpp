@@ -18,18 +18,51 @@ using shader::AlphaRamp;
 using shader::ColorRamp;
 using shader::RaycastParams;
 
-#define MEMBER(name) {#name, offsetof(RaycastParams, name)}
+#define MEMBER(name) \
+  { #name, offsetof(RaycastParams, name) }
 
 // Every top-level member of RaycastParams, in declaration order.
 const std::map<std::string, std::size_t> kMembers = {
-    MEMBER(rayOrigin), MEMBER(originShift), MEMBER(forward), MEMBER(right), MEMBER(up), MEMBER(shiftedForward),
-    MEMBER(shiftedRight), MEMBER(shiftedUp), MEMBER(forwardWorld), MEMBER(rightWorld), MEMBER(upWorld),
-    MEMBER(pixelPitch), MEMBER(imageCentre), MEMBER(imageSize), MEMBER(tileCount), MEMBER(volumeDims),
-    MEMBER(brickSize), MEMBER(brickGrid), MEMBER(apron), MEMBER(atlasSlotExtent), MEMBER(inverseAtlasSize),
-    MEMBER(stepWorld), MEMBER(voxelUnit), MEMBER(earlyTermination), MEMBER(jitterSeed), MEMBER(windowScale),
-    MEMBER(windowLo), MEMBER(isoValue), MEMBER(transferCoordinates), MEMBER(preintegrationCoordinates),
-    MEMBER(gradientOpacityScale), MEMBER(gradientScale), MEMBER(gradientBias), MEMBER(gradientToWorld),
-    MEMBER(lightWorld), MEMBER(ambient), MEMBER(diffuse), MEMBER(specular), MEMBER(shininess), MEMBER(background),
+    MEMBER(rayOrigin),
+    MEMBER(originShift),
+    MEMBER(forward),
+    MEMBER(right),
+    MEMBER(up),
+    MEMBER(shiftedForward),
+    MEMBER(shiftedRight),
+    MEMBER(shiftedUp),
+    MEMBER(forwardWorld),
+    MEMBER(rightWorld),
+    MEMBER(upWorld),
+    MEMBER(pixelPitch),
+    MEMBER(imageCentre),
+    MEMBER(imageSize),
+    MEMBER(tileCount),
+    MEMBER(volumeDims),
+    MEMBER(brickSize),
+    MEMBER(brickGrid),
+    MEMBER(apron),
+    MEMBER(atlasSlotExtent),
+    MEMBER(inverseAtlasSize),
+    MEMBER(stepWorld),
+    MEMBER(voxelUnit),
+    MEMBER(earlyTermination),
+    MEMBER(jitterSeed),
+    MEMBER(windowScale),
+    MEMBER(windowLo),
+    MEMBER(isoValue),
+    MEMBER(transferCoordinates),
+    MEMBER(preintegrationCoordinates),
+    MEMBER(gradientOpacityScale),
+    MEMBER(gradientScale),
+    MEMBER(gradientBias),
+    MEMBER(gradientToWorld),
+    MEMBER(lightWorld),
+    MEMBER(ambient),
+    MEMBER(diffuse),
+    MEMBER(specular),
+    MEMBER(shininess),
+    MEMBER(background),
     MEMBER(transferBase),
 };
 #undef MEMBER

@@ -219,7 +219,6 @@ TEST(SceneJson, PatientFrameIsAVolumeFileKey) {
   EXPECT_THROW(parseScene({{"volume", {{"generate", "sphere"}, {"patient_frame", true}}}}, "."), Error);
 }
 
-
 // Every embedded preset is a valid transfer function spanning the window, reachable from a
 // scene, with a one-line description; the CT presets bring a window in Hounsfield units.
 TEST(TransferPresets, EveryEmbeddedPresetIsValid) {
@@ -227,7 +226,8 @@ TEST(TransferPresets, EveryEmbeddedPresetIsValid) {
   for (const char* name : {"ct-bone", "ct-soft-tissue", "ct-lung", "mr-default", "mip-grey", "viridis"}) {
     EXPECT_NE(findTransferPreset(name), nullptr) << name;
   }
-  for (std::size_t i = 1; i < presets.size(); ++i) EXPECT_LT(presets[i - 1].name, presets[i].name) << "sorted, no duplicates";
+  for (std::size_t i = 1; i < presets.size(); ++i)
+    EXPECT_LT(presets[i - 1].name, presets[i].name) << "sorted, no duplicates";
   for (const TransferPreset& preset : presets) {
     SCOPED_TRACE(preset.name);
     EXPECT_FALSE(preset.description.empty());
@@ -347,8 +347,10 @@ TEST(TransferPresets, PresetFilesAreStrict) {
             std::string::npos);
   EXPECT_NE(errorOfPreset(R"({"description": "d", "window": [5, 5], )" + points + "}").find("preset p: window"),
             std::string::npos);
-  EXPECT_NE(errorOfPreset(R"({"description": "d", "points": [[0, 0, 0, 0]]})").find("preset p: points[0]"), std::string::npos);
-  EXPECT_NE(errorOfPreset(R"({"description": "d", "points": [[0, 0, 0, 0, 2]]})").find("preset p: points"), std::string::npos);
+  EXPECT_NE(errorOfPreset(R"({"description": "d", "points": [[0, 0, 0, 0]]})").find("preset p: points[0]"),
+            std::string::npos);
+  EXPECT_NE(errorOfPreset(R"({"description": "d", "points": [[0, 0, 0, 0, 2]]})").find("preset p: points"),
+            std::string::npos);
   EXPECT_NE(errorOfPreset(R"({"description": "d"})").find("preset p: points: missing"), std::string::npos);
   EXPECT_NE(errorOfPreset("{").find("not valid JSON"), std::string::npos);
 }

@@ -30,8 +30,12 @@ Planned plan(const json& overrides, const std::string& type = "uint8", glm::ivec
   resolveDefaults(scene, volume);
   const ClassificationTables tables = bakeClassificationTables(scene, volume);
   const CellRanges cells = computeCellRanges(volume, kCellSize, cellMargin(scene));
-  ScenePlan result = planScene(
-      {.scene = scene, .volume = volume, .tables = tables, .cells = cells, .limits = limits, .expectedFrames = expectedFrames});
+  ScenePlan result = planScene({.scene = scene,
+                                .volume = volume,
+                                .tables = tables,
+                                .cells = cells,
+                                .limits = limits,
+                                .expectedFrames = expectedFrames});
   return {scene, result};
 }
 
@@ -90,7 +94,8 @@ TEST(ScenePlan, ShadingReadsWhatItsGradientMethodNeeds) {
   EXPECT_EQ(onTheFly.plan.encodings, std::vector<AtlasEncoding>{AtlasEncoding::kCorners16});
   EXPECT_EQ(onTheFly.plan.bricks.apron, 2);
   const Planned pre = plan({{"shading", true}, {"classification", "pre"}}, "uint16");
-  EXPECT_EQ(pre.plan.encodings, (std::vector<AtlasEncoding>{AtlasEncoding::kClassified16, AtlasEncoding::kValueGradient16}));
+  EXPECT_EQ(pre.plan.encodings,
+            (std::vector<AtlasEncoding>{AtlasEncoding::kClassified16, AtlasEncoding::kValueGradient16}));
   EXPECT_EQ(pre.plan.variant.cornerBits, 0);
 }
 
@@ -107,7 +112,8 @@ TEST(ScenePlan, DeviceLimitsDecideTheLayout) {
   // A whole-volume slot of 42 texels per side does not fit a 32-texel 3D image.
   const PlanLimits small{.maxImageDimension3D = 32, .maxMemoryAllocationSize = uint64_t(1) << 31};
   EXPECT_FALSE(plan({}, "uint8", {40, 40, 40}, small).plan.bricks.wholeVolume);
-  EXPECT_NE(refusal({{"atlas_slots", "whole_volume"}}, "uint8", small).find("maxImageDimension3D=32"), std::string::npos);
+  EXPECT_NE(refusal({{"atlas_slots", "whole_volume"}}, "uint8", small).find("maxImageDimension3D=32"),
+            std::string::npos);
   // Corners of every brick (8 bytes a texel) beyond what one allocation takes: voxels.
   const PlanLimits tiny{.maxImageDimension3D = 2048, .maxMemoryAllocationSize = 100000};
   EXPECT_EQ(plan({}, "uint8", {40, 40, 40}, tiny).plan.valueAtlas, ValueAtlas::kVoxels);

@@ -37,7 +37,8 @@ std::vector<fs::path> shaderFiles() {
   std::vector<fs::path> files;
   for (const auto& entry : fs::recursive_directory_iterator(kSource / "shaders")) {
     const std::string ext = entry.path().extension().string();
-    if (ext == ".glsl" || ext == ".comp" || ext == ".vert" || ext == ".frag" || ext == ".h") files.push_back(entry.path());
+    if (ext == ".glsl" || ext == ".comp" || ext == ".vert" || ext == ".frag" || ext == ".h")
+      files.push_back(entry.path());
   }
   return files;
 }
@@ -48,9 +49,9 @@ TEST(ShaderTwins, EveryIncludeNamesItsTwin) {
     if (file.extension() != ".glsl") continue;
     ++includes;
     const std::string comments = commentText(file);
-    const bool named = comments.find("C++ twin") != std::string::npos || comments.find("Oracle:") != std::string::npos ||
-                       comments.find("its oracle is") != std::string::npos ||
-                       comments.find("No C++ twin") != std::string::npos;
+    const bool named =
+        comments.find("C++ twin") != std::string::npos || comments.find("Oracle:") != std::string::npos ||
+        comments.find("its oracle is") != std::string::npos || comments.find("No C++ twin") != std::string::npos;
     EXPECT_TRUE(named) << file.filename() << " names no C++ twin, oracle, or that it has none";
   }
   EXPECT_GE(includes, 10);
@@ -73,9 +74,9 @@ TEST(ShaderTwins, EveryNamedFileExistsAndHoldsTheNamedFunctions) {
       std::stringstream names((*it)[3].str());
       for (std::string item; std::getline(names, item, ',');) {
         std::smatch m;
-        const std::string head = item.substr(0, item.find(':') == std::string::npos || item.find("::") != std::string::npos
-                                                    ? item.find(": ")
-                                                    : item.find(':'));
+        const std::string head = item.substr(
+            0, item.find(':') == std::string::npos || item.find("::") != std::string::npos ? item.find(": ")
+                                                                                           : item.find(':'));
         if (!std::regex_match(head, m, identifier)) continue;  // prose, not a name
         std::string name = m[1];
         if (const auto scope = name.rfind("::"); scope != std::string::npos) name = name.substr(scope + 2);

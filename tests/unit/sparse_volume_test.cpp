@@ -48,7 +48,8 @@ TEST(SparseVolume, VoxelsBoxesAndRangesMatchTheDenseTwin) {
   const glm::ivec3 d = t.dense.dims();
   for (int z = 0; z < d.z; ++z)
     for (int y = 0; y < d.y; ++y)
-      for (int x = 0; x < d.x; ++x) ASSERT_EQ(t.sparse.rawValueAt({x, y, z}), t.dense.rawValueAt({x, y, z})) << x << " " << y << " " << z;
+      for (int x = 0; x < d.x; ++x)
+        ASSERT_EQ(t.sparse.rawValueAt({x, y, z}), t.dense.rawValueAt({x, y, z})) << x << " " << y << " " << z;
   EXPECT_EQ(t.sparse.range().min, t.dense.range().min);
   EXPECT_EQ(t.sparse.range().max, t.dense.range().max);
   const glm::ivec3 lo(5, 3, 2), size(30, 26, 21);
@@ -80,19 +81,23 @@ TEST(SparseVolume, CellRangesAndAtlasSlotsMatchTheDenseTwin) {
     EXPECT_EQ(s.min, d.min) << "margin " << margin;
     EXPECT_EQ(s.max, d.max) << "margin " << margin;
   }
-  const TransferLut lut = bakeTransferLut(TransferFunction({{0.0, {0.1, 0.2, 0.9, 0.0}}, {1.0, {1.0, 0.8, 0.3, 0.7}}}), 256, 0.5);
+  const TransferLut lut =
+      bakeTransferLut(TransferFunction({{0.0, {0.1, 0.2, 0.9, 0.0}}, {1.0, {1.0, 0.8, 0.3, 0.7}}}), 256, 0.5);
   const Preclassification classification{&lut, makeWindowMap(t.dense, -2.0, 3.0)};
   for (int brickSize : {8, 16}) {
     for (int apron : {1, 2}) {
       const BrickLayout layout = makeBrickLayout(t.dense.dims(), brickSize, apron);
-      for (AtlasEncoding encoding : {AtlasEncoding::kValueFloat, AtlasEncoding::kValueGradientFloat, AtlasEncoding::kValue16,
-                                     AtlasEncoding::kValueGradient16, AtlasEncoding::kClassified16}) {
-        const std::size_t bytes = std::size_t(layout.slotSize()) * layout.slotSize() * layout.slotSize() * texelBytes(encoding);
+      for (AtlasEncoding encoding :
+           {AtlasEncoding::kValueFloat, AtlasEncoding::kValueGradientFloat, AtlasEncoding::kValue16,
+            AtlasEncoding::kValueGradient16, AtlasEncoding::kClassified16}) {
+        const std::size_t bytes =
+            std::size_t(layout.slotSize()) * layout.slotSize() * layout.slotSize() * texelBytes(encoding);
         std::vector<std::byte> s(bytes), d(bytes);
         for (std::size_t b = 0; b < layout.brickCount(); ++b) {
           fillSlot(t.sparse, layout, layout.brickCoord(b), encoding, s, classification);
           fillSlot(t.dense, layout, layout.brickCoord(b), encoding, d, classification);
-          ASSERT_TRUE(s == d) << "brick " << b << " of " << brickSize << "^3, apron " << apron << ", encoding " << int(encoding);
+          ASSERT_TRUE(s == d) << "brick " << b << " of " << brickSize << "^3, apron " << apron << ", encoding "
+                              << int(encoding);
         }
       }
     }

@@ -26,13 +26,15 @@ TEST(OpacityForLength, MatchesClosedFormAndKeepsDigitsForTinyValues) {
 }
 
 TEST(TransferFunction, EvaluatesPiecewiseLinearAndClampsOutside) {
-  const TransferFunction tf({{0.2, {0.0, 0.0, 0.0, 0.0}}, {0.6, {1.0, 0.5, 0.0, 0.8}}, {0.6, {0.0, 1.0, 0.0, 0.1}},
+  const TransferFunction tf({{0.2, {0.0, 0.0, 0.0, 0.0}},
+                             {0.6, {1.0, 0.5, 0.0, 0.8}},
+                             {0.6, {0.0, 1.0, 0.0, 0.1}},
                              {1.0, {0.0, 1.0, 1.0, 0.3}}});
   EXPECT_EQ(tf.evaluate(0.0), glm::dvec4(0.0));
   const glm::dvec4 mid = tf.evaluate(0.4);
   EXPECT_NEAR(mid.r, 0.5, 1e-15);
   EXPECT_NEAR(mid.a, 0.4, 1e-15);
-  EXPECT_NEAR(tf.evaluate(0.8).b, 0.5, 1e-15);   // after the jump at 0.6
+  EXPECT_NEAR(tf.evaluate(0.8).b, 0.5, 1e-15);  // after the jump at 0.6
   EXPECT_NEAR(tf.evaluate(0.8).a, 0.2, 1e-15);
   EXPECT_EQ(tf.evaluate(2.0), glm::dvec4(0.0, 1.0, 1.0, 0.3));
 }
@@ -70,7 +72,7 @@ TEST(TransferLut, MaxOpacityIsExactForTheInterpolatedTable) {
   const TransferFunction tf({{0.0, {0, 0, 0, 0}}, {0.5, {0, 0, 0, 0}}, {0.75, {0, 0, 0, 0.4}}, {1.0, {0, 0, 0, 0}}});
   const TransferLut lut = bakeTransferLut(tf, 9, 1.0);  // entries at multiples of 1/8
   EXPECT_EQ(lut.maxOpacity(0.0, 0.5), 0.0);
-  EXPECT_GT(lut.maxOpacity(0.0, 0.51), 0.0);   // entry 0.625 is interpolated into
+  EXPECT_GT(lut.maxOpacity(0.0, 0.51), 0.0);  // entry 0.625 is interpolated into
   EXPECT_NEAR(lut.maxOpacity(0.6, 0.9), 0.4, 1e-7);
   EXPECT_EQ(lut.maxOpacity(1.0, 1.0), 0.0);
 }

@@ -65,7 +65,8 @@ TEST(TransferRamps, ListsOnlyThePiecesThatChangeAChannel) {
   EXPECT_EQ(bench.color.size(), 1u) << "a ramp through four points is one colour ramp";
   // A kink far above the merge tolerance stays a kink.
   const TransferRamps kinked = makeTransferRamps(
-      TransferFunction({{0.0, {0.0, 0.0, 0.0, 0.5}}, {0.5, {0.5 + 1e-3, 0.5, 0.5, 0.5}}, {1.0, {1.0, 1.0, 1.0, 0.5}}}), 0);
+      TransferFunction({{0.0, {0.0, 0.0, 0.0, 0.5}}, {0.5, {0.5 + 1e-3, 0.5, 0.5, 0.5}}, {1.0, {1.0, 1.0, 1.0, 0.5}}}),
+      0);
   EXPECT_EQ(kinked.color.size(), 2u);
   EXPECT_EQ(kinked.alpha.size(), 0u);
 }

@@ -49,9 +49,7 @@ void drawLegendSample(cairo_t* cr, const LogLogChart& chart, const LegendRow& ro
       drawPolyline(cr, stroke, kFrontWidth, kFrontInk, kLegendFrontDash);
       drawRing(cr, c, kFrontRingRadius, kFrontRingWidth, kFrontInk);
       break;
-    case LegendSample::kTargets:
-      drawTargetMark(cr, c);
-      break;
+    case LegendSample::kTargets: drawTargetMark(cr, c); break;
   }
 }
 
@@ -72,7 +70,8 @@ void drawHeading(cairo_t* cr, const LogLogChart& chart, const ChartLayout& layou
   showText(cr, layout.titleOrigin.x, layout.titleOrigin.y, chart.title);
   useFont(cr, TextRole::kBody);
   for (std::size_t i = 0; i < layout.subtitleLines.size(); ++i) {
-    showText(cr, layout.subtitleOrigin.x, layout.subtitleOrigin.y + double(i) * layout.lineHeight, layout.subtitleLines[i]);
+    showText(cr, layout.subtitleOrigin.x, layout.subtitleOrigin.y + double(i) * layout.lineHeight,
+             layout.subtitleLines[i]);
   }
 }
 

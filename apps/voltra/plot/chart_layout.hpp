@@ -47,11 +47,11 @@ struct ChartLayout {
   int height = 0;
   Point titleOrigin;
   std::vector<std::string> subtitleLines;
-  Point subtitleOrigin;  // the first line's baseline start
+  Point subtitleOrigin;     // the first line's baseline start
   double lineHeight = 0.0;  // of the subtitle's and the legend's text
   Rect plot;                // the axes' frame
   ChartAxes axes;
-  Rect legend;  // the panel beside the plot, as tall as its rows
+  Rect legend;                        // the panel beside the plot, as tall as its rows
   std::vector<LegendRow> legendRows;  // labelled series in order, then the front, then the targets
 
   // Where a plottable data point lands.

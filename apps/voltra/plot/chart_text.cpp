@@ -24,7 +24,8 @@ std::size_t fittingPrefix(cairo_t* cr, const std::string& word, double width) {
 void useFont(cairo_t* cr, TextRole role) {
   // fontconfig resolves "sans-serif" to the system's default face (DejaVu Sans on Debian).
   const bool bold = role == TextRole::kTitle;
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   constexpr double kSizes[] = {22.0, 15.0, 14.0, 10.0};
   cairo_set_font_size(cr, kSizes[int(role)]);
 }

@@ -23,7 +23,7 @@ struct ChartPoint {
 };
 
 struct ChartSeries {
-  std::string label;  // empty: not in the legend
+  std::string label;               // empty: not in the legend
   std::vector<ChartPoint> points;  // connected in this order
   Color color;
   Marker marker = Marker::kCircle;

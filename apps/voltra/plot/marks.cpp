@@ -54,7 +54,8 @@ void drawMarker(cairo_t* cr, Marker marker, Point c, double r, Color color, bool
     case Marker::kTriangle:
     case Marker::kTriangleDown: {
       const double s = marker == Marker::kTriangle ? 1.0 : -1.0;
-      const Point v[3] = {{c.x, c.y - s * r * 1.15}, {c.x + r * 1.1, c.y + s * r * 0.75}, {c.x - r * 1.1, c.y + s * r * 0.75}};
+      const Point v[3] = {
+          {c.x, c.y - s * r * 1.15}, {c.x + r * 1.1, c.y + s * r * 0.75}, {c.x - r * 1.1, c.y + s * r * 0.75}};
       polygon(cr, v);
       fillOrOutline(cr, filled);
       break;

@@ -10,7 +10,7 @@ namespace voltra::app {
 struct LoadedImage {
   int width = 0;
   int height = 0;
-  int channels = 0;          // as stored: 3 (RGB) or 4 (RGBA)
+  int channels = 0;           // as stored: 3 (RGB) or 4 (RGBA)
   std::vector<float> pixels;  // width * height * channels, row 0 at the top
 };
 

@@ -10,7 +10,7 @@
 namespace voltra::app {
 
 struct MachineInfo {
-  std::string cpuModel;      // "unknown" where /proc/cpuinfo does not say
+  std::string cpuModel;  // "unknown" where /proc/cpuinfo does not say
   unsigned logicalCores = 0;
   std::string kernel;        // uname: system, release, machine
   double loadAverage1 = -1;  // -1 where /proc/loadavg is missing

@@ -53,10 +53,12 @@ std::vector<PeerPoint> loadPeers(const std::filesystem::path& file) {
       peer.image = image.is_absolute() ? image : base / image;
     }
     if (p.contains("rmse_rgb")) {
-      if (!p["rmse_rgb"].is_number() || !(p["rmse_rgb"].get<double>() >= 0.0)) fail(where(file, i, "rmse_rgb"), ": expected a number >= 0");
+      if (!p["rmse_rgb"].is_number() || !(p["rmse_rgb"].get<double>() >= 0.0))
+        fail(where(file, i, "rmse_rgb"), ": expected a number >= 0");
       peer.rmseRgb = p["rmse_rgb"].get<double>();
     }
-    if (!peer.image && !peer.rmseRgb) fail(where(file, i, "image"), ": a point needs an image to measure or a quoted rmse_rgb");
+    if (!peer.image && !peer.rmseRgb)
+      fail(where(file, i, "image"), ": a point needs an image to measure or a quoted rmse_rgb");
     peer.measured = peer.image.has_value();
     if (p.contains("measured")) {
       if (!p["measured"].is_boolean()) fail(where(file, i, "measured"), ": expected true or false");
@@ -96,7 +98,8 @@ nlohmann::json peersJson(const std::vector<PeerPoint>& points) {
   nlohmann::json out = nlohmann::json::array();
   for (const PeerPoint& point : points) {
     nlohmann::json p = point.extra;
-    p.update({{"renderer", point.renderer}, {"setting", point.setting}, {"ms", point.ms}, {"measured", point.measured}});
+    p.update(
+        {{"renderer", point.renderer}, {"setting", point.setting}, {"ms", point.ms}, {"measured", point.measured}});
     if (point.rmseRgb) p["rmse_rgb"] = *point.rmseRgb;
     if (point.maxAbs) p["max_abs_rgb"] = *point.maxAbs;
     if (point.image) p["image"] = point.image->string();

@@ -28,7 +28,7 @@ struct PeerPoint {
   std::optional<double> maxAbs;
   std::optional<std::filesystem::path> image;
   bool measured = false;
-  std::string source;  // where a quoted figure comes from
+  std::string source;                               // where a quoted figure comes from
   nlohmann::json extra = nlohmann::json::object();  // any other fields, carried through to study.json
 };
 

@@ -57,7 +57,8 @@ std::string Progress::status(std::size_t done) const {
 
 void Progress::begin(std::size_t, const std::string& label) {
   if (!interactive_) return;
-  std::string line = progressBar(totalWeight_ > 0.0 ? doneWeight_ / totalWeight_ : 0.0, 24) + " " + status(done_) + "  " + label;
+  std::string line =
+      progressBar(totalWeight_ > 0.0 ? doneWeight_ / totalWeight_ : 0.0, 24) + " " + status(done_) + "  " + label;
   const std::size_t width = line.size();
   if (width < lastWidth_) line += std::string(lastWidth_ - width, ' ');  // erase the longer previous line
   lastWidth_ = width;

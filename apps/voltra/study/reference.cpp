@@ -42,12 +42,14 @@ nlohmann::json errorJson(const ImageError& error) {
 }
 
 std::string describe(const Scene& reference, const ReferenceOptions& options) {
-  return concat(options.kind == ReferenceKind::kCpu ? "CPU double-precision renderer" : "GPU renderer", ", step ",
-                stepText(reference.step), " voxel, ", reference.interpolation == Interpolation::kNearest ? "nearest" : "trilinear",
-                ", ", options.model == ReferenceModel::kTrilinearPost ? "post-classification" : "classification as configured",
-                ", no early termination, no jitter, ",
-                exactTransfer(reference) ? std::string("the exact transfer function (no table)")
-                                         : concat(reference.lutSize, "-entry transfer table"));
+  return concat(
+      options.kind == ReferenceKind::kCpu ? "CPU double-precision renderer" : "GPU renderer", ", step ",
+      stepText(reference.step), " voxel, ",
+      reference.interpolation == Interpolation::kNearest ? "nearest" : "trilinear", ", ",
+      options.model == ReferenceModel::kTrilinearPost ? "post-classification" : "classification as configured",
+      ", no early termination, no jitter, ",
+      exactTransfer(reference) ? std::string("the exact transfer function (no table)")
+                               : concat(reference.lutSize, "-entry transfer table"));
 }
 
 }  // namespace
@@ -142,11 +144,13 @@ std::unique_ptr<Reference> ReferenceStore::load(const std::string& key) const {
   const auto recordPath = options_.directory / ("reference-" + key + ".json");
   const auto imagePath = options_.directory / ("reference-" + key + ".exr");
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(recordPath, ec) || !std::filesystem::is_regular_file(imagePath, ec)) return nullptr;
+  if (!std::filesystem::is_regular_file(recordPath, ec) || !std::filesystem::is_regular_file(imagePath, ec))
+    return nullptr;
   try {
     auto reference = std::make_unique<Reference>();
     reference->record = nlohmann::json::parse(std::ifstream(recordPath));
-    if (reference->record.value("key", "") != key || reference->record.value("version", "") != kCacheVersion) return nullptr;
+    if (reference->record.value("key", "") != key || reference->record.value("version", "") != kCacheVersion)
+      return nullptr;
     LoadedImage image = readImage(imagePath);
     if (image.channels != 4 || image.width != reference->record.value("width", -1) ||
         image.height != reference->record.value("height", -1)) {
@@ -213,11 +217,13 @@ std::unique_ptr<Reference> ReferenceStore::compute(const Scene& scene, const std
   reference->record["convergence_check"].update(errorJson(convergence));
   if (options_.kind == ReferenceKind::kGpu) {
     const ImageError check = compareRgba(coarse, render(small, ReferenceKind::kCpu));
-    std::fprintf(stderr, "reference %s: GPU vs CPU double precision at step %s on %dx%d: RMSE %.3g (RGB %.3g), max abs %.3g\n",
-                 key.c_str(), stepText(small.step).c_str(), small.image.width, small.image.height, check.rmse, check.rmseRgb,
-                 check.maxAbs);
-    reference->record["gpu_vs_cpu_check"] = {{"what", "the GPU reference against the CPU double-precision renderer, "
-                                                      "same step, downscaled image"},
+    std::fprintf(stderr,
+                 "reference %s: GPU vs CPU double precision at step %s on %dx%d: RMSE %.3g (RGB %.3g), max abs %.3g\n",
+                 key.c_str(), stepText(small.step).c_str(), small.image.width, small.image.height, check.rmse,
+                 check.rmseRgb, check.maxAbs);
+    reference->record["gpu_vs_cpu_check"] = {{"what",
+                                              "the GPU reference against the CPU double-precision renderer, "
+                                              "same step, downscaled image"},
                                              {"width", small.image.width},
                                              {"height", small.image.height},
                                              {"step", small.step}};

@@ -2,14 +2,12 @@
 // A reference scene is the configured scene with the method's knobs set to the model's
 // ground truth: a fine step (1/32 voxel by default), no early termination, no jitter,
 // the exact piecewise-linear transfer function (volume/transfer_ramps.hpp; the largest
-// table, 16384 entries, where the model cannot evaluate it exactly), and by default trilinear post-classification, the continuous model voltra
-// discretises, so nearest and pre-classification show their bias against it. Bricking,
-// tiles and skipping do not change the image and are reset to their defaults.
-// CPU references come from the double-precision renderer; a GPU reference is the GPU at
-// the fine step, checked once against the CPU on a downscaled image. Either is checked
-// for convergence against half its step on that downscaled image. References are cached
-// in the study folder as reference-KEY.exr + reference-KEY.json, KEY a hash of every
-// setting that shapes the image, so a rerun skips them.
+// table, 16384 entries, where the model cannot evaluate it exactly), and by default trilinear post-classification, the
+// continuous model voltra discretises, so nearest and pre-classification show their bias against it. Bricking, tiles
+// and skipping do not change the image and are reset to their defaults. CPU references come from the double-precision
+// renderer; a GPU reference is the GPU at the fine step, checked once against the CPU on a downscaled image. Either is
+// checked for convergence against half its step on that downscaled image. References are cached in the study folder as
+// reference-KEY.exr + reference-KEY.json, KEY a hash of every setting that shapes the image, so a rerun skips them.
 #pragma once
 
 #include <filesystem>

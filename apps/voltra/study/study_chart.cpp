@@ -13,8 +13,10 @@ constexpr plot::Marker kMarkers[] = {plot::Marker::kCircle,  plot::Marker::kSqua
 // Peers are hollow, in darker muted tones, and never a cross or plus (the targets' marks).
 constexpr plot::Marker kPeerMarkers[] = {plot::Marker::kDiamond, plot::Marker::kTriangleDown, plot::Marker::kSquare,
                                          plot::Marker::kTriangle, plot::Marker::kCircle};
-constexpr plot::Color kPeerColors[] = {{0.20f, 0.20f, 0.20f, 1.0f}, {0.55f, 0.30f, 0.10f, 1.0f},
-                                       {0.50f, 0.10f, 0.40f, 1.0f}, {0.35f, 0.40f, 0.10f, 1.0f},
+constexpr plot::Color kPeerColors[] = {{0.20f, 0.20f, 0.20f, 1.0f},
+                                       {0.55f, 0.30f, 0.10f, 1.0f},
+                                       {0.50f, 0.10f, 0.40f, 1.0f},
+                                       {0.35f, 0.40f, 0.10f, 1.0f},
                                        {0.10f, 0.30f, 0.45f, 1.0f}};
 
 std::string joined(const std::vector<std::string>& parts) {
@@ -72,8 +74,9 @@ std::vector<std::string> legendLabels(const Design& design, const std::vector<st
   return labels;
 }
 
-plot::LogLogChart studyChart(const Design& design, const std::vector<StudyRow>& rows, const std::vector<PeerPoint>& peers,
-                             PlotMetric metric, const std::vector<plot::ChartPoint>& targets, const ChartText& text) {
+plot::LogLogChart studyChart(const Design& design, const std::vector<StudyRow>& rows,
+                             const std::vector<PeerPoint>& peers, PlotMetric metric,
+                             const std::vector<plot::ChartPoint>& targets, const ChartText& text) {
   plot::LogLogChart chart;
   chart.title = text.title;
   chart.subtitle = text.subtitle;
@@ -105,14 +108,16 @@ plot::LogLogChart studyChart(const Design& design, const std::vector<StudyRow>& 
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].pareto) frontRows.push_back(i);
   }
-  std::sort(frontRows.begin(), frontRows.end(), [&](std::size_t a, std::size_t b) { return rows[a].gpuMs < rows[b].gpuMs; });
+  std::sort(frontRows.begin(), frontRows.end(),
+            [&](std::size_t a, std::size_t b) { return rows[a].gpuMs < rows[b].gpuMs; });
   for (std::size_t i : frontRows) chart.front.push_back({rows[i].gpuMs, metricOf(rows[i], metric)});
   chart.frontLabel = "Pareto front of voltra's points";
 
   // Peers: one hollow-marker curve per renderer, by time. Their figures are RMSE on RGB.
   std::vector<std::string> renderers;
   for (const PeerPoint& peer : peers) {
-    if (std::find(renderers.begin(), renderers.end(), peer.renderer) == renderers.end()) renderers.push_back(peer.renderer);
+    if (std::find(renderers.begin(), renderers.end(), peer.renderer) == renderers.end())
+      renderers.push_back(peer.renderer);
   }
   for (std::size_t r = 0; r < renderers.size(); ++r) {
     plot::ChartSeries series;

@@ -22,7 +22,8 @@ struct ChartText {
 std::vector<std::string> legendLabels(const Design& design, const std::vector<std::string>& methods,
                                       const std::vector<Configuration>& firstOfEach);
 
-plot::LogLogChart studyChart(const Design& design, const std::vector<StudyRow>& rows, const std::vector<PeerPoint>& peers,
-                             PlotMetric metric, const std::vector<plot::ChartPoint>& targets, const ChartText& text);
+plot::LogLogChart studyChart(const Design& design, const std::vector<StudyRow>& rows,
+                             const std::vector<PeerPoint>& peers, PlotMetric metric,
+                             const std::vector<plot::ChartPoint>& targets, const ChartText& text);
 
 }  // namespace voltra::app

@@ -97,7 +97,8 @@ Design cartesianDesign(const std::vector<Sweep>& sweeps) {
     }
     design.keys.push_back(sweep.key);
     count *= sweep.values.size();
-    if (count > kMaxConfigurations) fail("the sweeps make more than ", kMaxConfigurations, " configurations; narrow them");
+    if (count > kMaxConfigurations)
+      fail("the sweeps make more than ", kMaxConfigurations, " configurations; narrow them");
   }
   // The first sweep varies slowest, so each method's steps stay together when step
   // comes last, and in the order given.
@@ -136,7 +137,8 @@ Design defaultDesign(const Scene& base, const std::vector<std::string>& steps) {
   if (composite) {
     factors.push_back({"classification", std::string(nameOf(base.classification)), others(base.classification)});
   }
-  factors.push_back({"empty_space_skipping", base.emptySpaceSkipping ? "true" : "false", {flip(base.emptySpaceSkipping)}});
+  factors.push_back(
+      {"empty_space_skipping", base.emptySpaceSkipping ? "true" : "false", {flip(base.emptySpaceSkipping)}});
   if (composite) {
     const std::string termination = base.earlyTermination ? numberText(*base.earlyTermination) : "false";
     Factor factor{"early_termination", termination, {}};
@@ -183,7 +185,8 @@ std::string describeAssignment(const Assignment& assignment) {
   const auto onOff = [&](const std::string& name) { return name + (value.get<bool>() ? " on" : " off"); };
   if (assignment.key == "interpolation" && value.is_string()) return value.get<std::string>();
   if (assignment.key == "classification" && value.is_string()) {
-    return value.get<std::string>() == "preintegrated" ? "pre-integration" : value.get<std::string>() + "-classification";
+    return value.get<std::string>() == "preintegrated" ? "pre-integration"
+                                                       : value.get<std::string>() + "-classification";
   }
   if (assignment.key == "empty_space_skipping" && value.is_boolean()) return onOff("skipping");
   if (assignment.key == "early_termination") {

@@ -9,7 +9,8 @@ namespace voltra::app {
 void writeTextFile(const std::filesystem::path& path, std::string_view contents) {
   std::error_code ec;
   const auto parent = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  if (!std::filesystem::is_directory(parent, ec)) fail("'", path.string(), "': folder '", parent.string(), "' does not exist");
+  if (!std::filesystem::is_directory(parent, ec))
+    fail("'", path.string(), "': folder '", parent.string(), "' does not exist");
   const auto temporary = parent / concat(".", path.filename().string(), ".partial");
   {
     std::ofstream out(temporary, std::ios::binary);
