@@ -32,6 +32,9 @@ DEFAULT_OUTPUT = os.path.join(ROOT, "docs", "performance.md")
 # shaded first frame under a second.
 TARGETS = {"composite unshaded": 130.0, "composite shaded": 300.0}
 FIRST_FRAME_TARGET_MS = 1000.0
+# The graphics rows' targets on this machine kind: a million 4-pixel splats at 512^2 and 2048
+# lines of 32 segments (the splat and line passes alone).
+GRAPHICS_TARGETS = {"1M flat splats, 4 px": ("splats_ms", 450.0), "2048 lines x 32": ("lines_ms", 40.0)}
 
 
 def load_run(path):
@@ -125,6 +128,43 @@ def table(group):
             line += f" {span(ms) if ms else ''} |"
         lines.append(line)
     return "\n".join(lines)
+
+
+def graphics_table(group):
+    """The graphics rows (splats, lines, hybrid), smallest over the runs."""
+    order, rows = [], {}
+    for run in group:
+        for result in run["bench"].get("graphics", []):
+            if result["configuration"] not in rows:
+                order.append(result["configuration"])
+                rows[result["configuration"]] = []
+            rows[result["configuration"]].append(result)
+    if not order:
+        return ""
+    lines = ["| configuration | render mode | median ms | splats ms | lines ms | raycast ms | splats | lines | "
+             "first frame ms |", "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for name in order:
+        results = rows[name]
+        def passes(key):
+            values = [r["median_passes"].get(key) for r in results if key in r["median_passes"]]
+            return span(values) if values else ""
+        lines.append(f"| {name} | {results[0]['render_mode']} | {span([r['median_gpu_ms'] for r in results])} "
+                     f"| {passes('splats_ms')} | {passes('lines_ms')} | {passes('raycast_ms')} "
+                     f"| {results[0]['splats_drawn']} | {results[0]['lines_drawn']} "
+                     f"| {fmt_ms(min(r['first_frame_ms'] for r in results))} |")
+    targets = []
+    for name, (key, target) in GRAPHICS_TARGETS.items():
+        values = [r["median_passes"].get(key) for r in rows.get(name, []) if key in r["median_passes"]]
+        if values:
+            targets.append(f"- {name}: {fmt_ms(min(values))} ms against {target:.0f} ms "
+                           f"({'met' if min(values) <= target else 'not met'}).")
+    parts = {n: min(r["median_gpu_ms"] for r in rows[n]) for n in ("128^3 raycast", "128^3 splats", "128^3 hybrid at x/2")
+             if n in rows}
+    if len(parts) == 3:
+        both = parts["128^3 raycast"] + parts["128^3 splats"]
+        targets.append(f"- the 128³ hybrid split in half: {fmt_ms(parts['128^3 hybrid at x/2'])} ms against its two parts' "
+                       f"{fmt_ms(both)} ms ({'met' if parts['128^3 hybrid at x/2'] <= both else 'not met'}).")
+    return "\n".join(lines) + ("\n\nAgainst the graphics targets:\n\n" + "\n".join(targets) if targets else "")
 
 
 def default_rows(group, configuration):
@@ -262,6 +302,11 @@ gradients). Each configuration is a fresh `Renderer` on the loaded volume.
             out.append("A quick run (`--quick`): a check of the pipeline on a few configurations, not the full "
                        "benchmark; `scripts/bench.sh --report` measures them all.\n")
         out.append(table(group) + "\n")
+        graphics = graphics_table(group)
+        if graphics:
+            out.append("The graphics rows (`voltra bench`'s second table): splats, lines and the hybrid, GPU time "
+                       "per pass (median over frames but the first, fixed camera):\n")
+            out.append(graphics + "\n")
         targets = against_targets(group)
         if targets:
             out.append("Against voltra's targets on this workload (twice as fast as VTK's CPU raycaster as quoted "
@@ -278,14 +323,10 @@ takes 4–5 times fewer samples (one per slice); reaching its times needs fewer 
 same error, not faster ones: see the error-against-time fronts in [accuracy.md](accuracy.md).
 Load times and peak memory per file format are in [io.md](io.md#load-time-and-memory).
 
-A 2-vCPU Intel Xeon VM (AVX-512 capable, lavapipe still building 256-bit code) runs lavapipe's
-code about 1.6 times slower than the EPYC VM of `workload.md`, while VTK's CPU raycaster runs
-there as fast as on the EPYC: voltra at commit 7755061 took 297 ms for the unshaded frame at
-step 0.5 on the Xeon (2026-12-17) and 178 ms on the EPYC (2026-12-14); VTK FixedPoint on the
-Xeon took 257 ms unshaded and 624 ms shaded in a quiet hour, 310 and 713 ms in a busy one,
-against the 263 and 613 ms `workload.md` quotes for the EPYC. Forcing lavapipe to AVX2 code on
-the Xeon (`GALLIUM_OVERRIDE_CPU_CAPS=avx`, no AVX-512 mask registers) made the unshaded frame
-slower still (232 against 184–188 ms). Name the CPU with every lavapipe figure.
+Lavapipe's speed depends on the CPU more than VTK's does: a 2-vCPU Intel Xeon VM (AVX-512
+capable, lavapipe building 256-bit code) runs voltra's frames about 1.6 times slower than the
+2-vCPU AMD EPYC VM of `workload.md`, while VTK's CPU raycaster runs there as fast as on the
+EPYC. Name the CPU with every lavapipe figure.
 
 ## Reproducing
 

@@ -37,7 +37,7 @@ layout(binding = kBindingAtlas) uniform sampler3D atlas;
 layout(binding = kBindingPageTable, std430) readonly buffer PageTable { uvec4 pages[]; };
 layout(binding = kBindingTransferLut) uniform sampler1D transferLut;
 layout(binding = kBindingColor, rgba32f) uniform writeonly image2D colorImage;
-layout(binding = kBindingRayInfo, rg32f) uniform writeonly image2D rayInfoImage;
+layout(binding = kBindingRayInfo, rgba32f) uniform writeonly image2D rayInfoImage;
 layout(binding = kBindingGradientAtlas) uniform sampler3D gradientAtlas;
 layout(binding = kBindingPreintegrationTable) uniform sampler2D preintegrationTable;
 layout(binding = kBindingTiles, std430) readonly buffer Tiles { uint tiles[]; };
@@ -45,6 +45,9 @@ layout(binding = kBindingTiles, std430) readonly buffer Tiles { uint tiles[]; };
 // lane by lane, an image load does not (measured: the bench's unshaded frame 6% faster).
 layout(binding = kBindingCornerAtlas8, rgba16ui) uniform readonly uimage3D cornerAtlas8;
 layout(binding = kBindingCornerAtlas16, rgba32ui) uniform readonly uimage3D cornerAtlas16;
+// Splats and lines, drawn before the raycast (compositing "in_ray"; 1x1 placeholders otherwise).
+layout(binding = kBindingLayerColor, rgba32f) uniform readonly image2D layerColor;
+layout(binding = kBindingLayerMoments, rgba32f) uniform readonly image2D layerMoments;
 
 // ---- The reads of lib/raycast_inputs.glsl ----
 
@@ -103,10 +106,16 @@ void main() {
 
   CameraRay camera = cameraRay(params, pixel, kPerspective);
   vec3 inverseDirection = safeInverse(camera.direction);
-  vec2 span = intersectBox(camera.origin, camera.direction, inverseDirection, vec3(params.volumeDims));
+  // The volume's box, or a hybrid split's crop of it.
+  vec3 boxLo = kCrop ? params.cropLo : vec3(0.0);
+  vec3 boxHi = kCrop ? params.cropHi : vec3(params.volumeDims);
+  vec2 span = intersectBox(camera.origin - boxLo, camera.direction, inverseDirection, boxHi - boxLo);
   float tEnter = max(span.x, 0.0);
   float rayLength = span.y - tEnter;
   RayState state = initialRayState(kMode);
+  if (kGeometryLayer) {
+    beginLayer(state, imageLoad(layerColor, pixel), imageLoad(layerMoments, pixel).xy, params.originShift + tEnter);
+  }
 
   if (rayLength > 0.0) {
     MarchRay ray = MarchRay(camera.origin + tEnter * camera.direction, camera.direction, inverseDirection);
@@ -129,8 +138,15 @@ void main() {
       state.color = shadeIsoHit(params, pointAt(ray, tHit), lighting);
       state.depth = tHit;
     }
+    if (kGeometryLayer && kMode == kModeComposite) insertLayerAtEnd(state);
+    if (kGeometryLayer && kMode != kModeComposite) {
+      bool shows = kMode == kModeIsosurface ? state.done : state.color.a > 0.0;
+      float fromEntry = kMode == kModeAverage || kMode == kModeAdditive ? state.depth - tEnter : state.depth;
+      layerByDepth(state, shows ? fromEntry : infinity());
+    }
     if (kMode != kModeAverage && kMode != kModeAdditive && !isinf(state.depth)) state.depth += tEnter;
   }
+  if (kGeometryLayer) insertLayerAtEnd(state);  // a ray that misses the volume shows the layer
   state.depth += params.originShift;  // from the eye, not from the shifted origin
 
   imageStore(colorImage, pixel, overBackground(state.color, params.background));

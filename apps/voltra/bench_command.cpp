@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "bench_graphics.hpp"
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
 #include "gpu/context.hpp"
@@ -134,13 +135,15 @@ int runBench(const BenchOptions& options, const GpuOptions& gpu) {
                        {"bricks_total", stats.bricksTotal},
                        {"bricks_resident", stats.bricksResident}});
   }
+  const nlohmann::json graphics = runGraphicsBench(context, base, loaded.volume, options.frames, options.quick);
   if (context.validationLog().count() > 0)
     fail("Vulkan validation reported ", context.validationLog().count(), " message(s)");
   if (options.output) {
     writeJson(*options.output, {{"device", context.driverDescription()},
                                 {"volume", options.volume ? *options.volume : "generated blobs"},
                                 {"image", "512x512"},
-                                {"results", results}});
+                                {"results", results},
+                                {"graphics", graphics}});
   }
   return 0;
 }

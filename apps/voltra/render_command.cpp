@@ -92,6 +92,8 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
         {"warm_up_ms", stats.warmUpMs},
         {"first_frame_ms", stats.uploadMs + stats.warmUpMs + firstFrameMs},
         {"passes", passes},
+        {"splats_drawn", first.splatsDrawn},
+        {"lines_drawn", first.linesDrawn},
         {"samples", first.samples},
         {"bricks_total", stats.bricksTotal},
         {"bricks_skipped", stats.bricksTotal - stats.bricksResident},

@@ -132,6 +132,12 @@ Context::Context(const ContextOptions& options) {
              .maxComputeWorkGroupInvocations = properties.limits.maxComputeWorkGroupInvocations,
              .timestampPeriodNs = properties.limits.timestampPeriod,
              .timestampValidBits = physicalDevice_.getQueueFamilyProperties()[queueFamily_].timestampValidBits};
+  limits_.pointSizeRange[0] = properties.limits.pointSizeRange[0];
+  limits_.pointSizeRange[1] = properties.limits.pointSizeRange[1];
+  limits_.pointSizeGranularity = properties.limits.pointSizeGranularity;
+  limits_.lineWidthRange[0] = properties.limits.lineWidthRange[0];
+  limits_.lineWidthRange[1] = properties.limits.lineWidthRange[1];
+  limits_.lineWidthGranularity = properties.limits.lineWidthGranularity;
   if (limits_.timestampValidBits == 0 || !properties.limits.timestampComputeAndGraphics) {
     fail("device '", deviceName_, "' has no timestamp queries on its compute queue; voltra times every frame");
   }
@@ -153,9 +159,41 @@ Context::Context(const ContextOptions& options) {
   if (!supported.get<vk::PhysicalDeviceVulkan12Features>().scalarBlockLayout) {
     fail("device '", deviceName_, "' lacks the scalarBlockLayout feature");
   }
+  if (!supported.get<vk::PhysicalDeviceVulkan13Features>().dynamicRendering) {
+    fail("device '", deviceName_, "' lacks the dynamicRendering feature");
+  }
+  const vk::PhysicalDeviceFeatures& core = supported.get<vk::PhysicalDeviceFeatures2>().features;
+  // The geometry layer blends its attachments differently (colour over, depth moments added).
+  if (!core.independentBlend) fail("device '", deviceName_, "' lacks the independentBlend feature");
+  features_.largePoints = core.largePoints;
+  features_.wideLines = core.wideLines;
+  // Line modes: only where the extension is there (its features are then queried).
+  bool lineExtension = false;
+  for (const auto& extension : physicalDevice_.enumerateDeviceExtensionProperties()) {
+    if (std::strcmp(extension.extensionName, VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME) == 0) lineExtension = true;
+  }
+  if (lineExtension) {
+    const auto lineModes =
+        physicalDevice_.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceLineRasterizationFeaturesEXT>()
+            .get<vk::PhysicalDeviceLineRasterizationFeaturesEXT>();
+    features_.rectangularLines = lineModes.rectangularLines;
+    features_.bresenhamLines = lineModes.bresenhamLines;
+    features_.smoothLines = lineModes.smoothLines;
+  }
   vk::StructureChain<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
-                     vk::PhysicalDeviceVulkan13Features>
+                     vk::PhysicalDeviceVulkan13Features, vk::PhysicalDeviceLineRasterizationFeaturesEXT>
       enabled;
+  enabled.get<vk::PhysicalDeviceFeatures2>().features.independentBlend = VK_TRUE;
+  enabled.get<vk::PhysicalDeviceFeatures2>().features.largePoints = features_.largePoints;
+  enabled.get<vk::PhysicalDeviceFeatures2>().features.wideLines = features_.wideLines;
+  enabled.get<vk::PhysicalDeviceVulkan13Features>().dynamicRendering = VK_TRUE;
+  auto& enabledLines = enabled.get<vk::PhysicalDeviceLineRasterizationFeaturesEXT>();
+  enabledLines.rectangularLines = features_.rectangularLines;
+  enabledLines.bresenhamLines = features_.bresenhamLines;
+  enabledLines.smoothLines = features_.smoothLines;
+  if (!lineExtension) enabled.unlink<vk::PhysicalDeviceLineRasterizationFeaturesEXT>();
+  std::vector<const char*> deviceExtensions;
+  if (lineExtension) deviceExtensions.push_back(VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME);
   enabled.get<vk::PhysicalDeviceVulkan12Features>().hostQueryReset = VK_TRUE;
   enabled.get<vk::PhysicalDeviceVulkan12Features>().scalarBlockLayout = VK_TRUE;
   enabled.get<vk::PhysicalDeviceVulkan13Features>().synchronization2 = VK_TRUE;
@@ -164,12 +202,20 @@ Context::Context(const ContextOptions& options) {
   const float priority = 1.0f;
   const vk::DeviceQueueCreateInfo queueInfo{
       .queueFamilyIndex = queueFamily_, .queueCount = 1, .pQueuePriorities = &priority};
-  const vk::DeviceCreateInfo deviceInfo{
-      .pNext = &enabled.get<vk::PhysicalDeviceFeatures2>(), .queueCreateInfoCount = 1, .pQueueCreateInfos = &queueInfo};
+  const vk::DeviceCreateInfo deviceInfo{.pNext = &enabled.get<vk::PhysicalDeviceFeatures2>(),
+                                        .queueCreateInfoCount = 1,
+                                        .pQueueCreateInfos = &queueInfo,
+                                        .enabledExtensionCount = static_cast<uint32_t>(deviceExtensions.size()),
+                                        .ppEnabledExtensionNames = deviceExtensions.data()};
   device_ = vk::raii::Device(physicalDevice_, deviceInfo);
   queue_ = vk::raii::Queue(device_, queueFamily_, 0);
   allocator_ = std::make_unique<MemoryAllocator>(device_, physicalDevice_, limits_.maxMemoryAllocationSize);
   log::info("Vulkan device: ", driverDescription());
+  log::debug("points ", limits_.pointSizeRange[0], "-", limits_.pointSizeRange[1], " px by ",
+             limits_.pointSizeGranularity, ", lines ", limits_.lineWidthRange[0], "-", limits_.lineWidthRange[1],
+             " px by ", limits_.lineWidthGranularity, "; largePoints ", features_.largePoints, ", wideLines ",
+             features_.wideLines, ", line modes ", features_.rectangularLines, features_.bresenhamLines,
+             features_.smoothLines);
 }
 
 Context::~Context() {

@@ -1,6 +1,7 @@
 // The Vulkan context: instance, optional validation, the chosen physical device, one
 // logical device with one queue that does compute, graphics and transfer, and the
-// memory allocator. No window, no surface: everything renders offscreen.
+// memory allocator. No window, no surface: everything renders offscreen. Graphics passes
+// use dynamic rendering (Vulkan 1.3), so no render pass objects exist.
 #pragma once
 
 #include <memory>
@@ -26,6 +27,21 @@ struct DeviceLimits {
   uint32_t maxComputeWorkGroupInvocations = 0;
   double timestampPeriodNs = 0.0;
   uint32_t timestampValidBits = 0;
+  // Rasterization of points and lines (the splat and line passes).
+  float pointSizeRange[2] = {1.0f, 1.0f};
+  float pointSizeGranularity = 1.0f;
+  float lineWidthRange[2] = {1.0f, 1.0f};
+  float lineWidthGranularity = 1.0f;
+};
+
+// Optional features, enabled where the device has them; a pipeline that needs a missing one
+// is an error naming it.
+struct DeviceFeatures {
+  bool largePoints = false;       // point sizes above 1
+  bool wideLines = false;         // line widths other than 1
+  bool rectangularLines = false;  // VK_EXT_line_rasterization's modes
+  bool bresenhamLines = false;
+  bool smoothLines = false;
 };
 
 class Context {
@@ -40,6 +56,7 @@ class Context {
   const vk::raii::Queue& queue() const { return queue_; }
   uint32_t queueFamily() const { return queueFamily_; }
   const DeviceLimits& limits() const { return limits_; }
+  const DeviceFeatures& features() const { return features_; }
   const std::string& deviceName() const { return deviceName_; }
   std::string driverDescription() const;
   MemoryAllocator& allocator() { return *allocator_; }
@@ -69,6 +86,7 @@ class Context {
   uint32_t queueFamily_ = 0;
   std::string deviceName_;
   DeviceLimits limits_;
+  DeviceFeatures features_;
   vk::raii::Device device_{nullptr};
   vk::raii::Queue queue_{nullptr};
   std::unique_ptr<MemoryAllocator> allocator_;

@@ -33,6 +33,7 @@ ClassificationTables bakeClassificationTables(const Scene& scene, const Volume& 
   tables.ramps = exactTransfer(scene);
   if (tables.ramps) boundOpacityForSkipping(tables.lut, scene.transferFunction);
   tables.window = makeWindowMap(volume, scene.window->x, scene.window->y);
+  if (scene.hasSplats()) tables.splatLut = bakeTransferLut(scene.transferFunction, scene.lutSize, 1.0);
   return tables;
 }
 

@@ -22,6 +22,8 @@ struct ClassificationTables {
   std::optional<TransferRamps> ramps;
   std::optional<PreintegrationTable> preintegration;
   WindowMap window;
+  // Splats read colour and opacity per voxel unit (a step ratio of 1); empty without splats.
+  TransferLut splatLut;
 
   const TransferRamps* rampsOrNull() const { return ramps ? &*ramps : nullptr; }
 };

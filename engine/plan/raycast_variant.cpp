@@ -38,6 +38,8 @@ RaycastVariant raycastVariant(const Scene& scene, const TransferRamps* ramps) {
   variant.headlight = scene.light.type == LightType::kHeadlight;
   variant.earlyTermination = scene.earlyTermination.has_value();
   variant.tile = scene.tile;
+  variant.geometryLayer = scene.hasGeometry() && scene.compositing == GeometryCompositing::kInRay;
+  variant.crop = scene.renderMode == RenderMode::kHybrid && scene.hybrid.index > 0;
   if (ramps) {
     variant.exactTransfer = true;
     variant.alphaRamps = rampCapacity(int(ramps->alpha.size()));

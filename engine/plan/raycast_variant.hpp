@@ -32,6 +32,9 @@ struct RaycastVariant {
   bool occupancyParts = true;     // the page table's two occupancy parts (bricks up to 64), else one box
   int cornerBits = 0;             // values fetched from a corner atlas of 8- or 16-bit corners; 0: none
   bool wholeVolumeAtlas = false;  // one atlas slot holds the whole volume (BrickLayout::wholeVolume)
+  // The graphics side (render_mode, splats, lines):
+  bool geometryLayer = false;  // splats and lines inserted into the march at their depth ("in_ray")
+  bool crop = false;           // a hybrid split: rays see the crop box, reconstruction clamped to it
   glm::ivec2 tile{8, 8};
 
   bool operator==(const RaycastVariant&) const = default;

@@ -7,8 +7,8 @@
 
 namespace voltra::reference {
 
-void accumulate(const TraceContext& context, RayState& state, glm::dvec3 p, double t, glm::dvec3 view, double ratio,
-                bool constantSlab) {
+void accumulate(const TraceContext& context, RayState& state, LayerState& layer, glm::dvec3 p, double t,
+                glm::dvec3 view, double ratio, bool constantSlab) {
   const Scene& scene = context.scene;
   switch (scene.mode) {
     case BlendMode::kComposite: {
@@ -19,6 +19,7 @@ void accumulate(const TraceContext& context, RayState& state, glm::dvec3 p, doub
         state.front = context.windowed(p);
         state.frontTerms = terms;
       }
+      insertLayerBefore(layer, state, t);
       compositeOver(state.color, c);
       if (scene.earlyTermination && state.color.a >= *scene.earlyTermination) {
         state.done = true;

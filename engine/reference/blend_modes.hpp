@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include "reference/layer_insertion.hpp"
 #include "reference/ray_state.hpp"
 #include "reference/trace_context.hpp"
 
@@ -11,8 +12,9 @@ namespace voltra::reference {
 
 // The sample at p, ray distance t from the box entry, of a segment `ratio` steps long.
 // `constantSlab` (pre-integration): the head or tail piece of a ray.
-void accumulate(const TraceContext& context, RayState& state, glm::dvec3 p, double t, glm::dvec3 view, double ratio,
-                bool constantSlab);
+// `layer`: the geometry layer the ray inserts before a composite sample behind it.
+void accumulate(const TraceContext& context, RayState& state, LayerState& layer, glm::dvec3 p, double t,
+                glm::dvec3 view, double ratio, bool constantSlab);
 
 // MIP and MinIP classify their extreme, average and additive their mean or integral over
 // the ray's length in the box (whose exit sets their depth); composite rays keep a depth

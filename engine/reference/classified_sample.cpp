@@ -10,7 +10,7 @@ namespace voltra::reference {
 glm::dvec4 classifiedSample(const TraceContext& context, glm::dvec3 p, glm::dvec3 view, double ratio, const Slab& slab,
                             glm::dvec2& terms) {
   const Scene& scene = context.scene;
-  const glm::dvec3 g = context.needsGradient ? context.sampler.gradient(p) : glm::dvec3(0.0);
+  const glm::dvec3 g = context.needsGradient ? context.gradient(p) : glm::dvec3(0.0);
   terms = scene.shading.enabled ? context.shadingTerms(g, view) : glm::dvec2(1.0, 0.0);
   glm::dvec4 premultiplied;
   if (scene.classification == Classification::kPre || context.preintegrated) {
@@ -21,7 +21,7 @@ glm::dvec4 classifiedSample(const TraceContext& context, glm::dvec3 p, glm::dvec
       // The trapezoid rule over the slab (the shader says why).
       if (!slab.constant) slabTerms = 0.5 * (slab.frontTerms + terms);
     } else {
-      premultiplied = context.sampler.classified(p, context.lut, context.window);
+      premultiplied = context.sampler.classified(context.reconstructionPoint(p), context.lut, context.window);
     }
     if (scene.shading.enabled) {
       premultiplied =

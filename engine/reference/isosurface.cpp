@@ -16,7 +16,7 @@ double refineIsoHit(const TraceContext& context, glm::dvec3 p0, glm::dvec3 direc
 
 glm::dvec4 shadeIsoHit(const TraceContext& context, glm::dvec3 p, glm::dvec3 view) {
   glm::dvec3 color(context.lut.lookup(context.scene.iso));
-  if (context.scene.shading.enabled) color = shadeColor(color, context.shadingTerms(context.sampler.gradient(p), view));
+  if (context.scene.shading.enabled) color = shadeColor(color, context.shadingTerms(context.gradient(p), view));
   return glm::dvec4(color, 1.0);
 }
 

@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "reference/geometry_layer.hpp"
 #include "scene/scene.hpp"
 #include "volume/volume.hpp"
 
@@ -23,7 +24,10 @@ struct ReferenceImage {
 };
 
 // `scene` must have its defaults resolved (resolveDefaults); `camera` may be an orbit of it.
-ReferenceImage renderReference(const Scene& scene, const Volume& volume, const CameraSettings& camera);
+// `layer`: splats and lines (splat_reference.hpp) the rays insert at its depth, as the
+// raycaster does with compositing "in_ray"; a hybrid split's raycast is cropped.
+ReferenceImage renderReference(const Scene& scene, const Volume& volume, const CameraSettings& camera,
+                               const LayerImage* layer = nullptr);
 inline ReferenceImage renderReference(const Scene& scene, const Volume& volume) {
   return renderReference(scene, volume, scene.camera);
 }

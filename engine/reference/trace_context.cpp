@@ -14,6 +14,11 @@ TraceContext::TraceContext(const Scene& scene_, const Volume& volume, const Came
       window(makeWindowMap(volume, scene_.window->x, scene_.window->y)),
       needsGradient(scene_.shading.enabled || scene_.gradientOpacity > 0.0) {
   if (preintegrated) preintegration = bakePreintegrationTable(lut, scene.preintegrationSize, scene.step);
+  boxHi = glm::dvec3(volume.dims());
+  if (scene.renderMode == RenderMode::kHybrid && scene.hybrid.index > 0) {
+    boxLo[int(scene.hybrid.axis)] = scene.hybrid.index;
+    cropped = true;
+  }
 }
 
 glm::dvec2 TraceContext::shadingTerms(glm::dvec3 g, glm::dvec3 view) const {

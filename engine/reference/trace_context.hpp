@@ -32,8 +32,15 @@ struct TraceContext {
   std::optional<PreintegrationTable> preintegration;
   WindowMap window;
   bool needsGradient;
+  // The raycaster's box: the volume, or a hybrid split's crop of it, values reconstructed as
+  // if the volume ended at its faces.
+  glm::dvec3 boxLo{0.0};
+  glm::dvec3 boxHi{0.0};
+  bool cropped = false;
 
-  double windowed(glm::dvec3 p) const { return window.apply(sampler.value(p)); }
+  glm::dvec3 reconstructionPoint(glm::dvec3 p) const { return cropped ? glm::clamp(p, boxLo + 0.5, boxHi - 0.5) : p; }
+  double windowed(glm::dvec3 p) const { return window.apply(sampler.value(reconstructionPoint(p))); }
+  glm::dvec3 gradient(glm::dvec3 p) const { return sampler.gradient(reconstructionPoint(p)); }
   glm::dvec3 light(glm::dvec3 view) const {
     return scene.light.type == LightType::kHeadlight ? view : scene.light.direction;
   }

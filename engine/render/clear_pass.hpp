@@ -1,6 +1,6 @@
-// The frame's first pass: takes the targets from whatever the last frame (or a warm-up)
-// left, and where the raycaster will not run every tile, clears them to what a ray that
-// misses the volume writes (the background, premultiplied; infinite depth, no samples).
+// The frame's first pass: discards what the last frame (or a warm-up) left in the targets,
+// and where the raycaster will not run every tile, clears them to what a ray that misses
+// the volume writes (the background, premultiplied; infinite depth, no samples).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -18,7 +18,7 @@ class ClearPass : public FramePass {
   void setFrame(glm::dvec4 background, bool everyTileRuns);
 
   std::string_view name() const override { return "clear"; }
-  // Leaves both targets in GENERAL layout, visible to compute writes.
+  std::vector<ImageUse> uses() const override;
   void record(const vk::raii::CommandBuffer& cmd) const override;
 
  private:

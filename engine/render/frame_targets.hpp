@@ -1,6 +1,7 @@
 // The images a frame renders into: colour (premultiplied RGBA over the background) and
 // ray info (per pixel: termination depth from the eye, samples taken), both RGBA32F,
-// written by the raycaster as storage images and read by later passes.
+// written by the raycaster as storage images and read by later passes; the colour is also
+// a colour attachment for splats and lines drawn over the raycast.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -17,6 +18,8 @@ class FrameTargets {
   glm::ivec2 size() const { return size_; }
   const gpu::Image& color() const { return color_; }
   const gpu::Image& rayInfo() const { return rayInfo_; }
+  // A 1x1 RGBA32F storage image for bindings a variant declares but never reads.
+  const gpu::Image& placeholder() const { return placeholder_; }
   // Bytes of one target's pixels.
   vk::DeviceSize bytes() const;
 
@@ -24,6 +27,7 @@ class FrameTargets {
   glm::ivec2 size_;
   gpu::Image color_;
   gpu::Image rayInfo_;
+  gpu::Image placeholder_;
 };
 
 }  // namespace voltra::render

@@ -32,6 +32,8 @@ shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
   p.apron = float(in.bricks->apron);
   p.atlasSlotExtent = in.atlas->slotExtent;
   p.inverseAtlasSize = glm::vec3(1.0 / glm::dvec3(in.atlas->extent()));
+  p.cropLo = glm::vec3(in.crop.lo);
+  p.cropHi = glm::vec3(in.crop.hi);
 
   p.stepWorld = float(g.stepWorld);
   p.voxelUnit = float(g.voxelUnit);

@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include "plan/splat_set.hpp"
 #include "scene/ray_geometry.hpp"
 #include "scene/scene.hpp"
 #include "shared/raycast_params.h"
@@ -22,6 +23,7 @@ struct ParamsInputs {
   glm::dvec2 lutCoordinates{1.0, 0.0};             // transfer table
   glm::dvec2 preintegrationCoordinates{1.0, 0.0};  // pre-integration table
   const TransferRamps* ramps = nullptr;            // exact transfer function, if used
+  CropBox crop;                                    // the raycaster's box (a hybrid split crops it)
 };
 
 shader::RaycastParams makeRaycastParams(const ParamsInputs& inputs);

@@ -11,18 +11,18 @@
 namespace voltra::render {
 
 RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, const SceneResources& resources,
-                         const FrameTargets& targets)
+                         const FrameTargets& targets, const GeometryLayer* layer)
     : variant_(variant),
       resources_(resources),
       targets_(targets),
-      pipeline_(
+      layer_(layer),
+      interface_(
           context,
           [&] {
             using vk::DescriptorType;
             const auto stage = vk::ShaderStageFlagBits::eCompute;
-            gpu::ComputePipelineDesc desc{
-                .name = "raycast " + std::to_string(variant.mode),
-                .spirv = kRaycastCompSpirv,
+            return gpu::ShaderInterfaceDesc{
+                .name = "raycast",
                 .bindings = {{shader::kBindingParams, DescriptorType::eUniformBuffer, 1, stage},
                              {shader::kBindingAtlas, DescriptorType::eCombinedImageSampler, 1, stage},
                              {shader::kBindingPageTable, DescriptorType::eStorageBuffer, 1, stage},
@@ -33,30 +33,39 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                              {shader::kBindingPreintegrationTable, DescriptorType::eCombinedImageSampler, 1, stage},
                              {shader::kBindingTiles, DescriptorType::eStorageBuffer, 1, stage},
                              {shader::kBindingCornerAtlas8, DescriptorType::eStorageImage, 1, stage},
-                             {shader::kBindingCornerAtlas16, DescriptorType::eStorageImage, 1, stage}},
-                .localSize = {uint32_t(variant.tile.x), uint32_t(variant.tile.y), 1}};
-            auto& c = desc.constants;
-            c.setInt(shader::kSpecMode, variant.mode);
-            c.setBool(shader::kSpecShading, variant.shading);
-            c.setInt(shader::kSpecGradientSource, variant.gradientSource);
-            c.setBool(shader::kSpecJitter, variant.jitter);
-            c.setBool(shader::kSpecSkipping, variant.skipping);
-            c.setInt(shader::kSpecClassification, variant.classification);
-            c.setBool(shader::kSpecGradientOpacity, variant.gradientOpacity);
-            c.setBool(shader::kSpecPerspective, variant.perspective);
-            c.setBool(shader::kSpecHeadlight, variant.headlight);
-            c.setBool(shader::kSpecEarlyTermination, variant.earlyTermination);
-            c.setBool(shader::kSpecExactTransfer, variant.exactTransfer);
-            c.setInt(shader::kSpecAlphaRamps, variant.alphaRamps);
-            c.setInt(shader::kSpecColorRamps, variant.colorRamps);
-            c.setInt(shader::kSpecStepExponent, variant.stepExponent);
-            c.setInt(shader::kSpecShininessPower, variant.shininessPower);
-            c.setBool(shader::kSpecOccupancyParts, variant.occupancyParts);
-            c.setInt(shader::kSpecCornerBits, variant.cornerBits);
-            c.setBool(shader::kSpecWholeVolumeAtlas, variant.wholeVolumeAtlas);
-            return desc;
+                             {shader::kBindingCornerAtlas16, DescriptorType::eStorageImage, 1, stage},
+                             {shader::kBindingLayerColor, DescriptorType::eStorageImage, 1, stage},
+                             {shader::kBindingLayerMoments, DescriptorType::eStorageImage, 1, stage}}};
           }()),
-      descriptors_(context, pipeline_),
+      pipeline_(context, interface_,
+                [&] {
+                  gpu::ComputePipelineDesc desc{.name = "raycast " + std::string(nameOf(BlendMode(variant.mode))),
+                                                .spirv = kRaycastCompSpirv,
+                                                .localSize = {uint32_t(variant.tile.x), uint32_t(variant.tile.y), 1}};
+                  auto& c = desc.constants;
+                  c.setInt(shader::kSpecMode, variant.mode);
+                  c.setBool(shader::kSpecShading, variant.shading);
+                  c.setInt(shader::kSpecGradientSource, variant.gradientSource);
+                  c.setBool(shader::kSpecJitter, variant.jitter);
+                  c.setBool(shader::kSpecSkipping, variant.skipping);
+                  c.setInt(shader::kSpecClassification, variant.classification);
+                  c.setBool(shader::kSpecGradientOpacity, variant.gradientOpacity);
+                  c.setBool(shader::kSpecPerspective, variant.perspective);
+                  c.setBool(shader::kSpecHeadlight, variant.headlight);
+                  c.setBool(shader::kSpecEarlyTermination, variant.earlyTermination);
+                  c.setBool(shader::kSpecExactTransfer, variant.exactTransfer);
+                  c.setInt(shader::kSpecAlphaRamps, variant.alphaRamps);
+                  c.setInt(shader::kSpecColorRamps, variant.colorRamps);
+                  c.setInt(shader::kSpecStepExponent, variant.stepExponent);
+                  c.setInt(shader::kSpecShininessPower, variant.shininessPower);
+                  c.setBool(shader::kSpecOccupancyParts, variant.occupancyParts);
+                  c.setInt(shader::kSpecCornerBits, variant.cornerBits);
+                  c.setBool(shader::kSpecWholeVolumeAtlas, variant.wholeVolumeAtlas);
+                  c.setBool(shader::kSpecGeometryLayer, variant.geometryLayer);
+                  c.setBool(shader::kSpecCrop, variant.crop);
+                  return desc;
+                }()),
+      descriptors_(context, interface_),
       params_(context, sizeof(shader::RaycastParams), vk::BufferUsageFlagBits::eUniformBuffer,
               gpu::MemoryUsage::kUpload, "raycast parameters"),
       tiles_(
@@ -75,6 +84,12 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                                 tableSampler);
   descriptors_.bindStorageImage(shader::kBindingColor, targets.color().view());
   descriptors_.bindStorageImage(shader::kBindingRayInfo, targets.rayInfo().view());
+  if (variant.geometryLayer && !layer) fail("raycast: the variant inserts a geometry layer, and none was given");
+  const bool readsLayer = variant.geometryLayer;
+  descriptors_.bindStorageImage(shader::kBindingLayerColor,
+                                (readsLayer ? layer->color() : targets.placeholder()).view());
+  descriptors_.bindStorageImage(shader::kBindingLayerMoments,
+                                (readsLayer ? layer->moments() : targets.placeholder()).view());
   bindVolume();
 }
 
@@ -108,6 +123,16 @@ void RaycastPass::setFrame(shader::RaycastParams params, const TileSet& tiles) {
   tiles_.write(std::span<const uint32_t>(tiles.tiles));
 }
 
+std::vector<ImageUse> RaycastPass::uses() const {
+  std::vector<ImageUse> uses = {{&targets_.color(), gpu::access::kComputeWrite, true},
+                                {&targets_.rayInfo(), gpu::access::kComputeWrite, true}};
+  if (variant_.geometryLayer) {
+    uses.push_back({&layer_->color(), gpu::access::kComputeRead, false});
+    uses.push_back({&layer_->moments(), gpu::access::kComputeRead, false});
+  }
+  return uses;
+}
+
 void RaycastPass::record(const vk::raii::CommandBuffer& cmd) const {
   // A row of at most 65535 groups (the smallest maxComputeWorkGroupCount Vulkan allows).
   constexpr uint32_t kRow = 65535;
@@ -122,9 +147,11 @@ void RaycastPass::warmUp(gpu::CommandSubmitter& submitter) {
   TileSet one{.tileSize = variant_.tile, .grid = {1, 1}, .tiles = {packTile({0, 0})}};
   setFrame(empty, one);
   submitter.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
-    for (const gpu::Image* image : {&targets_.color(), &targets_.rayInfo()}) {
+    std::vector<const gpu::Image*> images = {&targets_.color(), &targets_.rayInfo(), &targets_.placeholder()};
+    if (layer_) images.insert(images.end(), {&layer_->color(), &layer_->moments()});
+    for (const gpu::Image* image : images) {
       gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral,
-                        gpu::access::kNone, gpu::access::kComputeWrite);
+                        gpu::access::kNone, gpu::access::kComputeReadWrite);
     }
     record(cmd);
   });

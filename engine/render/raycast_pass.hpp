@@ -10,6 +10,7 @@
 #include "plan/raycast_variant.hpp"
 #include "render/frame_pass.hpp"
 #include "render/frame_targets.hpp"
+#include "render/geometry_layer.hpp"
 #include "render/scene_resources.hpp"
 #include "render/screen_tiles.hpp"
 #include "shared/raycast_params.h"
@@ -18,8 +19,9 @@ namespace voltra::render {
 
 class RaycastPass : public FramePass {
  public:
+  // `layer`: the geometry layer the variant inserts (variant.geometryLayer), else null.
   RaycastPass(gpu::Context& context, const RaycastVariant& variant, const SceneResources& resources,
-              const FrameTargets& targets);
+              const FrameTargets& targets, const GeometryLayer* layer);
 
   const RaycastVariant& variant() const { return variant_; }
   // Points the descriptors at the volume's current atlases and page table (they are new
@@ -29,7 +31,7 @@ class RaycastPass : public FramePass {
   void setFrame(shader::RaycastParams params, const TileSet& tiles);
 
   std::string_view name() const override { return "raycast"; }
-  // The dispatch; the targets must be in GENERAL layout, visible to compute writes.
+  std::vector<ImageUse> uses() const override;
   void record(const vk::raii::CommandBuffer& cmd) const override;
   // LLVM-based drivers compile at the first dispatch: one empty dispatch at load time keeps
   // that out of the first frame.
@@ -39,6 +41,8 @@ class RaycastPass : public FramePass {
   RaycastVariant variant_;
   const SceneResources& resources_;
   const FrameTargets& targets_;
+  const GeometryLayer* layer_;
+  gpu::ShaderInterface interface_;
   gpu::ComputePipeline pipeline_;
   gpu::DescriptorSet descriptors_;
   gpu::Buffer params_;

@@ -13,13 +13,17 @@ ReadbackPass::ReadbackPass(gpu::Context& context, const FrameTargets& targets)
       rayInfo_(context, targets.bytes(), vk::BufferUsageFlagBits::eTransferDst, gpu::MemoryUsage::kReadback,
                "ray info readback") {}
 
+std::vector<ImageUse> ReadbackPass::uses() const {
+  const vk::ImageLayout source = vk::ImageLayout::eTransferSrcOptimal;
+  return {{&targets_.color(), gpu::access::kTransferRead, false, false, source},
+          {&targets_.rayInfo(), gpu::access::kTransferRead, false, false, source}};
+}
+
 void ReadbackPass::record(const vk::raii::CommandBuffer& cmd) const {
   const glm::ivec2 size = targets_.size();
   const vk::BufferImageCopy copy{.imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor, .layerCount = 1},
                                  .imageExtent = {uint32_t(size.x), uint32_t(size.y), 1}};
   for (auto [image, buffer] : {std::pair{&targets_.color(), &color_}, std::pair{&targets_.rayInfo(), &rayInfo_}}) {
-    gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
-                      gpu::access::kComputeWrite, gpu::access::kTransferRead);
     cmd.copyImageToBuffer(image->handle(), vk::ImageLayout::eTransferSrcOptimal, buffer->handle(), copy);
     gpu::bufferBarrier(cmd, buffer->handle(), gpu::access::kTransferWrite, gpu::access::kHostRead);
   }

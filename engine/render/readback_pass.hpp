@@ -15,7 +15,7 @@ class ReadbackPass : public FramePass {
   ReadbackPass(gpu::Context& context, const FrameTargets& targets);
 
   std::string_view name() const override { return "readback"; }
-  // Expects the targets in GENERAL layout after compute writes.
+  std::vector<ImageUse> uses() const override;
   void record(const vk::raii::CommandBuffer& cmd) const override;
   // The copied pixels into frame.rgba and frame.rayInfo (after the submission finished).
   void read(Frame& frame);

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <string>
 
+#include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/stopwatch.hpp"
+#include "plan/splat_set.hpp"
 #include "render/raycast_params.hpp"
 #include "scene/ray_geometry.hpp"
 
@@ -12,6 +14,9 @@ namespace voltra::render {
 namespace {
 
 constexpr std::size_t kSparePasses = 3;
+// Timestamp intervals: one per pass of the longest frame (clear, splats, lines, resolve,
+// raycast, composite, read-back) and a margin.
+constexpr uint32_t kTimedPasses = 8;
 
 // Windowed value v in [0, 1] -> texture coordinate of entry v (size - 1) of a table.
 glm::dvec2 tableCoordinates(int size) { return {double(size - 1) / size, 0.5 / size}; }
@@ -31,7 +36,7 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
       targets_(context, {scene.image.width, scene.image.height}),
       clear_(targets_),
       readback_(context, targets_),
-      timer_(context, 3) {
+      timer_(context, kTimedPasses) {
   Stopwatch upload;
   tables_ = bakeClassificationTables(scene_, volume_);
   cells_ = computeCellRanges(volume_, kCellSize, cellMargin(scene_));
@@ -41,12 +46,20 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
                      .cells = cells_,
                      .limits = planLimits(context_),
                      .expectedFrames = options.expectedFrames});
-  const BrickPlan occupancy = planOccupancy();
-  resources_ =
-      std::make_unique<SceneResources>(context_, submitter_, volume_, plan_, tables_, scene_.interpolation, occupancy);
-  stats_.uploadMs = upload.elapsedMs();
-  useRaycastPass(plan_.variant);
-  contributingBoxes_ = contributingBoxes(occupancy);
+  if (scene_.hasGeometry()) {
+    geometry_ = std::make_unique<GeometryPasses>(context_, submitter_, scene_, volume_, targets_, tables_,
+                                                 buildSplatSet(scene_, volume_, tables_));
+  }
+  if (scene_.hasRaycast()) {
+    const BrickPlan occupancy = planOccupancy();
+    resources_ = std::make_unique<SceneResources>(context_, submitter_, volume_, plan_, tables_, scene_.interpolation,
+                                                  occupancy);
+    stats_.uploadMs = upload.elapsedMs();
+    useRaycastPass(plan_.variant);
+    contributingBoxes_ = contributingBoxes(occupancy);
+  } else {
+    stats_.uploadMs = upload.elapsedMs();
+  }
   updateStats();
   log::info("bricks: ", stats_.bricksResident, " of ", stats_.bricksTotal, " resident; device memory ",
             stats_.deviceBytes >> 20, " MiB; upload ", stats_.uploadMs, " ms; pipeline warm-up ", stats_.warmUpMs,
@@ -89,8 +102,10 @@ void Renderer::useRaycastPass(const RaycastVariant& variant) {
   }
   if (sparePasses_.size() > kSparePasses) sparePasses_.erase(sparePasses_.begin());
   Stopwatch warmUp;
-  raycast_ = std::make_unique<RaycastPass>(context_, variant, *resources_, targets_);
+  raycast_ = std::make_unique<RaycastPass>(context_, variant, *resources_, targets_,
+                                           geometry_ ? geometry_->insertedLayer() : nullptr);
   raycast_->warmUp(submitter_);
+  hazards_.forget();  // the warm-up used the targets outside a frame
   stats_.warmUpMs = warmUp.elapsedMs();
 }
 
@@ -123,10 +138,13 @@ void Renderer::setWindow(glm::dvec2 window) {
 
 void Renderer::reclassify() {
   Stopwatch time;
-  const BrickPlan occupancy = planOccupancy();
-  resources_->update(tables_, occupancy, plan_.variant.classification == shader::kClassificationPre);
-  useRaycastPass(plannedVariant(scene_, tables_.rampsOrNull(), plan_));
-  contributingBoxes_ = contributingBoxes(occupancy);
+  if (geometry_) geometry_->reclassify(tables_, buildSplatSet(scene_, volume_, tables_));
+  if (resources_) {
+    const BrickPlan occupancy = planOccupancy();
+    resources_->update(tables_, occupancy, plan_.variant.classification == shader::kClassificationPre);
+    useRaycastPass(plannedVariant(scene_, tables_.rampsOrNull(), plan_));
+    contributingBoxes_ = contributingBoxes(occupancy);
+  }
   updateStats();
   log::info("reclassified in ", time.elapsedMs(), " ms: ", stats_.bricksResident, " of ", stats_.bricksTotal,
             " bricks resident");
@@ -134,30 +152,50 @@ void Renderer::reclassify() {
 
 void Renderer::updateStats() {
   stats_.bricksTotal = plan_.bricks.brickCount();
-  stats_.bricksResident = resources_->volume().residentCount();
-  stats_.deviceBytes = resources_->volume().deviceBytes();
+  stats_.bricksResident = resources_ ? resources_->volume().residentCount() : 0;
+  stats_.deviceBytes = resources_ ? resources_->volume().deviceBytes() : 0;
+  stats_.splatsDrawn = geometry_ ? geometry_->splatsDrawn() : 0;
+  stats_.linesDrawn = geometry_ ? geometry_->linesDrawn() : 0;
 }
 
 Frame Renderer::render(const CameraSettings& camera) {
   const RayGeometry geometry = makeRayGeometry(scene_, volume_, camera);
-  const TileSet tiles = visibleTiles(geometry, targets_.size(), raycast_->variant().tile, contributingBoxes_);
-  clear_.setFrame(scene_.image.background, tiles.complete());
-  raycast_->setFrame(makeRaycastParams({.scene = &scene_,
-                                        .geometry = &geometry,
-                                        .bricks = &resources_->volume().brickLayout(),
-                                        .atlas = &resources_->volume().atlasLayout(),
-                                        .window = tables_.window,
-                                        .gradientDecode = gradientDecode(plan_.encodings.back()),
-                                        .lutCoordinates = tableCoordinates(tables_.lut.size),
-                                        .preintegrationCoordinates =
-                                            tableCoordinates(tables_.preintegration ? tables_.preintegration->size : 1),
-                                        .ramps = tables_.rampsOrNull()}),
-                     tiles);
-  // The frame's passes in order; all but the read-back make the image.
-  const FramePass* passes[] = {&clear_, raycast_.get(), &readback_};
+  std::vector<const FramePass*> passes = {&clear_};
+  TileSet tiles = allTiles(targets_.size(), scene_.tile);
+  if (raycast_) {
+    tiles = visibleTiles(geometry, targets_.size(), raycast_->variant().tile, contributingBoxes_);
+    raycast_->setFrame(makeRaycastParams({.scene = &scene_,
+                                          .geometry = &geometry,
+                                          .bricks = &resources_->volume().brickLayout(),
+                                          .atlas = &resources_->volume().atlasLayout(),
+                                          .window = tables_.window,
+                                          .gradientDecode = gradientDecode(plan_.encodings.back()),
+                                          .lutCoordinates = tableCoordinates(tables_.lut.size),
+                                          .preintegrationCoordinates = tableCoordinates(
+                                              tables_.preintegration ? tables_.preintegration->size : 1),
+                                          .ramps = tables_.rampsOrNull(),
+                                          .crop = raycastCrop(scene_, volume_.dims())}),
+                       tiles);
+  }
+  // Without a raycast every pixel is the clear's, and the layer's composite covers them.
+  clear_.setFrame(scene_.image.background, raycast_ && tiles.complete());
+  if (geometry_) {
+    geometry_->setFrame(scene_, volume_, geometry.frame, raycast_ ? &tiles : nullptr);
+    const auto before = geometry_->beforeRaycast();
+    passes.insert(passes.end(), before.begin(), before.end());
+  }
+  if (raycast_) passes.push_back(raycast_.get());
+  if (geometry_) {
+    const auto after = geometry_->afterRaycast();
+    passes.insert(passes.end(), after.begin(), after.end());
+  }
+  passes.push_back(&readback_);
+  if (passes.size() > kTimedPasses) fail("a frame of ", passes.size(), " passes; the timer holds ", kTimedPasses);
+
   timer_.reset();
   submitter_.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
-    for (uint32_t i = 0; i < std::size(passes); ++i) {
+    for (uint32_t i = 0; i < passes.size(); ++i) {
+      hazards_.order(cmd, passes[i]->uses());
       timer_.begin(cmd, i);
       passes[i]->record(cmd);
       timer_.end(cmd, i);
@@ -166,12 +204,14 @@ Frame Renderer::render(const CameraSettings& camera) {
 
   Frame frame;
   readback_.read(frame);
-  for (uint32_t i = 0; i < std::size(passes); ++i) {
+  for (uint32_t i = 0; i < passes.size(); ++i) {
     frame.passes.push_back({std::string(passes[i]->name()), timer_.milliseconds(i)});
     if (passes[i] != &readback_) frame.gpuMs += frame.passes.back().ms;
   }
-  frame.tilesRun = tiles.tiles.size();
+  frame.tilesRun = raycast_ ? tiles.tiles.size() : 0;
   frame.tilesTotal = tiles.total();
+  frame.splatsDrawn = stats_.splatsDrawn;
+  frame.linesDrawn = stats_.linesDrawn;
   double samples = 0.0;
   for (std::size_t i = 1; i < frame.rayInfo.size(); i += 4) samples += frame.rayInfo[i];
   frame.samples = uint64_t(samples);

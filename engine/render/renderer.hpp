@@ -1,6 +1,8 @@
 // The renderer of one scene: plans it (plan/scene_plan.hpp), builds what the plan says
-// (scene resources, frame targets, the raycast pipeline of its variant), then renders
-// frames as a list of named passes: clear -> raycast -> read-back, each timed.
+// (scene resources, frame targets, the raycast pipeline of its variant, the splat and line
+// passes where the scene has them), then renders frames as a list of named passes ordered by
+// what each does with each image: clear -> [splats, lines] -> raycast -> [composite] ->
+// read-back, each timed.
 #pragma once
 
 #include <memory>
@@ -14,6 +16,8 @@
 #include "render/clear_pass.hpp"
 #include "render/frame.hpp"
 #include "render/frame_targets.hpp"
+#include "render/geometry_passes.hpp"
+#include "render/image_hazards.hpp"
 #include "render/raycast_pass.hpp"
 #include "render/readback_pass.hpp"
 #include "render/scene_resources.hpp"
@@ -30,6 +34,8 @@ struct RendererStats {
   std::size_t bricksTotal = 0;
   std::size_t bricksResident = 0;
   vk::DeviceSize deviceBytes = 0;
+  std::size_t splatsDrawn = 0;  // per frame
+  std::size_t linesDrawn = 0;   // segments per frame
 };
 
 struct RendererOptions {
@@ -64,7 +70,7 @@ class Renderer {
   Scene settings() const { return plannedSettings(scene_, plan_); }
   const ScenePlan& plan() const { return plan_; }
   const RendererStats& stats() const { return stats_; }
-  const RaycastVariant& variant() const { return raycast_->variant(); }
+  const RaycastVariant& variant() const { return raycast_ ? raycast_->variant() : plan_.variant; }
 
  private:
   // The occupancy of the plan's bricks for the current tables, boxes tightened to dual cells.
@@ -89,11 +95,13 @@ class Renderer {
   std::vector<IndexBox> contributingBoxes_;  // where rays can take samples (screen_tiles.hpp)
   FrameTargets targets_;
   ClearPass clear_;
-  std::unique_ptr<RaycastPass> raycast_;
+  std::unique_ptr<GeometryPasses> geometry_;  // scenes with splats or lines
+  std::unique_ptr<RaycastPass> raycast_;      // scenes the raycaster draws (render_mode not "splats")
   // Passes of variants used before (the error estimate's half step switches to and back),
   // most recent last.
   std::vector<std::unique_ptr<RaycastPass>> sparePasses_;
   ReadbackPass readback_;
+  ImageHazards hazards_;
   gpu::GpuTimer timer_;
 };
 

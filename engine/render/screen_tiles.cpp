@@ -40,6 +40,26 @@ uint32_t packTile(glm::ivec2 tile) { return uint32_t(tile.x) | (uint32_t(tile.y)
 
 glm::ivec2 tileGrid(glm::ivec2 imageSize, glm::ivec2 tileSize) { return (imageSize + tileSize - 1) / tileSize; }
 
+TileSet allTiles(glm::ivec2 imageSize, glm::ivec2 tileSize) {
+  TileSet set{.tileSize = tileSize, .grid = tileGrid(imageSize, tileSize)};
+  for (int y = 0; y < set.grid.y; ++y) {
+    for (int x = 0; x < set.grid.x; ++x) set.tiles.push_back(packTile({x, y}));
+  }
+  return set;
+}
+
+TileSet missingTiles(const TileSet& set) {
+  std::vector<uint8_t> present(set.total(), 0);
+  for (uint32_t packed : set.tiles) present[std::size_t(packed >> 16) * set.grid.x + (packed & 0xffffu)] = 1;
+  TileSet missing{.tileSize = set.tileSize, .grid = set.grid};
+  for (int y = 0; y < set.grid.y; ++y) {
+    for (int x = 0; x < set.grid.x; ++x) {
+      if (!present[std::size_t(y) * set.grid.x + x]) missing.tiles.push_back(packTile({x, y}));
+    }
+  }
+  return missing;
+}
+
 std::vector<IndexBox> residentBrickBoxes(const BrickLayout& layout, const BrickPlan& plan, bool occupancy,
                                          std::size_t maxBoxes) {
   const std::size_t count = layout.brickCount();

@@ -44,6 +44,11 @@ glm::ivec2 tileGrid(glm::ivec2 imageSize, glm::ivec2 tileSize);
 std::vector<IndexBox> residentBrickBoxes(const BrickLayout& layout, const BrickPlan& plan, bool occupancy,
                                          std::size_t maxBoxes = 4096);
 
+// Every tile of the image, and the tiles of `set`'s grid it does not hold (the ones the
+// raycaster leaves to the clear: the geometry layer is composited there).
+TileSet allTiles(glm::ivec2 imageSize, glm::ivec2 tileSize);
+TileSet missingTiles(const TileSet& set);
+
 // The tiles to run for this camera.
 TileSet visibleTiles(const RayGeometry& geometry, glm::ivec2 imageSize, glm::ivec2 tileSize,
                      std::span<const IndexBox> boxes);

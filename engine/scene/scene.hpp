@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -70,6 +71,40 @@ struct ImageSettings {
   glm::dvec4 background{0.0, 0.0, 0.0, 1.0};
 };
 
+// hybrid: voxels whose coordinate along `axis` is below `index` are splats, the others raycast.
+struct HybridSplit {
+  Axis axis = Axis::kX;
+  int index = 0;
+};
+
+struct SplatSettings {
+  SplatKernel kernel = SplatKernel::kGaussian;
+  SplatBlend blend = SplatBlend::kUnsorted;
+  // Point size = size x kernel's factor (2.5 Gaussian, 1 flat) x the projected voxel unit.
+  double size = 1.0;
+};
+
+// A polyline in world coordinates; its colour (straight RGBA) or the lines' default.
+struct Polyline {
+  std::vector<glm::dvec3> points;
+  std::optional<glm::dvec4> color;
+};
+
+// Illuminated lines (Zoeckler et al., with the corrected specular term: docs/rendering.md).
+struct LineSettings {
+  std::vector<Polyline> polylines;  // empty: no lines
+  glm::dvec4 color{1.0, 1.0, 1.0, 1.0};
+  double width = 1.0;  // pixels
+  LineMode rasterization = LineMode::kDefault;
+  bool lit = true;               // false: flat colour
+  double diffuseExponent = 1.0;  // (L.N)^p, Stalling et al.
+  std::size_t segmentCount() const {
+    std::size_t segments = 0;
+    for (const Polyline& line : polylines) segments += line.points.size() > 1 ? line.points.size() - 1 : 0;
+    return segments;
+  }
+};
+
 struct Scene {
   VolumeSource volume;
   // Raw values: the scene's, else its transfer function preset's, else from the data (resolveDefaults).
@@ -97,6 +132,17 @@ struct Scene {
   ValueAtlas valueAtlas = ValueAtlas::kAuto;  // the renderer's scene() holds the choice made
   AtlasSlots atlasSlots = AtlasSlots::kAuto;  // the same
   int preintegrationSize = 256;               // entries per axis of the pre-integration table
+  RenderMode renderMode = RenderMode::kRaycast;
+  HybridSplit hybrid;
+  SplatSettings splats;
+  LineSettings lines;
+  GeometryCompositing compositing = GeometryCompositing::kInRay;
+
+  bool hasSplats() const { return renderMode != RenderMode::kRaycast; }
+  bool hasRaycast() const { return renderMode != RenderMode::kSplats; }
+  bool hasLines() const { return lines.segmentCount() > 0; }
+  // Splats or lines: a geometry layer that the raycast meets (GeometryCompositing).
+  bool hasGeometry() const { return hasSplats() || hasLines(); }
 };
 
 // The opacity exponent the transfer function table is baked with: composite integrates

@@ -29,6 +29,21 @@ enum class ValueAtlas { kAuto, kVoxels, kCorners };
 // their first occupied brick to their last without a page lookup in between (composite
 // only); "auto" the whole volume where it fits (plan/scene_plan.hpp).
 enum class AtlasSlots { kAuto, kPerBrick, kWholeVolume };
+// Who draws the volume: the raycaster, point-sprite splats of its voxels, or both on
+// either side of a grid plane (HybridSplit), each voxel by exactly one of them.
+enum class RenderMode { kRaycast, kSplats, kHybrid };
+enum class Axis { kX, kY, kZ };
+// A splat's footprint: a truncated Gaussian (peak 1) or the flat point square.
+enum class SplatKernel { kGaussian, kFlat };
+// The order splats blend in: index order, back to front per frame, or weighted blended
+// order-independent transparency (McGuire and Bavoil 2013).
+enum class SplatBlend { kUnsorted, kSorted, kWeightedOit };
+// How splats and lines meet the raycast volume: inserted into each ray's march at their
+// depth ("in_ray"), or drawn over the finished raycast with a test against its termination
+// depth ("over": right only where the volume is opaque).
+enum class GeometryCompositing { kInRay, kOver };
+// The rasterization of lines: the device's own, or VK_EXT_line_rasterization's modes.
+enum class LineMode { kDefault, kRectangular, kBresenham, kSmooth };
 
 template <typename Enum>
 struct NamedValue {
@@ -89,6 +104,38 @@ struct EnumNames<AtlasSlots> {
       {AtlasSlots::kAuto, "auto"}, {AtlasSlots::kPerBrick, "per_brick"}, {AtlasSlots::kWholeVolume, "whole_volume"}};
 };
 
+template <>
+struct EnumNames<RenderMode> {
+  static constexpr NamedValue<RenderMode> kTable[] = {
+      {RenderMode::kRaycast, "raycast"}, {RenderMode::kSplats, "splats"}, {RenderMode::kHybrid, "hybrid"}};
+};
+template <>
+struct EnumNames<Axis> {
+  static constexpr NamedValue<Axis> kTable[] = {{Axis::kX, "x"}, {Axis::kY, "y"}, {Axis::kZ, "z"}};
+};
+template <>
+struct EnumNames<SplatKernel> {
+  static constexpr NamedValue<SplatKernel> kTable[] = {{SplatKernel::kGaussian, "gaussian"},
+                                                       {SplatKernel::kFlat, "flat"}};
+};
+template <>
+struct EnumNames<SplatBlend> {
+  static constexpr NamedValue<SplatBlend> kTable[] = {
+      {SplatBlend::kUnsorted, "unsorted"}, {SplatBlend::kSorted, "sorted"}, {SplatBlend::kWeightedOit, "weighted_oit"}};
+};
+template <>
+struct EnumNames<GeometryCompositing> {
+  static constexpr NamedValue<GeometryCompositing> kTable[] = {{GeometryCompositing::kInRay, "in_ray"},
+                                                               {GeometryCompositing::kOver, "over"}};
+};
+template <>
+struct EnumNames<LineMode> {
+  static constexpr NamedValue<LineMode> kTable[] = {{LineMode::kDefault, "default"},
+                                                    {LineMode::kRectangular, "rectangular"},
+                                                    {LineMode::kBresenham, "bresenham"},
+                                                    {LineMode::kSmooth, "smooth"}};
+};
+
 template <typename Enum>
 constexpr std::span<const NamedValue<Enum>> enumTable() {
   return EnumNames<Enum>::kTable;
@@ -137,6 +184,8 @@ static_assert(tableIsComplete<BlendMode>(6) && tableIsComplete<Interpolation>(2)
               tableIsComplete<Classification>(3) && tableIsComplete<GradientMethod>(2) &&
               tableIsComplete<Projection>(2) && tableIsComplete<LightType>(2) &&
               tableIsComplete<TransferEvaluation>(3) && tableIsComplete<ValueAtlas>(3) &&
-              tableIsComplete<AtlasSlots>(3));
+              tableIsComplete<AtlasSlots>(3) && tableIsComplete<RenderMode>(3) && tableIsComplete<Axis>(3) &&
+              tableIsComplete<SplatKernel>(2) && tableIsComplete<SplatBlend>(3) &&
+              tableIsComplete<GeometryCompositing>(2) && tableIsComplete<LineMode>(4));
 
 }  // namespace voltra

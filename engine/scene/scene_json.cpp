@@ -5,107 +5,12 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "scene/geometry_json.hpp"
+#include "scene/json_reader.hpp"
 #include "scene/presets.hpp"
 
 namespace voltra {
 namespace {
-
-using nlohmann::json;
-
-std::string describe(const json& value) {
-  switch (value.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    default: return "a number";
-  }
-}
-
-// Reads one JSON object, remembering which keys were consumed so that finish() can
-// name any key nobody asked for.
-class ObjectReader {
- public:
-  ObjectReader(const json& object, std::string path) : object_(object), path_(std::move(path)) {
-    if (!object_.is_object()) fail(where(), ": expected an object, got ", describe(object_));
-  }
-
-  bool has(const std::string& key) const { return object_.contains(key); }
-  const json& raw(const std::string& key) {
-    used_.insert(key);
-    return object_.at(key);
-  }
-  std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
-  double number(const std::string& key, double fallback) {
-    return has(key) ? numberValue(raw(key), child(key)) : fallback;
-  }
-  double requireNumber(const std::string& key) {
-    if (!has(key)) fail(child(key), ": missing");
-    return numberValue(raw(key), child(key));
-  }
-  int integer(const std::string& key, int fallback) { return has(key) ? integerValue(raw(key), child(key)) : fallback; }
-  bool boolean(const std::string& key, bool fallback) {
-    if (!has(key)) return fallback;
-    const json& v = raw(key);
-    if (!v.is_boolean()) fail(child(key), ": expected true or false, got ", describe(v));
-    return v.get<bool>();
-  }
-  std::string string(const std::string& key, const std::string& fallback) {
-    if (!has(key)) return fallback;
-    const json& v = raw(key);
-    if (!v.is_string()) fail(child(key), ": expected a string, got ", describe(v));
-    return v.get<std::string>();
-  }
-  template <int N>
-  glm::vec<N, double> vector(const std::string& key, glm::vec<N, double> fallback) {
-    return has(key) ? vectorValue<N>(raw(key), child(key)) : fallback;
-  }
-  // One of the names of `Enum` (scene_enums.hpp).
-  template <typename Enum>
-  Enum choice(const std::string& key, Enum fallback) {
-    if (!has(key)) return fallback;
-    const std::string value = string(key, "");
-    if (const auto chosen = valueNamed<Enum>(value)) return *chosen;
-    fail(child(key), ": \"", value, "\" is not one of ", quotedNames<Enum>());
-  }
-
-  void finish() const {
-    for (const auto& [key, value] : object_.items()) {
-      if (!used_.count(key)) fail(child(key), ": unknown key");
-    }
-  }
-
-  static double numberValue(const json& v, const std::string& path) {
-    if (!v.is_number()) fail(path, ": expected a number, got ", describe(v));
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(path, ": must be finite");
-    return d;
-  }
-  static int integerValue(const json& v, const std::string& path) {
-    const double d = numberValue(v, path);
-    if (d != std::floor(d) || std::abs(d) > 2147483647.0) fail(path, ": expected an integer, got ", d);
-    return static_cast<int>(d);
-  }
-  template <int N>
-  static glm::vec<N, double> vectorValue(const json& v, const std::string& path) {
-    if (!v.is_array() || v.size() != N) fail(path, ": expected an array of ", N, " numbers, got ", describe(v));
-    glm::vec<N, double> result;
-    for (int i = 0; i < N; ++i) result[i] = numberValue(v[i], path + "[" + std::to_string(i) + "]");
-    return result;
-  }
-
- private:
-  std::string where() const { return path_.empty() ? "scene" : path_; }
-  const json& object_;
-  std::string path_;
-  std::set<std::string> used_;
-};
-
-void require(bool condition, const std::string& path, const std::string& message) {
-  if (!condition) fail(path, ": ", message);
-}
 
 // The types a raw file may store, and what each becomes in memory (engine/io converts).
 struct RawTypeName {
@@ -439,6 +344,11 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   scene.preintegrationSize = root.integer("preintegration_size", scene.preintegrationSize);
   require(scene.preintegrationSize >= 16 && scene.preintegrationSize <= 1024, "preintegration_size",
           "must be in [16, 1024]");
+  parseGeometry(root, scene, baseDirectory);
+  if (scene.hasSplats() && scene.mode != BlendMode::kComposite) {
+    fail("render_mode \"", nameOf(scene.renderMode), "\" draws composite volume rendering; mode \"", nameOf(scene.mode),
+         "\" does not apply to splats");
+  }
   root.finish();
   return scene;
 }
@@ -512,6 +422,7 @@ nlohmann::json sceneToJson(const Scene& scene) {
   if (scene.camera.target) camera["target"] = vec(*scene.camera.target);
   if (scene.camera.orthoHeight) camera["ortho_height"] = *scene.camera.orthoHeight;
   out["camera"] = camera;
+  writeGeometry(scene, out);
   return out;
 }
 

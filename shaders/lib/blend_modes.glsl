@@ -12,6 +12,7 @@
 #include "lib/compositing.glsl"
 #include "lib/raycast_inputs.glsl"
 #include "lib/raycast_variant.glsl"
+#include "lib/layer_insertion.glsl"
 #include "lib/ray_state.glsl"
 
 // The sample at ray distance t (from the box entry) folds into the ray state. `fullStep`
@@ -33,6 +34,7 @@ void accumulate(RaycastParams params, inout RayState state, vec4 atlasValue, vec
       state.frontTerms = terms;
       state.haveFront = true;
     }
+    if (kGeometryLayer) insertLayerBefore(state, t);
     compositeOver(state.color, live * c);
     bool terminated = kEarlyTermination && !state.done && state.color.a >= params.earlyTermination;
     state.depth = terminated ? t : state.depth;

@@ -24,6 +24,13 @@ struct MarchRay {
 
 vec3 pointAt(MarchRay ray, float t) { return ray.p0 + t * ray.direction; }
 
+// A hybrid split's crop (kCrop): atlas coordinates clamped to the crop's outermost voxel
+// centres, so that reconstruction ends at its faces as at the volume's. `offset` is the
+// brick's atlasOffset.
+vec3 cropMinimum(RaycastParams params, vec3 offset) { return (params.cropLo + 0.5 + offset) * atlasUnit(); }
+vec3 cropMaximum(RaycastParams params, vec3 offset) { return (params.cropHi - 0.5 + offset) * atlasUnit(); }
+vec3 cropped(vec3 coord, vec3 minimum, vec3 maximum) { return kCrop ? clamp(coord, minimum, maximum) : coord; }
+
 // One flat loop over batches of samples (kBatch): the cost is the longest ray's batches, not
 // the sum over bricks of the longest run in each, as with a loop nested per brick
 // (measured: that was 10-30% slower on the bench workload, 32^3 bricks). A lane that has
@@ -40,6 +47,7 @@ void marchBricks(RaycastParams params, inout RayState state, MarchRay ray, RaySa
   int kEnd = k;   // end of the run of samples to take in the current brick
   int kExit = k;  // first sample past the current brick
   vec3 base = vec3(0.0);
+  vec3 cropMin = vec3(0.0), cropMax = vec3(0.0);
   // do-while, not while: lavapipe tests a loop's exit at the bottom, after a body run with
   // an empty mask, so a while loop pays one wasted iteration (a batch of fetches) per ray.
   do {
@@ -82,7 +90,12 @@ void marchBricks(RaycastParams params, inout RayState state, MarchRay ray, RaySa
       }
       // Pre-integration: skipped samples break the chain of slabs.
       if (kBegin > k || kEnd <= kBegin) state.haveFront = false;
-      base = (ray.p0 + atlasOffset(params, entry, brick, kWholeVolumeAtlas)) * atlasUnit();
+      vec3 offset = atlasOffset(params, entry, brick, kWholeVolumeAtlas);
+      base = (ray.p0 + offset) * atlasUnit();
+      if (kCrop) {
+        cropMin = cropMinimum(params, offset);
+        cropMax = cropMaximum(params, offset);
+      }
       // An empty run: go on to the next brick.
       k = kEnd <= kBegin ? kExit : kBegin;
       kEnd = kEnd <= kBegin ? kExit : kEnd;
@@ -93,13 +106,13 @@ void marchBricks(RaycastParams params, inout RayState state, MarchRay ray, RaySa
     // discarded.
     vec3 coord0 = base + (float(k) + s.xi) * atlasStep;
     vec4 batch[kMaxBatch];
-    for (int i = 0; i < kBatch; ++i) batch[i] = atlasSample(coord0 + float(i) * atlasStep);
+    for (int i = 0; i < kBatch; ++i) batch[i] = atlasSample(cropped(coord0 + float(i) * atlasStep, cropMin, cropMax));
     float t0 = sampleDistance(s, k);
-    accumulate(params, state, batch[0], coord0, t0, lighting, 1.0, true, false);
+    accumulate(params, state, batch[0], cropped(coord0, cropMin, cropMax), t0, lighting, 1.0, true, false);
     for (int i = 1; i < kBatch; ++i) {
       if (k + i < kEnd) {
-        accumulate(params, state, batch[i], coord0 + float(i) * atlasStep, t0 + float(i) * s.step, lighting, 1.0, true,
-                   false);
+        accumulate(params, state, batch[i], cropped(coord0 + float(i) * atlasStep, cropMin, cropMax),
+                   t0 + float(i) * s.step, lighting, 1.0, true, false);
       }
     }
     k = min(k + kBatch, kEnd);

@@ -18,6 +18,8 @@ struct PointSample {
 };
 
 PointSample sampleAtPoint(RaycastParams params, vec3 p) {
+  // A hybrid split's crop: reconstruction ends at its faces (lib/brick_walk.glsl, cropped).
+  if (kCrop) p = clamp(p, params.cropLo + 0.5, params.cropHi - 0.5);
   PointSample s;
   ivec3 brick = brickOfPoint(params, p);
   s.entry = pageEntry(brick);

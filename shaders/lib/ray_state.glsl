@@ -20,6 +20,11 @@ struct RayState {
   float front;
   vec2 frontTerms;
   bool haveFront;
+  // the geometry layer (splats and lines): its premultiplied colour, its depth as a ray
+  // distance from the box entry, and whether it still waits to be composited
+  vec4 layer;
+  float tLayer;
+  bool layerPending;
 };
 
 // +inf (the bits of IEEE 754's infinity: GLSL has no literal for it).
@@ -40,6 +45,9 @@ RayState initialRayState(int mode) {
   state.front = 0.0;
   state.frontTerms = vec2(1.0, 0.0);
   state.haveFront = false;
+  state.layer = vec4(0.0);
+  state.tLayer = 0.0;
+  state.layerPending = false;
   return state;
 }
 

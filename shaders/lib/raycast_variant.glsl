@@ -25,6 +25,8 @@ layout(constant_id = kSpecShininessPower) const int kShininessPower = 0;
 layout(constant_id = kSpecOccupancyParts) const bool kOccupancyParts = true;
 layout(constant_id = kSpecCornerBits) const int kCornerBits = 0;
 layout(constant_id = kSpecWholeVolumeAtlas) const bool kWholeVolumeAtlas = false;
+layout(constant_id = kSpecGeometryLayer) const bool kGeometryLayer = false;
+layout(constant_id = kSpecCrop) const bool kCrop = false;
 
 const bool kCornerAtlas = kCornerBits != 0;
 const bool kNeedsGradient = kShading || kGradientOpacity;

@@ -23,17 +23,18 @@ void marchWholeVolume(RaycastParams params, inout RayState state, MarchRay ray, 
   if (run.x > firstSample) state.haveFront = false;
   vec3 atlasStep = ray.direction * s.step * atlasUnit();
   vec3 base = (ray.p0 + params.apron) * atlasUnit();
+  vec3 cropMin = cropMinimum(params, vec3(params.apron)), cropMax = cropMaximum(params, vec3(params.apron));
   int k = run.x;
   do {
     vec3 coord0 = base + (float(k) + s.xi) * atlasStep;
     vec4 batch[kMaxBatch];
-    for (int i = 0; i < kBatch; ++i) batch[i] = atlasSample(coord0 + float(i) * atlasStep);
+    for (int i = 0; i < kBatch; ++i) batch[i] = atlasSample(cropped(coord0 + float(i) * atlasStep, cropMin, cropMax));
     float t0 = sampleDistance(s, k);
-    accumulate(params, state, batch[0], coord0, t0, lighting, 1.0, true, false);
+    accumulate(params, state, batch[0], cropped(coord0, cropMin, cropMax), t0, lighting, 1.0, true, false);
     for (int i = 1; i < kBatch; ++i) {
       if (k + i < run.y) {
-        accumulate(params, state, batch[i], coord0 + float(i) * atlasStep, t0 + float(i) * s.step, lighting, 1.0, true,
-                   false);
+        accumulate(params, state, batch[i], cropped(coord0 + float(i) * atlasStep, cropMin, cropMax),
+                   t0 + float(i) * s.step, lighting, 1.0, true, false);
       }
     }
     k = min(k + kBatch, run.y);

@@ -38,6 +38,8 @@ VOLTRA_CONST(uint, kBindingPreintegrationTable, 7)  // 2D, N x N over (back, fro
 VOLTRA_CONST(uint, kBindingTiles, 8)        // the image tiles to run, x | y << 16 each (screen_tiles.hpp)
 VOLTRA_CONST(uint, kBindingCornerAtlas8, 9)   // the value atlas as cell corners (kSpecCornerBits 8), rgba16ui image
 VOLTRA_CONST(uint, kBindingCornerAtlas16, 10)  // the same with 16-bit corners (kSpecCornerBits 16), rgba32ui image
+VOLTRA_CONST(uint, kBindingLayerColor, 11)     // the geometry layer's premultiplied colour (kSpecGeometryLayer)
+VOLTRA_CONST(uint, kBindingLayerMoments, 12)   // its depth moments: sum of alpha depth, sum of alpha
 
 // Specialization constant ids (0..2 are the local size).
 VOLTRA_CONST(uint, kSpecMode, 10)
@@ -58,6 +60,8 @@ VOLTRA_CONST(uint, kSpecShininessPower, 24)  // integer shininess in [1, 255], o
 VOLTRA_CONST(uint, kSpecOccupancyParts, 25)  // page entries hold two occupancy parts, else one box
 VOLTRA_CONST(uint, kSpecCornerBits, 26)      // values come from a corner atlas of 8- or 16-bit corners (0: none)
 VOLTRA_CONST(uint, kSpecWholeVolumeAtlas, 27)  // one atlas slot holds the whole volume
+VOLTRA_CONST(uint, kSpecGeometryLayer, 28)     // splats and lines inserted into the march at their depth
+VOLTRA_CONST(uint, kSpecCrop, 29)              // rays see the crop box only, reconstruction clamped to it
 
 // Ramps of the exact transfer function (engine/volume/transfer_ramps.hpp).
 VOLTRA_CONST(int, kMaxRamps, 8)
@@ -126,6 +130,10 @@ struct RaycastParams {
   float apron;          // voxels of neighbours around each brick in its slot
   ivec3 atlasSlotExtent;  // texels of one slot (a brick and two aprons, or the whole volume's)
   vec3 inverseAtlasSize;  // 1 / atlas extent in texels
+  // A hybrid split's crop (kSpecCrop): the box [cropLo, cropHi] of index space the raycaster
+  // renders, values reconstructed as if the volume ended at its faces.
+  vec3 cropLo;
+  vec3 cropHi;
 
   // Sampling (lib/ray_samples.glsl).
   float stepWorld;      // world units

@@ -44,6 +44,8 @@ const std::map<std::string, std::size_t> kMembers = {
     MEMBER(apron),
     MEMBER(atlasSlotExtent),
     MEMBER(inverseAtlasSize),
+    MEMBER(cropLo),
+    MEMBER(cropHi),
     MEMBER(stepWorld),
     MEMBER(voxelUnit),
     MEMBER(earlyTermination),

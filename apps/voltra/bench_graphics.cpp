@@ -1,0 +1,130 @@
+#include "bench_graphics.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include "core/stopwatch.hpp"
+#include "io/volume_source.hpp"
+#include "render/renderer.hpp"
+#include "report.hpp"
+#include "scene/scene_json.hpp"
+#include "volume/generate.hpp"
+
+namespace voltra::app {
+namespace {
+
+struct GraphicsRow {
+  std::string name;
+  nlohmann::json document;
+  const Volume* volume = nullptr;  // null: the document's own (generated) volume
+};
+
+// A million voxels of one value, all visible, at 4 pixels per voxel unit (512^2, orthographic).
+nlohmann::json millionSplats(const char* kernel, const char* blend) {
+  nlohmann::json document = nlohmann::json::parse(R"({
+    "volume": {"generate": "constant", "size": [100, 100, 100], "value": 0.5},
+    "render_mode": "splats", "window": [0, 1],
+    "transfer_function": {"points": [[0, 0.9, 0.6, 0.3, 0.05], [1, 0.9, 0.6, 0.3, 0.05]]},
+    "camera": {"projection": "orthographic", "eye": [140, 120, 180], "target": [50, 50, 50], "up": [0, 1, 0],
+               "ortho_height": 128},
+    "image": {"width": 512, "height": 512}})");
+  // Flat squares are one projected voxel unit wide, Gaussians 2.5: both 4 pixels here.
+  document["splats"] = {{"kernel", kernel}, {"blend", blend}, {"size", std::string(kernel) == "flat" ? 1.0 : 0.4}};
+  return document;
+}
+
+// 2048 helices of 32 segments through a transparent 128^3 volume.
+nlohmann::json lines() {
+  nlohmann::json polylines = nlohmann::json::array();
+  for (int line = 0; line < 2048; ++line) {
+    nlohmann::json points = nlohmann::json::array();
+    const double angle = 2.0 * std::numbers::pi * line / 2048.0;
+    const double radius = 20.0 + 40.0 * ((line * 37) % 101) / 100.0;
+    for (int p = 0; p <= 32; ++p) {
+      const double a = angle + p * 0.2;
+      points.push_back({64.0 + radius * std::cos(a), 4.0 + 120.0 * p / 32.0, 64.0 + radius * std::sin(a)});
+    }
+    polylines.push_back({{"points", points}, {"color", {0.9, 0.5 + 0.5 * std::sin(angle), 0.3, 1.0}}});
+  }
+  return {{"volume", {{"generate", "sphere"}, {"size", {128, 128, 128}}}},
+          {"transfer_function", {{"points", {{0, 0, 0, 0, 0}, {1, 0, 0, 0, 0}}}}},
+          {"lines", {{"polylines", polylines}}},
+          {"image", {{"width", 512}, {"height", 512}}}};
+}
+
+// The workload's transfer function over a generated 128^3 volume of the same shape.
+nlohmann::json halfAndHalf(const nlohmann::json& workload, const char* renderMode) {
+  nlohmann::json document = workload;
+  document["volume"] = {{"generate", "blobs"}, {"size", {128, 128, 128}}, {"type", "uint8"}};
+  document["camera"] = {{"projection", "orthographic"},
+                        {"eye", {204.95, 166.6, 308.14}},
+                        {"target", {64, 64, 64}},
+                        {"up", {0, 1, 0}},
+                        {"ortho_height", 220.8}};
+  document["shading"] = false;
+  document["render_mode"] = renderMode;
+  if (std::string(renderMode) == "hybrid") document["hybrid"] = {{"axis", "x"}, {"index", 64}};
+  return document;
+}
+
+}  // namespace
+
+nlohmann::json runGraphicsBench(gpu::Context& context, const nlohmann::json& workload, const Volume& volume, int frames,
+                                bool quick) {
+  std::vector<GraphicsRow> rows = {{"1M flat splats, 4 px", millionSplats("flat", "unsorted")},
+                                   {"2048 lines x 32", lines()},
+                                   {"128^3 raycast", halfAndHalf(workload, "raycast")},
+                                   {"128^3 splats", halfAndHalf(workload, "splats")},
+                                   {"128^3 hybrid at x/2", halfAndHalf(workload, "hybrid")}};
+  if (!quick) {
+    rows.insert(rows.begin() + 1, {{"1M Gaussian splats, 4 px", millionSplats("gaussian", "unsorted")},
+                                   {"1M sorted splats, 4 px", millionSplats("flat", "sorted")},
+                                   {"1M OIT splats, 4 px", millionSplats("flat", "weighted_oit")}});
+    nlohmann::json splats = workload;
+    splats["render_mode"] = "splats";
+    splats["shading"] = false;
+    rows.push_back({"256^3 workload splats", splats, &volume});
+  }
+  std::printf("\n%-26s %10s %10s %10s %10s %12s %8s\n", "graphics", "median ms", "splats ms", "lines ms", "raycast ms",
+              "splats", "lines");
+  nlohmann::json results = nlohmann::json::array();
+  for (const GraphicsRow& row : rows) {
+    Scene scene = parseScene(row.document, ".");
+    std::optional<io::LoadedVolume> own;
+    if (!row.volume) own = io::loadVolume(scene.volume);
+    const Volume& v = row.volume ? *row.volume : own->volume;
+    resolveDefaults(scene, v);
+    Stopwatch firstFrame;
+    render::Renderer renderer(context, scene, v);
+    std::vector<double> gpuMs;
+    std::map<std::string, std::vector<double>> passMs;
+    double firstMs = 0.0;
+    render::Frame frame;
+    for (int i = 0; i < frames; ++i) {
+      frame = renderer.render();
+      if (i == 0) firstMs = firstFrame.elapsedMs();
+      gpuMs.push_back(frame.gpuMs);
+      for (const render::PassTime& pass : frame.passes) passMs[pass.name].push_back(pass.ms);
+    }
+    nlohmann::json passes = nlohmann::json::object();
+    for (const auto& [name, ms] : passMs) passes[name + "_ms"] = median(ms, 1);
+    const double medianMs = median(gpuMs, 1);
+    const auto pass = [&](const char* name) { return passes.value(std::string(name) + "_ms", 0.0); };
+    std::printf("%-26s %10.1f %10.1f %10.1f %10.1f %12zu %8zu\n", row.name.c_str(), medianMs, pass("splats"),
+                pass("lines"), pass("raycast"), frame.splatsDrawn, frame.linesDrawn);
+    std::fflush(stdout);
+    results.push_back({{"configuration", row.name},
+                       {"render_mode", nameOf(scene.renderMode)},
+                       {"median_gpu_ms", medianMs},
+                       {"median_passes", passes},
+                       {"first_frame_ms", firstMs},
+                       {"splats_drawn", frame.splatsDrawn},
+                       {"lines_drawn", frame.linesDrawn},
+                       {"image", {scene.image.width, scene.image.height}}});
+  }
+  return results;
+}
+
+}  // namespace voltra::app

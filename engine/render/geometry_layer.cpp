@@ -1,0 +1,28 @@
+#include "render/geometry_layer.hpp"
+
+namespace voltra::render {
+namespace {
+
+gpu::ImageDesc layerDesc(glm::ivec2 size, const char* name) {
+  return {.type = vk::ImageType::e2D,
+          .format = vk::Format::eR32G32B32A32Sfloat,
+          .extent = {uint32_t(size.x), uint32_t(size.y), 1},
+          .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eColorAttachment,
+          .name = name};
+}
+
+}  // namespace
+
+GeometryLayer::GeometryLayer(gpu::Context& context, glm::ivec2 size, bool oit)
+    : size_(size),
+      color_(context, layerDesc(size, oit ? "geometry layer accumulation" : "geometry layer colour")),
+      moments_(context, layerDesc(size, "geometry layer depth moments")),
+      revealage_(oit ? std::make_unique<gpu::Image>(context, layerDesc(size, "geometry layer revealage")) : nullptr) {}
+
+std::vector<const gpu::Image*> GeometryLayer::images() const {
+  std::vector<const gpu::Image*> images = {&color_, &moments_};
+  if (revealage_) images.push_back(revealage_.get());
+  return images;
+}
+
+}  // namespace voltra::render

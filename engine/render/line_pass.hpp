@@ -1,0 +1,52 @@
+// The line pass: the scene's polylines as segments (two vertices each, carrying the
+// segment's tangent), drawn by shaders/line.vert and a fragment stage for the target,
+// lit by the corrected Zoeckler terms (shaders/lib/line_lighting.glsl).
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gpu/buffer.hpp"
+#include "gpu/commands.hpp"
+#include "gpu/context.hpp"
+#include "gpu/graphics_pipeline.hpp"
+#include "gpu/shader_interface.hpp"
+#include "render/frame_pass.hpp"
+#include "render/geometry_output.hpp"
+#include "scene/scene.hpp"
+
+namespace voltra::render {
+
+struct LineVertex {
+  glm::vec3 position;  // world
+  glm::vec3 tangent;   // the segment's, unit
+  glm::vec4 color;     // straight RGBA
+};
+
+// Two vertices per segment; zero-length segments (no tangent, nothing to rasterize) are left out.
+std::vector<LineVertex> lineVertices(const LineSettings& lines);
+
+class LinePass : public FramePass {
+ public:
+  LinePass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene, const GeometryTarget& target);
+
+  void setFrame(const shader::GeometryParams& params);
+  std::size_t segmentCount() const { return vertexCount_ / 2; }
+
+  std::string_view name() const override { return "lines"; }
+  std::vector<ImageUse> uses() const override { return target_.uses(); }
+  void record(const vk::raii::CommandBuffer& cmd) const override;
+
+ private:
+  GeometryTarget target_;
+  float width_;
+  gpu::ShaderInterface interface_;
+  gpu::GraphicsPipeline pipeline_;
+  gpu::DescriptorSet descriptors_;
+  gpu::Buffer params_;
+  uint32_t vertexCount_ = 0;
+  gpu::Buffer vertices_;
+};
+
+}  // namespace voltra::render

@@ -1,0 +1,53 @@
+// The splat pass: one point sprite per splatted voxel (plan/splat_set.hpp), drawn by the
+// graphics pipeline of shaders/splat.vert and a fragment stage for its target (the geometry
+// layer, an OIT layer, or over the raycast), in index order or back to front.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "gpu/buffer.hpp"
+#include "gpu/commands.hpp"
+#include "gpu/context.hpp"
+#include "gpu/graphics_pipeline.hpp"
+#include "gpu/sampler.hpp"
+#include "gpu/shader_interface.hpp"
+#include "plan/splat_set.hpp"
+#include "render/frame_pass.hpp"
+#include "render/geometry_output.hpp"
+#include "render/transfer_table.hpp"
+#include "scene/scene.hpp"
+
+namespace voltra::render {
+
+class SplatPass : public FramePass {
+ public:
+  SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene, const TransferTable& table,
+            const gpu::Sampler& tableSampler, const GeometryTarget& target);
+
+  // The splats to draw (after a classification change too).
+  void setSplats(const SplatSet& splats);
+  // The frame's parameters; with `blend: sorted` the splats' back-to-front order for its camera.
+  void setFrame(const shader::GeometryParams& params);
+  std::size_t splatCount() const { return splats_.size(); }
+
+  std::string_view name() const override { return "splats"; }
+  std::vector<ImageUse> uses() const override { return target_.uses(); }
+  void record(const vk::raii::CommandBuffer& cmd) const override;
+
+ private:
+  gpu::Context& context_;
+  gpu::CommandSubmitter& submitter_;
+  GeometryTarget target_;
+  bool sorted_;
+  bool perspective_;
+  gpu::ShaderInterface interface_;
+  gpu::GraphicsPipeline pipeline_;
+  gpu::DescriptorSet descriptors_;
+  gpu::Buffer params_;
+  std::vector<shader::SplatRecord> splats_;  // for the per-frame sort
+  std::unique_ptr<gpu::Buffer> vertices_;
+  std::unique_ptr<gpu::Buffer> order_;  // back-to-front indices (sorted only)
+};
+
+}  // namespace voltra::render

@@ -1,0 +1,26 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_scalar_block_layout : require
+// Lines into a weighted blended OIT layer (where the scene's splats blend that way).
+
+#include "shared/geometry_params.h"
+#include "lib/geometry_layer.glsl"
+#include "lib/line_fragment.glsl"
+
+layout(binding = kGeometryBindingParams, scalar) uniform Params { GeometryParams params; };
+
+layout(location = 0) flat in vec4 lineColor;
+layout(location = 1) flat in vec3 lineTangent;
+layout(location = 2) in vec3 worldPosition;
+layout(location = 3) in float lineDepth;
+
+layout(location = 0) out vec4 accumulation;
+layout(location = 1) out vec4 layerMoments;
+layout(location = 2) out vec4 revealage;
+
+void main() {
+  vec4 color = lineFragment(params, lineColor, lineTangent, worldPosition);
+  accumulation = color * oitWeight(lineDepth, params.depthScale, color.a);
+  layerMoments = depthMoments(color, lineDepth);
+  revealage = vec4(color.a);
+}

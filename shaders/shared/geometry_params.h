@@ -1,0 +1,77 @@
+// What the splat and line passes read: one record per splatted voxel (a vertex of the
+// point list) and the frame's parameter block (camera, classification, lighting), written
+// by engine/render/geometry_params.cpp and read by shaders/splat*.* and line*.* (scalar layout).
+#ifndef VOLTRA_SHARED_GEOMETRY_PARAMS_H
+#define VOLTRA_SHARED_GEOMETRY_PARAMS_H
+
+#include "shared/bridge.h"
+
+VOLTRA_SHARED_BEGIN
+
+// Descriptor bindings of the splat and line shaders (set 0).
+VOLTRA_CONST(uint, kGeometryBindingParams, 0)
+VOLTRA_CONST(uint, kGeometryBindingTransfer, 1)   // 1D table of colour and opacity per voxel unit
+VOLTRA_CONST(uint, kGeometryBindingRayInfo, 2)    // the raycast's termination depth (compositing "over")
+
+// Specialization constant ids of splat.vert / splat.frag and line.vert / line.frag.
+VOLTRA_CONST(uint, kSplatSpecKernel, 0)        // 0 Gaussian, 1 flat
+VOLTRA_CONST(uint, kGeometrySpecShading, 1)
+VOLTRA_CONST(uint, kGeometrySpecHeadlight, 2)
+VOLTRA_CONST(uint, kGeometrySpecPerspective, 3)
+VOLTRA_CONST(uint, kGeometrySpecShininessPower, 4)
+VOLTRA_CONST(uint, kGeometrySpecOutput, 5)        // kGeometryOutput*: what the fragment writes
+VOLTRA_CONST(uint, kGeometrySpecLit, 6)           // lines: illuminated
+
+VOLTRA_CONST(int, kSplatKernelGaussian, 0)
+VOLTRA_CONST(int, kSplatKernelFlat, 1)
+// Fragment outputs: premultiplied colour and depth moments into the geometry layer; weighted
+// blended OIT's accumulation, moments and revealage; or colour straight over the raycast,
+// depth-tested against its termination depth.
+VOLTRA_CONST(int, kGeometryOutputLayer, 0)
+VOLTRA_CONST(int, kGeometryOutputOit, 1)
+VOLTRA_CONST(int, kGeometryOutputOver, 2)
+
+// One splat: the voxel's linear index (x fastest), its windowed value and its stored
+// gradient (central differences, storage units per voxel, index space). 20 bytes.
+struct SplatRecord {
+  uint voxel;
+  float windowed;
+  float gradient[3];
+};
+
+struct GeometryParams {
+  // Index space -> world: origin + indexToWorld * p (columns); the volume's dimensions.
+  vec3 volumeOrigin;
+  vec3 indexToWorld[3];
+  ivec3 volumeDims;
+  // The camera, as the raycaster's (scene/view_frame.hpp): world frame and the image plane.
+  vec3 eye;
+  vec3 forward;
+  vec3 right;
+  vec3 up;
+  vec2 halfExtent;      // tan(fov/2) (times the aspect for x), or world units (orthographic)
+  vec2 imageSize;       // pixels
+  // Point size: clamp(pointScale x projected voxel unit, min, max), a multiple of granularity.
+  float voxelUnit;      // world length of one voxel unit
+  float pointScale;     // kernel factor x splats.size
+  float pointSizeMin;
+  float pointSizeMax;
+  float pointSizeGranularity;
+  // Classification and shading (as the raycaster's).
+  vec2 transferCoordinates;  // windowed -> table coordinate
+  vec3 gradientToWorld[3];   // rows
+  vec3 lightWorld;
+  float ambient;
+  float diffuse;
+  float specular;
+  float shininess;
+  float zeroGradient;        // below: no surface (kZeroGradient)
+  // Weighted blended OIT: depths are divided by this before the weight (the volume's depth range).
+  float depthScale;
+  // Lines: the diffuse exponent of (L.N)^p.
+  float diffuseExponent;
+};
+
+VOLTRA_SHARED_END
+
+#endif

@@ -1,0 +1,101 @@
+// The graphics side's scene keys: parsed, written back and parsed again to the same
+// values; the refusals naming both keys where one does not apply; line files.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "scene/geometry_json.hpp"
+#include "scene/scene_json.hpp"
+
+namespace voltra {
+namespace {
+
+using nlohmann::json;
+
+json base() { return json::parse(R"({"volume": {"generate": "sphere", "size": [8, 8, 8]}})"); }
+
+std::string errorOf(json document, const std::filesystem::path& base = ".") {
+  try {
+    parseScene(document, base);
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(GeometryJson, KeysRoundTrip) {
+  json document = base();
+  document.merge_patch(json::parse(R"({"render_mode": "hybrid", "hybrid": {"axis": "y", "index": 3},
+    "splats": {"kernel": "flat", "blend": "sorted", "size": 1.5}, "compositing": "over",
+    "lines": {"polylines": [{"points": [[0, 0, 0], [1, 2, 3]], "color": [1, 0, 0, 0.5]}, {"points": [[4, 4, 4]]}],
+              "width": 2, "rasterization": "bresenham", "lit": false, "diffuse_exponent": 2}})"));
+  const Scene scene = parseScene(document, ".");
+  EXPECT_EQ(scene.renderMode, RenderMode::kHybrid);
+  EXPECT_EQ(scene.hybrid.axis, Axis::kY);
+  EXPECT_EQ(scene.hybrid.index, 3);
+  EXPECT_EQ(scene.splats.kernel, SplatKernel::kFlat);
+  EXPECT_EQ(scene.splats.blend, SplatBlend::kSorted);
+  EXPECT_EQ(scene.compositing, GeometryCompositing::kOver);
+  ASSERT_EQ(scene.lines.polylines.size(), 2u);
+  EXPECT_EQ(scene.lines.segmentCount(), 1u);
+  EXPECT_EQ(scene.lines.rasterization, LineMode::kBresenham);
+  const Scene again = parseScene(sceneToJson(scene), ".");
+  EXPECT_EQ(again.hybrid.index, 3);
+  EXPECT_EQ(again.splats.size, 1.5);
+  EXPECT_EQ(again.lines.polylines[0].points[1], glm::dvec3(1, 2, 3));
+  EXPECT_EQ(*again.lines.polylines[0].color, glm::dvec4(1, 0, 0, 0.5));
+  EXPECT_FALSE(again.lines.lit);
+  EXPECT_EQ(again.lines.diffuseExponent, 2.0);
+}
+
+TEST(GeometryJson, KeysThatDoNotApplyAreRefusedNamingBoth) {
+  json splats = base();
+  splats["splats"] = {{"kernel", "flat"}};
+  EXPECT_NE(
+      errorOf(splats).find("splats: applies to render_mode \"splats\" or \"hybrid\" (render_mode is \"raycast\")"),
+      std::string::npos)
+      << errorOf(splats);
+  json hybrid = base();
+  hybrid["render_mode"] = "splats";
+  hybrid["hybrid"] = {{"index", 2}};
+  EXPECT_NE(errorOf(hybrid).find("hybrid: applies to render_mode \"hybrid\""), std::string::npos);
+  json mip = base();
+  mip["render_mode"] = "splats";
+  mip["mode"] = "mip";
+  EXPECT_NE(errorOf(mip).find("mode \"mip\" does not apply to splats"), std::string::npos) << errorOf(mip);
+  json oit = base();
+  oit["render_mode"] = "hybrid";
+  oit["splats"] = {{"blend", "weighted_oit"}};
+  oit["compositing"] = "over";
+  EXPECT_NE(errorOf(oit).find("splats.blend \"weighted_oit\" does not apply with compositing \"over\""),
+            std::string::npos)
+      << errorOf(oit);
+  json width = base();
+  width["lines"] = {{"polylines", json::array()}, {"width", 0}};
+  EXPECT_NE(errorOf(width).find("lines.width"), std::string::npos);
+}
+
+TEST(GeometryJson, LineFilesNameTheLineOrPolylineAtFault) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "voltra_line_files";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream(dir / "good.json") << R"({"polylines": [{"points": [[0, 0, 0], [1, 1, 1]]}]})";
+    std::ofstream(dir / "broken.json") << "{\"polylines\": [\n  {\"points\": [[0, 0, 0],\n  ]}]}";
+    std::ofstream(dir / "wrong.json") << R"({"polylines": [{"points": [[0, 0, 0]]}, {"points": [[0, 0]]}]})";
+  }
+  json document = base();
+  document["lines"] = {{"file", "good.json"}};
+  EXPECT_EQ(parseScene(document, dir).lines.segmentCount(), 1u);
+  document["lines"] = {{"file", "broken.json"}};
+  EXPECT_NE(errorOf(document, dir).find("line 3"), std::string::npos) << errorOf(document, dir);
+  document["lines"] = {{"file", (dir / "wrong.json").string()}};
+  EXPECT_NE(errorOf(document).find("polylines[1].points[0]"), std::string::npos) << errorOf(document);
+  document["lines"] = {{"file", "missing.json"}};
+  EXPECT_NE(errorOf(document, dir).find("does not exist"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace voltra
