@@ -15,7 +15,7 @@ layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 tangent;
 layout(location = 2) in vec4 color;
 
-layout(location = 0) flat out vec4 lineColor;
+layout(location = 0) out vec4 lineColor;  // interpolated: colours by value vary along a segment
 layout(location = 1) flat out vec3 lineTangent;
 layout(location = 2) out vec3 worldPosition;
 layout(location = 3) out float lineDepth;

@@ -9,7 +9,7 @@
 
 layout(binding = kGeometryBindingParams, scalar) uniform Params { GeometryParams params; };
 
-layout(location = 0) flat in vec4 lineColor;
+layout(location = 0) in vec4 lineColor;
 layout(location = 1) flat in vec3 lineTangent;
 layout(location = 2) in vec3 worldPosition;
 layout(location = 3) in float lineDepth;

@@ -53,7 +53,8 @@ gtest_discover_tests(voltra_study_tests DISCOVERY_TIMEOUT 60)
 # geometry, formats made in the tests (DICOM series, NIfTI-2, OpenVDB, stacks), corrupt
 # variants. No GPU, so that scripts/test.sh can also run it under ASan and UBSan.
 add_executable(voltra_io_tests
-  io/corrupt_test.cpp io/dataset_test.cpp io/dicom_test.cpp io/formats_test.cpp io/geometry_test.cpp io/parsers_test.cpp)
+  io/corrupt_test.cpp io/dataset_test.cpp io/dicom_test.cpp io/formats_test.cpp io/geometry_test.cpp io/parsers_test.cpp
+  io/polyline_reader_test.cpp)
 target_link_libraries(voltra_io_tests PRIVATE voltra_io PkgConfig::OpenImageIO GTest::gtest_main)
 target_compile_definitions(voltra_io_tests PRIVATE VOLTRA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(voltra_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

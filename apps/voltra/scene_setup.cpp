@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "core/stopwatch.hpp"
+#include "io/polyline_reader.hpp"
 #include "scene/scene_json.hpp"
 
 namespace voltra::app {
@@ -34,6 +35,7 @@ PreparedScene prepareScene(const std::optional<std::string>& sceneFile, const st
   const std::filesystem::path base =
       sceneFile ? std::filesystem::path(*sceneFile).parent_path() : std::filesystem::path(".");
   Scene scene = parseScene(document, base);
+  io::loadSceneLines(scene);
   Stopwatch load;
   io::LoadedVolume volume = io::loadVolume(scene.volume);
   const double loadMs = load.elapsedMs();

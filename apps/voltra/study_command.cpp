@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
 #include "gpu/context.hpp"
+#include "io/polyline_reader.hpp"
 #include "plot/log_chart.hpp"
 #include "render/renderer.hpp"
 #include "report.hpp"
@@ -81,6 +82,7 @@ std::vector<PlannedConfiguration> planConfigurations(const Design& design, const
     Scene scene;
     try {
       scene = parseScene(configured, base);
+      io::loadSceneLines(scene);
     } catch (const Error& error) {
       fail("--sweep configuration ", i + 1, " (", label, "): ", error.what());
     }

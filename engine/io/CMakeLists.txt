@@ -15,7 +15,8 @@ target_link_libraries(voltra_io_formats PUBLIC voltra_volume
 # The library readers (ITK and GDCM, OpenVDB, OpenImageIO) and the dispatch. ITK and
 # OpenVDB headers compile slowly: they are confined to these few files.
 add_library(voltra_io STATIC
-  dicom_series.cpp image_stack_reader.cpp image_writer.cpp itk_common.cpp itk_reader.cpp memory_probe.cpp vdb_reader.cpp
+  dicom_series.cpp image_stack_reader.cpp image_writer.cpp itk_common.cpp itk_reader.cpp memory_probe.cpp
+  polyline_csv.cpp polyline_reader.cpp polyline_vtk.cpp vdb_reader.cpp
   volume_format.cpp volume_source.cpp)
 target_link_libraries(voltra_io
   PUBLIC voltra_volume voltra_scene voltra_io_formats

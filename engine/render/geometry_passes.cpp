@@ -23,7 +23,8 @@ GeometryPasses::GeometryPasses(gpu::Context& context, gpu::CommandSubmitter& sub
     splats_ = std::make_unique<SplatPass>(context, submitter, scene, *splatTable_, tableSampler_, target(true));
     splats_->setSplats(splats);
   }
-  if (scene.hasLines()) lines_ = std::make_unique<LinePass>(context, submitter, scene, target(!scene.hasSplats()));
+  if (scene.hasLines())
+    lines_ = std::make_unique<LinePass>(context, submitter, scene, volume, target(!scene.hasSplats()));
   if (raycast_ && inRay_ && oit) {
     resolve_ = std::make_unique<LayerCompositePass>(context, *layer_, frame, true, LayerTarget::kLayer, scene.tile);
     resolve_->warmUp(submitter);
@@ -72,7 +73,9 @@ void GeometryPasses::setFrame(const Scene& scene, const Volume& volume, const Vi
   }
 }
 
-void GeometryPasses::reclassify(const ClassificationTables& tables, const SplatSet& splats) {
+void GeometryPasses::reclassify(const Scene& scene, const Volume& volume, const ClassificationTables& tables,
+                                const SplatSet& splats) {
+  if (lines_) lines_->reclassify(scene, volume);
   if (!splats_) return;
   splatLut_ = &tables.splatLut;
   splatTable_->update(tables.splatLut);

@@ -41,8 +41,8 @@ class GeometryPasses {
 
   // The frame's camera; `raycastTiles` the tiles the raycaster runs (null: no raycast).
   void setFrame(const Scene& scene, const Volume& volume, const ViewFrame& frame, const TileSet* raycastTiles);
-  // A new classification: the splats and their table.
-  void reclassify(const ClassificationTables& tables, const SplatSet& splats);
+  // A new classification: the splats and their table, lines coloured by value.
+  void reclassify(const Scene& scene, const Volume& volume, const ClassificationTables& tables, const SplatSet& splats);
 
   std::size_t splatsDrawn() const { return splats_ ? splats_->splatCount() : 0; }
   std::size_t linesDrawn() const { return lines_ ? lines_->segmentCount() : 0; }

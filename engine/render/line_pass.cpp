@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "gpu/rendering.hpp"
 #include "gpu/staging.hpp"
+#include "plan/line_colors.hpp"
 #include "shaders/line_layer_frag.spv.h"
 #include "shaders/line_oit_frag.spv.h"
 #include "shaders/line_over_frag.spv.h"
@@ -72,32 +73,35 @@ gpu::GraphicsPipelineDesc linePipeline(const Scene& scene, const GeometryTarget&
 
 }  // namespace
 
-std::vector<LineVertex> lineVertices(const LineSettings& lines) {
+std::vector<LineVertex> lineVertices(const Scene& scene, const Volume& volume) {
+  const std::vector<std::vector<glm::dvec4>> colors = linePointColors(scene, volume);
   std::vector<LineVertex> vertices;
-  for (const Polyline& line : lines.polylines) {
-    const glm::vec4 color(line.color.value_or(lines.color));
-    for (std::size_t i = 1; i < line.points.size(); ++i) {
-      const glm::dvec3 a = line.points[i - 1], b = line.points[i];
+  for (std::size_t l = 0; l < scene.lines.polylines.size(); ++l) {
+    const std::vector<glm::dvec3>& points = scene.lines.polylines[l].points;
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      const glm::dvec3 a = points[i - 1], b = points[i];
       const double length = glm::length(b - a);
       if (!(length > 0.0) || !std::isfinite(length)) continue;
       const glm::vec3 tangent((b - a) / length);
-      vertices.push_back({glm::vec3(a), tangent, color});
-      vertices.push_back({glm::vec3(b), tangent, color});
+      vertices.push_back({glm::vec3(a), tangent, glm::vec4(colors[l][i - 1])});
+      vertices.push_back({glm::vec3(b), tangent, glm::vec4(colors[l][i])});
     }
   }
   return vertices;
 }
 
-LinePass::LinePass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene,
+LinePass::LinePass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene, const Volume& volume,
                    const GeometryTarget& target)
-    : target_(target),
+    : context_(context),
+      submitter_(submitter),
+      target_(target),
       width_(float(scene.lines.width)),
       interface_(context, lineInterface(target)),
       pipeline_(context, interface_, linePipeline(scene, target)),
       descriptors_(context, interface_),
       params_(context, sizeof(shader::GeometryParams), vk::BufferUsageFlagBits::eUniformBuffer,
               gpu::MemoryUsage::kUpload, "line parameters"),
-      vertices_(context, std::max<vk::DeviceSize>(lineVertices(scene.lines).size() * sizeof(LineVertex), 4),
+      vertices_(context, std::max<vk::DeviceSize>(scene.lines.segmentCount() * 2 * sizeof(LineVertex), 4),
                 vk::BufferUsageFlagBits::eVertexBuffer | vk::BufferUsageFlagBits::eTransferDst,
                 gpu::MemoryUsage::kDeviceLocal, "line vertices") {
   const gpu::DeviceLimits& limits = context.limits();
@@ -105,16 +109,22 @@ LinePass::LinePass(gpu::Context& context, gpu::CommandSubmitter& submitter, cons
     fail("lines.width ", width_, " is outside the device's line widths [", limits.lineWidthRange[0], ", ",
          limits.lineWidthRange[1], "]");
   }
-  const std::vector<LineVertex> vertices = lineVertices(scene.lines);
-  vertexCount_ = uint32_t(vertices.size());
-  if (!vertices.empty()) {
-    gpu::uploadBuffer(context, submitter, vertices_, std::as_bytes(std::span(vertices)),
-                      {vk::PipelineStageFlagBits2::eVertexAttributeInput, vk::AccessFlagBits2::eVertexAttributeRead});
-  }
+  upload(lineVertices(scene, volume));
   descriptors_.bindUniformBuffer(shader::kGeometryBindingParams, params_.handle());
   if (target_.output == GeometryOutput::kOver) {
     descriptors_.bindStorageImage(shader::kGeometryBindingRayInfo, target_.frame->rayInfo().view());
   }
+}
+
+void LinePass::upload(const std::vector<LineVertex>& vertices) {
+  vertexCount_ = uint32_t(vertices.size());
+  if (vertices.empty()) return;
+  gpu::uploadBuffer(context_, submitter_, vertices_, std::as_bytes(std::span(vertices)),
+                    {vk::PipelineStageFlagBits2::eVertexAttributeInput, vk::AccessFlagBits2::eVertexAttributeRead});
+}
+
+void LinePass::reclassify(const Scene& scene, const Volume& volume) {
+  if (scene.lines.colorByValue) upload(lineVertices(scene, volume));
 }
 
 void LinePass::setFrame(const shader::GeometryParams& params) {

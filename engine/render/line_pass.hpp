@@ -15,6 +15,7 @@
 #include "render/frame_pass.hpp"
 #include "render/geometry_output.hpp"
 #include "scene/scene.hpp"
+#include "volume/volume.hpp"
 
 namespace voltra::render {
 
@@ -24,14 +25,18 @@ struct LineVertex {
   glm::vec4 color;     // straight RGBA
 };
 
-// Two vertices per segment; zero-length segments (no tangent, nothing to rasterize) are left out.
-std::vector<LineVertex> lineVertices(const LineSettings& lines);
+// Two vertices per segment, coloured by plan/line_colors.hpp; zero-length segments (no
+// tangent, nothing to rasterize) are left out.
+std::vector<LineVertex> lineVertices(const Scene& scene, const Volume& volume);
 
 class LinePass : public FramePass {
  public:
-  LinePass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene, const GeometryTarget& target);
+  LinePass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene, const Volume& volume,
+           const GeometryTarget& target);
 
   void setFrame(const shader::GeometryParams& params);
+  // A new classification: lines coloured by value take the new colours.
+  void reclassify(const Scene& scene, const Volume& volume);
   std::size_t segmentCount() const { return vertexCount_ / 2; }
 
   std::string_view name() const override { return "lines"; }
@@ -39,6 +44,10 @@ class LinePass : public FramePass {
   void record(const vk::raii::CommandBuffer& cmd) const override;
 
  private:
+  void upload(const std::vector<LineVertex>& vertices);
+
+  gpu::Context& context_;
+  gpu::CommandSubmitter& submitter_;
   GeometryTarget target_;
   float width_;
   gpu::ShaderInterface interface_;

@@ -138,7 +138,7 @@ void Renderer::setWindow(glm::dvec2 window) {
 
 void Renderer::reclassify() {
   Stopwatch time;
-  if (geometry_) geometry_->reclassify(tables_, buildSplatSet(scene_, volume_, tables_));
+  if (geometry_) geometry_->reclassify(scene_, volume_, tables_, buildSplatSet(scene_, volume_, tables_));
   if (resources_) {
     const BrickPlan occupancy = planOccupancy();
     resources_->update(tables_, occupancy, plan_.variant.classification == shader::kClassificationPre);

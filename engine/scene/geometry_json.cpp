@@ -1,7 +1,5 @@
 #include "scene/geometry_json.hpp"
 
-#include <fstream>
-
 #include "core/error.hpp"
 
 namespace voltra {
@@ -12,6 +10,8 @@ glm::dvec4 parseColor(const json& value, const std::string& path) {
   for (int i = 0; i < 4; ++i) require(color[i] >= 0.0 && color[i] <= 1.0, path, "components must be in [0, 1]");
   return color;
 }
+
+}  // namespace
 
 std::vector<Polyline> parsePolylines(const json& lines, const std::string& path) {
   if (!lines.is_array()) fail(path, ": expected an array of polylines, got ", describe(lines));
@@ -34,6 +34,8 @@ std::vector<Polyline> parsePolylines(const json& lines, const std::string& path)
   return polylines;
 }
 
+namespace {
+
 void parseLines(ObjectReader reader, Scene& scene, const std::filesystem::path& baseDirectory) {
   LineSettings& lines = scene.lines;
   const bool inline_ = reader.has("polylines"), file = reader.has("file");
@@ -42,11 +44,24 @@ void parseLines(ObjectReader reader, Scene& scene, const std::filesystem::path& 
     std::filesystem::path path = reader.string("file", "");
     require(!path.empty(), reader.child("file"), "must not be empty");
     if (path.is_relative()) path = baseDirectory / path;
-    lines.polylines = loadPolylines(path);
+    lines.file = path;  // read by io::loadSceneLines, as the volume is read by io::loadVolume
+    lines.polylines.clear();
   } else {
+    lines.file.reset();
     lines.polylines = parsePolylines(reader.raw("polylines"), reader.child("polylines"));
   }
-  if (reader.has("color")) lines.color = parseColor(reader.raw("color"), reader.child("color"));
+  if (reader.has("color")) {
+    const json& color = reader.raw("color");
+    lines.colorByValue = color.is_string();
+    if (color.is_string()) {
+      require(color.get<std::string>() == "by_value", reader.child("color"),
+              "must be [r, g, b, a] or \"by_value\" (the transfer function's colour at the volume's value)");
+    } else {
+      lines.color = parseColor(color, reader.child("color"));
+    }
+  }
+  lines.opacity = reader.number("opacity", lines.opacity);
+  require(lines.opacity > 0.0 && lines.opacity <= 1.0, reader.child("opacity"), "must be in (0, 1]");
   lines.width = reader.number("width", lines.width);
   require(lines.width > 0.0 && lines.width <= 64.0, reader.child("width"), "must be in (0, 64] pixels");
   lines.rasterization = reader.choice("rasterization", lines.rasterization);
@@ -57,29 +72,6 @@ void parseLines(ObjectReader reader, Scene& scene, const std::filesystem::path& 
 }
 
 }  // namespace
-
-std::vector<Polyline> loadPolylines(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    fail("line file '", file.string(), "' does not exist or is not a file");
-  std::ifstream in(file);
-  if (!in) fail("cannot open line file '", file.string(), "'");
-  json document;
-  try {
-    document = json::parse(in);  // its errors name the line and column
-  } catch (const json::parse_error& error) {
-    fail("line file '", file.string(), "' is not valid JSON: ", error.what());
-  }
-  try {
-    ObjectReader reader(document, "");
-    if (!reader.has("polylines")) fail("polylines: missing");
-    std::vector<Polyline> polylines = parsePolylines(reader.raw("polylines"), "polylines");
-    reader.finish();
-    return polylines;
-  } catch (const Error& error) {
-    fail("line file '", file.string(), "': ", error.what());
-  }
-}
 
 void parseGeometry(ObjectReader& root, Scene& scene, const std::filesystem::path& baseDirectory) {
   scene.renderMode = root.choice("render_mode", scene.renderMode);
@@ -127,18 +119,27 @@ void writeGeometry(const Scene& scene, nlohmann::json& out) {
     out["splats"] = {
         {"kernel", nameOf(scene.splats.kernel)}, {"blend", nameOf(scene.splats.blend)}, {"size", scene.splats.size}};
   }
-  if (scene.hasLines()) {
-    json polylines = json::array();
-    for (const Polyline& line : scene.lines.polylines) {
-      json points = json::array();
-      for (const glm::dvec3& p : line.points) points.push_back(vec(p));
-      json entry = {{"points", points}};
-      if (line.color) entry["color"] = vec(*line.color);
-      polylines.push_back(entry);
+  if (scene.hasLines() || scene.lines.file) {
+    json lines = {{"color", scene.lines.colorByValue ? json("by_value") : vec(scene.lines.color)},
+                  {"opacity", scene.lines.opacity},
+                  {"width", scene.lines.width},
+                  {"rasterization", nameOf(scene.lines.rasterization)},
+                  {"lit", scene.lines.lit},
+                  {"diffuse_exponent", scene.lines.diffuseExponent}};
+    if (scene.lines.file) {
+      lines["file"] = scene.lines.file->string();  // a file's points stay in the file
+    } else {
+      json polylines = json::array();
+      for (const Polyline& line : scene.lines.polylines) {
+        json points = json::array();
+        for (const glm::dvec3& p : line.points) points.push_back(vec(p));
+        json entry = {{"points", points}};
+        if (line.color) entry["color"] = vec(*line.color);
+        polylines.push_back(entry);
+      }
+      lines["polylines"] = polylines;
     }
-    out["lines"] = {{"polylines", polylines},     {"color", vec(scene.lines.color)},
-                    {"width", scene.lines.width}, {"rasterization", nameOf(scene.lines.rasterization)},
-                    {"lit", scene.lines.lit},     {"diffuse_exponent", scene.lines.diffuseExponent}};
+    out["lines"] = lines;
   }
   out["compositing"] = nameOf(scene.compositing);
 }

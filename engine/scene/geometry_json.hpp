@@ -1,6 +1,6 @@
 // The scene keys of the graphics side: render_mode, hybrid, splats, lines and compositing,
-// parsed from (and written back to) a scene's JSON. A polyline file is JSON of the form
-// {"polylines": [{"points": [[x, y, z], ...], "color": [r, g, b, a]}, ...]}, world coordinates.
+// parsed from (and written back to) a scene's JSON. A line file is only named here;
+// io/polyline_reader.hpp reads it.
 #pragma once
 
 #include <filesystem>
@@ -16,10 +16,11 @@ namespace voltra {
 // Reads the keys from `root` into `scene`; relative line files resolve against `baseDirectory`.
 void parseGeometry(ObjectReader& root, Scene& scene, const std::filesystem::path& baseDirectory);
 
-// Polylines from a file; an error names the file and the line or the polyline at fault.
-std::vector<Polyline> loadPolylines(const std::filesystem::path& file);
+// Polylines from JSON [{"points": [[x, y, z], ...], "color": [r, g, b, a]}, ...]; errors
+// name `path` and the polyline at fault.
+std::vector<Polyline> parsePolylines(const nlohmann::json& lines, const std::string& path);
 
-// The keys as the report's settings hold them (the lines inline).
+// The keys as the report's settings hold them (inline polylines inline, a file by its path).
 void writeGeometry(const Scene& scene, nlohmann::json& out);
 
 }  // namespace voltra

@@ -93,8 +93,13 @@ struct Polyline {
 // Illuminated lines (Zoeckler et al., with the corrected specular term: docs/rendering.md).
 struct LineSettings {
   std::vector<Polyline> polylines;  // empty: no lines
+  // The file the polylines come from (io::loadSceneLines reads it into `polylines`).
+  std::optional<std::filesystem::path> file;
   glm::dvec4 color{1.0, 1.0, 1.0, 1.0};
-  double width = 1.0;  // pixels
+  // Colour each vertex by the transfer function at the volume's value there (alpha: opacity).
+  bool colorByValue = false;
+  double opacity = 1.0;  // multiplies every line's alpha
+  double width = 1.0;    // pixels
   LineMode rasterization = LineMode::kDefault;
   bool lit = true;               // false: flat colour
   double diffuseExponent = 1.0;  // (L.N)^p, Stalling et al.

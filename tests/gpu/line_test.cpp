@@ -3,7 +3,11 @@
 // a line parallel to the light keeps the ambient term only; zero-length segments are left out.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "reference/line_lighting.hpp"
+#include "reference/sampling.hpp"
 #include "reference/shading.hpp"
 #include "render/renderer.hpp"
 #include "support/gpu_fixture.hpp"
@@ -67,6 +71,59 @@ TEST_F(GpuTest, LineParallelToTheLightKeepsTheAmbientTermAndZeroSegmentsAreLeftO
     EXPECT_NEAR(on.b, expected.b, 1e-5) << "y " << y;
   }
   for (float v : frame.rgba) ASSERT_TRUE(std::isfinite(v));
+}
+
+// The transfer function's colour at the volume's value at world point p, computed as the
+// reference raycaster classifies a sample (the renderer's twin: plan/line_colors.cpp).
+glm::dvec3 colorAtPoint(const TestScene& test, const TransferFunction& function, glm::dvec3 p) {
+  const Volume& volume = test.volume.volume;
+  const reference::VolumeSampler sampler(volume, Interpolation::kTrilinear, GradientMethod::kStored);
+  const glm::dvec3 index = glm::inverse(volume.indexToWorld()) * (p - volume.origin);
+  const double raw = volume.storageOffset() + sampler.value(index) * volume.storageScale();
+  const glm::dvec2 window = *test.scene.window;
+  return glm::dvec3(function.evaluate(std::clamp((raw - window.x) / (window.y - window.x), 0.0, 1.0)));
+}
+
+TEST_F(GpuTest, LinesFromACsvFileColouredByValueFollowTheTransferFunction) {
+  // A polyline along x through a ramp, read from a CSV file, unlit, at half opacity: every
+  // pixel of a segment's interior shows its ends' transfer-function colours interpolated.
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "voltra_lines_by_value.csv";
+  const std::vector<double> xs = {3.1, 6.0, 9.7, 12.9};
+  {
+    std::ofstream out(file);
+    out << "line_id,x,y,z\n";
+    for (double x : xs) out << "1," << x << ",7.875,10\n";
+  }
+  nlohmann::json document = lineScene({});
+  document["volume"] = {{"generate", "ramp"}, {"size", {16, 16, 16}}};
+  document["window"] = {0, 1};
+  document["transfer_function"] = {{"points", {{0, 1, 0, 0, 0}, {0.5, 0, 1, 0, 0}, {1, 0, 0.5, 1, 0}}}};
+  document["lines"] = {{"file", file.string()}, {"color", "by_value"}, {"opacity", 0.5}, {"lit", false}};
+  TestScene test = buildScene(document);
+  std::filesystem::remove(file);
+  render::Renderer renderer(context(), test.scene, test.volume.volume);
+  const TransferFunction reversed({{0.0, {0, 0.5, 1, 0}}, {0.5, {0, 1, 0, 0}}, {1.0, {1, 0, 0, 0}}});
+  const TransferFunction original = test.scene.transferFunction;
+  for (const TransferFunction* function : {&original, &reversed}) {
+    if (function == &reversed) renderer.setTransferFunction(reversed);
+    const render::Frame frame = renderer.render();
+    EXPECT_EQ(frame.linesDrawn, 3u);
+    int checked = 0;
+    for (int x = 0; x < 32; ++x) {
+      const double world = (x + 0.5) / 2.0;  // 2 pixels per world unit, the image centred on x = 8
+      for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+        // Pixels within a pixel of a joint may be covered by both segments there.
+        if (world < xs[k] + 0.5 || world > xs[k + 1] - 0.5) continue;
+        const double s = (world - xs[k]) / (xs[k + 1] - xs[k]);
+        const glm::dvec3 expected = 0.5 * glm::mix(colorAtPoint(test, *function, {xs[k], 7.875, 10}),
+                                                   colorAtPoint(test, *function, {xs[k + 1], 7.875, 10}), s);
+        const glm::dvec3 on = pixel(frame, x, 16);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(on[c], expected[c], 1e-4) << "x " << x << " channel " << c;
+        ++checked;
+      }
+    }
+    EXPECT_GE(checked, 14);
+  }
 }
 
 }  // namespace

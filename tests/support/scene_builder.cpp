@@ -1,5 +1,6 @@
 #include "support/scene_builder.hpp"
 
+#include "io/polyline_reader.hpp"
 #include "scene/scene_json.hpp"
 
 namespace voltra::test {
@@ -12,6 +13,7 @@ TestScene buildScene(const nlohmann::json& document) {
   if (document.contains("volume")) merged.erase("volume");  // a volume replaces the default, never merges
   merged.merge_patch(document);
   Scene scene = parseScene(merged, ".");
+  io::loadSceneLines(scene);
   io::LoadedVolume volume = io::loadVolume(scene.volume);
   resolveDefaults(scene, volume.volume);
   return {std::move(scene), std::move(volume)};

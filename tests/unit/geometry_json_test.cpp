@@ -77,24 +77,29 @@ TEST(GeometryJson, KeysThatDoNotApplyAreRefusedNamingBoth) {
   EXPECT_NE(errorOf(width).find("lines.width"), std::string::npos);
 }
 
-TEST(GeometryJson, LineFilesNameTheLineOrPolylineAtFault) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "voltra_line_files";
-  std::filesystem::create_directories(dir);
-  {
-    std::ofstream(dir / "good.json") << R"({"polylines": [{"points": [[0, 0, 0], [1, 1, 1]]}]})";
-    std::ofstream(dir / "broken.json") << "{\"polylines\": [\n  {\"points\": [[0, 0, 0],\n  ]}]}";
-    std::ofstream(dir / "wrong.json") << R"({"polylines": [{"points": [[0, 0, 0]]}, {"points": [[0, 0]]}]})";
-  }
+TEST(GeometryJson, LineFilesResolveAgainstTheSceneAndColoursMayComeFromTheValues) {
+  const std::filesystem::path dir = "/data/scenes";
   json document = base();
-  document["lines"] = {{"file", "good.json"}};
-  EXPECT_EQ(parseScene(document, dir).lines.segmentCount(), 1u);
-  document["lines"] = {{"file", "broken.json"}};
-  EXPECT_NE(errorOf(document, dir).find("line 3"), std::string::npos) << errorOf(document, dir);
-  document["lines"] = {{"file", (dir / "wrong.json").string()}};
-  EXPECT_NE(errorOf(document).find("polylines[1].points[0]"), std::string::npos) << errorOf(document);
-  document["lines"] = {{"file", "missing.json"}};
-  EXPECT_NE(errorOf(document, dir).find("does not exist"), std::string::npos);
-  std::filesystem::remove_all(dir);
+  document["lines"] = {{"file", "paths.vtk"}, {"color", "by_value"}, {"opacity", 0.25}};
+  const Scene scene = parseScene(document, dir);
+  ASSERT_TRUE(scene.lines.file.has_value());
+  EXPECT_EQ(*scene.lines.file, dir / "paths.vtk") << "read later by io::loadSceneLines";
+  EXPECT_TRUE(scene.lines.polylines.empty());
+  EXPECT_TRUE(scene.lines.colorByValue);
+  EXPECT_EQ(scene.lines.opacity, 0.25);
+  json settings;
+  writeGeometry(scene, settings);
+  EXPECT_EQ(settings["lines"]["file"], (dir / "paths.vtk").string());
+  EXPECT_EQ(settings["lines"]["color"], "by_value");
+  document["lines"] = {{"file", "/abs/paths.csv"}};
+  EXPECT_EQ(*parseScene(document, dir).lines.file, "/abs/paths.csv");
+  document["lines"] = {{"file", "a.csv"}, {"color", "by_colour"}};
+  EXPECT_NE(errorOf(document).find("lines.color: must be [r, g, b, a] or \"by_value\""), std::string::npos)
+      << errorOf(document);
+  document["lines"] = {{"file", "a.csv"}, {"opacity", 0}};
+  EXPECT_NE(errorOf(document).find("lines.opacity: must be in (0, 1]"), std::string::npos) << errorOf(document);
+  document["lines"] = {{"file", ""}};
+  EXPECT_NE(errorOf(document).find("lines.file: must not be empty"), std::string::npos) << errorOf(document);
 }
 
 }  // namespace
