@@ -38,9 +38,10 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
-# Volume formats (engine/io, docs/io.md): ITK 5 for NRRD, MetaImage, legacy VTK, TIFF and
-# DICOM (through GDCM); OpenVDB; zlib and tinyxml2 for the formats voltra reads itself.
-find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIOMeta ITKIOVTK ITKIOTIFF ITKIOGDCM)
+# Volume formats (engine/io, docs/io.md): ITK 5 for NRRD, MetaImage, TIFF, DICOM (through
+# GDCM) and MINC (through libminc2); OpenVDB; zlib and tinyxml2 for the formats voltra reads
+# itself.
+find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIOMeta ITKIOTIFF ITKIOGDCM ITKIOMINC)
 set(VOLTRA_ITK_LIBRARIES ${ITK_LIBRARIES})
 # Debian ships FindOpenVDB.cmake, not a package config.
 list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)

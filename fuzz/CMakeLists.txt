@@ -6,7 +6,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 set(VOLTRA_FUZZ_TARGETS
   fuzz_base64 fuzz_dicom_pixel_data fuzz_inflate fuzz_mgh_header fuzz_nifti_header fuzz_nrrd_location fuzz_raw_sidecar
-  fuzz_vti fuzz_vtkjs_index fuzz_vvd)
+  fuzz_slc fuzz_vti fuzz_vtk_legacy fuzz_vtkjs_index fuzz_vvd)
 foreach(target ${VOLTRA_FUZZ_TARGETS})
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE voltra_io_formats)

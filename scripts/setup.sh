@@ -15,7 +15,8 @@ packages=(
   libcli11-dev                          # command line
   libgtest-dev                          # tests
   python3-numpy                         # ../shared/bench/make_volume.py, the benchmark volume
-  libinsighttoolkit5-dev                # volume files: ITK 5 reads NRRD, MetaImage, legacy VTK, TIFF, DICOM (GDCM)
+  libinsighttoolkit5-dev                # volume files: ITK 5 reads NRRD, MetaImage, TIFF, DICOM (GDCM), MINC (libminc)
+  libminc-dev libhdf5-dev               # libminc2 and its HDF5 headers: the I/O tests write MINC2 files with it
   libgdcm-tools                         # GDCM's tools: ITK's CMake config warns without them; gdcmdump inspects DICOM
   libopenvdb-dev                        # OpenVDB grids (.vdb)
   libboost-iostreams-dev                # needed by Debian's FindOpenVDB.cmake

@@ -29,8 +29,16 @@ target_link_libraries(voltra_gpu_tests PRIVATE voltra_test_support GTest::gtest_
 target_precompile_headers(voltra_gpu_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-add_executable(voltra_cli_tests cli/assets_test.cpp cli/cli_test.cpp cli/info_test.cpp cli/study_test.cpp)
-target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support PkgConfig::OpenImageIO GTest::gtest_main)
+# Multi-frame DICOM files (Enhanced MR, RT Dose) written with GDCM, for the I/O and info tests.
+add_library(voltra_test_dicom STATIC support/dicom_writer.cpp)
+target_include_directories(voltra_test_dicom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(voltra_test_dicom SYSTEM PRIVATE ${ITKGDCM_INCLUDE_DIRS})
+target_link_libraries(voltra_test_dicom PUBLIC glm::glm PRIVATE gdcmMSFF gdcmDSED gdcmCommon)
+
+add_executable(voltra_cli_tests cli/assets_test.cpp cli/cli_test.cpp cli/info_test.cpp cli/study_test.cpp
+  cli/usage_test.cpp)
+target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support voltra_test_dicom PkgConfig::OpenImageIO
+  GTest::gtest_main)
 target_compile_definitions(voltra_cli_tests PRIVATE VOLTRA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_precompile_headers(voltra_cli_tests REUSE_FROM voltra_gpu)
 add_dependencies(voltra_cli_tests voltra)
@@ -47,11 +55,17 @@ target_precompile_headers(voltra_study_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_study_tests DISCOVERY_TIMEOUT 60)
 
 # Volume I/O (engine/io, docs/io.md): every dataset of ../shared/data against its README,
-# geometry, formats made in the tests (DICOM series, NIfTI-2, OpenVDB, stacks), corrupt
-# variants. No GPU, so that scripts/test.sh can also run it under ASan and UBSan.
+# geometry, formats made in the tests (DICOM series and multi-frame files, NIfTI-2, OpenVDB,
+# stacks, legacy VTK, SLC, MINC2, VTK pieces), corrupt variants. No GPU, so that
+# scripts/test.sh can also run it under ASan and UBSan.
 add_executable(voltra_io_tests
-  io/corrupt_test.cpp io/dataset_test.cpp io/dicom_test.cpp io/formats_test.cpp io/geometry_test.cpp io/parsers_test.cpp)
-target_link_libraries(voltra_io_tests PRIVATE voltra_io PkgConfig::OpenImageIO GTest::gtest_main)
+  io/corrupt_test.cpp io/dataset_test.cpp io/dicom_frames_test.cpp io/dicom_test.cpp io/formats_test.cpp
+  io/geometry_test.cpp io/minc_test.cpp io/parsers_test.cpp io/slc_test.cpp io/vti_pieces_test.cpp
+  io/vtk_legacy_test.cpp)
+# libminc2 writes the MINC test files (minc2.h includes HDF5's headers).
+target_include_directories(voltra_io_tests SYSTEM PRIVATE ${ITKMINC_INCLUDE_DIRS})
+target_link_libraries(voltra_io_tests PRIVATE voltra_io voltra_test_dicom minc2 PkgConfig::OpenImageIO
+  GTest::gtest_main)
 target_compile_definitions(voltra_io_tests PRIVATE VOLTRA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(voltra_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

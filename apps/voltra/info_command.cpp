@@ -103,9 +103,11 @@ void addInfoCommand(CLI::App& app, InfoOptions& options) {
 int runInfo(const InfoOptions& options) {
   json document = {{"volume", {{"file", options.file}}}};
   for (const std::string& assignment : options.overrides) {
-    json volume = document["volume"];
-    applyOverride(volume, assignment);
-    document["volume"] = volume;
+    applySceneOverride(document, assignment);
+    // info reads a volume and nothing else: other scene keys would be silently ignored.
+    for (const auto& [key, value] : document.items()) {
+      if (key != "volume") fail("--set '", assignment, "': info takes volume keys only (", key, " is a scene key)");
+    }
   }
   Scene scene = parseScene(document, ".");
   const io::LoadedVolume loaded = io::loadVolume(scene.volume);
@@ -129,6 +131,8 @@ int runInfo(const InfoOptions& options) {
   }
   const std::string summary = "|" + sparkline(histogram.counts) + "| " + percentileText;
   const std::size_t memory = volume.storageBytes();
+  // What the load cost beyond the volume it made: the readers aim to stay below 2.
+  const double peakOverVolume = double(loaded.info.peakRssDeltaBytes) / double(std::max<std::size_t>(memory, 1));
   const glm::ivec3 d = volume.dims();
 
   if (options.json) {
@@ -162,9 +166,11 @@ int runInfo(const InfoOptions& options) {
     json percentiles = json::object();
     for (const auto& [fraction, value] : histogram.percentiles) percentiles["p" + number(fraction * 100)] = value;
     out["histogram"]["percentiles"] = percentiles;
-    out["rescale"] = loaded.info.rescale
-                         ? json{{"slope", loaded.info.rescale->x}, {"intercept", loaded.info.rescale->y}}
-                         : json(nullptr);
+    out["rescale"] = loaded.info.rescale ? json{{"slope", loaded.info.rescale->x},
+                                                {"intercept", loaded.info.rescale->y},
+                                                {"source", loaded.info.rescaleSource}}
+                                         : json(nullptr);
+    out["peak_over_volume"] = peakOverVolume;
     std::printf("%s\n", out.dump(2).c_str());
     return 0;
   }
@@ -177,8 +183,9 @@ int runInfo(const InfoOptions& options) {
   if (loaded.info.components > 1) std::printf(", component %d of %d", loaded.info.component, loaded.info.components);
   std::printf("\n");
   if (loaded.info.rescale)
-    std::printf("rescale      value = stored * %s + %s\n", number(loaded.info.rescale->x).c_str(),
-                number(loaded.info.rescale->y).c_str());
+    std::printf("rescale      value = stored * %s + %s%s\n", number(loaded.info.rescale->x).c_str(),
+                number(loaded.info.rescale->y).c_str(),
+                loaded.info.rescaleSource.empty() ? "" : (" (" + loaded.info.rescaleSource + ")").c_str());
   if (!loaded.info.modality.empty()) std::printf("modality     %s\n", loaded.info.modality.c_str());
   std::printf("spacing      %s\n", triple(volume.spacing).c_str());
   std::printf("origin       %s (corner of voxel 0; its centre is %s)\n", triple(volume.origin).c_str(),
@@ -199,8 +206,8 @@ int runInfo(const InfoOptions& options) {
   std::printf("histogram    %s\n", summary.c_str());
   std::printf("window       %s .. %s (default for rendering)\n", number(scene.window->x).c_str(),
               number(scene.window->y).c_str());
-  std::printf("load         %.1f ms, peak memory +%s\n", loaded.info.loadMs,
-              bytesText(double(loaded.info.peakRssDeltaBytes)).c_str());
+  std::printf("load         %.1f ms, peak memory +%s (%.2fx the volume)\n", loaded.info.loadMs,
+              bytesText(double(loaded.info.peakRssDeltaBytes)).c_str(), peakOverVolume);
   for (const std::string& note : loaded.info.notes) std::printf("note         %s\n", note.c_str());
   return 0;
 }

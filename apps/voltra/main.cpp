@@ -1,6 +1,9 @@
 // voltra: command-line entry. Every error ends here as one line on stderr and exit 1.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -33,7 +36,21 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    return app.exit(error);
+    // --help prints the usage and succeeds; any other parse error is a usage error, and
+    // like every error it is one line and exit status 1 (not CLI11's text and codes).
+    if (error.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(error);
+    std::string message = error.what();
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    const std::vector<CLI::App*> verbs = app.get_subcommands();
+    if (verbs.empty() && argc > 1 && argv[1][0] != '-') {
+      std::string names;
+      for (const CLI::App* verb : app.get_subcommands([](CLI::App*) { return true; }))
+        names += (names.empty() ? "" : ", ") + verb->get_name();
+      message = concat("unknown command '", argv[1], "' (the commands are ", names, ")");
+    }
+    const std::string help = verbs.empty() ? "voltra --help" : "voltra " + verbs.front()->get_name() + " --help";
+    std::fprintf(stderr, "voltra: error: %s (%s lists the options)\n", message.c_str(), help.c_str());
+    return 1;
   }
   if (verbosity > 0) log::setLevel(verbosity > 1 ? log::Level::kDebug : log::Level::kInfo);
   try {

@@ -30,7 +30,7 @@ PreparedScene prepareScene(const std::optional<std::string>& sceneFile, const st
   } else {
     document = loadSceneDocument(*sceneFile);
   }
-  for (const auto& assignment : overrides) applyOverride(document, assignment);
+  for (const auto& assignment : overrides) applySceneOverride(document, assignment);
   const std::filesystem::path base =
       sceneFile ? std::filesystem::path(*sceneFile).parent_path() : std::filesystem::path(".");
   Scene scene = parseScene(document, base);

@@ -99,9 +99,23 @@ LoadedVolume readImageStack(const std::filesystem::path& directory, const ReadOp
     if (!input) fail("image ", quoted(file), " in the stack cannot be read: ", OIIO::geterror());
     return input;
   };
-  auto first = open(files.front());
-  const OIIO::ImageSpec spec = first->spec();
-  first.reset();
+  // Whether the images form a stack at all comes first: a folder of unrelated pictures
+  // should hear that their sizes differ, not that the first one has colour channels.
+  std::vector<OIIO::ImageSpec> specs;
+  for (const std::filesystem::path& file : files) specs.push_back(open(file)->spec());
+  const OIIO::ImageSpec spec = specs.front();
+  for (std::size_t z = 1; z < files.size(); ++z) {
+    const OIIO::ImageSpec& s = specs[z];
+    if (s.width != spec.width || s.height != spec.height || s.depth != spec.depth) {
+      fail(where, "the images do not form a stack: their sizes differ (", quoted(files[z]), " is ", s.width, "x",
+           s.height, ", ", quoted(files.front()), " is ", spec.width, "x", spec.height, ")");
+    }
+    if (s.nchannels != spec.nchannels || s.format != spec.format) {
+      fail(where, "the images do not form a stack: their pixels differ (", quoted(files[z]), " has ", s.nchannels,
+           " channels of ", s.format.c_str(), ", ", quoted(files.front()), " ", spec.nchannels, " of ",
+           spec.format.c_str(), ")");
+    }
+  }
   if (spec.depth > 1) fail(where, quoted(files.front()), " is a 3-D image; a stack needs 2-D slices");
   const auto sample = sampleOf(spec.format);
   if (!sample) fail(where, "pixel type ", spec.format.c_str(), " of ", quoted(files.front()), " is not supported");
@@ -115,9 +129,9 @@ LoadedVolume readImageStack(const std::filesystem::path& directory, const ReadOp
   for (std::size_t z = 0; z < files.size(); ++z) {
     auto input = open(files[z]);
     const OIIO::ImageSpec& s = input->spec();
+    // (Checked above; a file replaced since then must not overrun the slice.)
     if (s.width != spec.width || s.height != spec.height || s.nchannels != spec.nchannels || s.depth != spec.depth) {
-      fail(where, quoted(files[z]), " is ", s.width, "x", s.height, " with ", s.nchannels, " channels, but ",
-           quoted(files.front()), " is ", spec.width, "x", spec.height, " with ", spec.nchannels);
+      fail(where, quoted(files[z]), " changed while it was read");
     }
     std::byte* target_ = direct ? volume.bytes().data() + z * sliceVoxels * voxelSize(target) : buffer.data();
     if (!input->read_image(0, 0, component, component + 1, typeDescOf(*sample), target_)) {

@@ -1,7 +1,10 @@
 #include "io/itk_common.hpp"
 
 #include <mutex>
+#include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include <itkOutputWindow.h>
 
@@ -35,6 +38,31 @@ CerrCapture::~CerrCapture() {
   std::cerr.rdbuf(previous_);
   const std::string captured = trim(buffer_.str());
   if (!captured.empty()) log::debug("library output: ", captured);
+}
+
+StderrCapture::StderrCapture() {
+  std::fflush(stderr);
+  file_ = std::tmpfile();
+  saved_ = file_ ? ::dup(STDERR_FILENO) : -1;
+  if (saved_ >= 0) ::dup2(::fileno(file_), STDERR_FILENO);
+}
+
+StderrCapture::~StderrCapture() {
+  if (saved_ < 0) {
+    if (file_) std::fclose(file_);
+    return;
+  }
+  std::fflush(stderr);
+  ::dup2(saved_, STDERR_FILENO);
+  ::close(saved_);
+  std::rewind(file_);
+  std::string text;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), file_)) > 0 && text.size() < (1u << 16);)
+    text.append(buffer, n);
+  std::fclose(file_);
+  text = trim(text);
+  if (!text.empty()) log::debug("library output: ", text);
 }
 
 std::string describe(const itk::ExceptionObject& error) {

@@ -3,6 +3,7 @@
 // prints warnings to std::cerr: both become one-line voltra::Errors here.
 #pragma once
 
+#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -29,6 +30,20 @@ class CerrCapture {
  private:
   std::ostringstream buffer_;
   std::streambuf* previous_;
+};
+
+// The same for libraries that write to the C stream (libminc prints every failed open there):
+// file descriptor 2 goes to a temporary file while it lives, and what arrived to the debug log.
+class StderrCapture {
+ public:
+  StderrCapture();
+  ~StderrCapture();
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
+
+ private:
+  std::FILE* file_ = nullptr;
+  int saved_ = -1;
 };
 
 // The informative part of an ITK exception as one line: the object and source location

@@ -3,17 +3,20 @@
 #include <algorithm>
 #include <fstream>
 
+#include <malloc.h>
+
 #include <itkGDCMImageIO.h>
+#include <itkMINCImageIO.h>
 #include <itkMetaDataObject.h>
 #include <itkMetaImageIO.h>
 #include <itkNrrdImageIO.h>
 #include <itkTIFFImageIO.h>
-#include <itkVTKImageIO.h>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "io/byte_stream.hpp"
 #include "io/dicom_check.hpp"
+#include "io/dicom_frames.hpp"
 #include "io/itk_common.hpp"
 #include "io/nrrd_check.hpp"
 #include "io/volume_limits.hpp"
@@ -25,9 +28,9 @@ const char* formatName(ItkFormat format) {
   switch (format) {
     case ItkFormat::kNrrd: return "NRRD";
     case ItkFormat::kMetaImage: return "MetaImage";
-    case ItkFormat::kVtkLegacy: return "VTK legacy";
     case ItkFormat::kTiff: return "TIFF";
     case ItkFormat::kDicomFile: return "DICOM";
+    case ItkFormat::kMinc: return "MINC";
   }
   return "?";
 }
@@ -36,11 +39,26 @@ itk::ImageIOBase::Pointer createIo(ItkFormat format) {
   switch (format) {
     case ItkFormat::kNrrd: return itk::NrrdImageIO::New().GetPointer();
     case ItkFormat::kMetaImage: return itk::MetaImageIO::New().GetPointer();
-    case ItkFormat::kVtkLegacy: return itk::VTKImageIO::New().GetPointer();
     case ItkFormat::kTiff: return itk::TIFFImageIO::New().GetPointer();
     case ItkFormat::kDicomFile: return itk::GDCMImageIO::New().GetPointer();
+    case ItkFormat::kMinc: return itk::MINCImageIO::New().GetPointer();
   }
   return nullptr;
+}
+
+// Per-frame rescales that differ are applied frame by frame; info shows the first and says so.
+void describeRescale(const DicomFrameLayout& frames, VolumeInfo& info) {
+  if (frames.identity()) return;
+  info.rescale = frames.rescale.front();
+  info.rescaleSource = frames.rescaleSource;
+  if (frames.uniform()) return;
+  glm::dvec2 lo(1e300), hi(-1e300);
+  for (const glm::dvec2 r : frames.rescale) {
+    lo = glm::min(lo, r);
+    hi = glm::max(hi, r);
+  }
+  info.notes.push_back(concat("the rescale differs between frames (slope ", lo.x, " .. ", hi.x, ", intercept ", lo.y,
+                              " .. ", hi.y, "); each frame is rescaled by its own"));
 }
 
 std::string metaString(const itk::ImageIOBase& io, const std::string& key) {
@@ -97,28 +115,26 @@ std::optional<MetaData> metaDataLocation(itk::MetaImageIO& io, const std::filesy
   return data;
 }
 
-// The voxel bytes of a binary legacy VTK file follow its header; ITK does not check that
-// they are all there.
-void checkVtkSize(itk::VTKImageIO& io, const std::filesystem::path& file, std::uint64_t needed) {
-  if (io.GetFileType() != itk::IOFileEnum::Binary) return;
-  const std::uint64_t header = io.GetHeaderSize();
-  const std::uint64_t size = fileSize(file);
-  if (size < header + needed) {
-    fail("VTK file ", quoted(file), " has ", size - std::min<std::uint64_t>(size, header),
-         " bytes of voxels after its header, but ", "its DIMENSIONS need ", needed,
-         " (the file is truncated or its header is wrong)");
-  }
-}
-
 LoadedVolume readItk(const std::filesystem::path& file, ItkFormat format, const ReadOptions& options) {
   itkio::silenceOutputWindow();
   itkio::CerrCapture capture;
+  std::optional<itkio::StderrCapture> stdioCapture;
+  if (format == ItkFormat::kMinc) stdioCapture.emplace();
   const std::string name = formatName(format);
   itk::ImageIOBase::Pointer io = createIo(format);
   if (auto* gdcm = dynamic_cast<itk::GDCMImageIO*>(io.GetPointer())) gdcm->LoadPrivateTagsOff();
   io->SetFileName(file.string());
   if (!io->CanReadFile(file.string().c_str())) fail("volume file ", quoted(file), " is not a readable ", name, " file");
+  // Uncompressed grey DICOM: voltra reads the pixels (dicom_frames.hpp); ITK the geometry.
+  std::optional<DicomFrameLayout> frames;
+  if (format == ItkFormat::kDicomFile) frames = dicomFrameLayout(file);
   io->ReadImageInformation();
+#ifdef __GLIBC__
+  // GDCM read every pixel for that header pass and freed them into the heap, where glibc
+  // keeps them (its trim threshold has grown): handed back, they do not add to the peak of
+  // the load, which then holds the volume and one frame (1.2x the volume, not 1.7x).
+  if (frames) malloc_trim(0);
+#endif
   const unsigned dimensions = io->GetNumberOfDimensions();
   if (dimensions < 2 || dimensions > 4)
     fail(name, " file ", quoted(file), " has ", dimensions, " dimensions; voltra reads 2-D and 3-D images");
@@ -126,7 +142,12 @@ LoadedVolume readItk(const std::filesystem::path& file, ItkFormat format, const 
     fail(name, " file ", quoted(file), " is 4-D with ", io->GetDimensions(3),
          " frames; voltra reads one 3-D volume (extract a frame first)");
   }
-  const auto sample = itkio::sampleTypeOf(io->GetComponentType());
+  const auto dims = itkio::dimsOf(*io);
+  if (frames && (dims[0] != frames->columns || dims[1] != frames->rows || dims[2] != frames->frames ||
+                 io->GetNumberOfComponents() != 1)) {
+    frames.reset();  // GDCM sees another image than the header says: its decoders decide
+  }
+  const auto sample = frames ? std::optional(frames->stored) : itkio::sampleTypeOf(io->GetComponentType());
   if (!sample) {
     fail(name, " file ", quoted(file), ": voxel type ",
          itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType()),
@@ -134,21 +155,24 @@ LoadedVolume readItk(const std::filesystem::path& file, ItkFormat format, const 
   }
   SampleLayout layout{.type = *sample, .components = int(io->GetNumberOfComponents())};
   layout.component = pickComponent(file, layout.components, options);
-  const auto dims = itkio::dimsOf(*io);
-  const VoxelType target = storageType(*sample);
+  const VoxelType target = frames ? frames->storage() : storageType(*sample);
   const std::uint64_t needed = checkVolumeSize(file, dims, layout.voxelBytes());
 
   std::optional<MetaData> metaData;
   if (format == ItkFormat::kMetaImage) metaData = metaDataLocation(static_cast<itk::MetaImageIO&>(*io), file, needed);
-  if (format == ItkFormat::kVtkLegacy) checkVtkSize(static_cast<itk::VTKImageIO&>(*io), file, needed);
   if (format == ItkFormat::kNrrd) checkNrrdCompressedData(file, needed);
-  if (format == ItkFormat::kDicomFile) checkDicomPixelData(file);
+  if (format == ItkFormat::kDicomFile && !frames) checkDicomPixelData(file);
 
   const bool inPlace = convertibleInPlace(layout, target);
-  const bool libraryReads = !metaData;
-  Volume volume = allocateVolume(
-      file, dims, target, libraryReads ? (inPlace ? 0 : needed) : readVoxelsScratchBytes(layout, target, needed));
-  if (metaData) {
+  const bool libraryReads = !metaData && !frames;
+  const std::uint64_t frameBytes = needed / std::uint64_t(dims[2]);
+  Volume volume = allocateVolume(file, dims, target,
+                                 frames         ? frameBytes
+                                 : libraryReads ? (inPlace ? 0 : needed)
+                                                : readVoxelsScratchBytes(layout, target, needed));
+  if (frames) {
+    readDicomFrames(file, *frames, volume);
+  } else if (metaData) {
     layout.swapBytes = io->GetByteOrder() == itk::IOByteOrderEnum::BigEndian && sampleSize(*sample) > 1;
     auto stream = openByteStream(metaData->file, metaData->offset, metaData->compressed);
     readVoxels(*stream, layout, volume,
@@ -187,13 +211,31 @@ LoadedVolume readItk(const std::filesystem::path& file, ItkFormat format, const 
     loaded.info.patientFrame = true;
     auto& gdcm = static_cast<itk::GDCMImageIO&>(*io);
     loaded.info.modality = metaString(*io, "0008|0060");
-    if (gdcm.GetRescaleSlope() != 1.0 || gdcm.GetRescaleIntercept() != 0.0) {
+    if (frames) {
+      describeRescale(*frames, loaded.info);
+    } else if (gdcm.GetRescaleSlope() != 1.0 || gdcm.GetRescaleIntercept() != 0.0) {
       loaded.info.rescale = glm::dvec2(gdcm.GetRescaleSlope(), gdcm.GetRescaleIntercept());
+      loaded.info.rescaleSource = "Rescale Slope/Intercept";
     }
     const std::string sopClass = metaString(*io, "0008|0016");
     if (sopClass == "1.2.840.10008.5.1.4.1.1.4.1" || sopClass == "1.2.840.10008.5.1.4.1.1.2.1") {
       loaded.info.format = "DICOM (enhanced multi-frame)";
     }
+    if (sopClass == "1.2.840.10008.5.1.4.1.1.481.2") loaded.info.format = "DICOM (RT Dose)";
+  }
+  if (format == ItkFormat::kMinc) {
+    // MINC's world is RAS and ITK 5.2 hands it over unconverted; voltra's frame is LPS.
+    for (int axis = 0; axis < 3; ++axis) {
+      loaded.volume.direction[axis].x = -loaded.volume.direction[axis].x;
+      loaded.volume.direction[axis].y = -loaded.volume.direction[axis].y;
+    }
+    loaded.volume.origin.x = -loaded.volume.origin.x;
+    loaded.volume.origin.y = -loaded.volume.origin.y;
+    loaded.info.patientFrame = true;
+    std::ifstream in(file, std::ios::binary);
+    char magic[4] = {};
+    in.read(magic, 4);
+    loaded.info.format = std::string_view(magic, 4) == "\x89HDF" ? "MINC2" : "MINC1";
   }
   if (format == ItkFormat::kMetaImage) {
     const auto modality = static_cast<itk::MetaImageIO&>(*io).GetMetaImagePointer()->Modality();

@@ -1,7 +1,6 @@
-// Formats read through ITK 5's ImageIO classes: NRRD (.nrrd, .nhdr; raw and gzip), MetaImage
-// (.mhd, .mha; the header through ITK, the voxels through voltra's checked readers, since
-// MetaIO accepts short and corrupt data silently), legacy VTK structured points, TIFF
-// (single and multi-page) and single DICOM files, including Enhanced multi-frame ones.
+// Formats read through ITK 5's ImageIO classes: NRRD, MetaImage (voxels through voltra's checked
+// readers: MetaIO accepts short data silently), TIFF, MINC and single DICOM files (the pixels of
+// uncompressed grey ones through dicom_frames.hpp).
 #pragma once
 
 #include <filesystem>
@@ -11,7 +10,7 @@
 
 namespace voltra::io {
 
-enum class ItkFormat { kNrrd, kMetaImage, kVtkLegacy, kTiff, kDicomFile };
+enum class ItkFormat { kNrrd, kMetaImage, kTiff, kDicomFile, kMinc };
 
 LoadedVolume readWithItk(const std::filesystem::path& file, ItkFormat format, const ReadOptions& options);
 

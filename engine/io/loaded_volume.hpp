@@ -21,6 +21,7 @@ struct VolumeInfo {
   std::string modality;               // "CT", "MR", ... when the header says so (or HU-like rescaled data); else empty
   bool patientFrame = false;          // world axes are the patient's LPS axes (a medical header with an orientation)
   std::optional<glm::dvec2> rescale;  // (slope, intercept) applied to the stored values
+  std::string rescaleSource;          // the header fields it came from ("Dose Grid Scaling", ...)
   std::size_t files = 1;              // files read: one per slice for a DICOM series or an image stack
   std::vector<std::string> notes;     // geometry or conversion decisions worth telling the user
   double loadMs = 0.0;

@@ -139,6 +139,20 @@ VoxelType storageType(SampleType type, double slope, double intercept) {
   return slope == 1.0 && intercept == 0.0 ? storageType(type) : VoxelType::kFloat32;
 }
 
+void storeSample(double value, SampleType type, std::byte* target) {
+  auto put = [target](auto v) { std::memcpy(target, &v, sizeof(v)); };
+  switch (type) {
+    case SampleType::kUint8: return put(saturateTo<uint8_t>(value));
+    case SampleType::kInt8: return put(int8_t(std::clamp(std::nearbyint(value), -128.0, 127.0)));
+    case SampleType::kUint16: return put(saturateTo<uint16_t>(value));
+    case SampleType::kInt16: return put(saturateTo<int16_t>(value));
+    case SampleType::kUint32: return put(uint32_t(std::clamp(std::nearbyint(value), 0.0, 4294967295.0)));
+    case SampleType::kInt32: return put(int32_t(std::clamp(std::nearbyint(value), -2147483648.0, 2147483647.0)));
+    case SampleType::kFloat32: return put(float(value));
+    case SampleType::kFloat64: return put(value);
+  }
+}
+
 bool sameRepresentation(SampleType type, VoxelType voxel) {
   switch (type) {
     case SampleType::kUint8: return voxel == VoxelType::kUint8;

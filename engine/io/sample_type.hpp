@@ -21,6 +21,10 @@ VoxelType storageType(SampleType type);
 // The in-memory type after a rescale value * slope + intercept (identity keeps the type).
 VoxelType storageType(SampleType type, double slope, double intercept);
 
+// Writes `value` as one sample of `type` at `target` (integers rounded and saturated): what a
+// text format's number becomes in the bytes a binary one would have held.
+void storeSample(double value, SampleType type, std::byte* target);
+
 // True when the sample type is stored exactly as the voxel type (no conversion at all).
 bool sameRepresentation(SampleType type, VoxelType voxel);
 

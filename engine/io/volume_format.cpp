@@ -33,8 +33,9 @@ std::string head(const std::filesystem::path& path, std::size_t bytes) {
 
 const char* kAccepted =
     "NRRD (.nrrd, .nhdr), NIfTI (.nii, .nii.gz, .hdr), MetaImage (.mhd, .mha), DICOM (.dcm or a folder), TIFF (.tif), "
-    "VTK (.vtk, .vti), vtk.js (a folder with index.json), FreeSurfer (.mgh, .mgz), Voreen (.vvd), OpenVDB (.vdb), "
-    "image stacks (a folder of numbered images) and raw (with volume.dims and volume.type, or a sidecar <file>.json)";
+    "VTK (.vtk, .vti, .pvti, .slc), vtk.js (a folder with index.json), FreeSurfer (.mgh, .mgz), MINC (.mnc), "
+    "Voreen (.vvd), OpenVDB (.vdb), image stacks (a folder of numbered images) and raw (with volume.dims and "
+    "volume.type, or a sidecar <file>.json)";
 
 }  // namespace
 
@@ -51,6 +52,9 @@ std::string volumeFormatName(VolumeFormat format) {
     case VolumeFormat::kImageStack: return "image stack";
     case VolumeFormat::kVtkLegacy: return "VTK legacy";
     case VolumeFormat::kVti: return "VTK XML image data";
+    case VolumeFormat::kPvti: return "VTK XML parallel image data";
+    case VolumeFormat::kSlc: return "VTK SLC";
+    case VolumeFormat::kMinc: return "MINC";
     case VolumeFormat::kVtkJs: return "vtk.js image";
     case VolumeFormat::kMgh: return "FreeSurfer MGH";
     case VolumeFormat::kVoreen: return "Voreen";
@@ -67,7 +71,7 @@ VolumeFormat detectVolumeFormat(const std::filesystem::path& path, bool raw) {
   if (std::filesystem::is_directory(status)) {
     if (raw) fail("volume file ", quoted(path), " is a directory, not a raw file");
     for (const char* single : {".nrrd", ".nhdr", ".nii", ".nii.gz", ".mhd", ".mha", ".vtk", ".mgh", ".mgz", ".vvd",
-                               ".vdb", ".dcm", ".tif", ".tiff", ".raw"}) {
+                               ".vdb", ".dcm", ".tif", ".tiff", ".raw", ".slc", ".mnc", ".mnc2", ".pvti"}) {
       if (endsWith(name, single)) fail("volume file ", quoted(path), " is a directory, not a file");
     }
     if (std::filesystem::is_regular_file(path / "index.json", ec)) return VolumeFormat::kVtkJs;
@@ -88,6 +92,9 @@ VolumeFormat detectVolumeFormat(const std::filesystem::path& path, bool raw) {
   if (endsWith(name, ".mhd") || endsWith(name, ".mha")) return VolumeFormat::kMetaImage;
   if (endsWith(name, ".vtk")) return VolumeFormat::kVtkLegacy;
   if (endsWith(name, ".vti")) return VolumeFormat::kVti;
+  if (endsWith(name, ".pvti")) return VolumeFormat::kPvti;
+  if (endsWith(name, ".slc")) return VolumeFormat::kSlc;
+  if (endsWith(name, ".mnc") || endsWith(name, ".mnc2")) return VolumeFormat::kMinc;
   if (name == "index.json") return VolumeFormat::kVtkJs;
   if (endsWith(name, ".mgh") || endsWith(name, ".mgz")) return VolumeFormat::kMgh;
   if (endsWith(name, ".vvd")) return VolumeFormat::kVoreen;
@@ -103,6 +110,11 @@ VolumeFormat detectVolumeFormat(const std::filesystem::path& path, bool raw) {
     return VolumeFormat::kNifti;
   if (bytes.rfind("# vtk DataFile", 0) == 0) return VolumeFormat::kVtkLegacy;
   if (bytes.rfind("ObjectType", 0) == 0 || bytes.rfind("NDims", 0) == 0) return VolumeFormat::kMetaImage;
+  const std::size_t word = bytes.find_first_not_of(" \t\r\n");  // SLC: the magic number 11111
+  if (word != std::string::npos && bytes.compare(word, 5, "11111") == 0 && word + 5 < bytes.size() &&
+      std::isspace(static_cast<unsigned char>(bytes[word + 5]))) {
+    return VolumeFormat::kSlc;
+  }
   if (endsWith(name, ".raw") || endsWith(name, ".bin") || endsWith(name, ".dat")) {
     fail("volume file ", quoted(path),
          " is headerless raw: give volume.dims and volume.type in the scene, or a sidecar ",

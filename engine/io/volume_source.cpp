@@ -12,10 +12,12 @@
 #include "io/mgh_reader.hpp"
 #include "io/nifti_reader.hpp"
 #include "io/raw_sidecar.hpp"
+#include "io/slc_reader.hpp"
 #include "io/vdb_reader.hpp"
 #include "io/volume_format.hpp"
 #include "io/volume_limits.hpp"
 #include "io/vti_reader.hpp"
+#include "io/vtk_legacy_reader.hpp"
 #include "io/vtkjs_reader.hpp"
 #include "io/vvd_reader.hpp"
 #include "volume/generate.hpp"
@@ -53,12 +55,15 @@ LoadedVolume readFile(const VolumeSource& source) {
     }
     case VolumeFormat::kNrrd: return readWithItk(source.file, ItkFormat::kNrrd, options);
     case VolumeFormat::kMetaImage: return readWithItk(source.file, ItkFormat::kMetaImage, options);
-    case VolumeFormat::kVtkLegacy: return readWithItk(source.file, ItkFormat::kVtkLegacy, options);
+    case VolumeFormat::kVtkLegacy: return readVtkLegacy(source.file, options);
     case VolumeFormat::kTiff: return readWithItk(source.file, ItkFormat::kTiff, options);
     case VolumeFormat::kDicomFile: return readWithItk(source.file, ItkFormat::kDicomFile, options);
     case VolumeFormat::kDicomSeries: return readDicomSeries(source.file, options);
     case VolumeFormat::kNifti: return readNifti(source.file, options);
     case VolumeFormat::kVti: return readVti(source.file, options);
+    case VolumeFormat::kPvti: return readPvti(source.file, options);
+    case VolumeFormat::kSlc: return readSlc(source.file, options);
+    case VolumeFormat::kMinc: return readWithItk(source.file, ItkFormat::kMinc, options);
     case VolumeFormat::kVtkJs: return readVtkJs(source.file, options);
     case VolumeFormat::kMgh: return readMgh(source.file, options);
     case VolumeFormat::kVoreen: return readVvd(source.file, options);

@@ -32,6 +32,16 @@ std::vector<double> numbers(const char* text, std::size_t count, const char* wha
   return values;
 }
 
+std::array<std::int64_t, 6> parseExtent(const char* text, const char* what) {
+  const auto values = numbers(text, 6, what);
+  std::array<std::int64_t, 6> extent{};
+  for (int i = 0; i < 6; ++i) {
+    if (std::abs(values[i]) > 2147483647.0 || values[i] != std::floor(values[i])) fail(what, ": not integers");
+    extent[i] = std::int64_t(values[i]);
+  }
+  return extent;
+}
+
 std::optional<SampleType> vtkType(std::string_view name) {
   if (name == "UInt8" || name == "unsigned_char") return SampleType::kUint8;
   if (name == "Int8" || name == "char") return SampleType::kInt8;
@@ -61,12 +71,12 @@ std::uint64_t headerValue(const std::vector<std::byte>& bytes, std::size_t index
 }
 
 // Header + data bytes, whatever the format: inline base64 or appended raw from the offset.
-std::vector<std::byte> encodedBytes(const VtiDocument& d, std::uint64_t expectedBytes) {
-  if (d.format == "binary") return decodeBase64(d.text);
+std::vector<std::byte> encodedBytes(const VtiDocument& d, const VtiPiece& p, std::uint64_t expectedBytes) {
+  if (p.format == "binary") return decodeBase64(p.text);
   // Appended raw: only the array's own bytes (header + data) are copied.
-  if (d.appendedOffset > d.appended.size())
-    fail("the appended data offset ", d.appendedOffset, " is past the end of the file");
-  const std::string_view rest = d.appended.substr(std::size_t(d.appendedOffset));
+  if (p.appendedOffset > d.appended.size())
+    fail("the appended data offset ", p.appendedOffset, " is past the end of the file");
+  const std::string_view rest = d.appended.substr(std::size_t(p.appendedOffset));
   std::vector<std::byte> header(rest.size() < 8 ? rest.size() : 8);
   std::memcpy(header.data(), rest.data(), header.size());
   std::uint64_t length = 0;
@@ -90,12 +100,12 @@ std::vector<std::byte> encodedBytes(const VtiDocument& d, std::uint64_t expected
   return out;
 }
 
-void parseAscii(const VtiDocument& d, std::vector<std::byte>& out, std::uint64_t expectedBytes) {
+void parseAscii(const VtiDocument& d, const VtiPiece& piece, std::vector<std::byte>& out, std::uint64_t expectedBytes) {
   const std::size_t size = sampleSize(d.type);
   const std::uint64_t count = expectedBytes / size;
   out.resize(expectedBytes);
-  const char* p = d.text.data();
-  const char* end = p + d.text.size();
+  const char* p = piece.text.data();
+  const char* end = p + piece.text.size();
   for (std::uint64_t i = 0; i < count; ++i) {
     while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
     double value = 0.0;
@@ -106,45 +116,7 @@ void parseAscii(const VtiDocument& d, std::vector<std::byte>& out, std::uint64_t
     if (!std::isfinite(value) && d.type != SampleType::kFloat32 && d.type != SampleType::kFloat64) {
       fail("ascii data: value ", i, " is not finite in an integer array");
     }
-    std::byte* target = out.data() + i * size;
-    switch (d.type) {
-      case SampleType::kUint8: {
-        auto v = saturateTo<uint8_t>(value);
-        std::memcpy(target, &v, 1);
-        break;
-      }
-      case SampleType::kInt8: {
-        auto v = int8_t(std::clamp(std::nearbyint(value), -128.0, 127.0));
-        std::memcpy(target, &v, 1);
-        break;
-      }
-      case SampleType::kUint16: {
-        auto v = saturateTo<uint16_t>(value);
-        std::memcpy(target, &v, 2);
-        break;
-      }
-      case SampleType::kInt16: {
-        auto v = saturateTo<int16_t>(value);
-        std::memcpy(target, &v, 2);
-        break;
-      }
-      case SampleType::kUint32: {
-        auto v = uint32_t(std::clamp(std::nearbyint(value), 0.0, 4294967295.0));
-        std::memcpy(target, &v, 4);
-        break;
-      }
-      case SampleType::kInt32: {
-        auto v = int32_t(std::clamp(std::nearbyint(value), -2147483648.0, 2147483647.0));
-        std::memcpy(target, &v, 4);
-        break;
-      }
-      case SampleType::kFloat32: {
-        auto v = float(value);
-        std::memcpy(target, &v, 4);
-        break;
-      }
-      case SampleType::kFloat64: std::memcpy(target, &value, 8); break;
-    }
+    storeSample(value, d.type, out.data() + i * size);
   }
 }
 
@@ -192,11 +164,7 @@ VtiDocument parseVti(std::string_view file) {
   }
   const XMLElement* image = root->FirstChildElement("ImageData");
   if (!image) fail("no ImageData element");
-  const auto extent = numbers(image->Attribute("WholeExtent"), 6, "WholeExtent");
-  for (int i = 0; i < 6; ++i) {
-    if (std::abs(extent[i]) > 2147483647.0 || extent[i] != std::floor(extent[i])) fail("WholeExtent: not integers");
-    d.extent[i] = std::int64_t(extent[i]);
-  }
+  d.extent = parseExtent(image->Attribute("WholeExtent"), "WholeExtent");
   if (const char* origin = image->Attribute("Origin")) {
     const auto o = numbers(origin, 3, "Origin");
     d.origin = {o[0], o[1], o[2]};
@@ -211,57 +179,78 @@ VtiDocument parseVti(std::string_view file) {
       for (int c = 0; c < 3; ++c) d.direction[c][r] = m[3 * r + c];
     }
   }
-  const XMLElement* piece = image->FirstChildElement("Piece");
-  if (!piece) fail("no Piece element");
-  if (piece->NextSiblingElement("Piece")) fail("files with several pieces are not supported");
-  if (const char* pieceExtent = piece->Attribute("Extent")) {
-    const auto e = numbers(pieceExtent, 6, "Piece Extent");
-    for (int i = 0; i < 6; ++i) {
-      if (e[i] != extent[i]) fail("the piece does not cover the whole extent");
+  const XMLElement* first = image->FirstChildElement("Piece");
+  if (!first) fail("no Piece element");
+  for (const XMLElement* piece = first; piece; piece = piece->NextSiblingElement("Piece")) {
+    VtiPiece p;
+    p.extent = d.extent;
+    if (const char* pieceExtent = piece->Attribute("Extent")) {
+      p.extent = parseExtent(pieceExtent, "Piece Extent");
+    } else if (first->NextSiblingElement("Piece")) {
+      fail("piece ", d.pieces.size(), " of several has no Extent");
     }
-  }
-  const XMLElement* pointData = piece->FirstChildElement("PointData");
-  if (!pointData || !pointData->FirstChildElement("DataArray")) {
-    fail(piece->FirstChildElement("CellData") ? "cell data is not supported (voltra reads point data)"
-                                              : "no PointData array");
-  }
-  const XMLElement* array = pointData->FirstChildElement("DataArray");
-  if (const char* scalars = pointData->Attribute("Scalars")) {
-    for (const XMLElement* a = array; a; a = a->NextSiblingElement("DataArray")) {
-      if (a->Attribute("Name", scalars)) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (p.extent[2 * axis] > p.extent[2 * axis + 1] || p.extent[2 * axis] < d.extent[2 * axis] ||
+          p.extent[2 * axis + 1] > d.extent[2 * axis + 1]) {
+        fail("piece ", d.pieces.size(), "'s Extent is not inside the WholeExtent");
+      }
+    }
+    const XMLElement* pointData = piece->FirstChildElement("PointData");
+    if (!pointData || !pointData->FirstChildElement("DataArray")) {
+      fail(piece->FirstChildElement("CellData") ? "cell data is not supported (voltra reads point data)"
+                                                : "no PointData array");
+    }
+    // The array named by Scalars, else the one the first piece read, else the first.
+    const char* wanted = pointData->Attribute("Scalars");
+    if (!wanted && !d.pieces.empty()) wanted = d.arrayName.c_str();
+    const XMLElement* array = pointData->FirstChildElement("DataArray");
+    for (const XMLElement* a = array; wanted && a; a = a->NextSiblingElement("DataArray")) {
+      if (a->Attribute("Name", wanted)) {
         array = a;
         break;
       }
     }
-  }
-  d.arrayName = array->Attribute("Name") ? array->Attribute("Name") : "";
-  const char* arrayType = array->Attribute("type");
-  const auto sample = vtkType(arrayType ? arrayType : "");
-  if (!sample) fail("array type \"", arrayType ? arrayType : "", "\" is not supported");
-  d.type = *sample;
-  d.components = array->IntAttribute("NumberOfComponents", 1);
-  if (d.components < 1 || d.components > 64) fail("NumberOfComponents ", d.components, " is out of range");
-  d.format = array->Attribute("format") ? array->Attribute("format") : "";
-  if (d.format == "appended") {
-    const int64_t offset = array->Int64Attribute("offset", -1);
-    if (offset < 0) fail("an appended array without a valid offset");
-    if (appendedTag == std::string_view::npos) fail("an appended array, but no AppendedData element");
-    d.appendedOffset = std::uint64_t(offset);
-  } else if (d.format == "binary" || d.format == "ascii") {
-    d.text = array->GetText() ? array->GetText() : "";
-  } else {
-    fail("array format \"", d.format, "\" is not binary, ascii or appended");
+    const char* arrayType = array->Attribute("type");
+    const auto sample = vtkType(arrayType ? arrayType : "");
+    if (!sample) fail("array type \"", arrayType ? arrayType : "", "\" is not supported");
+    const int components = array->IntAttribute("NumberOfComponents", 1);
+    if (components < 1 || components > 64) fail("NumberOfComponents ", components, " is out of range");
+    const std::string name = array->Attribute("Name") ? array->Attribute("Name") : "";
+    if (d.pieces.empty()) {
+      d.arrayName = name;
+      d.type = *sample;
+      d.components = components;
+    } else if (*sample != d.type || components != d.components || name != d.arrayName) {
+      fail("piece ", d.pieces.size(), "'s array (\"", name, "\") is not of the first piece's type and components");
+    }
+    p.format = array->Attribute("format") ? array->Attribute("format") : "";
+    if (p.format == "appended") {
+      const int64_t offset = array->Int64Attribute("offset", -1);
+      if (offset < 0) fail("an appended array without a valid offset");
+      if (appendedTag == std::string_view::npos) fail("an appended array, but no AppendedData element");
+      p.appendedOffset = std::uint64_t(offset);
+    } else if (p.format == "binary" || p.format == "ascii") {
+      p.text = array->GetText() ? array->GetText() : "";
+    } else {
+      fail("array format \"", p.format, "\" is not binary, ascii or appended");
+    }
+    d.pieces.push_back(std::move(p));
   }
   return d;
 }
 
 std::vector<std::byte> vtiArrayBytes(const VtiDocument& d, std::uint64_t expectedBytes) {
+  if (d.pieces.size() != 1) fail("internal: ", d.pieces.size(), " pieces, not one");
+  return vtiArrayBytes(d, d.pieces.front(), expectedBytes);
+}
+
+std::vector<std::byte> vtiArrayBytes(const VtiDocument& d, const VtiPiece& piece, std::uint64_t expectedBytes) {
   std::vector<std::byte> out;
-  if (d.format == "ascii") {
-    parseAscii(d, out, expectedBytes);
+  if (piece.format == "ascii") {
+    parseAscii(d, piece, out, expectedBytes);
     return out;
   }
-  const std::vector<std::byte> bytes = encodedBytes(d, expectedBytes);
+  const std::vector<std::byte> bytes = encodedBytes(d, piece, expectedBytes);
   const std::size_t unit = d.header64 ? 8 : 4;
   if (!d.compressed) {
     const std::uint64_t length = headerValue(bytes, 0, d);
@@ -296,9 +285,9 @@ std::vector<std::byte> vtiArrayBytes(const VtiDocument& d, std::uint64_t expecte
   return out;
 }
 
-LoadedVolume readVti(const std::filesystem::path& file, const ReadOptions& options) {
-  requireFile(file);
-  const std::string where = concat("VTK XML file ", quoted(file), ": ");
+namespace {
+
+std::string readWhole(const std::filesystem::path& file, const std::string& where) {
   const std::uintmax_t size = fileSize(file);
   if (size == 0) fail(where, "the file is empty");
   if (size > availableMemoryBytes()) fail(where, "the file (", size, " bytes) does not fit in the available memory");
@@ -306,21 +295,111 @@ LoadedVolume readVti(const std::filesystem::path& file, const ReadOptions& optio
   std::ifstream in(file, std::ios::binary);
   in.read(bytes.data(), std::streamsize(size));
   if (std::uintmax_t(in.gcount()) != size) fail(where, "read failed");
+  return bytes;
+}
+
+// Decodes each piece of `d` and converts it into `volume`, whose voxel 0 is the first point
+// of `whole`; `covered` (one flag per voxel, or empty: one piece covers all) marks what was
+// written. Pieces of point data share their boundary points, so they may overlap.
+void placePieces(const VtiDocument& d, const SampleLayout& layout, const std::array<std::int64_t, 6>& whole,
+                 Volume& volume, std::vector<bool>& covered) {
+  const std::size_t voxelBytes = layout.voxelBytes();
+  for (std::size_t i = 0; i < d.pieces.size(); ++i) {
+    const VtiPiece& piece = d.pieces[i];
+    for (int axis = 0; axis < 3; ++axis) {
+      if (piece.extent[2 * axis] < whole[2 * axis] || piece.extent[2 * axis + 1] > whole[2 * axis + 1])
+        fail("piece ", i, "'s Extent is outside the whole extent");
+    }
+    const auto dims = piece.dims();
+    const std::uint64_t bytes = std::uint64_t(dims[0]) * std::uint64_t(dims[1]) * std::uint64_t(dims[2]) * voxelBytes;
+    const std::vector<std::byte> data = vtiArrayBytes(d, piece, bytes);
+    const std::size_t row = std::size_t(dims[0]) * voxelBytes;
+    for (std::int64_t z = 0; z < dims[2]; ++z) {
+      for (std::int64_t y = 0; y < dims[1]; ++y) {
+        const std::size_t first = volume.index(int(piece.extent[0] - whole[0]), int(y + piece.extent[2] - whole[2]),
+                                               int(z + piece.extent[4] - whole[4]));
+        convertSamples(std::span(data.data() + std::size_t(z * dims[1] + y) * row, row), layout, volume, first);
+        if (!covered.empty()) std::fill_n(covered.begin() + std::ptrdiff_t(first), dims[0], true);
+      }
+    }
+  }
+}
+
+void setVtkGeometry(Volume& volume, const std::array<std::int64_t, 6>& extent, glm::dvec3 origin, glm::dvec3 spacing,
+                    const glm::dmat3& direction) {
+  volume.spacing = spacing;
+  volume.direction = direction;
+  const glm::dvec3 first{double(extent[0]), double(extent[2]), double(extent[4])};
+  // VTK points are voxel centres: point (x0, y0, z0) is voxel 0.
+  volume.origin = origin + direction * (first * spacing) - direction * (0.5 * spacing);
+}
+
+std::array<std::int64_t, 3> extentDims(const std::array<std::int64_t, 6>& e) {
+  return {e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1};
+}
+
+}  // namespace
+
+PvtiDocument parsePvti(std::string_view text) {
+  tinyxml2::XMLDocument document;
+  if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
+    fail("not valid XML: ", document.ErrorStr() ? document.ErrorStr() : "parse error");
+  const XMLElement* root = document.FirstChildElement("VTKFile");
+  if (!root) fail("no VTKFile element");
+  const char* type = root->Attribute("type");
+  if (!type || std::string_view(type) != "PImageData")
+    fail("VTKFile type is \"", type ? type : "", "\", not \"PImageData\"");
+  const XMLElement* image = root->FirstChildElement("PImageData");
+  if (!image) fail("no PImageData element");
+  PvtiDocument d;
+  d.extent = parseExtent(image->Attribute("WholeExtent"), "WholeExtent");
+  for (int axis = 0; axis < 3; ++axis) {
+    if (d.extent[2 * axis] > d.extent[2 * axis + 1]) fail("WholeExtent: an empty range on axis ", axis);
+  }
+  if (const char* origin = image->Attribute("Origin")) {
+    const auto o = numbers(origin, 3, "Origin");
+    d.origin = {o[0], o[1], o[2]};
+  }
+  if (const char* spacing = image->Attribute("Spacing")) {
+    const auto s = numbers(spacing, 3, "Spacing");
+    d.spacing = {s[0], s[1], s[2]};
+  }
+  if (const char* direction = image->Attribute("Direction")) {
+    const auto m = numbers(direction, 9, "Direction");
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) d.direction[c][r] = m[3 * r + c];
+    }
+  }
+  for (const XMLElement* piece = image->FirstChildElement("Piece"); piece; piece = piece->NextSiblingElement("Piece")) {
+    const char* source = piece->Attribute("Source");
+    if (!source || !*source) fail("piece ", d.sources.size(), " has no Source file");
+    d.sources.emplace_back(source);
+  }
+  if (d.sources.empty()) fail("no Piece element");
+  return d;
+}
+
+LoadedVolume readVti(const std::filesystem::path& file, const ReadOptions& options) {
+  requireFile(file);
+  const std::string where = concat("VTK XML file ", quoted(file), ": ");
+  const std::string bytes = readWhole(file, where);
   try {
     const VtiDocument d = parseVti(bytes);
     SampleLayout layout{.type = d.type, .components = d.components, .swapBytes = d.bigEndian && sampleSize(d.type) > 1};
     layout.component = pickComponent(file, d.components, options);
-    const std::uint64_t needed = checkVolumeSize(file, d.dims(), layout.voxelBytes(), size);
-    Volume volume = allocateVolume(file, d.dims(), storageType(d.type), needed + size);
-    const std::vector<std::byte> data = vtiArrayBytes(d, needed);
-    convertSamples(data, layout, volume, 0);
-    volume.spacing = d.spacing;
-    volume.direction = d.direction;
-    const glm::dvec3 first(double(d.extent[0]), double(d.extent[2]), double(d.extent[4]));
-    // VTK points are voxel centres: point (x0, y0, z0) is voxel 0.
-    volume.origin = d.origin + d.direction * (first * d.spacing) - d.direction * (0.5 * d.spacing);
+    const std::uint64_t needed = checkVolumeSize(file, d.dims(), layout.voxelBytes(), bytes.size());
+    Volume volume = allocateVolume(file, d.dims(), storageType(d.type), needed + bytes.size());
+    const bool whole = d.pieces.size() == 1 && d.pieces.front().extent == d.extent;
+    std::vector<bool> covered(whole ? 0 : volume.voxelCount(), false);
+    placePieces(d, layout, d.extent, volume, covered);
+    if (std::find(covered.begin(), covered.end(), false) != covered.end())
+      fail("the pieces do not cover the WholeExtent (", std::count(covered.begin(), covered.end(), false),
+           " points missing)");
+    setVtkGeometry(volume, d.extent, d.origin, d.spacing, d.direction);
     LoadedVolume loaded{std::move(volume), 0, {}};
-    loaded.info.format = std::string("VTK XML image data (") + d.format + (d.compressed ? ", zlib" : "") + ")";
+    loaded.info.format = std::string("VTK XML image data (") + d.pieces.front().format +
+                         (d.compressed ? ", zlib" : "") +
+                         (d.pieces.size() > 1 ? concat(", ", d.pieces.size(), " pieces") : "") + ")";
     loaded.info.fileType = std::string(sampleTypeName(d.type));
     loaded.info.components = d.components;
     loaded.info.component = layout.component;
@@ -331,6 +410,57 @@ LoadedVolume readVti(const std::filesystem::path& file, const ReadOptions& optio
     if (message.find(quoted(file)) != std::string::npos) throw;
     fail(where, message);
   }
+}
+
+LoadedVolume readPvti(const std::filesystem::path& file, const ReadOptions& options) {
+  requireFile(file);
+  const std::string where = concat("VTK XML parallel file ", quoted(file), ": ");
+  PvtiDocument p;
+  try {
+    p = parsePvti(readWhole(file, where));
+  } catch (const Error& error) {
+    fail(where, error.what());
+  }
+  std::optional<Volume> volume;
+  SampleLayout layout;
+  std::vector<bool> covered;
+  for (const std::string& source : p.sources) {
+    const std::filesystem::path piece = file.parent_path() / source;
+    requireFile(piece, concat("piece file (Source of ", quoted(file), ")"));
+    const std::string pieceWhere = concat("VTK XML piece ", quoted(piece), ": ");
+    const std::string bytes = readWhole(piece, pieceWhere);
+    try {
+      const VtiDocument d = parseVti(bytes);
+      if (!volume) {
+        layout = {.type = d.type, .components = d.components, .swapBytes = d.bigEndian && sampleSize(d.type) > 1};
+        layout.component = pickComponent(file, d.components, options);
+        volume = allocateVolume(file, extentDims(p.extent), storageType(d.type), 2 * bytes.size());
+        covered.assign(volume->voxelCount(), false);
+      } else if (d.type != layout.type || d.components != layout.components) {
+        fail("its array is not of the first piece's type and components");
+      }
+      if (glm::length(d.spacing - p.spacing) > 1e-9 * glm::length(p.spacing) ||
+          glm::length(d.origin - p.origin) > 1e-9 * (1.0 + glm::length(p.origin))) {
+        fail("its Origin or Spacing differs from the parallel file's");
+      }
+      layout.swapBytes = d.bigEndian && sampleSize(d.type) > 1;
+      placePieces(d, layout, p.extent, *volume, covered);
+    } catch (const Error& error) {
+      const std::string message = error.what();
+      if (message.find(quoted(piece)) != std::string::npos) throw;
+      fail(pieceWhere, message);
+    }
+  }
+  const auto missing = std::count(covered.begin(), covered.end(), false);
+  if (missing > 0) fail(where, "its pieces do not cover the WholeExtent (", missing, " points missing)");
+  setVtkGeometry(*volume, p.extent, p.origin, p.spacing, p.direction);
+  LoadedVolume loaded{std::move(*volume), 0, {}};
+  loaded.info.format = concat("VTK XML parallel image data (", p.sources.size(), " pieces)");
+  loaded.info.fileType = std::string(sampleTypeName(layout.type));
+  loaded.info.components = layout.components;
+  loaded.info.component = layout.component;
+  loaded.info.files = p.sources.size() + 1;
+  return loaded;
 }
 
 }  // namespace voltra::io

@@ -1,5 +1,6 @@
 #include "scene/scene_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -315,6 +316,15 @@ void applyOverride(nlohmann::json& document, const std::string& assignment) {
   }
 }
 
+void applySceneOverride(nlohmann::json& document, const std::string& assignment) {
+  // The keys of "volume" (parseVolume) are not scene keys, so a bare one is unambiguous.
+  static const std::set<std::string> volumeKeys = {
+      "file",         "generate",  "size",     "value",         "dims",    "type",   "endianness",
+      "header_bytes", "component", "modality", "patient_frame", "spacing", "origin", "direction"};
+  const std::string first = assignment.substr(0, std::min(assignment.find('='), assignment.find('.')));
+  applyOverride(document, volumeKeys.count(first) ? "volume." + assignment : assignment);
+}
+
 Scene parseScene(const nlohmann::json& document, const std::filesystem::path& baseDirectory) {
   ObjectReader root(document, "");
   Scene scene;
@@ -322,7 +332,9 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   scene.volume = parseVolume(ObjectReader(root.raw("volume"), "volume"), baseDirectory);
   if (root.has("window")) {
     scene.window = ObjectReader::vectorValue<2>(root.raw("window"), "window");
-    require(scene.window->y > scene.window->x, "window", "needs lo < hi (a window of zero width maps nothing)");
+    const glm::dvec2 w = *scene.window;
+    if (w.y == w.x) fail("window: [", w.x, ", ", w.y, "] has zero width, which maps nothing; lo must be below hi");
+    if (w.y < w.x) fail("window: [", w.x, ", ", w.y, "] is reversed; lo must be below hi");
   }
   scene.mode = root.choice("mode", scene.mode);
   scene.iso = root.number("iso", scene.iso);

@@ -18,6 +18,10 @@ nlohmann::json demoSceneDocument();
 
 // "camera.eye=[1,2,3]", "mode=mip": the value is JSON when it parses as JSON, else a string.
 void applyOverride(nlohmann::json& document, const std::string& assignment);
+// The command lines' --set: as applyOverride on a scene, but a key of the volume object may
+// come without "volume." (component=1 is volume.component=1), so that `voltra info` and
+// `voltra render` take the same spellings.
+void applySceneOverride(nlohmann::json& document, const std::string& assignment);
 
 Scene parseScene(const nlohmann::json& document, const std::filesystem::path& baseDirectory);
 

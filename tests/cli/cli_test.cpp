@@ -144,6 +144,19 @@ TEST_F(Cli, RendersAVolumeFileGivenInsteadOfAScene) {
   EXPECT_TRUE(fs::exists(file("nucleon.png")));
 }
 
+// render takes the volume keys as info does: with "volume." and without.
+TEST_F(Cli, RenderTakesVolumeKeysWithAndWithoutThePrefix) {
+  std::vector<uint8_t> voxels;
+  for (int i = 0; i < 8 * 8 * 8; ++i) voxels.insert(voxels.end(), {uint8_t(i % 7), uint8_t(i % 200)});
+  const fs::path raw = writeRaw("two.raw", voxels.size(), voxels.data());
+  writeText("two.raw.json", R"({"dims": [8, 8, 8], "type": "uint8", "components": 2})");
+  for (const char* key : {"component=1", "volume.component=1"}) {
+    const CommandResult run = voltra("render " + raw.string() + " --set " + key + " -o " + file("c.png").string() +
+                                     " --set image.width=16 --set image.height=16 --validation");
+    EXPECT_EQ(run.exitCode, 0) << key << ": " << run.output;
+  }
+}
+
 TEST_F(Cli, RefusesMissingAndBrokenSceneFiles) {
   expectRefused("render " + file("nope.json").string(), "does not exist");
   expectRefused("render " + writeText("broken.json", "{\"volume\": ").string(), "not valid JSON");
@@ -152,7 +165,8 @@ TEST_F(Cli, RefusesMissingAndBrokenSceneFiles) {
   expectRefused("render " + file("scan.nii.gz").string(), "does not exist");
   expectRefused("render --set camera.fovv=3", "camera.fovv: unknown key");
   expectRefused("render --set step=0", "step: must be > 0");
-  expectRefused("render --set window=[2,2]", "window");
+  expectRefused("render --set window=[2,2]", "zero width");
+  expectRefused("render --set window=[200,100]", "lo must be below hi");
   expectRefused("render --set step=1e-9", "samples");
   expectRefused("render --set mode=xray", "mode");
   expectRefused("render --set transfer_evaluation=exact --set step=0.3", "not a power of two");

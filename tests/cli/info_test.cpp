@@ -1,6 +1,6 @@
-// `voltra info` as users meet it: every dataset described in text and JSON, with load time
-// and memory; bad input refused with one line naming the file and a non-zero exit. No
-// GPU is needed.
+// `voltra info` as users meet it: datasets described in text and JSON, with load time and
+// memory (multi-frame DICOM made here: their rescale, their peak); bad input refused with
+// one line naming the file and a non-zero exit. No GPU is needed.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +10,7 @@
 
 #include "io/vdb_reader.hpp"
 #include "run_voltra.hpp"
+#include "support/dicom_writer.hpp"
 #include "volume/volume.hpp"
 
 namespace voltra::test {
@@ -89,6 +90,50 @@ TEST(InfoCommand, RawNeedsItsDimensionsWhichSetGives) {
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_EQ(nlohmann::json::parse(run.output)["value_range"][1], 63.0);
   fs::remove(raw);
+}
+
+// An RT Dose's stored integers times Dose Grid Scaling are Gy: info shows the values in Gy
+// and the rescale that made them.
+TEST(InfoCommand, RtDoseShowsItsDoseGridScaling) {
+  const fs::path file = fs::temp_directory_path() / ("voltra-info-" + std::to_string(::getpid()) + "-RD.dcm");
+  MultiFrameDicom dose{.columns = 4, .rows = 4, .frames = 3, .bitsAllocated = 32, .bitsStored = 32};
+  std::vector<uint32_t> stored(48, 795000);
+  stored[0] = 0;  // one voxel of 0 Gy, so that the range is not a single value
+  dose.pixels = pixelBytes(stored);
+  dose.doseGridScaling = 1e-6;
+  writeMultiFrameDicom(file, dose);
+  const CommandResult run = voltra("info " + file.string());
+  fs::remove(file);
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  for (const char* needle :
+       {"DICOM (RT Dose)", "uint32 in the file", "rescale      value = stored * 1e-06 + 0 (Dose Grid Scaling)",
+        "values       0 .. 0.795"}) {
+    EXPECT_NE(run.output.find(needle), std::string::npos) << "expected '" << needle << "' in:\n" << run.output;
+  }
+}
+
+// An Enhanced MR of uint16 with a rescale per frame: info names the stored type, and the load
+// holds the volume and a frame, not copies of the whole file (a fresh process measures it).
+TEST(InfoCommand, EnhancedMrShowsTheStoredTypeAndPeaksBelowTwiceTheVolume) {
+  const fs::path file = fs::temp_directory_path() / ("voltra-info-" + std::to_string(::getpid()) + "-enh.dcm");
+  MultiFrameDicom mr{.columns = 256, .rows = 256, .frames = 64, .bitsStored = 12};
+  std::vector<uint16_t> stored(std::size_t(256) * 256 * 64);
+  for (std::size_t i = 0; i < stored.size(); ++i) stored[i] = uint16_t((i * 7) % 4096);
+  mr.pixels = pixelBytes(stored);
+  for (int f = 0; f < 64; ++f) mr.frameRescale.push_back({0.5 + 0.01 * f, 2.0});
+  writeMultiFrameDicom(file, mr);
+  const CommandResult run = voltra("info --json " + file.string());
+  fs::remove(file);
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto info = nlohmann::json::parse(run.output);
+  EXPECT_EQ(info["file_type"], "uint16");
+  EXPECT_EQ(info["type"], "float32");
+  EXPECT_EQ(info["rescale"]["slope"], 0.5);
+  EXPECT_EQ(info["memory_bytes"], 256 * 256 * 64 * 4);
+  ::testing::Test::RecordProperty("peak_over_volume", std::to_string(info["peak_over_volume"].get<double>()));
+  // 1.16 measured; 1.65 without malloc_trim after ITK's header pass; 5.6 with ITK reading the pixels.
+  EXPECT_LT(info["peak_over_volume"].get<double>(), 1.5) << info["peak_rss_growth_bytes"];
+  EXPECT_GT(info["peak_over_volume"].get<double>(), 0.5) << "the probe saw no growth at all";
 }
 
 TEST(InfoCommand, BadInputIsOneLineAndExitOne) {

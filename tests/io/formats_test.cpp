@@ -1,6 +1,6 @@
 // Formats without a file in ../shared/data, made here: raw of every stored type (with a
-// sidecar, byte order, header bytes, components), NIfTI-2, OpenVDB, image stacks and
-// multi-page TIFF. Each is read back and compared voxel for voxel.
+// sidecar, byte order, header bytes, components), NIfTI-2, OpenVDB, image stacks (and
+// folders of images that are none) and multi-page TIFF, read back voxel for voxel.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -258,6 +258,29 @@ TEST_F(Formats, ImageStackInNaturalOrder) {
   // A slice of another size is refused, naming both.
   writeImage(stack / "slice12.png", 9, 6, std::vector<uint16_t>(54, 0));
   expectLoadError({{"file", stack.string()}}, {"slice12.png", "9x6", "8x6"});
+}
+
+// A folder of unrelated pictures (a colour photo first) does not form a stack: that is
+// what the refusal says, before any word about the photo's colour channels.
+TEST_F(Formats, UnrelatedImagesAreNotAStack) {
+  const fs::path folder = file("pictures");
+  fs::create_directories(folder);
+  auto out = OIIO::ImageOutput::create((folder / "a-photo.png").string());
+  ASSERT_TRUE(out);
+  ASSERT_TRUE(out->open((folder / "a-photo.png").string(), OIIO::ImageSpec(12, 9, 3, OIIO::TypeDesc::UINT8)));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, std::vector<uint8_t>(12 * 9 * 3, 200).data()));
+  ASSERT_TRUE(out->close());
+  writeImage(folder / "b-scan.png", 7, 5, std::vector<uint16_t>(35, 1));
+  writeImage(folder / "c-logo.png", 16, 16, std::vector<uint16_t>(256, 2));
+  try {
+    loadFile(folder);
+    ADD_FAILURE() << "unrelated images were stacked";
+  } catch (const Error& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("do not form a stack: their sizes differ"), std::string::npos) << message;
+    EXPECT_NE(message.find("7x5"), std::string::npos) << message;
+    EXPECT_EQ(message.find("channels"), std::string::npos) << message;
+  }
 }
 
 TEST_F(Formats, MultiPageTiff) {

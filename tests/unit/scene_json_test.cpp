@@ -98,7 +98,12 @@ TEST(SceneJson, ErrorsNameTheKey) {
   EXPECT_NE(errorOf(badMode).find("mode: \"xray\" is not one of"), std::string::npos);
   json zeroWindow = minimal();
   zeroWindow["window"] = {5, 5};
-  EXPECT_NE(errorOf(zeroWindow).find("window"), std::string::npos);
+  EXPECT_NE(errorOf(zeroWindow).find("window: [5, 5] has zero width"), std::string::npos) << errorOf(zeroWindow);
+  // A reversed window is not one of zero width: the message says which it is.
+  json reversed = minimal();
+  reversed["window"] = {200, 100};
+  EXPECT_NE(errorOf(reversed).find("lo must be below hi"), std::string::npos) << errorOf(reversed);
+  EXPECT_EQ(errorOf(reversed).find("zero width"), std::string::npos) << errorOf(reversed);
   json badStep = minimal();
   badStep["step"] = 0;
   EXPECT_NE(errorOf(badStep).find("step: must be > 0"), std::string::npos);
