@@ -38,7 +38,7 @@ printf 'aGVsbG8=aGk=' | seed fuzz_base64 runs
 printf '\x04\x78\x9c\x63\x60\x60\x60\x00\x00\x00\x04\x00\x01' | seed fuzz_inflate small
 head -c 98100 "$data/enh.dcm" | tail -c 2000 | seed fuzz_dicom_pixel_data enh-tail
 head -c 400 "$data/ironProt.vtk" | seed fuzz_vtk_legacy iron-head
-printf '# vtk DataFile Version 2.0\n \nASCII\n  \nDATASET STRUCTURED_POINTS\nDIMENSIONS 3 2 1\nSPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 6\nFIELD f 1\nw 1 6 int\n1 2 3 4 5 6\nVECTORS v float\n0 0 0 1 1 1 2 2 2 3 3 3 4 4 4 5 5 5\nSCALARS s short 1\nLOOKUP_TABLE default\n1 2 3\n4 5 6\n' \
+printf '# vtk DataFile Version 2.0\n \nASCII\n  \nDATASET STRUCTURED_POINTS\nDIMENSIONS 3 2 1\nSPACING 1 1 1\nORIGIN 0 0 0\nDIRECTION 0 1 0 -1 0 0 0 0 1\nPOINT_DATA 6\nFIELD f 1\nw 1 6 int\n1 2 3 4 5 6\nVECTORS v float\n0 0 0 1 1 1 2 2 2 3 3 3 4 4 4 5 5 5\nSCALARS s short 1\nLOOKUP_TABLE default\n1 2 3\n4 5 6\n' \
   | seed fuzz_vtk_legacy ascii
 printf '11111\n4 2 2\n8\n1 1 1\n1\n0\n0\n1\n1 1 X...8 X\x04\x07\x84\x01\x02\x03\x04\x0010 X\x88\x01\x02\x03\x04\x05\x06\x07\x08\x00' \
   | seed fuzz_slc rle

@@ -1,6 +1,8 @@
 #include "io/itk_reader.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <fstream>
 
 #include <malloc.h>
@@ -66,6 +68,26 @@ std::string metaString(const itk::ImageIOBase& io, const std::string& key) {
   itk::ExposeMetaData<std::string>(io.GetMetaDataDictionary(), key, value);
   const auto last = value.find_last_not_of(' ');
   return last == std::string::npos ? std::string() : value.substr(0, last + 1);
+}
+
+// A compressed RT Dose is decoded by GDCM, which under ITK takes the slope from Rescale Slope
+// only and so leaves Dose Grid Scaling (3004,000E) unapplied: scaled here into a float32 copy.
+void applyDoseGridScaling(const itk::ImageIOBase& io, Volume& volume, VolumeInfo& info) {
+  const std::string text = metaString(io, "3004|000e");
+  double scaling = 0.0;
+  const auto start = text.find_first_not_of(' ');
+  if (start == std::string::npos) return;
+  const auto [end, ec] = std::from_chars(text.data() + start, text.data() + text.size(), scaling);
+  if (ec != std::errc() || !std::isfinite(scaling) || scaling == 1.0) return;
+  Volume scaled(volume.dims(), VoxelType::kFloat32);
+  float* out = scaled.as<float>().data();
+  for (std::size_t i = 0; i < volume.voxelCount(); ++i) out[i] = float(volume.rawValue(i) * scaling);
+  scaled.spacing = volume.spacing;
+  scaled.origin = volume.origin;
+  scaled.direction = volume.direction;
+  volume = std::move(scaled);
+  info.rescale = glm::dvec2(scaling, 0.0);
+  info.rescaleSource = "Dose Grid Scaling";
 }
 
 // Where a MetaImage's voxels are: the file and the byte they start at.
@@ -221,7 +243,10 @@ LoadedVolume readItk(const std::filesystem::path& file, ItkFormat format, const 
     if (sopClass == "1.2.840.10008.5.1.4.1.1.4.1" || sopClass == "1.2.840.10008.5.1.4.1.1.2.1") {
       loaded.info.format = "DICOM (enhanced multi-frame)";
     }
-    if (sopClass == "1.2.840.10008.5.1.4.1.1.481.2") loaded.info.format = "DICOM (RT Dose)";
+    if (sopClass == "1.2.840.10008.5.1.4.1.1.481.2") {
+      loaded.info.format = "DICOM (RT Dose)";
+      if (!frames && !loaded.info.rescale) applyDoseGridScaling(*io, loaded.volume, loaded.info);
+    }
   }
   if (format == ItkFormat::kMinc) {
     // MINC's world is RAS and ITK 5.2 hands it over unconverted; voltra's frame is LPS.

@@ -41,6 +41,26 @@ TEST_F(DicomFrames, RtDoseAppliesDoseGridScaling) {
   EXPECT_NEAR(glm::length(centre0 - glm::dvec3(-50, -40, 10)), 0.0, 1e-6);
 }
 
+// GDCM decodes a compressed RT Dose (voltra reads uncompressed pixels only): the scaling
+// must still reach the values.
+TEST_F(DicomFrames, CompressedRtDoseIsScaledToo) {
+  MultiFrameDicom dose{.columns = 4, .rows = 3, .frames = 2, .bitsAllocated = 16, .bitsStored = 16};
+  std::vector<uint16_t> stored(4 * 3 * 2);
+  for (std::size_t i = 0; i < stored.size(); ++i) stored[i] = uint16_t(50000 - 1000 * i);
+  dose.pixels = pixelBytes(stored);
+  dose.doseGridScaling = 2e-5;
+  writeMultiFrameDicom(file("plain.dcm"), dose);
+  compressDicomRle(file("plain.dcm"), file("rle.dcm"));
+  const io::LoadedVolume loaded = loadFile(file("rle.dcm"));
+  EXPECT_EQ(loaded.info.format, "DICOM (RT Dose)");
+  ASSERT_TRUE(loaded.info.rescale);
+  EXPECT_DOUBLE_EQ(loaded.info.rescale->x, 2e-5);
+  EXPECT_EQ(loaded.info.rescaleSource, "Dose Grid Scaling");
+  ASSERT_EQ(loaded.volume.dims(), glm::ivec3(4, 3, 2));
+  for (std::size_t i = 0; i < stored.size(); ++i) ASSERT_NEAR(loaded.volume.rawValue(i), stored[i] * 2e-5, 1e-6) << i;
+  EXPECT_NEAR(loaded.volume.spacing.z, 1.0, 1e-6);  // geometry kept through the scaling
+}
+
 MultiFrameDicom enhancedMr(int columns, int rows, int frames) {
   MultiFrameDicom mr{.columns = columns, .rows = rows, .frames = frames, .bitsStored = 12};
   std::vector<uint16_t> stored(std::size_t(columns) * rows * frames);

@@ -6,6 +6,10 @@
 
 #include <gdcmDataSet.h>
 #include <gdcmFileMetaInformation.h>
+#include <gdcmImageChangeTransferSyntax.h>
+#include <gdcmImageHelper.h>
+#include <gdcmImageReader.h>
+#include <gdcmImageWriter.h>
 #include <gdcmItem.h>
 #include <gdcmSequenceOfItems.h>
 #include <gdcmTransferSyntax.h>
@@ -149,6 +153,29 @@ void writeMultiFrameDicom(const std::filesystem::path& file, const MultiFrameDic
   ds.Insert(pixels);
   writer.GetFile().GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
   if (!writer.Write()) throw std::runtime_error("GDCM could not write " + file.string());
+}
+
+void compressDicomRle(const std::filesystem::path& from, const std::filesystem::path& to) {
+  // ITK's DICOM reader switches this global on, and with it GDCM reads an RT Dose's slope from
+  // Rescale Slope (absent: 1) and writes that over Dose Grid Scaling.
+  const bool force = gdcm::ImageHelper::GetForceRescaleInterceptSlope();
+  gdcm::ImageHelper::SetForceRescaleInterceptSlope(false);
+  struct Restore {
+    bool value;
+    ~Restore() { gdcm::ImageHelper::SetForceRescaleInterceptSlope(value); }
+  } restore{force};
+  gdcm::ImageReader reader;
+  reader.SetFileName(from.string().c_str());
+  if (!reader.Read()) throw std::runtime_error("GDCM could not read " + from.string());
+  gdcm::ImageChangeTransferSyntax change;
+  change.SetTransferSyntax(gdcm::TransferSyntax::RLELossless);
+  change.SetInput(reader.GetImage());
+  if (!change.Change()) throw std::runtime_error("GDCM could not RLE-encode " + from.string());
+  gdcm::ImageWriter writer;
+  writer.SetFileName(to.string().c_str());
+  writer.SetFile(reader.GetFile());
+  writer.SetImage(change.GetOutput());
+  if (!writer.Write()) throw std::runtime_error("GDCM could not write " + to.string());
 }
 
 }  // namespace voltra::test

@@ -26,6 +26,8 @@ struct MultiFrameDicom {
 };
 
 void writeMultiFrameDicom(const std::filesystem::path& file, const MultiFrameDicom& d);
+// `from` re-encoded as RLE Lossless (GDCM's codec) into `to`: pixels that only a library decodes.
+void compressDicomRle(const std::filesystem::path& from, const std::filesystem::path& to);
 
 // Samples as the little-endian bytes of `pixels`.
 template <typename T>
