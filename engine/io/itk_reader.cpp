@@ -281,7 +281,11 @@ LoadedVolume readWithItk(const std::filesystem::path& file, ItkFormat format, co
   try {
     return readItk(file, format, options);
   } catch (const itk::ExceptionObject& error) {
-    fail(formatName(format), " file ", quoted(file), ": ", itkio::describe(error));
+    const std::string what = itkio::describe(error);
+    // libminc2 says no more than that it could not open a file that exists.
+    if (format == ItkFormat::kMinc && what.rfind("Could not open file", 0) == 0)
+      fail("MINC file ", quoted(file), " cannot be opened by libminc2 (not MINC, or truncated or corrupt)");
+    fail(formatName(format), " file ", quoted(file), ": ", what);
   } catch (const std::bad_alloc&) {
     fail(formatName(format), " file ", quoted(file),
          ": the header asks for more memory than there is (corrupt dimensions?)");

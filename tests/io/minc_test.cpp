@@ -60,8 +60,8 @@ TEST_F(Minc, Minc2VoxelsAndGeometryInLps) {
 TEST_F(Minc, BrokenFilesAreRefusedNamingTheFile) {
   std::vector<char> bytes = readBytes(writeMinc("good.mnc"));
   bytes.resize(bytes.size() / 2);
-  expectFileError(writeBytes("half.mnc", bytes), {"MINC"});
-  expectFileError(writeText("text.mnc", "not a MINC file"), {"MINC"});
+  expectFileError(writeBytes("half.mnc", bytes), {"MINC file", "cannot be opened"});
+  expectFileError(writeText("text.mnc", "not a MINC file"), {"MINC file", "cannot be opened"});
 }
 
 }  // namespace
