@@ -17,6 +17,7 @@
 #include "core/log.hpp"
 #include "io/dicom_check.hpp"
 #include "io/itk_common.hpp"
+#include "io/itk_reader.hpp"
 #include "io/volume_limits.hpp"
 
 namespace voltra::io {
@@ -76,6 +77,9 @@ LoadedVolume readSeries(const std::filesystem::path& directory, const ReadOption
   }
   const std::vector<std::string> files = names->GetFileNames(uids.front());
   if (files.empty()) fail(where, "no readable slices in series ", uids.front());
+  // A folder holding one file (an RT Dose, an Enhanced MR) is that file: its frames and
+  // their rescales are read as when it is opened alone.
+  if (files.size() == 1) return readWithItk(files.front(), ItkFormat::kDicomFile, options);
 
   std::vector<Slice> slices;
   for (const std::string& file : files) {

@@ -41,6 +41,20 @@ TEST_F(DicomFrames, RtDoseAppliesDoseGridScaling) {
   EXPECT_NEAR(glm::length(centre0 - glm::dvec3(-50, -40, 10)), 0.0, 1e-6);
 }
 
+// Treatment planning systems export the dose as one file in a folder: opening the folder
+// reads that file as it is read alone.
+TEST_F(DicomFrames, FolderOfOneRtDoseIsScaled) {
+  MultiFrameDicom dose{.columns = 3, .rows = 2, .frames = 2, .bitsAllocated = 32, .bitsStored = 32};
+  dose.pixels = pixelBytes(std::vector<uint32_t>(12, 1500000));
+  dose.doseGridScaling = 1e-6;
+  fs::create_directories(file("plan"));
+  writeMultiFrameDicom(file("plan") / "RD.dcm", dose);
+  const io::LoadedVolume loaded = loadFile(file("plan"));
+  EXPECT_EQ(loaded.info.format, "DICOM (RT Dose)");
+  ASSERT_EQ(loaded.volume.dims(), glm::ivec3(3, 2, 2));
+  for (std::size_t i = 0; i < 12; ++i) ASSERT_NEAR(loaded.volume.rawValue(i), 1.5, 1e-6) << i;
+}
+
 // GDCM decodes a compressed RT Dose (voltra reads uncompressed pixels only): the scaling
 // must still reach the values.
 TEST_F(DicomFrames, CompressedRtDoseIsScaledToo) {
