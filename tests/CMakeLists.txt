@@ -8,8 +8,10 @@ add_executable(voltra_unit_tests
   unit/brick_size_test.cpp unit/bricking_test.cpp unit/reconstruction_test.cpp unit/scene_json_test.cpp unit/transfer_function_test.cpp
   unit/volume_test.cpp unit/preintegration_order_test.cpp unit/sparse_volume_test.cpp
   unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp unit/scene_plan_test.cpp unit/scene_enums_test.cpp
-  unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp)
+  unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp unit/data_statistics_test.cpp unit/data_defaults_test.cpp
+  unit/label_defaults_test.cpp unit/framing_test.cpp)
 target_link_libraries(voltra_unit_tests PRIVATE voltra_reference voltra_plan voltra_scene voltra_volume GTest::gtest_main)
+target_include_directories(voltra_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(voltra_unit_tests voltra_shader_reflection)
 target_compile_definitions(voltra_unit_tests PRIVATE VOLTRA_RAYCAST_REFLECTION="${VOLTRA_RAYCAST_REFLECTION}"
   VOLTRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VOLTRA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
@@ -24,7 +26,8 @@ target_compile_definitions(voltra_test_support PUBLIC
 target_precompile_headers(voltra_test_support REUSE_FROM voltra_gpu)
 
 add_executable(voltra_gpu_tests gpu/closed_form_test.cpp gpu/raycaster_reference_test.cpp gpu/reclassify_test.cpp gpu/variant_test.cpp
-  gpu/error_estimate_test.cpp gpu/extreme_cases_test.cpp gpu/screen_tiles_test.cpp gpu/sparse_render_test.cpp)
+  gpu/error_estimate_test.cpp gpu/extreme_cases_test.cpp gpu/screen_tiles_test.cpp gpu/sparse_render_test.cpp
+  gpu/default_scene_test.cpp)
 target_link_libraries(voltra_gpu_tests PRIVATE voltra_test_support GTest::gtest_main)
 target_precompile_headers(voltra_gpu_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

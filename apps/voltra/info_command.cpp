@@ -111,7 +111,7 @@ int runInfo(const InfoOptions& options) {
   const io::LoadedVolume loaded = io::loadVolume(scene.volume);
   const Volume& volume = loaded.volume;
   io::adoptFileDefaults(scene.volume, loaded);
-  resolveDefaults(scene, volume);
+  const DataDescription data = resolveDefaults(scene, volume);
   const Histogram histogram = histogramOf(volume);
   const ValueRange range = volume.range();
   const glm::dmat3 a = volume.indexToWorld();
@@ -152,6 +152,8 @@ int runInfo(const InfoOptions& options) {
         {"storage", volume.isSparse() ? "sparse" : "dense"},
         {"histogram", {{"bins", histogram.counts}, {"summary", summary}}},
         {"default_window", {scene.window->x, scene.window->y}},
+        {"data", data.text},
+        {"labels", data.labels > 0 ? json(data.labels) : json(nullptr)},
         {"modality", loaded.info.modality},
         {"patient_frame", loaded.info.patientFrame},
         {"files", loaded.info.files},
@@ -197,6 +199,7 @@ int runInfo(const InfoOptions& options) {
                                       .c_str()
                                 : "");
   std::printf("histogram    %s\n", summary.c_str());
+  std::printf("data         %s\n", data.text.c_str());
   std::printf("window       %s .. %s (default for rendering)\n", number(scene.window->x).c_str(),
               number(scene.window->y).c_str());
   std::printf("load         %.1f ms, peak memory +%s\n", loaded.info.loadMs,

@@ -117,7 +117,9 @@ LoadedVolume loadVolume(const VolumeSource& source) {
   if (source.direction) loaded.volume.direction = *source.direction;
   checkGeometry(loaded.volume, name);
   loaded.nonFiniteVoxels = loaded.volume.sanitizeNonFinite();
-  if (loaded.nonFiniteVoxels > 0) {
+  if (loaded.nonFiniteVoxels == loaded.volume.voxelCount()) {
+    log::warning(name, ": all ", loaded.nonFiniteVoxels, " voxels are NaN or infinite");
+  } else if (loaded.nonFiniteVoxels > 0) {
     log::warning(name, ": ", loaded.nonFiniteVoxels,
                  " NaN or infinite voxels treated as empty (set to the minimum finite value ",
                  loaded.volume.range().min, ")");

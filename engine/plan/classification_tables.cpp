@@ -5,21 +5,6 @@
 #include "core/error.hpp"
 
 namespace voltra {
-namespace {
-
-SkipRule skipRuleFor(BlendMode mode) {
-  switch (mode) {
-    case BlendMode::kComposite: return SkipRule::kTransparent;
-    case BlendMode::kMip: return SkipRule::kTransparentBelowMax;
-    case BlendMode::kMinip: return SkipRule::kTransparentAboveMin;
-    case BlendMode::kAverage: return SkipRule::kNever;
-    case BlendMode::kAdditive: return SkipRule::kZero;
-    case BlendMode::kIsosurface: return SkipRule::kIsoRange;
-  }
-  return SkipRule::kNever;
-}
-
-}  // namespace
 
 ClassificationTables bakeClassificationTables(const Scene& scene, const Volume& volume) {
   if (!scene.window) fail("the scene's window is not resolved (resolveDefaults comes first)");

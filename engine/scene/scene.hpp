@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/scene_enums.hpp"
+#include "volume/empty_space.hpp"
 #include "volume/transfer_function.hpp"
 #include "volume/transfer_ramps.hpp"
 #include "volume/voxel_type.hpp"
@@ -64,6 +65,16 @@ struct ShadingSettings {
   double ka = 0.2, kd = 0.7, ks = 0.3, shininess = 10.0;
 };
 
+// The keys among these that the scene set itself (a file, --set or the report's settings):
+// resolveDefaults fills the others from the data (docs/scene.md, "Defaults from the data").
+struct GivenKeys {
+  bool transferFunction = false;
+  bool shading = false;
+  bool iso = false;
+  bool interpolation = false;
+  bool lutSize = false;
+};
+
 struct ImageSettings {
   int width = 512;
   int height = 512;
@@ -72,8 +83,13 @@ struct ImageSettings {
 
 struct Scene {
   VolumeSource volume;
-  // Raw values: the scene's, else its transfer function preset's, else from the data (resolveDefaults).
+  // Raw values: the scene's, else from the data (resolveDefaults).
   std::optional<glm::dvec2> window;
+  // The window of a preset the scene names (Hounsfield units): taken for CT data in HU
+  // where the scene sets no window.
+  std::optional<glm::dvec2> presetWindow;
+  // `labels`: show the volume as a label map; nullopt is "auto" (detected from the data).
+  std::optional<bool> labels;
   BlendMode mode = BlendMode::kComposite;
   double iso = 0.5;   // windowed value
   double step = 0.5;  // voxel units
@@ -97,6 +113,7 @@ struct Scene {
   ValueAtlas valueAtlas = ValueAtlas::kAuto;  // the renderer's scene() holds the choice made
   AtlasSlots atlasSlots = AtlasSlots::kAuto;  // the same
   int preintegrationSize = 256;               // entries per axis of the pre-integration table
+  GivenKeys given;
 };
 
 // The opacity exponent the transfer function table is baked with: composite integrates
@@ -108,7 +125,18 @@ inline double lutStepRatio(const Scene& scene) { return scene.mode == BlendMode:
 // nullopt when they read the table. Throws for "exact" where that is not possible.
 std::optional<TransferRamps> exactTransfer(const Scene& scene);
 
-// Fills the defaults that depend on the volume: window, camera target, eye, up, ortho height.
-void resolveDefaults(Scene& scene, const Volume& volume);
+// What the defaults took the data for: "label map, 3 labels", "CT in Hounsfield units",
+// "constant (0)", ... (`voltra info` prints it), and the label maps' label count.
+struct DataDescription {
+  std::string text;
+  std::size_t labels = 0;  // values other than 0, for a label map
+};
+
+// Fills the defaults that depend on the volume (data_defaults.hpp, and the camera: target,
+// eye, up, ortho height), logging the warnings they raise (a constant volume).
+DataDescription resolveDefaults(Scene& scene, const Volume& volume);
+
+// What empty-space skipping leaves out in each mode.
+SkipRule skipRuleFor(BlendMode mode);
 
 }  // namespace voltra

@@ -325,12 +325,22 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
     require(scene.window->y > scene.window->x, "window", "needs lo < hi (a window of zero width maps nothing)");
   }
   scene.mode = root.choice("mode", scene.mode);
+  scene.given.iso = root.has("iso");
   scene.iso = root.number("iso", scene.iso);
   require(scene.iso >= 0.0 && scene.iso <= 1.0, "iso", "must be a windowed value in [0, 1]");
   scene.step = root.number("step", scene.step);
   require(scene.step > 0.0, "step", "must be > 0 voxels");
   require(scene.step <= 1e6, "step", "must be at most 1e6 voxels");
+  scene.given.interpolation = root.has("interpolation");
   scene.interpolation = root.choice("interpolation", scene.interpolation);
+  if (root.has("labels")) {
+    const json& labels = root.raw("labels");
+    if (labels.is_boolean()) {
+      scene.labels = labels.get<bool>();
+    } else if (!labels.is_string() || labels.get<std::string>() != "auto") {
+      fail("labels: expected true, false or \"auto\", got ", labels.is_string() ? labels.dump() : describe(labels));
+    }
+  }
   scene.jitter = root.boolean("jitter", scene.jitter);
   const int seed = root.integer("jitter_seed", 0);
   require(seed >= 0, "jitter_seed", "must be >= 0");
@@ -348,8 +358,10 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   if (root.has("transfer_function")) {
     ParsedTransfer transfer = parseTransferFunction(ObjectReader(root.raw("transfer_function"), "transfer_function"));
     scene.transferFunction = std::move(transfer.function);
-    // A preset's window goes before the data's default (resolveDefaults); the scene's wins.
-    if (!scene.window) scene.window = transfer.window;
+    scene.given.transferFunction = true;
+    // A preset's window (Hounsfield units) is for CT data, and the scene's own wins: both
+    // are for resolveDefaults to decide.
+    scene.presetWindow = transfer.window;
   }
   if (root.has("camera")) {
     ObjectReader camera(root.raw("camera"), "camera");
@@ -378,6 +390,7 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   }
   if (root.has("shading")) {
     const json& shading = root.raw("shading");
+    scene.given.shading = !shading.is_null();
     if (shading.is_boolean()) {
       scene.shading.enabled = shading.get<bool>();
     } else if (!shading.is_null()) {
@@ -431,6 +444,7 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
             "must be two integers >= 1 with a product of at most 1024");
     scene.tile = glm::ivec2(tile);
   }
+  scene.given.lutSize = root.has("lut_size");
   scene.lutSize = root.integer("lut_size", scene.lutSize);
   require(scene.lutSize >= 2 && scene.lutSize <= 16384, "lut_size", "must be in [2, 16384]");
   scene.transferEvaluation = root.choice("transfer_evaluation", scene.transferEvaluation);
@@ -481,6 +495,7 @@ nlohmann::json sceneToJson(const Scene& scene) {
       {"iso", scene.iso},
       {"step", scene.step},
       {"interpolation", nameOf(scene.interpolation)},
+      {"labels", scene.labels ? json(*scene.labels) : json("auto")},
       {"jitter", scene.jitter},
       {"jitter_seed", scene.jitterSeed},
       {"early_termination", scene.earlyTermination ? json(*scene.earlyTermination) : json(false)},

@@ -8,7 +8,6 @@
 #include "core/error.hpp"
 
 namespace voltra {
-namespace {
 
 bool cellContributes(const SkipCriteria& criteria, double storageMin, double storageMax) {
   const double lo = criteria.window.apply(storageMin);
@@ -24,6 +23,8 @@ bool cellContributes(const SkipCriteria& criteria, double storageMin, double sto
   }
   return true;
 }
+
+namespace {
 
 // Whether any table entry in a range has non-zero opacity, in constant time: the count of
 // such entries up to each index.

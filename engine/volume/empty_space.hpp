@@ -62,6 +62,10 @@ struct BrickPlan {
   std::size_t residentCount = 0;
 };
 
+// Whether samples whose values span [storageMin, storageMax] (storage units) can
+// contribute under `criteria`: what a cell of CellRanges is tested with.
+bool cellContributes(const SkipCriteria& criteria, double storageMin, double storageMax);
+
 // The box around both parts.
 HalfVoxelBox boundingBox(const OccupancyParts& parts);
 

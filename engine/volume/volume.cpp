@@ -294,24 +294,30 @@ ValueRange Volume::range() const {
 std::size_t Volume::sanitizeNonFinite() {
   if (type_ != VoxelType::kFloat32) return 0;
   const double replacement = range().min;
-  std::size_t replaced = 0;
+  NonFiniteCounts found;
+  auto count = [&](double v, std::uint64_t n) {
+    if (std::isnan(v)) found.nan += n;
+    if (std::isinf(v)) (v > 0.0 ? found.positiveInfinity : found.negativeInfinity) += n;
+  };
   if (sparse_) {
-    std::uint64_t count = 0;
-    forEachValue([&](double v, std::uint64_t n) { count += std::isfinite(v) ? 0 : n; });
+    forEachValue(count);
     for (float& c : sparse_->constant) c = std::isfinite(c) ? c : float(replacement);
     for (auto& block : sparse_->blocks) {
       for (float& v : block) v = std::isfinite(v) ? v : float(replacement);
     }
-    return std::size_t(count);  // the range stays: non-finite values never counted in it
-  }
-  auto values = as<float>();
-  for (float& v : values) {
-    if (!std::isfinite(v)) {
+  } else {
+    for (float& v : as<float>()) {
+      if (std::isfinite(v)) continue;
+      count(v, 1);
       v = static_cast<float>(replacement);
-      ++replaced;
     }
   }
-  return replaced;
+  // The range stays: non-finite values never counted in it.
+  rangeValid_ = true;
+  nonFinite_.nan += found.nan;
+  nonFinite_.positiveInfinity += found.positiveInfinity;
+  nonFinite_.negativeInfinity += found.negativeInfinity;
+  return std::size_t(found.total());
 }
 
 double Volume::storageScale() const {

@@ -113,6 +113,13 @@ class Volume {
   // treated as empty under the usual transfer functions and never reach the GPU.
   // Returns how many voxels were replaced.
   std::size_t sanitizeNonFinite();
+  // What sanitizeNonFinite replaced, by kind: a volume with no finite voxel is named by
+  // them ("constant (NaN)"), not by the 0 that replaced them.
+  struct NonFiniteCounts {
+    std::uint64_t nan = 0, positiveInfinity = 0, negativeInfinity = 0;
+    std::uint64_t total() const { return nan + positiveInfinity + negativeInfinity; }
+  };
+  const NonFiniteCounts& nonFiniteReplaced() const { return nonFinite_; }
 
   // Raw value -> storage value in [0, 1] (what the GPU atlas holds): integer types map
   // their full type range, float32 maps range() linearly. raw = offset + s * scale.
@@ -171,6 +178,7 @@ class Volume {
   std::optional<SparseBlocks> sparse_;
   mutable bool rangeValid_ = false;
   mutable ValueRange range_;
+  NonFiniteCounts nonFinite_;
 };
 
 template <typename F>

@@ -197,5 +197,29 @@ TEST_F(Cli, NanVoxelsAreReportedAndNeverReachTheImage) {
   for (float v : pixels) ASSERT_TRUE(std::isfinite(v));
 }
 
+// A file whose voxels all hold one value (an anonymised scan of zeros), or are all NaN,
+// renders the background with a warning naming the value, not an opaque box.
+TEST_F(Cli, ConstantVolumesRenderEmptyWithAWarning) {
+  const std::vector<std::uint8_t> zeros(16 * 16 * 16, 0);
+  const std::vector<float> nan(16 * 16 * 16, std::numeric_limits<float>::quiet_NaN());
+  const std::pair<nlohmann::json, std::string> cases[] = {
+      {rawScene(writeRaw("zeros.raw", zeros.size(), zeros.data()), {16, 16, 16}, "uint8"), "(0)"},
+      {rawScene(writeRaw("nan.raw", nan.size() * 4, nan.data()), {16, 16, 16}, "float32"), "(NaN)"}};
+  for (const auto& [scene, value] : cases) {
+    const CommandResult run =
+        voltra("render " + writeScene(scene).string() + " -o " + file("out.png").string() + " --validation");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("volume is constant " + value + ": nothing to show"), std::string::npos) << run.output;
+    auto input = OIIO::ImageInput::open(file("out.png").string());
+    ASSERT_TRUE(input);
+    std::vector<std::uint8_t> pixels(32 * 32 * 4);
+    ASSERT_TRUE(input->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, pixels.data()));
+    for (std::size_t i = 0; i < pixels.size(); i += 4) {
+      ASSERT_EQ(pixels[i] + pixels[i + 1] + pixels[i + 2], 0)
+          << value << ": pixel " << i / 4 << " is not the background";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace voltra::test

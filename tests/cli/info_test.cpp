@@ -10,6 +10,7 @@
 
 #include "io/vdb_reader.hpp"
 #include "run_voltra.hpp"
+#include "support/made_volumes.hpp"
 #include "volume/volume.hpp"
 
 namespace voltra::test {
@@ -43,7 +44,10 @@ TEST(InfoCommand, JsonHasEveryField) {
   EXPECT_NEAR(info["value_range"][0].get<double>(), -1024.0, 1e-3);
   EXPECT_EQ(info["non_finite_voxels"], 0);
   EXPECT_EQ(info["memory_bytes"], 306 * 422 * 54 * 4);
-  EXPECT_EQ(info["default_window"], nlohmann::json({-100.0, 1500.0}));
+  // A CT in HU: the default composite scene takes ct-bone and its window.
+  EXPECT_EQ(info["data"], "CT in Hounsfield units");
+  EXPECT_EQ(info["default_window"], nlohmann::json({100.0, 1500.0}));
+  EXPECT_EQ(info["labels"], nullptr);
   for (const char* key :
        {"spacing", "origin", "direction", "bounds", "histogram", "load_ms", "peak_rss_growth_bytes", "notes"}) {
     EXPECT_TRUE(info.contains(key)) << key;
@@ -89,6 +93,48 @@ TEST(InfoCommand, RawNeedsItsDimensionsWhichSetGives) {
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_EQ(nlohmann::json::parse(run.output)["value_range"][1], 63.0);
   fs::remove(raw);
+}
+
+// A segmentation is recognised as one, in text and JSON; an 8-bit scan of the same shapes
+// (noise on its values) is not.
+TEST(InfoCommand, SaysWhatALabelMapIs) {
+  const fs::path raw = fs::temp_directory_path() / ("voltra-info-labels-" + std::to_string(::getpid()) + ".raw");
+  const Volume labels = madeLabels({40, 40, 40}, VoxelType::kUint8);
+  Volume scan = labels;
+  for (std::size_t i = 0; i < scan.voxelCount(); ++i) scan.setRawValue(i, 50.0 * labels.rawValue(i) + double(i % 7));
+  const std::string keys = " --set dims=[40,40,40] --set type=uint8";
+  for (const Volume* volume : {&labels, static_cast<const Volume*>(&scan)}) {
+    std::ofstream(raw, std::ios::binary)
+        .write(reinterpret_cast<const char*>(volume->bytes().data()), std::streamsize(volume->bytes().size()));
+    const CommandResult text = voltra("info " + raw.string() + keys);
+    ASSERT_EQ(text.exitCode, 0) << text.output;
+    const bool isLabels = volume == &labels;
+    EXPECT_EQ(text.output.find("data         label map, 3 labels") != std::string::npos, isLabels) << text.output;
+    const CommandResult json = voltra("info --json " + raw.string() + keys);
+    ASSERT_EQ(json.exitCode, 0) << json.output;
+    const auto info = nlohmann::json::parse(json.output);
+    EXPECT_EQ(info["labels"], isLabels ? nlohmann::json(3) : nlohmann::json(nullptr));
+    if (isLabels) {
+      EXPECT_EQ(info["default_window"], nlohmann::json({-0.5, 3.5}));
+    }
+  }
+  fs::remove(raw);
+}
+
+// What the defaults take each dataset for (docs/scene.md, "Defaults from the data").
+TEST(InfoCommand, SaysWhatEachDatasetIs) {
+  const std::pair<const char*, const char*> datasets[] = {{"frog/frogtissue.mhd", "label map, 25 labels"},
+                                                          {"shear.nii.gz", "CT in Hounsfield units"},
+                                                          {"FLAIR.nrrd", "MR"},
+                                                          {"brainmask.mgz", "MR"},
+                                                          {"enh.dcm", "MR"},
+                                                          {"LIDC2.vti", "measurements (no modality)"},
+                                                          {"hydrogen.vti", "measurements (no modality)"}};
+  for (const auto& [file, kind] : datasets) {
+    const CommandResult run = voltra("info --json " + data(file));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_EQ(nlohmann::json::parse(run.output)["data"], kind) << file;
+  }
 }
 
 TEST(InfoCommand, BadInputIsOneLineAndExitOne) {

@@ -126,7 +126,8 @@ TEST_F(StudyCommand, WritesTablesAndPlotWithErrorsFallingWithTheStep) {
 }
 
 // A volume file in place of a scene, as `voltra render` takes it: every configuration
-// keeps what the base scene took from the header (the CT window, the patient's front view).
+// keeps what the base scene took from the header (ct-bone and its window for a CT in HU,
+// the patient's front view).
 TEST_F(StudyCommand, StudiesAVolumeFileWithItsHeaderDefaults) {
   const std::string ct = std::string(VOLTRA_SHARED_DATA_DIR) + "/shear.nii.gz";
   const CommandResult run =
@@ -136,7 +137,7 @@ TEST_F(StudyCommand, StudiesAVolumeFileWithItsHeaderDefaults) {
   const auto study = nlohmann::json::parse(std::ifstream(out() / "study.json"));
   EXPECT_EQ(study["rows"].size(), 2u);
   const auto& settings = study["settings"];
-  EXPECT_EQ(settings["window"], nlohmann::json::array({-100.0, 1500.0}));
+  EXPECT_EQ(settings["window"], nlohmann::json::array({100.0, 1500.0}));
   EXPECT_EQ(settings["volume"]["patient_frame"], true);
   EXPECT_LT(settings["camera"]["eye"][1].get<double>(), settings["camera"]["target"][1].get<double>());  // anterior
   EXPECT_EQ(settings["camera"]["up"], nlohmann::json::array({0.0, 0.0, 1.0}));

@@ -49,7 +49,8 @@ TEST_F(GpuTest, CornerAtlasWhereItServesTheScene) {
   const std::pair<std::string, bool> expectations[] = {
       {"{" + std::string(bytes) + "}", true},
       {"{" + std::string(bytes) + R"(, "mode": "mip", "shading": true})", true},
-      {"{" + std::string(bytes) + R"(, "mode": "isosurface"})", true},
+      {"{" + std::string(bytes) + R"(, "mode": "isosurface", "shading": false})", true},
+      {"{" + std::string(bytes) + R"(, "mode": "isosurface"})", false},  // shaded unless told otherwise
       {"{" + std::string(bytes) + R"(, "classification": "preintegrated"})", true},
       {"{" + std::string(bytes) + R"(, "shading": true})", false},
       {"{" + std::string(bytes) + R"(, "gradient_opacity": 2})", false},

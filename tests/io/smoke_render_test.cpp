@@ -1,6 +1,8 @@
 // A scene that names only the file renders something useful on every dataset: defaults
-// from the data (window, camera framing), 32 x 32 pixels, finite, with content, and the
-// Vulkan validation layers silent (GpuTest fails on any message).
+// from the data (window, transfer function, shading, camera framing), 32 x 32 pixels,
+// finite, with content that fills the frame, and the Vulkan validation layers silent
+// (GpuTest fails on any message).
+#include <algorithm>
 #include <cmath>
 
 #include "io/volume_source.hpp"
@@ -24,13 +26,23 @@ TEST_P(SmokeRender, FileOnlySceneGivesAPicture) {
   const render::Frame frame = renderer.render();
   ASSERT_EQ(frame.rgba.size(), 32u * 32u * 4u);
   int lit = 0;
+  glm::ivec2 lo(32), hi(-1);
   for (std::size_t i = 0; i < frame.rgba.size(); i += 4) {
     for (int c = 0; c < 4; ++c) ASSERT_TRUE(std::isfinite(frame.rgba[i + c])) << "pixel " << i / 4;
-    if (frame.rgba[i] + frame.rgba[i + 1] + frame.rgba[i + 2] > 0.03) ++lit;
+    if (frame.rgba[i] + frame.rgba[i + 1] + frame.rgba[i + 2] > 0.03) {
+      ++lit;
+      const glm::ivec2 p(int(i / 4 % 32), int(i / 4 / 32));
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
   }
   // The volume is framed: some pixels show it, and it does not fill every pixel.
   EXPECT_GT(lit, 20) << GetParam();
   EXPECT_LT(lit, 32 * 32) << GetParam();
+  // The camera frames what shows, not the box: the object spans at least half the frame
+  // (77 to 95% on these datasets, 58% for hydrogen's faint cloud; the whole box's bounding
+  // sphere left brainmask.mgz's brain 29%).
+  EXPECT_GE(std::max(hi.x - lo.x, hi.y - lo.y) + 1, 16) << GetParam();
 }
 
 std::string name(const ::testing::TestParamInfo<const char*>& info) {

@@ -241,7 +241,8 @@ TEST(TransferPresets, EveryEmbeddedPresetIsValid) {
     const Scene scene = parseScene(document, ".");
     ASSERT_EQ(scene.transferFunction.points().size(), points.size());
     for (std::size_t p = 0; p < points.size(); ++p) EXPECT_EQ(scene.transferFunction.points()[p].rgba, points[p].rgba);
-    EXPECT_EQ(scene.window, preset.window);
+    EXPECT_EQ(scene.presetWindow, preset.window);
+    EXPECT_FALSE(scene.window.has_value()) << "the data decides whether the preset's window applies";
     EXPECT_EQ(preset.window.has_value(), preset.name.starts_with("ct-")) << "HU windows for CT only";
   }
   EXPECT_NE(transferPresetNames().find("ct-bone, "), std::string::npos) << transferPresetNames();
@@ -297,14 +298,16 @@ TEST(TransferPresets, AnUnknownNameListsThePresets) {
   for (const TransferPreset& preset : transferPresets()) EXPECT_NE(error.find(preset.name), std::string::npos) << error;
 }
 
-// A preset's window (raw units) comes before the data's default; an explicit window wins.
-TEST(TransferPresets, PresetWindowAppliesUnlessTheSceneSetsOne) {
-  const Volume volume = generateVolume("ramp", {20, 10, 10});  // values in [0, 1]
+// A preset's window (Hounsfield units) is the default for CT data in HU; an explicit
+// window wins, and other data keeps the data's window.
+TEST(TransferPresets, PresetWindowAppliesToCtUnlessTheSceneSetsOne) {
+  Volume ct({16, 8, 8}, VoxelType::kInt16);
+  for (std::size_t i = 0; i < ct.voxelCount(); ++i) ct.setRawValue(i, double(i % 16) * 150.0 - 1000.0);
   const glm::dvec2 boneWindow = *findTransferPreset("ct-bone")->window;
-  json document = minimal();
+  json document = {{"volume", {{"file", "ct.nii.gz"}, {"modality", "CT"}}}};
   applyOverride(document, "transfer_function.preset=ct-bone");
   Scene preset = parseScene(document, ".");
-  resolveDefaults(preset, volume);
+  resolveDefaults(preset, ct);
   EXPECT_EQ(preset.window, std::optional(boneWindow));
   // The report's settings keep the expanded points and the window: they render the same.
   const Scene again = parseScene(sceneToJson(preset), "/");
@@ -316,16 +319,17 @@ TEST(TransferPresets, PresetWindowAppliesUnlessTheSceneSetsOne) {
   }
   applyOverride(document, "window=[0.25,0.75]");
   Scene explicitWindow = parseScene(document, ".");
-  resolveDefaults(explicitWindow, volume);
+  resolveDefaults(explicitWindow, ct);
   EXPECT_EQ(explicitWindow.window, std::optional(glm::dvec2(0.25, 0.75)));
-  // A preset without a window leaves the default to the data (a generated volume: its range).
-  json mr = minimal();
-  mr["transfer_function"] = {{"preset", "mr-default"}};
-  Scene data = parseScene(mr, ".");
-  EXPECT_FALSE(data.window.has_value());
+  // Data that is not CT keeps its own window (a generated volume: its range).
+  const Volume volume = generateVolume("ramp", {20, 10, 10});  // values in [0, 1]
+  json generated = minimal();
+  generated["transfer_function"] = {{"preset", "ct-bone"}};
+  Scene data = parseScene(generated, ".");
   resolveDefaults(data, volume);
   ASSERT_TRUE(data.window.has_value());
   EXPECT_NEAR(data.window->x, 0.5 / 20, 1e-6);
+  EXPECT_NEAR(data.window->y, 19.5 / 20, 1e-6);
 }
 
 // A preset file is checked as strictly as a scene; errors name the preset and the key.
