@@ -25,11 +25,11 @@ constexpr const char* kMrPreset = "mr-default";
 constexpr const char* kMipPreset = "mip-grey";
 // Data has surfaces where the windowed value steps by more than kSurfaceStep between
 // neighbouring voxels, at kSurfacePairs or more of the pairs along x that show anything
-// (either value above the window's bottom). Measured on ../shared/data: the scans and CTs
-// 1.3% (shear.nii.gz) to 7.0% (FLAIR, LIDC2) and the frog's labels 12%, the simulations
-// 0.04% (nucleon) and 0.08% (hydrogen): smooth fields, whose shading would draw the
-// contours of their sampling.
-constexpr double kSurfaceStep = 0.25;
+// (either value above the window's bottom). Measured on ../shared/data under each file's
+// default window: the scans and CTs 1.5% (shear.nii.gz, under ct-bone's window) to 10.6%
+// (FLAIR), ironProt 1.7%; the simulations 0.10% (nucleon) and 0.20% (hydrogen): smooth
+// fields, whose shading would draw the contours of their sampling.
+constexpr double kSurfaceStep = 0.2;
 constexpr double kSurfacePairs = 0.005;
 // An isosurface shows one colour, the table's at iso: a light grey under the shading.
 constexpr double kIsosurfaceGrey = 0.9;

@@ -89,6 +89,7 @@ DataDescription resolveDefaults(Scene& scene, const Volume& volume) {
   Stopwatch clock;
   const DataDefaults data = applyDataDefaults(scene, volume, look);
   for (const std::string& warning : data.warnings) log::warning(warning);
+  const double dataMs = clock.elapsedMs();
 
   // The camera frames where samples contribute under the scene's classification (a
   // generated test signal: its whole box), so that an object in a large box fills the frame.
@@ -140,8 +141,8 @@ DataDescription resolveDefaults(Scene& scene, const Volume& volume) {
   }
   if (!camera.orthoHeight) camera.orthoHeight = fitOrthoHeight(points, *camera.target, axes, aspect, kMargin);
   log::info("defaults from the data (", data.description.text,
-            data.transferName.empty() ? "" : concat("; transfer function: ", data.transferName), ") in ",
-            clock.elapsedMs(), " ms");
+            data.transferName.empty() ? "" : concat("; transfer function: ", data.transferName), ") in ", dataMs,
+            " ms, framing in ", clock.elapsedMs() - dataMs, " ms");
   return data.description;
 }
 

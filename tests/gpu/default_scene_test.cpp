@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -64,6 +65,7 @@ TEST_F(DefaultScene, MipOfALongBrightTailSaturatesUnderOnePercent) {
     }
   EXPECT_GT(object, 1000) << "the ball shows";
   EXPECT_LT(saturated, 0.01 * object) << saturated << " of " << object << " pixels white";
+  RecordProperty("saturated_fraction", std::to_string(double(saturated) / double(object)));
   // The composite window on the same data would make much of the ball white.
   Scene composite;
   render("tail_composite_window", json::object(), volume, &composite);
@@ -72,6 +74,7 @@ TEST_F(DefaultScene, MipOfALongBrightTailSaturatesUnderOnePercent) {
   int white = 0;
   for (std::size_t i = 0; i < silhouette.rgba.size(); i += 4) white += silhouette.rgba[i] >= 254.5 / 255.0 ? 1 : 0;
   EXPECT_GT(white, object / 10);
+  RecordProperty("composite_window_saturated_fraction", std::to_string(double(white) / double(object)));
 }
 
 TEST_F(DefaultScene, IsosurfaceIsShadedOnTheObjectsBoundary) {
@@ -113,6 +116,8 @@ TEST_F(DefaultScene, FileOnlySceneFillsTheFrameWithTheObject) {
       hi = glm::max(hi, glm::ivec2(x, y));
     }
   const glm::ivec2 extent = hi - lo + 1;
+  RecordProperty("coverage",
+                 std::to_string(double(std::max(extent.x, extent.y)) / std::min(frame.width, frame.height)));
   EXPECT_GE(std::max(extent.x, extent.y), 0.75 * std::min(frame.width, frame.height))
       << "the object spans " << extent.x << " x " << extent.y << " pixels";
   EXPECT_GT(lo.x, 0);
@@ -151,6 +156,74 @@ TEST_F(DefaultScene, LabelMapShowsExactlyItsColours) {
       seen.insert(label);
     }
   EXPECT_EQ(seen, (std::set<int>{0, 1, 2, 3}));
+}
+
+// Whether `rgb` is label colour `c` under Blinn-Phong shading, min(c a + s, 1) with a, s >= 0
+// (diffuse scales the colour, specular adds white): a least-squares fit of a and s on the
+// channels below 1, whose residual is float rounding for the label's own colour and far
+// larger for a blend of two labels' (no label colour lies in the plane of another and white).
+// Two free channels fit any colour exactly: only `checked` (all three below 1) pixels tell.
+bool isShadedColour(glm::dvec3 rgb, glm::dvec3 c, bool& checked) {
+  constexpr double kTolerance = 1e-5;
+  std::vector<int> free;
+  for (int k = 0; k < 3; ++k) {
+    if (rgb[k] < 1.0 - kTolerance) free.push_back(k);
+  }
+  checked = free.size() == 3;
+  if (free.size() < 2) return false;
+  // Normal equations of [c_k 1] (a, s) = rgb_k over the free channels.
+  double scc = 0, sc = 0, n = double(free.size()), scp = 0, sp = 0;
+  for (const int k : free) {
+    scc += c[k] * c[k];
+    sc += c[k];
+    scp += c[k] * rgb[k];
+    sp += rgb[k];
+  }
+  const double det = scc * n - sc * sc;
+  if (std::abs(det) < 1e-12) return false;
+  const double a = (scp * n - sc * sp) / det, s = (scc * sp - sc * scp) / det;
+  if (a <= 0.0 || s < -kTolerance) return false;
+  for (int k = 0; k < 3; ++k) {
+    const double fitted = std::min(c[k] * a + s, 1.0);
+    if (std::abs(fitted - rgb[k]) > kTolerance) return false;
+  }
+  return true;
+}
+
+// The default scene of the same labels (a file-only scene: perspective, shaded): every pixel
+// that shows something is a label's colour under its lighting, exactly one label's where no
+// channel saturates, and each label shows in such pixels.
+TEST_F(DefaultScene, ShadedLabelMapShowsOnlyItsColours) {
+  const Volume volume = madeLabels({40, 40, 40}, VoxelType::kUint8);
+  Scene scene;
+  const render::Frame frame = render("labels_default", json::object(), volume, &scene);
+  EXPECT_EQ(scene.interpolation, Interpolation::kNearest);
+  EXPECT_TRUE(scene.shading.enabled);
+  std::set<int> seen;
+  int shown = 0, checked = 0;
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x) {
+      const glm::dvec3 rgb = pixel(frame, x, y);
+      if (rgb == glm::dvec3(0.0)) continue;
+      ++shown;
+      std::vector<int> matches;
+      bool told = false;
+      for (int label = 1; label <= 3; ++label) {
+        if (isShadedColour(rgb, labelColour(label - 1), told)) matches.push_back(label);
+      }
+      const std::string where = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + "): (" +
+                                std::to_string(rgb.r) + ", " + std::to_string(rgb.g) + ", " + std::to_string(rgb.b) +
+                                ")";
+      ASSERT_FALSE(matches.empty()) << where << " is no label's colour";
+      if (!told) continue;  // a highlight that saturates a channel
+      ++checked;
+      ASSERT_EQ(matches.size(), 1u) << where << " matches " << matches.size() << " label colours";
+      seen.insert(matches.front());
+    }
+  EXPECT_GT(shown, frame.width * frame.height / 4);
+  // Yellow and orange saturate red where they face the light: the other pixels tell.
+  EXPECT_GT(checked, 0) << "pixels with no channel saturated";
+  EXPECT_EQ(seen, (std::set<int>{1, 2, 3}));
 }
 
 TEST_F(DefaultScene, ConstantVolumesShowTheBackground) {

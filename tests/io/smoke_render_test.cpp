@@ -14,14 +14,22 @@
 namespace voltra::test {
 namespace {
 
-class SmokeRender : public GpuTest, public ::testing::WithParamInterface<const char*> {};
+struct Dataset {
+  const char* file;
+  // Whether the default composite is shaded: scans, CTs and labels have surfaces; the
+  // simulations nucleon and hydrogen are smooth fields (docs/scene.md, "Defaults from the data").
+  bool shaded;
+};
+
+class SmokeRender : public GpuTest, public ::testing::WithParamInterface<Dataset> {};
 
 TEST_P(SmokeRender, FileOnlySceneGivesAPicture) {
-  Scene scene =
-      parseScene({{"volume", {{"file", sharedDataPath(GetParam())}}}, {"image", {{"width", 32}, {"height", 32}}}}, "/");
+  Scene scene = parseScene(
+      {{"volume", {{"file", sharedDataPath(GetParam().file)}}}, {"image", {{"width", 32}, {"height", 32}}}}, "/");
   io::LoadedVolume loaded = io::loadVolume(scene.volume);
   io::adoptFileDefaults(scene.volume, loaded);
   resolveDefaults(scene, loaded.volume);
+  EXPECT_EQ(scene.shading.enabled, GetParam().shaded) << GetParam().file;
   render::Renderer renderer(context(), scene, loaded.volume);
   const render::Frame frame = renderer.render();
   ASSERT_EQ(frame.rgba.size(), 32u * 32u * 4u);
@@ -37,16 +45,16 @@ TEST_P(SmokeRender, FileOnlySceneGivesAPicture) {
     }
   }
   // The volume is framed: some pixels show it, and it does not fill every pixel.
-  EXPECT_GT(lit, 20) << GetParam();
-  EXPECT_LT(lit, 32 * 32) << GetParam();
+  EXPECT_GT(lit, 20) << GetParam().file;
+  EXPECT_LT(lit, 32 * 32) << GetParam().file;
   // The camera frames what shows, not the box: the object spans at least half the frame
   // (77 to 95% on these datasets, 58% for hydrogen's faint cloud; the whole box's bounding
   // sphere left brainmask.mgz's brain 29%).
-  EXPECT_GE(std::max(hi.x - lo.x, hi.y - lo.y) + 1, 16) << GetParam();
+  EXPECT_GE(std::max(hi.x - lo.x, hi.y - lo.y) + 1, 16) << GetParam().file;
 }
 
-std::string name(const ::testing::TestParamInfo<const char*>& info) {
-  std::string n = info.param;
+std::string name(const ::testing::TestParamInfo<Dataset>& info) {
+  std::string n = info.param.file;
   for (char& c : n) {
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   }
@@ -54,10 +62,12 @@ std::string name(const ::testing::TestParamInfo<const char*>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, SmokeRender,
-                         ::testing::Values("nucleon/nucleon.nrrd", "walnut/walnut.vvd", "ironProt.vtk", "hydrogen.vti",
-                                           "frog/frogtissue.mhd", "shear.nii.gz", "FLAIR.nrrd",
-                                           "MNI152_2009_template.nii.gz", "mha.mha", "LIDC2.vti", "brainmask.mgz",
-                                           "enh.dcm"),
+                         ::testing::Values(Dataset{"nucleon/nucleon.nrrd", false}, Dataset{"walnut/walnut.vvd", true},
+                                           Dataset{"ironProt.vtk", true}, Dataset{"hydrogen.vti", false},
+                                           Dataset{"frog/frogtissue.mhd", true}, Dataset{"shear.nii.gz", true},
+                                           Dataset{"FLAIR.nrrd", true}, Dataset{"MNI152_2009_template.nii.gz", true},
+                                           Dataset{"mha.mha", true}, Dataset{"LIDC2.vti", true},
+                                           Dataset{"brainmask.mgz", true}, Dataset{"enh.dcm", true}),
                          name);
 
 }  // namespace
