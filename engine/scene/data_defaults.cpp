@@ -40,7 +40,13 @@ std::string upper(std::string text) {
 }
 
 bool isHounsfieldCt(const Scene& scene, ValueRange range) {
-  return upper(scene.volume.modality) == "CT" && range.min <= kCtWindow.x && range.max >= kCtWindow.x;
+  const std::string modality = upper(scene.volume.modality);
+  // A scan in patient coordinates that names no modality (NIfTI, MGH, NRRD) and starts at
+  // air, -1000 HU or the -1024 to -3024 that scanners put outside the field of view, is a
+  // CT stored in HU without a rescale: MR magnitudes are never negative.
+  const bool startsAtAir = modality.empty() && scene.volume.patientFrame.value_or(false) && range.min >= -3100.0 &&
+                           range.min <= -900.0 && range.max > 0.0;
+  return (modality == "CT" || startsAtAir) && range.min <= kCtWindow.x && range.max >= kCtWindow.x;
 }
 
 // NIfTI, MGH and NRRD do not name the modality; a scan in patient coordinates that is not

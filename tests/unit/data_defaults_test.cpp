@@ -61,6 +61,15 @@ TEST(DataDefaults, CtTakesTheBonePresetAndMrTheMrPreset) {
   resolveDefaults(namedMr, mr);
   expectPoints(namedMr.transferFunction, findTransferPreset("mr-default")->function, "modality MR");
 
+  // A scan in patient coordinates stored in HU without a rescale or a modality (a NIfTI
+  // CT): its air at -1024 says CT; the same values outside patient coordinates do not.
+  Scene unnamed = fileScene({}, {{"patient_frame", true}});
+  const Volume huCt = ball({32, 32, 32}, -1000.0, 700.0, 24.0);
+  EXPECT_EQ(resolveDefaults(unnamed, huCt).text, "CT in Hounsfield units");
+  expectPoints(unnamed.transferFunction, bone.function, "CT without a modality");
+  Scene notPatient = fileScene();
+  EXPECT_EQ(resolveDefaults(notPatient, huCt).text, "measurements (no modality)");
+
   // Without a modality or patient coordinates: the grey ramp over the data's percentiles.
   Scene plain = fileScene();
   EXPECT_EQ(resolveDefaults(plain, mr).text, "measurements (no modality)");
