@@ -95,7 +95,11 @@ DataDescription resolveDefaults(Scene& scene, const Volume& volume) {
   // generated test signal: its whole box), so that an object in a large box fills the frame.
   IndexBounds framed{glm::dvec3(0.0), glm::dvec3(volume.dims())};
   std::vector<glm::dvec3> points;
-  if (!scene.volume.isGenerated() && (!camera.target || !camera.eye || !camera.orthoHeight)) {
+  // A perspective camera whose eye and target are given has nothing to frame (its ortho
+  // height, unused, is fitted to the box): the skip plan is not worth its 70 to 280 ms.
+  const bool frames =
+      !camera.target || !camera.eye || (camera.projection == Projection::kOrthographic && !camera.orthoHeight);
+  if (!scene.volume.isGenerated() && frames) {
     const TransferLut lut = bakeTransferLut(scene.transferFunction, scene.lutSize, lutStepRatio(scene));
     const SkipCriteria criteria{.rule = skipRuleFor(scene.mode),
                                 .lut = &lut,

@@ -255,7 +255,9 @@ TEST_F(DefaultScene, EveryPresetShowsCtAndMrData) {
   for (const TransferPreset& preset : transferPresets()) {
     for (const auto& [modality, volume] :
          {std::pair<const char*, const Volume*>{"CT", &ct}, std::pair<const char*, const Volume*>{"MR", &mr}}) {
-      const json keys = {{"volume", {{"modality", modality}}}, {"transfer_function", {{"preset", preset.name}}}};
+      const json keys = {{"volume", {{"modality", modality}}},
+                         {"transfer_function", {{"preset", preset.name}}},
+                         {"image", {{"width", 48}, {"height", 48}}}};
       const render::Frame frame = render(preset.name + "_" + modality, keys, *volume);
       int lit = 0;
       for (int y = 0; y < frame.height; ++y)

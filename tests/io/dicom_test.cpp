@@ -6,6 +6,7 @@
 
 #include "io/dicom_series.hpp"
 #include "io_test_support.hpp"
+#include "scene/presets.hpp"
 
 namespace voltra::test {
 namespace {
@@ -52,11 +53,11 @@ TEST_F(DicomSeries, RoundTripWithShuffledFilesGivesHounsfieldUnits) {
     EXPECT_NEAR(v.origin[i], original.origin[i], 1e-3) << i;
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(v.direction[i][j], original.direction[i][j], 1e-5) << i << j;
   }
-  // The scene's default window for this series is the CT window.
+  // The scene's default for this series is a CT's: ct-bone and its window.
   Scene scene = parseScene({{"volume", {{"file", folder.string()}}}}, "/");
   io::adoptFileDefaults(scene.volume, loaded);
   resolveDefaults(scene, v);
-  EXPECT_EQ(*scene.window, glm::dvec2(-100, 1500));
+  EXPECT_EQ(scene.window, findTransferPreset("ct-bone")->window);
   // ... and, the series being in patient coordinates, its default view is from the front.
   EXPECT_TRUE(loaded.info.patientFrame);
   EXPECT_LT(scene.camera.eye->y, scene.camera.target->y);

@@ -4,6 +4,7 @@
 // (GpuTest fails on any message).
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 
 #include "io/volume_source.hpp"
 #include "render/renderer.hpp"
@@ -20,6 +21,9 @@ struct Dataset {
   // simulations nucleon and hydrogen are smooth fields (docs/scene.md, "Defaults from the data").
   bool shaded;
 };
+
+// What gtest prints for the parameter (and ctest shows in the test's name).
+void PrintTo(const Dataset& dataset, std::ostream* out) { *out << dataset.file; }
 
 class SmokeRender : public GpuTest, public ::testing::WithParamInterface<Dataset> {};
 
