@@ -3,8 +3,8 @@
 
 usage: scripts/accuracy_doc.py [--data docs/accuracy] [-o docs/accuracy.md]
 
-Reads study-shaded.json, study-unshaded.json, study-no-specular.json, study-layers.json and
-study-layers-table.json (the `voltra study`
+Reads study-shaded.json, study-unshaded.json, study-no-specular.json, study-layers.json,
+study-layers-table.json, study-estimate-*.json and termination.json (the `voltra study`
 outputs that accuracy_report.py copies into docs/accuracy/) and writes the page: the machine,
 how the figures were measured, where voltra stands against its targets, the Pareto
 fronts, each method, the peers, and a reading whose every figure comes from the data, so that
@@ -17,6 +17,8 @@ import math
 import os
 import statistics
 import sys
+
+from accuracy_doc_estimate import estimate_section, termination_section
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # voltra's targets on the anchor scene: (ms per frame, RMSE on RGB).
@@ -160,9 +162,25 @@ def is_vtk_gpu(renderer):
     return "GPU" in renderer and not renderer.endswith("VTK's box")
 
 
+# The default design's baseline threshold: the study's "auto", a float image's (set in write_doc).
+BASELINE_TERMINATION = [0.9999]
+
+
 def is_baseline(row):
-    return (row.get("early_termination") == 0.99 and row.get("jitter") is False and row.get("interpolation") == "trilinear"
-            and row.get("classification") == "post" and row.get("empty_space_skipping") is True)
+    return (row.get("early_termination") == BASELINE_TERMINATION[0] and row.get("jitter") is False
+            and row.get("interpolation") == "trilinear" and row.get("classification") == "post"
+            and row.get("empty_space_skipping") is True)
+
+
+def termination_text(value):
+    return "off" if value is False else f"{value:g}"
+
+
+def is_default_method(row, termination):
+    """The baseline's settings with early termination at `termination`."""
+    return (row.get("early_termination") == termination and row.get("jitter") is False
+            and row.get("interpolation") == "trilinear" and row.get("classification") == "post"
+            and row.get("empty_space_skipping") is True)
 
 
 def convention_effect(data):
@@ -225,27 +243,30 @@ def reading(shaded, unshaded, nospec=None):
                         "time and much error.")
         out.append(f"- **At 8 ms** voltra has no point at all: its fastest frame is {fmt_ms(fastest['gpu_ms'])} ms "
                    f"({describe(fastest)}, {fastest['rmse_rgb']:.1e}).{reach}{coarse} {verdict}")
-    et = method_floor(rows, is_baseline)
-    off = method_floor(rows, lambda r: r.get("early_termination") is False)
-    if et and off:
-        baseline = {step_of(r): r for r in rows if is_baseline(r)}
-        without = {step_of(r): r for r in rows if r.get("early_termination") is False}
-        ratios = [without[k]["gpu_ms"] / baseline[k]["gpu_ms"] for k in without if k in baseline]
-        samples = [without[k]["samples"] / baseline[k]["samples"] for k in without if k in baseline]
-        cost = (f"Turning it off costs {(statistics.median(ratios) - 1) * 100:+.0f}% time (median over the steps) for "
-                f"{(statistics.median(samples) - 1) * 100:+.0f}% samples: few rays of this translucent volume reach "
-                f"0.99 early." if ratios else "")
+    thresholds = [v for v in sweep_values(shaded, "early_termination")]
+    floors = {termination_text(v): method_floor(rows, lambda r, v=v: is_default_method(r, v)) for v in thresholds}
+    off = floors.get("off")
+    loosest = next((floors[k] for k in ("0.95", "0.99") if floors.get(k)), None)
+    if off and loosest:
+        by_step = lambda v: {step_of(r): r for r in rows if is_default_method(r, v)}
+        loose_value = loosest["early_termination"]
+        without, with_loose = by_step(False), by_step(loose_value)
+        ratios = [without[k]["gpu_ms"] / with_loose[k]["gpu_ms"] for k in without if k in with_loose]
+        samples = [without[k]["samples"] / with_loose[k]["samples"] for k in without if k in with_loose]
+        cost = (f" Turning it off instead of {loose_value:g} costs {(statistics.median(ratios) - 1) * 100:+.0f}% time "
+                f"(median over the steps) for {(statistics.median(samples) - 1) * 100:+.0f}% samples: few rays of this "
+                f"translucent volume stop early." if ratios else "")
         finest = sorted(without.values(), key=lambda r: step_of(r))[:2]
         order = (math.log(finest[1]["rmse_rgb"] / finest[0]["rmse_rgb"]) / math.log(step_of(finest[1]) / step_of(finest[0]))
                  if len(finest) == 2 else float("nan"))
-        crossing = [k for k in sorted(without, reverse=True) if without[k]["rmse_rgb"] < et["rmse_rgb"]]
-        where = f" from step {crossing[0]:g} down" if crossing else ""
-        out.append(f"- **Early termination sets the floor.** With the default threshold 0.99 the error stops falling at "
-                   f"{et['rmse_rgb']:.1e}: a ray stopped at opacity 0.99 drops up to 1% of what lies behind it, more "
-                   f"than the sampling error{where}. With termination off the error keeps falling (as the step to the "
-                   f"power {order:.1f} between the two finest steps: the midpoint rule is second order for a smooth "
-                   f"integrand, and the kinks of trilinear interpolation and of the transfer function lower that), to "
-                   f"{off['rmse_rgb']:.1e} at step {step_of(off):g}; 0.999 lies between. {cost}")
+        listed = ", ".join(f"{k}: {r['rmse_rgb']:.1e}" for k, r in sorted(floors.items(), key=lambda kv: str(kv[0]))
+                           if r and k != "off")
+        out.append(f"- **Early termination sets the floor.** Each threshold's error stops falling at the light it "
+                   f"drops, a tenth for every 9 added (the smallest error of each, over the steps: {listed}): a ray "
+                   f"stopped at opacity A drops up to 1 − A of what lies behind it. With termination off the error "
+                   f"keeps falling (as the step to the power {order:.1f} between the two finest steps: the midpoint "
+                   f"rule is second order for a smooth integrand, and the kinks of trilinear interpolation and of "
+                   f"the transfer function lower that), to {off['rmse_rgb']:.1e} at step {step_of(off):g}.{cost}")
     nearest = method_floor(rows, lambda r: r.get("interpolation") == "nearest")
     pre = method_floor(rows, lambda r: r.get("classification") == "pre")
     if nearest and pre:
@@ -395,8 +416,11 @@ def table_resolution(layers, table):
     return text + "\n"
 
 
-def write_doc(shaded, unshaded, nospec, path, layers=None, table=None):
+def write_doc(shaded, unshaded, nospec, path, layers=None, table=None, estimate=None, estimate_unshaded=None,
+              termination=None):
     m = shaded["machine"]
+    baseline_termination = shaded["settings"]["early_termination"]
+    BASELINE_TERMINATION[0] = baseline_termination
     now = shaded["date_utc"]
     frames, passes = shaded["frames"], shaded["passes"]
     effect = convention_effect(unshaded) if unshaded else []
@@ -405,7 +429,10 @@ def write_doc(shaded, unshaded, nospec, path, layers=None, table=None):
                        + ("the half voxel at the border matters little on this scene." if max(map(abs, effect)) < 0.05
                           else "the half voxel at the border matters on this scene.") if effect else "")
     names = ["shaded", "unshaded", "no-specular"] + (["layers"] if layers else []) + (["layers-table"] if table else [])
+    names += (["estimate-shaded"] if estimate else []) + (["estimate-unshaded"] if estimate_unshaded else [])
     data_links = ", ".join(f"[`accuracy/study-{n}.json`](accuracy/study-{n}.json)" for n in names)
+    if termination:
+        data_links += ", [`accuracy/termination.json`](accuracy/termination.json) (no twin)"
     sections = [f"""# Accuracy against time
 
 Measured by `scripts/accuracy_report.py` (the `voltra study` runs of {now[:10]}) and written by
@@ -440,9 +467,10 @@ Measured by `scripts/accuracy_report.py` (the `voltra study` runs of {now[:10]})
   machine a burst of other work then spoils one pass, not the result). VTK's times are wall clock
   of `Render()` plus `glFinish`, taken the same way (median of frames 2..{frames}, smallest of {passes} passes).
 - **Design**: the default of `voltra study`: a baseline method (the scene's settings: trilinear,
-  post-classification, no jitter, skipping on, early termination 0.99) and one factor changed at a
-  time (jitter on, nearest, pre-classification, pre-integration, skipping off, early termination off,
-  0.95, 0.999),
+  post-classification, no jitter, skipping on, early termination {termination_text(baseline_termination)}, the
+  `auto` threshold of a float image) and one factor changed at a time (jitter on, nearest,
+  pre-classification, pre-integration, skipping off, early termination
+  {', '.join(termination_text(v) for v in sweep_values(shaded, 'early_termination')[1:])}),
   each at steps {', '.join(f'{v:g}' for v in sweep_values(shaded, 'step'))} voxel.
 - **Peers**: VTK 9.1 (Debian's python3-vtk9) rendered by `scripts/peers_vtk.py` in this run, on
   llvmpipe inside Xvfb, at sample distances {', '.join(vtk_settings(shaded)) or 'none'}; their 8-bit images are
@@ -520,6 +548,10 @@ layer. Both are measured against the same trilinear post-classified reference at
 
 {pareto_table(layers['rows'])}
 """)
+    if estimate:
+        sections.append(estimate_section(estimate, estimate_unshaded))
+    if termination:
+        sections.append(termination_section(termination))
     sections.append(f"""## Reading
 
 {reading(shaded, unshaded, nospec)}
@@ -555,8 +587,14 @@ def main():
         with open(path) as f:
             return json.load(f)
 
+    termination = None
+    path = os.path.join(args.data, "termination.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            termination = json.load(f)
     write_doc(load("shaded", True), load("unshaded", False), load("no-specular", False), args.output,
-              load("layers", False), load("layers-table", False))
+              load("layers", False), load("layers-table", False), load("estimate-shaded", False),
+              load("estimate-unshaded", False), termination)
 
 
 if __name__ == "__main__":

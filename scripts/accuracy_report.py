@@ -13,7 +13,13 @@ Steps, all on this machine in one run:
   4. `voltra study` runs the default one-factor-at-a-time design on the shaded scene and
      step sweeps on the two copies, each with the VTK images as peers (measured against
      the study's own reference) and, for the shaded scene, the figures quoted in workload.md;
-  5. the studies' JSON, CSV and plots are copied to docs/accuracy/, and
+  5. `voltra study --error-estimate --target-rmse` runs on the shaded and unshaded scenes:
+     each configuration's own error estimate beside its measured error, early termination at
+     0.99, 0.999, 0.9999 and off, and what `voltra render --target-rmse` picks for a few targets;
+  6. `voltra render --error-estimate` renders the anchor and seven datasets at each threshold
+     into an 8-bit PNG: the samples each threshold costs, the light it drops (the estimate's
+     early-termination term), the step's term and the PNG's rounding (termination.json);
+  7. the studies' JSON, CSV and plots are copied to docs/accuracy/, and
      scripts/accuracy_doc.py writes docs/accuracy.md from them.
 
 Needs, beyond the build (scripts/setup.sh): python3-vtk9, xvfb and xauth (the VTK peers);
@@ -31,6 +37,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHARED = os.path.join(os.path.dirname(ROOT), "shared", "bench")
+DATA = os.path.join(os.path.dirname(ROOT), "shared", "data")
 DOCS = os.path.join(ROOT, "docs")
 FIGURES = os.path.join(DOCS, "accuracy")
 
@@ -48,6 +55,17 @@ LAYERS_TABLE_STEPS = "1,0.5,0.25,0.125,0.0625"
 VTK_STEPS = "4,2,1,0.5,0.25,0.125"
 CONVENTION_STEPS = "2,0.5"
 TARGETS = [(50.0, 1.0e-3), (8.0, 5.0e-3)]  # the issue's, on the shaded anchor scene
+ESTIMATE_STEPS = "4,2,1,0.5,0.25,0.125"
+ESTIMATE_TERMINATIONS = "0.99,0.999,0.9999,false"
+TARGET_RMSES = "3e-3,1e-3,3e-4,1e-4"
+THRESHOLDS = ["0.99", "0.999", "0.9999", "false"]
+# The scenes of the termination measurement: the anchor (below) and datasets with default
+# settings, CTs with the bone preset, all at 256 x 256.
+TERMINATION_DATASETS = [
+    ("brainmask.mgz", []), ("FLAIR.nrrd", []), ("MNI152_2009_template.nii.gz", []),
+    ("shear.nii.gz", ["--set", "transfer_function.preset=ct-bone"]), ("walnut/walnut.vvd", []),
+    ("frog/frogtissue.mhd", []), ("LIDC2.vti", ["--set", "transfer_function.preset=ct-bone"]),
+]
 # A finer reference than the study's default 1/32: the finest step studied is 1/16, and the
 # midpoint rule's error goes as the step squared, so 1/64 leaves the reference 16 times
 # more accurate than the most accurate configuration of the same method.
@@ -151,6 +169,28 @@ def study(voltra, scene, out, arguments, peers, frames, passes, targets=()):
     run(command)
 
 
+def termination(voltra, scenes, work, frames):
+    """Each scene at each threshold: samples, time, the estimate's terms and the PNG's rounding."""
+    out = {"image": [256, 256], "frames": frames, "thresholds": THRESHOLDS, "scenes": []}
+    for name, scene, extra in scenes:
+        rows = []
+        for threshold in THRESHOLDS:
+            report = os.path.join(work, "termination.json")
+            run([voltra, "render", scene, "-o", os.path.join(work, "termination.png"), "--report", report,
+                 "--frames", str(frames), "--error-estimate", "--set", "image.width=256", "--set", "image.height=256",
+                 "--set", f"early_termination={threshold}"] + extra, stdout=subprocess.DEVNULL)
+            with open(report) as f:
+                r = json.load(f)
+            sources = r["error_estimate"]["by_source"]
+            rows.append({"early_termination": json.loads(threshold), "samples": r["samples"],
+                         "median_gpu_ms": r.get("median_gpu_ms", r["gpu_ms"]), "estimate_rmse": r["error_estimate"]["rmse"],
+                         "early_termination_rmse": sources.get("early_termination", {}).get("rmse", 0.0),
+                         "step_rmse": sources["step"]["rmse"],
+                         "output_rounding_rmse": sources["output_rounding"]["rmse"], "step": r["settings"]["step"]})
+        out["scenes"].append({"name": name, "arguments": extra, "rows": rows})
+    return out
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--voltra", default=os.path.join(ROOT, "build", "apps", "voltra", "voltra"))
@@ -162,9 +202,10 @@ def main():
     args = parser.parse_args()
     if not os.access(args.voltra, os.X_OK):
         sys.exit(f"accuracy_report: no voltra binary at {args.voltra}; build first (scripts/build.sh) or pass --voltra")
-    global SHADED_STEPS, UNSHADED_STEPS, VTK_STEPS, CONVENTION_STEPS, LAYERS_TABLE_STEPS
+    global SHADED_STEPS, UNSHADED_STEPS, VTK_STEPS, CONVENTION_STEPS, LAYERS_TABLE_STEPS, ESTIMATE_STEPS, TARGET_RMSES
     if args.quick:
         SHADED_STEPS, UNSHADED_STEPS, VTK_STEPS, LAYERS_TABLE_STEPS = "4,1,0.25", "4,1,0.25", "2,0.5", "1,0.25"
+        ESTIMATE_STEPS, TARGET_RMSES = "2,0.5", "1e-3"
         CONVENTION_STEPS = "2"
         args.passes = 1
     if not args.no_peers:
@@ -199,7 +240,17 @@ def main():
     study(args.voltra, layers_scene, os.path.join(work, "study-layers-table"),
           ["--sweep", "classification=preintegrated", "--sweep", "preintegration_size=1024", "--sweep",
            "early_termination=false", "--sweep", f"step={LAYERS_TABLE_STEPS}"] + REFERENCE, None, args.frames, args.passes)
-    for name in ("shaded", "unshaded", "no-specular", "layers", "layers-table"):
+    # The estimate beside the truth, and --target-rmse's picks, with early termination at the
+    # thresholds of the policy (docs/scene.md) and off.
+    for name, scene in (("estimate-shaded", shaded_scene), ("estimate-unshaded", unshaded_scene)):
+        study(args.voltra, scene, os.path.join(work, f"study-{name}"),
+              ["--sweep", f"early_termination={ESTIMATE_TERMINATIONS}", "--sweep", f"step={ESTIMATE_STEPS}",
+               "--error-estimate", "--target-rmse", TARGET_RMSES] + REFERENCE, None, args.frames, args.passes)
+    scenes = [("anchor, shaded", shaded_scene, []), ("anchor, unshaded", unshaded_scene, [])]
+    scenes += [(file, os.path.join(DATA, file), extra) for file, extra in TERMINATION_DATASETS]
+    with open(os.path.join(FIGURES, "termination.json"), "w") as f:
+        json.dump(termination(args.voltra, scenes, work, args.frames), f, indent=1)
+    for name in ("shaded", "unshaded", "no-specular", "layers", "layers-table", "estimate-shaded", "estimate-unshaded"):
         folder = os.path.join(work, f"study-{name}")
         if name != "layers-table":  # one method: the layers plot and a sentence show it
             shutil.copyfile(os.path.join(folder, "error_vs_time.png"), os.path.join(FIGURES, f"error_vs_time-{name}.png"))

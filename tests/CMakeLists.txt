@@ -15,7 +15,8 @@ target_compile_definitions(voltra_unit_tests PRIVATE VOLTRA_RAYCAST_REFLECTION="
   VOLTRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VOLTRA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(voltra_unit_tests DISCOVERY_TIMEOUT 60)
 
-add_library(voltra_test_support STATIC support/gpu_fixture.cpp support/image_compare.cpp support/scene_builder.cpp)
+add_library(voltra_test_support STATIC support/error_scenes.cpp support/gpu_fixture.cpp support/image_compare.cpp
+            support/scene_builder.cpp)
 target_include_directories(voltra_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voltra_test_support PUBLIC voltra_render voltra_reference voltra_io GTest::gtest)
 target_compile_definitions(voltra_test_support PUBLIC
@@ -24,7 +25,7 @@ target_compile_definitions(voltra_test_support PUBLIC
 target_precompile_headers(voltra_test_support REUSE_FROM voltra_gpu)
 
 add_executable(voltra_gpu_tests gpu/closed_form_test.cpp gpu/raycaster_reference_test.cpp gpu/reclassify_test.cpp gpu/variant_test.cpp
-  gpu/error_estimate_test.cpp gpu/extreme_cases_test.cpp gpu/screen_tiles_test.cpp gpu/sparse_render_test.cpp)
+  gpu/error_estimate_test.cpp gpu/error_sources_test.cpp gpu/extreme_cases_test.cpp gpu/screen_tiles_test.cpp gpu/sparse_render_test.cpp)
 target_link_libraries(voltra_gpu_tests PRIVATE voltra_test_support GTest::gtest_main)
 target_precompile_headers(voltra_gpu_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -22,6 +22,7 @@ struct RenderOptions {
   int frames = 1;
   double orbitDeg = 1.0;
   bool errorEstimate = false;
+  std::optional<double> targetRmse;
 };
 
 void addGpuOptions(CLI::App& command, GpuOptions& options);

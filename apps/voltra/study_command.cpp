@@ -9,8 +9,10 @@
 #include "core/stopwatch.hpp"
 #include "gpu/context.hpp"
 #include "plot/log_chart.hpp"
+#include "render/error_estimate.hpp"
 #include "render/renderer.hpp"
 #include "report.hpp"
+#include "scene/output_precision.hpp"
 #include "scene/scene_json.hpp"
 #include "scene_setup.hpp"
 #include "study/machine_info.hpp"
@@ -20,12 +22,17 @@
 #include "study/results.hpp"
 #include "study/study_chart.hpp"
 #include "study/sweep.hpp"
+#include "study/target_picks.hpp"
 #include "study/text_file.hpp"
 
 namespace voltra::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The study measures images as rendered, in float: "auto" early termination takes the
+// threshold of a float output.
+constexpr OutputPrecision kStudyPrecision = OutputPrecision::kFloat;
 
 struct PlannedConfiguration {
   Configuration configuration;
@@ -89,6 +96,7 @@ std::vector<PlannedConfiguration> planConfigurations(const Design& design, const
     if (scene.volume.modality.empty()) scene.volume.modality = baseScene.volume.modality;
     if (!scene.volume.patientFrame) scene.volume.patientFrame = baseScene.volume.patientFrame;
     resolveDefaults(scene, volume);
+    resolveEarlyTermination(scene, kStudyPrecision);
     if (sceneToJson(scene)["volume"] != baseVolume)
       fail("--sweep configuration ", i + 1, " changes the volume; a study renders one volume");
     planned.push_back({configuration, methodLabel(configuration), std::move(scene)});
@@ -154,16 +162,14 @@ std::vector<StudyRow> measureRows(const std::vector<PlannedConfiguration>& plann
       progress.begin(item, label);
       render::Renderer renderer(context, p.scene, volume);
       std::vector<double> framesMs;
-      std::vector<float> image;
-      std::uint64_t samples = 0;
+      render::Frame first;
       for (int f = 0; f < options.frames; ++f) {
         render::Frame frame = renderer.render();
         framesMs.push_back(frame.gpuMs);
-        if (f == 0 && pass == 0) {
-          image = std::move(frame.rgba);
-          samples = frame.samples;
-        }
+        if (f == 0 && pass == 0) first = std::move(frame);
       }
+      const std::vector<float>& image = first.rgba;
+      const std::uint64_t samples = first.samples;
       const double passMs = median(framesMs, framesMs.size() > 1 ? 1 : 0);
       if (pass == 0) {
         for (float v : image) {
@@ -176,6 +182,12 @@ std::vector<StudyRow> measureRows(const std::vector<PlannedConfiguration>& plann
         row.error = compareRgba(image, references.referenceFor(p.scene).rgba);
         row.bricksTotal = renderer.stats().bricksTotal;
         row.bricksSkipped = renderer.stats().bricksTotal - renderer.stats().bricksResident;
+        if (options.errorEstimate) {
+          const render::ErrorEstimate estimate = render::estimateError(renderer, first, p.scene.camera);
+          row.estimate = RowEstimate{estimate.rmse, estimate.maxAbs, {}};
+          for (const render::SourceEstimate& s : estimate.sources)
+            row.estimate->bySource.push_back({s.name, s.size.rmse});
+        }
         rows.push_back(std::move(row));
       } else {
         StudyRow& row = rows[i];
@@ -186,8 +198,9 @@ std::vector<StudyRow> measureRows(const std::vector<PlannedConfiguration>& plann
         }
       }
       const StudyRow& row = rows[i];
-      progress.end(item, concat(label, ": ", passMs, " ms, RMSE ", row.error.rmse, " (RGB ", row.error.rmseRgb,
-                                "), max abs ", row.error.maxAbs));
+      progress.end(item,
+                   concat(label, ": ", passMs, " ms, RMSE ", row.error.rmse, " (RGB ", row.error.rmseRgb, "), max abs ",
+                          row.error.maxAbs, row.estimate ? concat(", estimated ", row.estimate->rmse) : std::string()));
     }
   }
   progress.finish();
@@ -281,6 +294,12 @@ void addStudyCommand(CLI::App& app, StudyOptions& options, GpuOptions& gpu) {
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
+  study->add_flag("--error-estimate", options.errorEstimate,
+                  "also record each configuration's own error estimate (as voltra render --error-estimate) and plot "
+                  "it dashed beside the measured curve");
+  study->add_option("--target-rmse", options.targetRmse,
+                    "E1,E2,...: run voltra render --target-rmse's search on the scene for each target, time the "
+                    "picked settings and measure them against the reference (study.json: target_picks)");
   addGpuOptions(*study, gpu);
 }
 
@@ -300,7 +319,11 @@ int runStudy(const StudyOptions& options, const GpuOptions& gpu) {
   const fs::path base = options.scene ? fs::path(*options.scene).parent_path() : fs::path(".");
   PreparedScene prepared = prepareScene(options.scene, options.overrides);
   const nlohmann::json& document = prepared.document;
-  const Scene& baseScene = prepared.scene;
+  const bool thresholdNamed = !prepared.scene.earlyTerminationAuto;
+  Scene baseScene = prepared.scene;
+  resolveEarlyTermination(baseScene, kStudyPrecision);
+  const std::vector<double> targetRmses =
+      options.targetRmse ? parseTargetRmses(*options.targetRmse) : std::vector<double>();
   const Volume& volume = prepared.volume.volume;
   const Design design = sweeps.empty() ? defaultDesign(baseScene, steps) : cartesianDesign(sweeps);
   const std::vector<PlannedConfiguration> planned = planConfigurations(design, document, base, baseScene, volume);
@@ -340,6 +363,13 @@ int runStudy(const StudyOptions& options, const GpuOptions& gpu) {
   }
 
   markPareto(rows, metric);
+  const std::vector<TargetPick> picks = measureTargetPicks(
+      targetRmses,
+      {.scene = baseScene, .thresholdNamed = thresholdNamed, .frames = options.frames, .passes = options.passes},
+      references, context, volume, rows);
+  if (context.validationLog().count() > 0) {
+    fail("Vulkan validation reported ", context.validationLog().count(), " message(s); no results were written");
+  }
   const nlohmann::json referenceRecords = referenceRecordsJson(references);
   MachineInfo machineAtEnd = describeMachine();
   nlohmann::json study = {
@@ -370,6 +400,8 @@ int runStudy(const StudyOptions& options, const GpuOptions& gpu) {
       {"peer_reference", peerReference},
       {"rows", rowsJson(design, rows)},
       {"peers", peersJson(peers)},
+      {"error_estimate", options.errorEstimate},
+      {"target_picks", targetPicksJson(picks)},
       {"files", {{"csv", "study.csv"}, {"plot", "error_vs_time.png"}}},
   };
   nlohmann::json targetList = nlohmann::json::array();
@@ -380,7 +412,9 @@ int runStudy(const StudyOptions& options, const GpuOptions& gpu) {
   const ChartText text{"voltra study: error vs GPU time",
                        sceneSummary(baseScene, sceneName) + "; reference " + referenceKindName(referenceOptions.kind) +
                            " step " + stepText(referenceOptions.step) + "; " + context.deviceName()};
-  plot::writeLogLogChart(studyChart(design, rows, peers, metric, targets, text), folder / "error_vs_time.png");
+  plot::LogLogChart chart = studyChart(design, rows, peers, metric, targets, text);
+  if (!picks.empty()) chart.series.push_back(targetPicksSeries(picks));
+  plot::writeLogLogChart(chart, folder / "error_vs_time.png");
   writeTextFile(folder / "study.csv", studyCsv(design, rows));
   study["total_ms"] = total.elapsedMs();
   writeJson(folder / "study.json", study);

@@ -26,6 +26,8 @@ struct StudyOptions {
   std::optional<std::string> peers;
   std::string plotMetric = "rmse_rgb";
   std::vector<std::string> targets;
+  bool errorEstimate = false;
+  std::optional<std::string> targetRmse;
 };
 
 void addStudyCommand(CLI::App& app, StudyOptions& options, GpuOptions& gpu);

@@ -32,15 +32,22 @@ void checkImagePath(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path, ec)) fail("output '", path.string(), "' is a directory");
 }
 
+int imageBits(const std::filesystem::path& path) {
+  checkImagePath(path);
+  const std::string ext = extensionOf(path);
+  return ext == ".exr" ? 32 : ext == ".png" ? 8 : 16;
+}
+
 void writeImage(const std::filesystem::path& path, int width, int height, std::span<const float> rgba) {
   checkImagePath(path);
   if (rgba.size() != std::size_t(width) * height * 4)
     fail("writeImage: pixel count does not match ", width, "x", height);
   const std::string ext = extensionOf(path);
+  const int bits = imageBits(path);
   OIIO::ImageSpec spec(width, height, 4,
-                       ext == ".exr"   ? OIIO::TypeDesc::FLOAT
-                       : ext == ".png" ? OIIO::TypeDesc::UINT8
-                                       : OIIO::TypeDesc::UINT16);
+                       bits == 32  ? OIIO::TypeDesc::FLOAT
+                       : bits == 8 ? OIIO::TypeDesc::UINT8
+                                   : OIIO::TypeDesc::UINT16);
   spec.attribute("Software", "voltra");
   // The temporary keeps the extension: OpenImageIO picks the format by it.
   std::random_device random;

@@ -69,16 +69,16 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
   static_assert(shader::kMaxRamps == kMaxTransferRamps, "the shader unrolls up to kMaxTransferRamps ramps");
   descriptors_.bindUniformBuffer(shader::kBindingParams, params_.handle());
   descriptors_.bindStorageBuffer(shader::kBindingTiles, tiles_.handle());
-  const vk::Sampler tableSampler = resources.tableSampler().handle();
-  descriptors_.bindSampledImage(shader::kBindingTransferLut, resources.transfer().image().view(), tableSampler);
-  descriptors_.bindSampledImage(shader::kBindingPreintegrationTable, resources.preintegration().image().view(),
-                                tableSampler);
   descriptors_.bindStorageImage(shader::kBindingColor, targets.color().view());
   descriptors_.bindStorageImage(shader::kBindingRayInfo, targets.rayInfo().view());
-  bindVolume();
+  bindResources();
 }
 
-void RaycastPass::bindVolume() {
+void RaycastPass::bindResources() {
+  const vk::Sampler tableSampler = resources_.tableSampler().handle();
+  descriptors_.bindSampledImage(shader::kBindingTransferLut, resources_.transfer().image().view(), tableSampler);
+  descriptors_.bindSampledImage(shader::kBindingPreintegrationTable, resources_.preintegration().image().view(),
+                                tableSampler);
   const DeviceVolume& volume = resources_.volume();
   const vk::Sampler volumeSampler = resources_.volumeSampler().handle();
   descriptors_.bindStorageBuffer(shader::kBindingPageTable, volume.pageTable().handle());

@@ -22,9 +22,9 @@ class RaycastPass : public FramePass {
               const FrameTargets& targets);
 
   const RaycastVariant& variant() const { return variant_; }
-  // Points the descriptors at the volume's current atlases and page table (they are new
-  // images after the device volume re-packs).
-  void bindVolume();
+  // Points the descriptors at the volume's current atlases and page table and at the
+  // current tables (new images after the device volume re-packs or a table is resized).
+  void bindResources();
   // The frame's parameters and the tiles it runs (one workgroup each).
   void setFrame(shader::RaycastParams params, const TileSet& tiles);
 

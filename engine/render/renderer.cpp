@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/stopwatch.hpp"
 #include "render/raycast_params.hpp"
@@ -75,7 +76,7 @@ std::vector<IndexBox> Renderer::contributingBoxes(const BrickPlan& occupancy) co
 
 void Renderer::useRaycastPass(const RaycastVariant& variant) {
   if (raycast_ && raycast_->variant() == variant) {
-    raycast_->bindVolume();
+    raycast_->bindResources();
     return;
   }
   if (raycast_) sparePasses_.push_back(std::move(raycast_));
@@ -84,7 +85,7 @@ void Renderer::useRaycastPass(const RaycastVariant& variant) {
   if (spare != sparePasses_.end()) {
     raycast_ = std::move(*spare);
     sparePasses_.erase(spare);
-    raycast_->bindVolume();
+    raycast_->bindResources();
     return;
   }
   if (sparePasses_.size() > kSparePasses) sparePasses_.erase(sparePasses_.begin());
@@ -112,6 +113,26 @@ void Renderer::setStep(double step) {
   scene_.step = step;
   tables_ = bakeClassificationTables(scene_, volume_);
   if (cellMargin(scene_) != margin) cells_ = computeCellRanges(volume_, kCellSize, cellMargin(scene_));
+  reclassify();
+}
+
+void Renderer::setEarlyTermination(std::optional<double> threshold) {
+  if (threshold && !(*threshold > 0.0 && *threshold <= 1.0))
+    fail("early_termination ", *threshold, " must be in (0, 1], or off");
+  scene_.earlyTermination = threshold;
+  scene_.earlyTerminationAuto = false;
+  useRaycastPass(plannedVariant(scene_, tables_.rampsOrNull(), plan_));
+}
+
+void Renderer::setTableSizes(int lutSize, int preintegrationSize) {
+  if (lutSize < 2 || lutSize > kMaxLutSize) fail("lut_size ", lutSize, " must be in [2, ", kMaxLutSize, "]");
+  if (preintegrationSize < kMinPreintegrationSize || preintegrationSize > kMaxPreintegrationSize) {
+    fail("preintegration_size ", preintegrationSize, " must be in [", kMinPreintegrationSize, ", ",
+         kMaxPreintegrationSize, "]");
+  }
+  scene_.lutSize = lutSize;
+  scene_.preintegrationSize = preintegrationSize;
+  tables_ = bakeClassificationTables(scene_, volume_);
   reclassify();
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "gpu/commands.hpp"
@@ -57,6 +58,12 @@ class Renderer {
   // keep the layout planned for the scene's step.
   void setStep(double step);
   void setJitterSeed(uint32_t seed) { scene_.jitterSeed = seed; }
+  // A new threshold (nullopt: off) switches the pipeline where termination is switched on
+  // or off; the tables and bricks stay.
+  void setEarlyTermination(std::optional<double> threshold);
+  // New table resolutions (lut_size, preintegration_size) re-bake the tables and replace
+  // the device tables whose size changed; the bricks stay.
+  void setTableSizes(int lutSize, int preintegrationSize);
 
   // The scene as given, with the edits made since.
   const Scene& scene() const { return scene_; }
@@ -90,7 +97,7 @@ class Renderer {
   FrameTargets targets_;
   ClearPass clear_;
   std::unique_ptr<RaycastPass> raycast_;
-  // Passes of variants used before (the error estimate's half step switches to and back),
+  // Passes of variants used before (the error estimate switches to others and back),
   // most recent last.
   std::vector<std::unique_ptr<RaycastPass>> sparePasses_;
   ReadbackPass readback_;

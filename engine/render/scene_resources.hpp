@@ -25,7 +25,8 @@ class SceneResources {
                  const ClassificationTables& tables, const Interpolation interpolation, const BrickPlan& occupancy);
 
   // New tables and their occupancy. `refillClassified`: the pre-classified atlas holds
-  // colours of the old tables and is filled again.
+  // colours of the old tables and is filled again. A table of another size is a new image
+  // (passes bind it again: RaycastPass::bindResources).
   void update(const ClassificationTables& tables, const BrickPlan& occupancy, bool refillClassified);
 
   const DeviceVolume& volume() const { return *volume_; }
@@ -35,6 +36,8 @@ class SceneResources {
   const gpu::Sampler& tableSampler() const { return tableSampler_; }
 
  private:
+  gpu::Context& context_;
+  gpu::CommandSubmitter& submitter_;
   gpu::Sampler volumeSampler_;
   gpu::Sampler tableSampler_;  // linear
   std::unique_ptr<DeviceVolume> volume_;

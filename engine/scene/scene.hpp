@@ -70,6 +70,13 @@ struct ImageSettings {
   glm::dvec4 background{0.0, 0.0, 0.0, 1.0};
 };
 
+// Table resolutions a scene may ask for (lut_size, preintegration_size).
+inline constexpr int kMaxLutSize = 16384;
+inline constexpr int kMinPreintegrationSize = 16;
+inline constexpr int kMaxPreintegrationSize = 1024;
+// The threshold `true` names, and "auto"'s until an output chooses (scene/output_precision.hpp).
+inline constexpr double kDefaultEarlyTermination = 0.99;
+
 struct Scene {
   VolumeSource volume;
   // Raw values: the scene's, else its transfer function preset's, else from the data (resolveDefaults).
@@ -80,7 +87,10 @@ struct Scene {
   Interpolation interpolation = Interpolation::kTrilinear;
   bool jitter = false;
   uint32_t jitterSeed = 0;
-  std::optional<double> earlyTermination = 0.99;  // nullopt: off
+  std::optional<double> earlyTermination = kDefaultEarlyTermination;  // nullopt: off
+  // No scene key chose the threshold ("auto"): the output's policy may choose another
+  // (scene/output_precision.hpp); until it does, the threshold above holds.
+  bool earlyTerminationAuto = true;
   TransferFunction transferFunction = TransferFunction::ramp();
   CameraSettings camera;
   LightSettings light;

@@ -337,8 +337,13 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   scene.jitterSeed = uint32_t(seed);
   if (root.has("early_termination")) {
     const json& et = root.raw("early_termination");
-    if (et.is_boolean()) {
-      scene.earlyTermination = et.get<bool>() ? std::optional<double>(0.99) : std::nullopt;
+    scene.earlyTerminationAuto = et.is_string() && et.get<std::string>() == "auto";
+    if (et.is_string()) {
+      require(scene.earlyTerminationAuto, "early_termination",
+              "must be a threshold in (0, 1], true, false or \"auto\"");
+      scene.earlyTermination = kDefaultEarlyTermination;
+    } else if (et.is_boolean()) {
+      scene.earlyTermination = et.get<bool>() ? std::optional<double>(kDefaultEarlyTermination) : std::nullopt;
     } else {
       scene.earlyTermination = ObjectReader::numberValue(et, "early_termination");
       require(*scene.earlyTermination > 0.0 && *scene.earlyTermination <= 1.0, "early_termination",
@@ -432,13 +437,13 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
     scene.tile = glm::ivec2(tile);
   }
   scene.lutSize = root.integer("lut_size", scene.lutSize);
-  require(scene.lutSize >= 2 && scene.lutSize <= 16384, "lut_size", "must be in [2, 16384]");
+  require(scene.lutSize >= 2 && scene.lutSize <= kMaxLutSize, "lut_size", "must be in [2, 16384]");
   scene.transferEvaluation = root.choice("transfer_evaluation", scene.transferEvaluation);
   scene.valueAtlas = root.choice("value_atlas", scene.valueAtlas);
   scene.atlasSlots = root.choice("atlas_slots", scene.atlasSlots);
   scene.preintegrationSize = root.integer("preintegration_size", scene.preintegrationSize);
-  require(scene.preintegrationSize >= 16 && scene.preintegrationSize <= 1024, "preintegration_size",
-          "must be in [16, 1024]");
+  require(scene.preintegrationSize >= kMinPreintegrationSize && scene.preintegrationSize <= kMaxPreintegrationSize,
+          "preintegration_size", "must be in [16, 1024]");
   root.finish();
   return scene;
 }
@@ -483,7 +488,9 @@ nlohmann::json sceneToJson(const Scene& scene) {
       {"interpolation", nameOf(scene.interpolation)},
       {"jitter", scene.jitter},
       {"jitter_seed", scene.jitterSeed},
-      {"early_termination", scene.earlyTermination ? json(*scene.earlyTermination) : json(false)},
+      {"early_termination", scene.earlyTerminationAuto ? json("auto")
+                            : scene.earlyTermination   ? json(*scene.earlyTermination)
+                                                       : json(false)},
       {"transfer_function", {{"points", points}}},
       {"light", {{"type", nameOf(scene.light.type)}, {"direction", vec(scene.light.direction)}}},
       {"shading", scene.shading.enabled ? json{{"ka", scene.shading.ka},

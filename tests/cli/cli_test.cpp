@@ -101,8 +101,8 @@ TEST_F(Cli, FramesReportPerFrameTimesAndTheirMedian) {
   EXPECT_DOUBLE_EQ(report["median_gpu_ms"].get<double>(), 0.5 * (a + b));
 }
 
-TEST_F(Cli, ErrorEstimateIsReported) {
-  const CommandResult run = voltra("render -o " + file("e.png").string() + " --report " + file("report.json").string() +
+TEST_F(Cli, ErrorEstimateIsReportedBySource) {
+  const CommandResult run = voltra("render -o " + file("e.exr").string() + " --report " + file("report.json").string() +
                                    " --error-estimate --set image.width=32 --set image.height=32 --validation");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
@@ -112,6 +112,86 @@ TEST_F(Cli, ErrorEstimateIsReported) {
   EXPECT_GE(estimate["max_abs"].get<double>(), estimate["rmse"].get<double>());
   EXPECT_GT(estimate["extra_ms"].get<double>(), 0.0);
   EXPECT_EQ(estimate["half_step"].get<double>(), 0.25);
+  // The demo: composite at step 0.5 with the exact function, no jitter, a float image.
+  const auto& sources = estimate["by_source"];
+  EXPECT_EQ(sources.size(), 2u) << sources.dump();
+  for (const char* name : {"step", "early_termination"}) {
+    ASSERT_TRUE(sources.contains(name)) << name;
+    EXPECT_GE(sources[name]["rmse"].get<double>(), 0.0);
+    EXPECT_FALSE(sources[name]["how"].get<std::string>().empty());
+  }
+  EXPECT_GT(sources["step"]["rmse"].get<double>(), 0.0);
+}
+
+// An 8-bit PNG rounds what was rendered: the estimate counts it, exactly as written.
+TEST_F(Cli, PngRoundingIsPartOfTheEstimate) {
+  const std::string common =
+      " --error-estimate --set image.width=32 --set image.height=32 --set early_termination=0.99"
+      " --validation --report ";
+  ASSERT_EQ(voltra("render -o " + file("e.exr").string() + common + file("exr.json").string()).exitCode, 0);
+  ASSERT_EQ(voltra("render -o " + file("e.png").string() + common + file("png.json").string()).exitCode, 0);
+  std::vector<float> exr(32 * 32 * 4), png(32 * 32 * 4);
+  for (auto [path, pixels] : {std::pair{file("e.exr"), &exr}, std::pair{file("e.png"), &png}}) {
+    auto input = OIIO::ImageInput::open(path.string());
+    ASSERT_TRUE(input);
+    ASSERT_TRUE(input->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, pixels->data()));
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < exr.size(); i += 4) {
+    for (int c = 0; c < 3; ++c) sum += std::pow(double(png[i + c]) - double(exr[i + c]), 2);
+  }
+  const double rounding = std::sqrt(sum / (32 * 32 * 3));
+  const auto report = nlohmann::json::parse(std::ifstream(file("png.json")));
+  const auto& sources = report["error_estimate"]["by_source"];
+  ASSERT_TRUE(sources.contains("output_rounding")) << sources.dump();
+  EXPECT_NEAR(sources["output_rounding"]["rmse"].get<double>(), rounding, 1e-3 * rounding);
+  EXPECT_GT(rounding, 1e-4);
+  const auto exrReport = nlohmann::json::parse(std::ifstream(file("exr.json")));
+  EXPECT_FALSE(exrReport["error_estimate"]["by_source"].contains("output_rounding"));
+}
+
+// "auto" early termination follows the output: 0.999 for 8-bit PNG, 0.9999 for 16-bit TIFF
+// and float EXR; a threshold the scene names wins.
+TEST_F(Cli, AutoEarlyTerminationFollowsTheOutput) {
+  const std::pair<std::string, nlohmann::json> expectations[] = {{"a.png", 0.999},
+                                                                 {"a.tiff", 0.9999},
+                                                                 {"a.exr", 0.9999},
+                                                                 {"a.exr --set early_termination=0.95", 0.95},
+                                                                 {"a.png --set early_termination=false", false}};
+  for (const auto& [output, threshold] : expectations) {
+    const CommandResult run =
+        voltra("render -o " + file(output).string() + " --report " + file("report.json").string() +
+               " --set image.width=16 --set image.height=16 --validation");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
+    EXPECT_EQ(report["settings"]["early_termination"], threshold) << output;
+  }
+}
+
+TEST_F(Cli, TargetRmseRendersAtTheChosenSettings) {
+  const CommandResult run = voltra("render -o " + file("t.exr").string() + " --report " + file("report.json").string() +
+                                   " --target-rmse 2e-3 --set image.width=32 --set image.height=32 --validation");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
+  ASSERT_TRUE(report.contains("target_rmse")) << report.dump();
+  const auto& target = report["target_rmse"];
+  EXPECT_TRUE(target["met"].get<bool>());
+  EXPECT_LE(target["estimate_rmse"].get<double>(), 2e-3);
+  EXPECT_EQ(target["estimate_rmse"], report["error_estimate"]["rmse"]);
+  EXPECT_EQ(target["step"], report["settings"]["step"]);
+  EXPECT_EQ(target["early_termination"], report["settings"]["early_termination"]);
+  EXPECT_EQ(target["early_termination_from"], "the search");
+  EXPECT_GE(target["trials"].size(), 2u);  // a step that met it, and the coarser one tried
+  EXPECT_GT(target["search_ms"].get<double>(), 0.0);
+  // A threshold the scene names stays.
+  const CommandResult fixed = voltra(
+      "render -o " + file("t.exr").string() + " --report " + file("report.json").string() +
+      " --target-rmse 2e-3 --set early_termination=0.95 --set image.width=32 --set image.height=32 --validation");
+  ASSERT_EQ(fixed.exitCode, 0) << fixed.output;
+  const auto fixedReport = nlohmann::json::parse(std::ifstream(file("report.json")));
+  EXPECT_EQ(fixedReport["target_rmse"]["early_termination"], 0.95);
+  EXPECT_EQ(fixedReport["target_rmse"]["early_termination_from"], "the scene");
+  expectRefused("render --target-rmse 0", "--target-rmse");
 }
 
 // A one-frame render takes the voxel atlas where "auto" would take corners for a series

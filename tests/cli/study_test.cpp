@@ -175,6 +175,56 @@ TEST_F(StudyCommand, DefaultDesignGivesEveryMethodACurve) {
   EXPECT_EQ(csv[0][5], "early_termination");
 }
 
+// The reference runs every ray to the end of the volume, so early termination shows as
+// the error floor it is: with a reference that stopped at the same threshold the 0.99
+// curve would fall as the step does.
+TEST_F(StudyCommand, ReferenceDoesNotShareTheEarlyTermination) {
+  const nlohmann::json scene = {{"volume", {{"generate", "sphere"}, {"size", {16, 16, 16}}}},
+                                {"image", {{"width", 16}, {"height", 16}}},
+                                {"transfer_function", {{"points", {{0, 0, 0, 0, 0}, {1, 1, 0.8, 0.6, 1.0}}}}}};
+  const fs::path path = directory_ / "dense.json";
+  std::ofstream(path) << scene.dump();
+  const CommandResult run = voltra("study " + path.string() + " --sweep early_termination=0.99,false" +
+                                   " --sweep step=0.5,0.125 --frames 1 -o " + out().string() + " --validation");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto study = nlohmann::json::parse(std::ifstream(out() / "study.json"));
+  ASSERT_EQ(study["references"].size(), 1u);
+  EXPECT_NE(study["references"][0]["description"].get<std::string>().find("no early termination"), std::string::npos);
+  const auto& rows = study["rows"];  // 0.99 at 0.5, 0.125; off at 0.5, 0.125
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_GT(rows[1]["rmse_rgb"].get<double>(), 3.0 * rows[3]["rmse_rgb"].get<double>());
+  EXPECT_GT(rows[1]["rmse_rgb"].get<double>(), 0.5 * rows[0]["rmse_rgb"].get<double>()) << "the floor";
+}
+
+// The estimate beside each row, and what --target-rmse picks, measured against the reference.
+TEST_F(StudyCommand, RecordsEstimatesAndTargetPicks) {
+  const CommandResult run = voltra("study " + tinyScene().string() +
+                                   " --sweep step=1,0.5,0.25 --frames 2 --error-estimate --target-rmse 1e-2,3e-3 -o " +
+                                   out().string() + " --validation");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto csv = readCsv(out() / "study.csv");
+  EXPECT_EQ(csv[0].back(), "estimate_rmse_rgb");
+  const auto study = nlohmann::json::parse(std::ifstream(out() / "study.json"));
+  for (const auto& row : study["rows"]) {
+    ASSERT_TRUE(row.contains("error_estimate")) << row.dump();
+    const double ratio = row["error_estimate"]["rmse_rgb"].get<double>() / row["rmse_rgb"].get<double>();
+    EXPECT_LT(ratio, 2.0) << row.dump();
+    EXPECT_GT(ratio, 0.5) << row.dump();
+    EXPECT_TRUE(row["error_estimate"]["by_source_rmse_rgb"].contains("step"));
+  }
+  const auto& picks = study["target_picks"];
+  ASSERT_EQ(picks.size(), 2u);
+  for (const auto& pick : picks) {
+    const double target = pick["target_rmse"];
+    EXPECT_TRUE(pick["met_by_estimate"].get<bool>());
+    EXPECT_LE(pick["estimate_rmse_rgb"].get<double>(), target);
+    EXPECT_LE(pick["rmse_rgb"].get<double>(), 1.25 * target) << pick.dump();
+    EXPECT_GT(pick["gpu_ms"].get<double>(), 0.0);
+    EXPECT_FALSE(pick["reference"].get<std::string>().empty());
+  }
+  EXPECT_TRUE(fs::exists(out() / "error_vs_time.png"));
+}
+
 TEST_F(StudyCommand, MeasuresPeersImagesAgainstTheReference) {
   // A flat grey 16 x 16 RGB image and a quoted point.
   const fs::path image = directory_ / "peer.png";
@@ -216,6 +266,8 @@ TEST_F(StudyCommand, RefusesBadSweepsAndOutputs) {
   expectRefused("--sweep volume.file=a.raw" + o, "one volume");
   expectRefused("--steps 1 --sweep step=1" + o, "--steps");
   expectRefused("--target 50" + o, "--target");
+  expectRefused("--sweep step=1 --target-rmse 1e-3,x" + o, "is not a number");
+  expectRefused("--sweep step=1 --target-rmse 0" + o, "must be > 0");
   expectRefused("--peers " + (directory_ / "none.json").string() + o, "does not exist");
   std::ofstream(directory_ / "file") << "x";
   expectRefused("--sweep step=1 -o " + (directory_ / "file").string(), "is not a folder");

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "scene/output_precision.hpp"
 #include "scene/presets.hpp"
 #include "scene/scene_json.hpp"
 #include "scene/view_frame.hpp"
@@ -84,6 +85,40 @@ TEST(SceneJson, BrickSizeIsAutoUnlessGiven) {
     wrong["brick_size"] = bad;
     EXPECT_NE(errorOf(wrong).find("brick_size"), std::string::npos) << bad << ": " << errorOf(wrong);
   }
+}
+
+// "auto" (the default) leaves the threshold to the output; a number, true or false is the
+// scene's own and stays whatever the output.
+TEST(SceneJson, EarlyTerminationIsAutoUnlessGiven) {
+  Scene scene = parseScene(minimal(), ".");
+  EXPECT_TRUE(scene.earlyTerminationAuto);
+  EXPECT_EQ(scene.earlyTermination, kDefaultEarlyTermination);
+  EXPECT_EQ(sceneToJson(scene)["early_termination"], "auto");
+  EXPECT_TRUE(parseScene(sceneToJson(scene), ".").earlyTerminationAuto);
+  Scene png = scene, exr = scene;
+  resolveEarlyTermination(png, OutputPrecision::kEightBit);
+  resolveEarlyTermination(exr, OutputPrecision::kFloat);
+  EXPECT_EQ(png.earlyTermination, 0.999);
+  EXPECT_EQ(exr.earlyTermination, 0.9999);
+  EXPECT_FALSE(exr.earlyTerminationAuto);
+  EXPECT_EQ(sceneToJson(exr)["early_termination"], 0.9999);
+  for (const auto& [value, expected] :
+       {std::pair{json(0.95), std::optional<double>(0.95)}, std::pair{json(true), std::optional<double>(0.99)},
+        std::pair{json(false), std::optional<double>()}}) {
+    json named = minimal();
+    named["early_termination"] = value;
+    Scene given = parseScene(named, ".");
+    EXPECT_FALSE(given.earlyTerminationAuto) << value;
+    resolveEarlyTermination(given, OutputPrecision::kFloat);
+    EXPECT_EQ(given.earlyTermination, expected) << value;
+  }
+  json wrong = minimal();
+  wrong["early_termination"] = "sometimes";
+  EXPECT_NE(errorOf(wrong).find("early_termination"), std::string::npos) << errorOf(wrong);
+  // The value an 8-bit image holds for 0.5 is 128/255; a float image keeps it.
+  EXPECT_DOUBLE_EQ(writtenValue(0.5, OutputPrecision::kEightBit), 128.0 / 255.0);
+  EXPECT_DOUBLE_EQ(writtenValue(1.5, OutputPrecision::kSixteenBit), 1.0);
+  EXPECT_DOUBLE_EQ(writtenValue(0.3, OutputPrecision::kFloat), 0.3);
 }
 
 TEST(SceneJson, ErrorsNameTheKey) {

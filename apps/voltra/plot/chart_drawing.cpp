@@ -1,6 +1,7 @@
 // The log-log chart's drawing order, its data marks and its legend.
 #include "plot/chart_drawing.hpp"
 
+#include <span>
 #include <vector>
 
 #include "plot/axis_drawing.hpp"
@@ -12,6 +13,7 @@ namespace {
 
 constexpr double kFrontDash[] = {14.0, 8.0};
 constexpr double kLegendFrontDash[] = {9.0, 5.0};  // shorter, so that a dash and a gap fit the sample
+constexpr double kSeriesDash[] = {6.0, 4.0};
 constexpr double kFrontRingWidth = 2.5;
 constexpr double kLegendSampleHalfLength = 18.0;
 
@@ -23,9 +25,13 @@ std::vector<Point> placed(const ChartLayout& layout, const std::vector<ChartPoin
   return out;
 }
 
+std::span<const double> dashOf(const ChartSeries& series) {
+  return series.dashed ? std::span<const double>(kSeriesDash) : std::span<const double>();
+}
+
 void drawSeries(cairo_t* cr, const ChartLayout& layout, const ChartSeries& series) {
   const std::vector<Point> points = placed(layout, series.points);
-  if (series.connect) drawPolyline(cr, points, series.lineWidth, series.color);
+  if (series.connect) drawPolyline(cr, points, series.lineWidth, series.color, dashOf(series));
   for (const Point& p : points) drawMarker(cr, series.marker, p, kMarkerRadius, series.color, series.filled);
 }
 
@@ -41,7 +47,7 @@ void drawLegendSample(cairo_t* cr, const LogLogChart& chart, const LegendRow& ro
   switch (row.sample) {
     case LegendSample::kSeries: {
       const ChartSeries& series = chart.series[row.series];
-      if (series.connect) drawPolyline(cr, stroke, series.lineWidth, series.color);
+      if (series.connect) drawPolyline(cr, stroke, series.lineWidth, series.color, dashOf(series));
       drawMarker(cr, series.marker, c, kMarkerRadius, series.color, series.filled);
       break;
     }

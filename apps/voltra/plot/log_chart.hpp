@@ -30,6 +30,7 @@ struct ChartSeries {
   bool filled = true;
   bool connect = true;
   double lineWidth = 2.0;
+  bool dashed = false;  // a dashed line: an estimate beside the measured series of its colour
 };
 
 struct LogLogChart {

@@ -76,7 +76,9 @@ Scene referenceScene(const Scene& configured, const ReferenceOptions& options) {
   scene.step = options.step;
   scene.jitter = false;
   scene.jitterSeed = 0;
+  // Rays run to the end of the volume: the light a threshold drops is part of a method's error.
   scene.earlyTermination.reset();
+  scene.earlyTerminationAuto = false;
   // The exact piecewise-linear function where the model allows it, else the finest table.
   scene.transferEvaluation = TransferEvaluation::kAuto;
   scene.lutSize = kReferenceLutSize;

@@ -1,5 +1,6 @@
 #include "study/results.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -42,9 +43,11 @@ std::string csvField(const std::string& text) {
 }
 
 std::string studyCsv(const Design& design, const std::vector<StudyRow>& rows) {
+  const bool estimates = std::any_of(rows.begin(), rows.end(), [](const StudyRow& row) { return row.estimate; });
   std::string csv;
   for (const std::string& key : design.keys) csv += csvField(key) + ",";
-  csv += "method,gpu_ms,rmse,rmse_rgb,max_abs,psnr,samples,pareto\n";
+  csv += std::string("method,gpu_ms,rmse,rmse_rgb,max_abs,psnr,samples,pareto") +
+         (estimates ? ",estimate_rmse_rgb" : "") + "\n";
   for (const StudyRow& row : rows) {
     for (const std::string& key : design.keys) {
       const std::string* value = row.configuration.find(key);
@@ -52,8 +55,9 @@ std::string studyCsv(const Design& design, const std::vector<StudyRow>& rows) {
     }
     csv += csvField(row.method) + "," + number(row.gpuMs, "%.4f") + "," + number(row.error.rmse, "%.6e") + "," +
            number(row.error.rmseRgb, "%.6e") + "," + number(row.error.maxAbs, "%.6e") + "," +
-           number(row.error.psnr, "%.4f") + "," + std::to_string(row.samples) + "," + (row.pareto ? "true" : "false") +
-           "\n";
+           number(row.error.psnr, "%.4f") + "," + std::to_string(row.samples) + "," + (row.pareto ? "true" : "false");
+    if (estimates) csv += "," + (row.estimate ? number(row.estimate->rmse, "%.6e") : std::string());
+    csv += "\n";
   }
   return csv;
 }
@@ -80,6 +84,12 @@ nlohmann::json rowsJson(const Design& design, const std::vector<StudyRow>& rows)
     entry["bricks_skipped"] = row.bricksSkipped;
     entry["pareto"] = row.pareto;
     entry["reference"] = row.referenceKey;
+    if (row.estimate) {
+      nlohmann::json sources = nlohmann::json::object();
+      for (const auto& [name, rmse] : row.estimate->bySource) sources[name] = rmse;
+      entry["error_estimate"] = {
+          {"rmse_rgb", row.estimate->rmse}, {"max_abs", row.estimate->maxAbs}, {"by_source_rmse_rgb", sources}};
+    }
     out.push_back(entry);
   }
   return out;

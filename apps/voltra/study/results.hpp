@@ -1,9 +1,10 @@
 // A study's measured rows and their two tables: study.csv (one row per configuration:
-// the swept keys, method, gpu_ms, rmse, rmse_rgb, max_abs, psnr, samples, pareto) and
-// the same rows as JSON for study.json.
+// the swept keys, method, gpu_ms, rmse, rmse_rgb, max_abs, psnr, samples, pareto, and
+// estimate_rmse_rgb where the study estimates) and the same rows as JSON for study.json.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,13 @@
 #include "study/sweep.hpp"
 
 namespace voltra::app {
+
+// The renderer's own estimate of a row's error (render/error_estimate.hpp), RGB.
+struct RowEstimate {
+  double rmse = 0.0;
+  double maxAbs = 0.0;
+  std::vector<std::pair<std::string, double>> bySource;  // each source's RMSE, in the estimate's order
+};
 
 struct StudyRow {
   Configuration configuration;
@@ -26,6 +34,7 @@ struct StudyRow {
   std::size_t bricksSkipped = 0;  // bricks empty-space skipping left out entirely
   std::string referenceKey;
   bool pareto = false;
+  std::optional<RowEstimate> estimate;  // with --error-estimate
 };
 
 // Which error the plot's y axis and the Pareto front use.

@@ -98,10 +98,18 @@ plot::LogLogChart studyChart(const Design& design, const std::vector<StudyRow>& 
     series.label = labels[m];
     series.color = plot::seriesColor(m);
     series.marker = kMarkers[m % std::size(kMarkers)];
+    plot::ChartSeries estimate = series;
+    estimate.label += ": its own error estimate (RGB)";
+    estimate.dashed = true;
+    estimate.filled = false;
+    estimate.points.clear();
     for (const StudyRow& row : rows) {
-      if (row.method == methods[m]) series.points.push_back({row.gpuMs, metricOf(row, metric)});
+      if (row.method != methods[m]) continue;
+      series.points.push_back({row.gpuMs, metricOf(row, metric)});
+      if (row.estimate) estimate.points.push_back({row.gpuMs, row.estimate->rmse});
     }
     chart.series.push_back(std::move(series));
+    if (!estimate.points.empty()) chart.series.push_back(std::move(estimate));
   }
 
   std::vector<std::size_t> frontRows;

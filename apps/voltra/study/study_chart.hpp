@@ -1,5 +1,6 @@
-// The study's error-versus-time figure: one curve per method (its points by step), the
-// Pareto front of voltra's points, and the peers' points, on log-log axes.
+// The study's error-versus-time figure: one curve per method (its points by step), dashed
+// beside it the method's own error estimates where the study made them, the Pareto front
+// of voltra's points, and the peers' points, on log-log axes.
 #pragma once
 
 #include <string>
