@@ -421,6 +421,7 @@ def write_doc(shaded, unshaded, nospec, path, layers=None, table=None, estimate=
     m = shaded["machine"]
     baseline_termination = shaded["settings"]["early_termination"]
     BASELINE_TERMINATION[0] = baseline_termination
+    auto_note = ", the `auto` threshold of a float image" if baseline_termination == 0.9999 else ""
     now = shaded["date_utc"]
     frames, passes = shaded["frames"], shaded["passes"]
     effect = convention_effect(unshaded) if unshaded else []
@@ -467,8 +468,8 @@ Measured by `scripts/accuracy_report.py` (the `voltra study` runs of {now[:10]})
   machine a burst of other work then spoils one pass, not the result). VTK's times are wall clock
   of `Render()` plus `glFinish`, taken the same way (median of frames 2..{frames}, smallest of {passes} passes).
 - **Design**: the default of `voltra study`: a baseline method (the scene's settings: trilinear,
-  post-classification, no jitter, skipping on, early termination {termination_text(baseline_termination)}, the
-  `auto` threshold of a float image) and one factor changed at a time (jitter on, nearest,
+  post-classification, no jitter, skipping on, early termination {termination_text(baseline_termination)}{auto_note})
+  and one factor changed at a time (jitter on, nearest,
   pre-classification, pre-integration, skipping off, early termination
   {', '.join(termination_text(v) for v in sweep_values(shaded, 'early_termination')[1:])}),
   each at steps {', '.join(f'{v:g}' for v in sweep_values(shaded, 'step'))} voxel.
@@ -561,7 +562,10 @@ layer. Both are measured against the same trilinear post-classified reference at
 ```
 scripts/build.sh && scripts/accuracy_report.py --voltra build/apps/voltra/voltra
 ```
-measures everything again (about 10 to 15 minutes on 2 cores) and rewrites this page;
+measures everything again (the studies and peers about 10 to 15 minutes on 2 cores, the error
+estimate and early termination by output about 5 more) and rewrites this page;
+`--only-estimate` measures only those last parts and keeps the other studies' data (each
+study's date is in its JSON);
 `scripts/accuracy_doc.py` alone rewrites the page from the data in `docs/accuracy/`. The report
 installs python3-vtk9, xvfb and xauth when missing (for the VTK peers only; the build and the
 test suite need none of them).

@@ -71,13 +71,27 @@ def estimate_summary(data):
     return "; ".join(parts)
 
 
+def same_settings_spread(data):
+    """The largest time ratio between a pick and the study's row of the same samples: the timing noise."""
+    rows, spread = data["rows"], 1.0
+    for p in data.get("target_picks", []):
+        i = p.get("fewest_samples_row_meeting_target")
+        if i is not None and rows[i]["samples"] == p["samples"]:
+            ratio = p["gpu_ms"] / rows[i]["gpu_ms"]
+            spread = max(spread, ratio, 1 / ratio)
+    return spread
+
+
 def estimate_section(shaded, unshaded=None):
     picks = shaded.get("target_picks", [])
-    worst = max((p["rmse_rgb"] / p["target_rmse"] for p in picks), default=float("nan"))
+    worst = max((p["rmse_rgb"] / p["target_rmse"] for p in picks + (unshaded or {}).get("target_picks", [])),
+                default=float("nan"))
+    spread = max(same_settings_spread(shaded), same_settings_spread(unshaded) if unshaded else 1.0)
     text = f"""## The error estimate
 
 `voltra render --error-estimate` estimates a frame's error from the frame itself, source by source
-([cli.md](cli.md#render)); here each configuration of the shaded anchor scene carries its own estimate
+([cli.md](cli.md#render)). Measured by `voltra study --error-estimate --target-rmse` on {shaded['date_utc'][:10]}
+({shaded['frames']} frames, {shaded['passes']} pass(es); reference: {shaded['references'][0]['description']}); here each configuration of the shaded anchor scene carries its own estimate
 (dashed, the same colour) beside its error measured against the reference (solid), with early
 termination at 0.99, at the `auto` thresholds of an 8-bit PNG (0.999) and of a float image (0.9999),
 and off. The black triangles are what `voltra render --target-rmse` picks for targets
@@ -94,9 +108,11 @@ Estimated / measured, over steps {', '.join(f'{r:g}' for r in sorted({r['step'] 
 ### What --target-rmse picks
 
 The search's picks, timed from a fresh renderer like a row, measured against the same reference;
-the measured error is at most {worst:.2f} × the target. Beside each, the fastest row of the study above
-and the row of fewest samples whose measured error meets the target (the study's rows are the
-ground truth the search does not have).
+the measured error is at most {worst:.2f} × the target, shaded and unshaded. Beside each, the fastest row
+of the study above and the row of fewest samples whose measured error meets the target (the study's rows
+are the ground truth the search does not have). Samples are the deterministic cost; the times come from a
+shared machine, where a pick and a row of the same settings (the same samples) differ by up to
+{spread:.1f}× in time, so the time ratios say little.
 
 {picks_table(shaded)}
 """
@@ -144,7 +160,7 @@ def termination_section(data):
     return f"""## Early termination by output
 
 A threshold drops the light behind the rays it stops; what that costs an image depends on what the
-image can show. Each scene rendered at each threshold by `voltra render --error-estimate` into an 8-bit
+image can show. Measured {data.get('date_utc', '')[:10]}: each scene rendered at each threshold by `voltra render --error-estimate` into an 8-bit
 PNG ({data['image'][0]}×{data['image'][1]}, the scene's step; GPU ms the median of frames 2..{data['frames']},
 on a shared machine, so noisy: samples are the deterministic cost): the samples taken, the estimate's
 early-termination term (the frame against the same rays continued), its step term, and the PNG's

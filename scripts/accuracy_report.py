@@ -2,7 +2,7 @@
 """Measures voltra's error against time on the accuracy anchor scene and writes docs/accuracy.md.
 
 usage: scripts/accuracy_report.py [--voltra build/apps/voltra/voltra] [--work DIR] [--frames 5] [--passes 3]
-                                  [--no-peers] [--quick]
+                                  [--no-peers] [--quick] [--only-estimate]
 
 Steps, all on this machine in one run:
   1. ../shared/bench/make_volume.py writes vol128.raw into the work folder;
@@ -171,7 +171,8 @@ def study(voltra, scene, out, arguments, peers, frames, passes, targets=()):
 
 def termination(voltra, scenes, work, frames):
     """Each scene at each threshold: samples, time, the estimate's terms and the PNG's rounding."""
-    out = {"image": [256, 256], "frames": frames, "thresholds": THRESHOLDS, "scenes": []}
+    out = {"image": [256, 256], "frames": frames, "thresholds": THRESHOLDS, "scenes": [],
+           "date_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
     for name, scene, extra in scenes:
         rows = []
         for threshold in THRESHOLDS:
@@ -199,6 +200,9 @@ def main():
     parser.add_argument("--passes", type=int, default=3)
     parser.add_argument("--no-peers", action="store_true", help="skip VTK (quoted figures only)")
     parser.add_argument("--quick", action="store_true", help="few steps and one pass: a check of the script, not a report")
+    parser.add_argument("--only-estimate", action="store_true",
+                        help="steps 5 and 6 only (the error estimate, --target-rmse, early termination by output); the "
+                             "other studies are kept from docs/accuracy/")
     args = parser.parse_args()
     if not os.access(args.voltra, os.X_OK):
         sys.exit(f"accuracy_report: no voltra binary at {args.voltra}; build first (scripts/build.sh) or pass --voltra")
@@ -208,7 +212,7 @@ def main():
         ESTIMATE_STEPS, TARGET_RMSES = "2,0.5", "1e-3"
         CONVENTION_STEPS = "2"
         args.passes = 1
-    if not args.no_peers:
+    if not args.no_peers and not args.only_estimate:
         ensure_packages()
     work = args.work or tempfile.mkdtemp(prefix="voltra-accuracy-")
     os.makedirs(work, exist_ok=True)
@@ -216,30 +220,31 @@ def main():
     info = {"load_before": load_average()}
     shaded_scene, unshaded_scene, nospec_scene, layers_scene = write_scenes(work)
 
-    peers = {}
-    for name, scene in (("shaded", shaded_scene), ("unshaded", unshaded_scene), ("no-specular", nospec_scene)):
-        images = None if args.no_peers else os.path.join(work, f"vtk-{name}")
-        peers[name] = vtk_peers(scene, images, args.frames, args.passes, quoted=(name == "shaded"),
-                                convention_check=(name == "unshaded"),
-                                mappers="gpu" if name == "no-specular" else "gpu,fixed")
+    if not args.only_estimate:
+        peers = {}
+        for name, scene in (("shaded", shaded_scene), ("unshaded", unshaded_scene), ("no-specular", nospec_scene)):
+            images = None if args.no_peers else os.path.join(work, f"vtk-{name}")
+            peers[name] = vtk_peers(scene, images, args.frames, args.passes, quoted=(name == "shaded"),
+                                    convention_check=(name == "unshaded"),
+                                    mappers="gpu" if name == "no-specular" else "gpu,fixed")
 
-    study(args.voltra, shaded_scene, os.path.join(work, "study-shaded"), ["--steps", SHADED_STEPS] + REFERENCE,
-          peers["shaded"], args.frames, args.passes, TARGETS)
-    study(args.voltra, unshaded_scene, os.path.join(work, "study-unshaded"),
-          ["--sweep", "early_termination=false,0.99", "--sweep", f"step={UNSHADED_STEPS}"] + REFERENCE,
-          peers["unshaded"], args.frames, args.passes)
-    # The specular term off in both renderers: how much of VTK's shaded error is its Phong highlight.
-    study(args.voltra, nospec_scene, os.path.join(work, "study-no-specular"),
-          ["--sweep", "early_termination=false", "--sweep", f"step={UNSHADED_STEPS}"] + REFERENCE,
-          peers["no-specular"], args.frames, args.passes)
-    # Post-classification against pre-integration on sharp layers (no peers).
-    study(args.voltra, layers_scene, os.path.join(work, "study-layers"),
-          ["--sweep", "classification=post,preintegrated", "--sweep", "early_termination=false",
-           "--sweep", f"step={UNSHADED_STEPS}"] + REFERENCE, None, args.frames, args.passes)
-    # The same with a finer pre-integration table: where the 256 x 256 table stops it.
-    study(args.voltra, layers_scene, os.path.join(work, "study-layers-table"),
-          ["--sweep", "classification=preintegrated", "--sweep", "preintegration_size=1024", "--sweep",
-           "early_termination=false", "--sweep", f"step={LAYERS_TABLE_STEPS}"] + REFERENCE, None, args.frames, args.passes)
+        study(args.voltra, shaded_scene, os.path.join(work, "study-shaded"), ["--steps", SHADED_STEPS] + REFERENCE,
+              peers["shaded"], args.frames, args.passes, TARGETS)
+        study(args.voltra, unshaded_scene, os.path.join(work, "study-unshaded"),
+              ["--sweep", "early_termination=false,0.99", "--sweep", f"step={UNSHADED_STEPS}"] + REFERENCE,
+              peers["unshaded"], args.frames, args.passes)
+        # The specular term off in both renderers: how much of VTK's shaded error is its Phong highlight.
+        study(args.voltra, nospec_scene, os.path.join(work, "study-no-specular"),
+              ["--sweep", "early_termination=false", "--sweep", f"step={UNSHADED_STEPS}"] + REFERENCE,
+              peers["no-specular"], args.frames, args.passes)
+        # Post-classification against pre-integration on sharp layers (no peers).
+        study(args.voltra, layers_scene, os.path.join(work, "study-layers"),
+              ["--sweep", "classification=post,preintegrated", "--sweep", "early_termination=false",
+               "--sweep", f"step={UNSHADED_STEPS}"] + REFERENCE, None, args.frames, args.passes)
+        # The same with a finer pre-integration table: where the 256 x 256 table stops it.
+        study(args.voltra, layers_scene, os.path.join(work, "study-layers-table"),
+              ["--sweep", "classification=preintegrated", "--sweep", "preintegration_size=1024", "--sweep",
+               "early_termination=false", "--sweep", f"step={LAYERS_TABLE_STEPS}"] + REFERENCE, None, args.frames, args.passes)
     # The estimate beside the truth, and --target-rmse's picks, with early termination at the
     # thresholds of the policy (docs/scene.md) and off.
     for name, scene in (("estimate-shaded", shaded_scene), ("estimate-unshaded", unshaded_scene)):
@@ -250,7 +255,10 @@ def main():
     scenes += [(file, os.path.join(DATA, file), extra) for file, extra in TERMINATION_DATASETS]
     with open(os.path.join(FIGURES, "termination.json"), "w") as f:
         json.dump(termination(args.voltra, scenes, work, args.frames), f, indent=1)
-    for name in ("shaded", "unshaded", "no-specular", "layers", "layers-table", "estimate-shaded", "estimate-unshaded"):
+    names = ["estimate-shaded", "estimate-unshaded"]
+    if not args.only_estimate:
+        names = ["shaded", "unshaded", "no-specular", "layers", "layers-table"] + names
+    for name in names:
         folder = os.path.join(work, f"study-{name}")
         if name != "layers-table":  # one method: the layers plot and a sentence show it
             shutil.copyfile(os.path.join(folder, "error_vs_time.png"), os.path.join(FIGURES, f"error_vs_time-{name}.png"))

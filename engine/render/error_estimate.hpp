@@ -25,8 +25,8 @@ inline constexpr double kTableOrder = 2.0;
 // linear transfer function, every brick of occupancy it enters) the error at each step is
 // h^2 times a periodic function of where the kink falls between samples, with a sign of its
 // own. Uncorrelated errors e and e/4 differ by sqrt(1 + 1/16) e, not 3/4 e: the image's
-// error is 0.97 |I(h) - I(h/2)|, not Richardson's 4/3 (which overestimated by 1.35-1.7 on
-// the scenes of tests/gpu/error_estimate_test.cpp).
+// error is 0.97 |I(h) - I(h/2)|, not Richardson's 4/3, which would put the step term at
+// 1.1-1.7x the step's true error on the scenes of tests/gpu/error_estimate_test.cpp.
 double stepErrorFactor();
 
 struct SourceEstimate {

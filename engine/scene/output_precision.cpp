@@ -7,8 +7,9 @@ namespace voltra {
 namespace {
 
 // Measured on the accuracy anchor and seven datasets (docs/accuracy.md, "Early termination
-// by output"): 0.99 drops more light than an 8-bit image rounds away on all but one, 0.999
-// less on every one; 0.9999 drops under a tenth of the error the default step leaves.
+// by output"): the light 0.99 drops is more than an 8-bit image rounds away on 7 of 9 scenes,
+// 0.999's on none; 0.9999's stays under a third of the error the scene's step leaves, 0.999's
+// reaches four times it.
 constexpr double kEightBitThreshold = 0.999;
 constexpr double kFineThreshold = 0.9999;
 

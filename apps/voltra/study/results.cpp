@@ -56,7 +56,8 @@ std::string studyCsv(const Design& design, const std::vector<StudyRow>& rows) {
     csv += csvField(row.method) + "," + number(row.gpuMs, "%.4f") + "," + number(row.error.rmse, "%.6e") + "," +
            number(row.error.rmseRgb, "%.6e") + "," + number(row.error.maxAbs, "%.6e") + "," +
            number(row.error.psnr, "%.4f") + "," + std::to_string(row.samples) + "," + (row.pareto ? "true" : "false");
-    if (estimates) csv += "," + (row.estimate ? number(row.estimate->rmse, "%.6e") : std::string());
+    if (estimates) csv += ",";
+    if (row.estimate) csv += number(row.estimate->rmse, "%.6e");
     csv += "\n";
   }
   return csv;
