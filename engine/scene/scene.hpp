@@ -82,6 +82,13 @@ struct ImageSettings {
   glm::dvec4 background{0.0, 0.0, 0.0, 1.0};
 };
 
+// Table resolutions a scene may ask for (lut_size, preintegration_size).
+inline constexpr int kMaxLutSize = 16384;
+inline constexpr int kMinPreintegrationSize = 16;
+inline constexpr int kMaxPreintegrationSize = 1024;
+// The threshold `true` names, and "auto"'s until an output chooses (scene/output_precision.hpp).
+inline constexpr double kDefaultEarlyTermination = 0.99;
+
 // hybrid: voxels whose coordinate along `axis` is below `index` are splats, the others raycast.
 struct HybridSplit {
   Axis axis = Axis::kX;
@@ -136,7 +143,10 @@ struct Scene {
   Interpolation interpolation = Interpolation::kTrilinear;
   bool jitter = false;
   uint32_t jitterSeed = 0;
-  std::optional<double> earlyTermination = 0.99;  // nullopt: off
+  std::optional<double> earlyTermination = kDefaultEarlyTermination;  // nullopt: off
+  // No scene key chose the threshold ("auto"): the output's policy may choose another
+  // (scene/output_precision.hpp); until it does, the threshold above holds.
+  bool earlyTerminationAuto = true;
   TransferFunction transferFunction = TransferFunction::ramp();
   CameraSettings camera;
   LightSettings light;
