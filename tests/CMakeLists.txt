@@ -9,8 +9,10 @@ add_executable(voltra_unit_tests
   unit/volume_test.cpp unit/preintegration_order_test.cpp unit/sparse_volume_test.cpp
   unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp unit/scene_plan_test.cpp unit/scene_enums_test.cpp
   unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp unit/line_lighting_test.cpp unit/splat_set_test.cpp
-  unit/geometry_json_test.cpp)
-target_link_libraries(voltra_unit_tests PRIVATE voltra_reference voltra_plan voltra_scene voltra_volume GTest::gtest_main)
+  unit/geometry_json_test.cpp unit/anim_attributes_test.cpp unit/anim_curves_test.cpp unit/anim_stagger_test.cpp
+  unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp)
+target_link_libraries(voltra_unit_tests PRIVATE voltra_anim voltra_reference voltra_plan voltra_scene voltra_volume
+  GTest::gtest_main)
 add_dependencies(voltra_unit_tests voltra_shader_reflection)
 target_compile_definitions(voltra_unit_tests PRIVATE VOLTRA_RAYCAST_REFLECTION="${VOLTRA_RAYCAST_REFLECTION}"
   VOLTRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VOLTRA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -1,6 +1,7 @@
 #include "plan/splat_set.hpp"
 
 #include "core/error.hpp"
+#include "volume/splat_visibility.hpp"
 
 namespace voltra {
 
@@ -32,7 +33,7 @@ SplatSet buildSplatSet(const Scene& scene, const Volume& volume, const Classific
       for (int x = 0; x < end.x; ++x) {
         const glm::ivec3 i(x, y, z);
         const double windowed = tables.window.apply(value(i));
-        if (!(tables.splatLut.lookup(windowed).a > 0.0)) continue;
+        if (!shownAsSplat(tables.splatLut, windowed)) continue;
         shader::SplatRecord record{};
         record.voxel = uint32_t(std::size_t(x) + std::size_t(dims.x) * (std::size_t(y) + std::size_t(dims.y) * z));
         record.windowed = float(windowed);

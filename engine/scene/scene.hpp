@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/animation_settings.hpp"
 #include "scene/scene_enums.hpp"
 #include "volume/transfer_function.hpp"
 #include "volume/transfer_ramps.hpp"
@@ -137,6 +138,7 @@ struct Scene {
   SplatSettings splats;
   LineSettings lines;
   GeometryCompositing compositing = GeometryCompositing::kInRay;
+  std::optional<AnimationSettings> animation;  // a transition (docs/transitions.md); none: static
 
   bool hasSplats() const { return renderMode != RenderMode::kRaycast; }
   bool hasRaycast() const { return renderMode != RenderMode::kSplats; }

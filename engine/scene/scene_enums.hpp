@@ -44,6 +44,16 @@ enum class SplatBlend { kUnsorted, kSorted, kWeightedOit };
 enum class GeometryCompositing { kInRay, kOver };
 // The rasterization of lines: the device's own, or VK_EXT_line_rasterization's modes.
 enum class LineMode { kDefault, kRectangular, kBresenham, kSmooth };
+// Transitions (docs/transitions.md): where voxels start and end, the attribute that staggers
+// their departure and in which order, the parameter transfer function, easing of each
+// voxel's own parameter, how the raycaster leaves out voxels that have moved, 1D bar heights.
+enum class Representation { kVolume, kHistogramIntensity, kHistogramGradient, kHistogram2d };
+enum class DelayAttribute { kX, kY, kZ, kIntensity, kGradient };
+enum class DelayOrder { kAscending, kDescending };
+enum class PtfKind { kIdentity, kCdf, kPoints };
+enum class Easing { kNone, kSmoothstep, kCubic };
+enum class TransitionSplit { kAnalytic, kCells };
+enum class HistogramScale { kLog, kLinear };
 
 template <typename Enum>
 struct NamedValue {
@@ -136,6 +146,47 @@ struct EnumNames<LineMode> {
                                                     {LineMode::kSmooth, "smooth"}};
 };
 
+template <>
+struct EnumNames<Representation> {
+  static constexpr NamedValue<Representation> kTable[] = {{Representation::kVolume, "volume"},
+                                                          {Representation::kHistogramIntensity, "histogram_intensity"},
+                                                          {Representation::kHistogramGradient, "histogram_gradient"},
+                                                          {Representation::kHistogram2d, "histogram2d"}};
+};
+template <>
+struct EnumNames<DelayAttribute> {
+  static constexpr NamedValue<DelayAttribute> kTable[] = {{DelayAttribute::kX, "x"},
+                                                          {DelayAttribute::kY, "y"},
+                                                          {DelayAttribute::kZ, "z"},
+                                                          {DelayAttribute::kIntensity, "intensity"},
+                                                          {DelayAttribute::kGradient, "gradient"}};
+};
+template <>
+struct EnumNames<DelayOrder> {
+  static constexpr NamedValue<DelayOrder> kTable[] = {{DelayOrder::kAscending, "ascending"},
+                                                      {DelayOrder::kDescending, "descending"}};
+};
+template <>
+struct EnumNames<PtfKind> {
+  static constexpr NamedValue<PtfKind> kTable[] = {
+      {PtfKind::kIdentity, "identity"}, {PtfKind::kCdf, "cdf"}, {PtfKind::kPoints, "points"}};
+};
+template <>
+struct EnumNames<Easing> {
+  static constexpr NamedValue<Easing> kTable[] = {
+      {Easing::kNone, "none"}, {Easing::kSmoothstep, "smoothstep"}, {Easing::kCubic, "cubic"}};
+};
+template <>
+struct EnumNames<TransitionSplit> {
+  static constexpr NamedValue<TransitionSplit> kTable[] = {{TransitionSplit::kAnalytic, "analytic"},
+                                                           {TransitionSplit::kCells, "cells"}};
+};
+template <>
+struct EnumNames<HistogramScale> {
+  static constexpr NamedValue<HistogramScale> kTable[] = {{HistogramScale::kLog, "log"},
+                                                          {HistogramScale::kLinear, "linear"}};
+};
+
 template <typename Enum>
 constexpr std::span<const NamedValue<Enum>> enumTable() {
   return EnumNames<Enum>::kTable;
@@ -186,6 +237,9 @@ static_assert(tableIsComplete<BlendMode>(6) && tableIsComplete<Interpolation>(2)
               tableIsComplete<TransferEvaluation>(3) && tableIsComplete<ValueAtlas>(3) &&
               tableIsComplete<AtlasSlots>(3) && tableIsComplete<RenderMode>(3) && tableIsComplete<Axis>(3) &&
               tableIsComplete<SplatKernel>(2) && tableIsComplete<SplatBlend>(3) &&
-              tableIsComplete<GeometryCompositing>(2) && tableIsComplete<LineMode>(4));
+              tableIsComplete<GeometryCompositing>(2) && tableIsComplete<LineMode>(4) &&
+              tableIsComplete<Representation>(4) && tableIsComplete<DelayAttribute>(5) &&
+              tableIsComplete<DelayOrder>(2) && tableIsComplete<PtfKind>(3) && tableIsComplete<Easing>(3) &&
+              tableIsComplete<TransitionSplit>(2) && tableIsComplete<HistogramScale>(2));
 
 }  // namespace voltra

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "scene/animation_json.hpp"
 #include "scene/geometry_json.hpp"
 #include "scene/json_reader.hpp"
 #include "scene/presets.hpp"
@@ -345,6 +346,7 @@ Scene parseScene(const nlohmann::json& document, const std::filesystem::path& ba
   require(scene.preintegrationSize >= 16 && scene.preintegrationSize <= 1024, "preintegration_size",
           "must be in [16, 1024]");
   parseGeometry(root, scene, baseDirectory);
+  parseAnimation(root, scene);
   if (scene.hasSplats() && scene.mode != BlendMode::kComposite) {
     fail("render_mode \"", nameOf(scene.renderMode), "\" draws composite volume rendering; mode \"", nameOf(scene.mode),
          "\" does not apply to splats");
@@ -423,6 +425,7 @@ nlohmann::json sceneToJson(const Scene& scene) {
   if (scene.camera.orthoHeight) camera["ortho_height"] = *scene.camera.orthoHeight;
   out["camera"] = camera;
   writeGeometry(scene, out);
+  writeAnimation(scene, out);
   return out;
 }
 

@@ -1,0 +1,43 @@
+// Where each animated voxel sits in a representation, in the representation's local frame,
+// and each frame's placement in the world as a 4x4 matrix. The volume's local coordinates
+// are index coordinates (the voxel's centre at grid + 1/2), placed by the volume's own
+// geometry. A histogram's local frame is the unit square [0, 1]^2 at z = 0: x = the bin's
+// centre along the attribute, y = the bar height (1D, D2) or the gradient bin's centre (2D);
+// local +z is its normal (the lift of D5). Histograms are placed beside the volume unless
+// the scene gives a matrix.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "anim/histogram.hpp"
+#include "anim/voxel_attributes.hpp"
+#include "scene/animation_settings.hpp"
+#include "volume/volume.hpp"
+
+namespace voltra::anim {
+
+// Index coordinates -> world: origin + direction * (p * spacing).
+glm::dmat4 volumePlacement(const Volume& volume);
+
+// The default histogram placement: a square as tall as the volume's world bounding box
+// (the largest of its extents), upright (local y = world +y), facing +z, beside the box on
+// its +x side with a gap of a tenth of the square, its bottom at the box's bottom and its
+// plane through the box's centre.
+glm::dmat4 besideVolume(const Volume& volume);
+
+// The placement of `representation`: the volume's own, the scene's matrix, or besideVolume.
+glm::dmat4 placementOf(const Volume& volume, const AnimationSettings& settings, Representation representation);
+
+// Local position of every animated voxel (in voxel order) in `representation`.
+struct RepresentationInputs {
+  const VoxelAttributes* attributes = nullptr;
+  const Histogram1d* intensity = nullptr;  // for histogram_intensity
+  const Histogram1d* gradient = nullptr;   // for histogram_gradient
+  const Histogram2d* joint = nullptr;      // for histogram2d
+  HistogramScale scale = HistogramScale::kLog;
+};
+std::vector<glm::dvec3> localPositions(Representation representation, const RepresentationInputs& inputs);
+
+}  // namespace voltra::anim

@@ -1,0 +1,76 @@
+// The scene's `animation` key as validated data (docs/transitions.md): a transition of the
+// animated voxels between two representations at one global parameter t = k / 2^24.
+// engine/anim turns it, with the volume's attributes, into each frame's TransitionState.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scene/scene_enums.hpp"
+
+namespace voltra {
+
+// t = k / 2^24 with integer k in [0, 2^24] everywhere (D11): the finest step of t.
+constexpr uint32_t kTransitionSteps = 1u << 24;
+
+// Restricts the animated voxels (those the transfer function shows) further; every part
+// given must hold. Window in raw values; sphere and box in world coordinates, tested at
+// the voxel's centre.
+struct VoxelSelection {
+  std::optional<glm::dvec2> window;
+  struct Sphere {
+    glm::dvec3 centre{0.0};
+    double diameter = 0.0;
+  };
+  std::optional<Sphere> sphere;
+  struct Box {
+    glm::dvec3 min{0.0};
+    glm::dvec3 max{0.0};
+  };
+  std::optional<Box> box;
+  bool empty() const { return !window && !sphere && !box; }
+};
+
+struct DelaySettings {
+  DelayAttribute attribute = DelayAttribute::kZ;
+  DelayOrder order = DelayOrder::kAscending;
+  std::optional<double> value = 0.0;  // nullopt: "optimal" (D9)
+  // n_min of (5.17): the fewest values of t a level may get; bounds the optimal delay. 256
+  // lets every level count up to 65536 (16-bit data, one bin per value) take d = Q - 1.
+  uint32_t minSteps = 256;
+};
+
+// A representation's local frame to world: "right" of the volume by default, or a matrix.
+struct RepresentationPlacement {
+  std::optional<glm::dmat4> matrix;  // nullopt: beside the volume (anim/representation.hpp)
+};
+
+struct AnimationSettings {
+  Representation from = Representation::kVolume;
+  Representation to = Representation::kHistogram2d;
+  uint32_t k = 0;  // t = k / 2^24; the key `t` is rounded to it
+  int degree = 1;
+  double lift = 1.0;     // D5: l, in the histogram's local units (1 = one plane width)
+  double outward = 1.0;  // D5: kappa of the cubic's outward point
+  DelaySettings delay;
+  PtfKind ptf = PtfKind::kIdentity;
+  std::vector<glm::dvec2> ptfPoints;  // PtfKind::kPoints: (t, t') in the order of departure
+  double ptfUniformShare = 0.1;       // D13: beta
+  Easing easing = Easing::kNone;
+  TransitionSplit split = TransitionSplit::kAnalytic;
+  VoxelSelection select;
+  int intensityBins = 256;
+  int gradientBins = 256;
+  HistogramScale histogramScale = HistogramScale::kLog;
+  // Indexed by Representation; the volume's entry is unused (its frame is the volume's own).
+  std::array<RepresentationPlacement, 4> placements;
+
+  bool reverse() const { return to == Representation::kVolume; }
+  double t() const { return double(k) / double(kTransitionSteps); }
+};
+
+}  // namespace voltra

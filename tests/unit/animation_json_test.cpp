@@ -1,0 +1,99 @@
+// The scene key `animation`: every key parsed, written back and parsed again to the same
+// values; t rounded to k / 2^24; errors naming the key at fault.
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "scene/scene_json.hpp"
+
+namespace voltra {
+namespace {
+
+using nlohmann::json;
+
+json withAnimation(const std::string& animation) {
+  json document = json::parse(R"({"volume": {"generate": "sphere", "size": [8, 8, 8]}})");
+  document["animation"] = json::parse(animation);
+  return document;
+}
+
+std::string errorOf(const json& document) {
+  try {
+    parseScene(document, ".");
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(AnimationJson, KeysRoundTrip) {
+  const json document = withAnimation(R"({"from": "volume", "to": "histogram_gradient", "t": 0.3, "degree": 3,
+    "lift": 0.5, "outward": 2, "delay": {"attribute": "intensity", "order": "descending", "value": "optimal",
+    "min_steps": 1000}, "ptf": {"points": [[0, 0], [0.5, 0.25], [1, 1]]}, "ptf_uniform_share": 0.2,
+    "easing": "cubic", "split": "cells", "select": {"window": [0.1, 0.9], "sphere": {"centre": [1, 2, 3],
+    "diameter": 4}, "box": {"min": [0, 0, 0], "max": [5, 6, 7]}}, "bins": {"intensity": 64, "gradient": 32},
+    "histogram_scale": "linear", "representations": {"histogram_gradient": {"placement": {"matrix":
+    [2, 0, 0, 10, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1]}}}})");
+  for (const Scene& scene : {parseScene(document, "."), parseScene(sceneToJson(parseScene(document, ".")), ".")}) {
+    ASSERT_TRUE(scene.animation);
+    const AnimationSettings& a = *scene.animation;
+    EXPECT_EQ(a.to, Representation::kHistogramGradient);
+    EXPECT_EQ(a.k, uint32_t(std::llround(0.3 * 16777216.0)));
+    EXPECT_EQ(a.degree, 3);
+    EXPECT_EQ(a.lift, 0.5);
+    EXPECT_EQ(a.outward, 2.0);
+    EXPECT_EQ(a.delay.attribute, DelayAttribute::kIntensity);
+    EXPECT_EQ(a.delay.order, DelayOrder::kDescending);
+    EXPECT_FALSE(a.delay.value.has_value());
+    EXPECT_EQ(a.delay.minSteps, 1000u);
+    EXPECT_EQ(a.ptf, PtfKind::kPoints);
+    ASSERT_EQ(a.ptfPoints.size(), 3u);
+    EXPECT_EQ(a.ptfPoints[1], glm::dvec2(0.5, 0.25));
+    EXPECT_EQ(a.ptfUniformShare, 0.2);
+    EXPECT_EQ(a.easing, Easing::kCubic);
+    EXPECT_EQ(a.split, TransitionSplit::kCells);
+    EXPECT_EQ(*a.select.window, glm::dvec2(0.1, 0.9));
+    EXPECT_EQ(a.select.sphere->diameter, 4.0);
+    EXPECT_EQ(a.select.box->max, glm::dvec3(5, 6, 7));
+    EXPECT_EQ(a.intensityBins, 64);
+    EXPECT_EQ(a.gradientBins, 32);
+    EXPECT_EQ(a.histogramScale, HistogramScale::kLinear);
+    const auto& m = a.placements[std::size_t(Representation::kHistogramGradient)].matrix;
+    ASSERT_TRUE(m);
+    EXPECT_EQ((*m)[3][0], 10.0);  // row 0, column 3: the translation
+    EXPECT_EQ((*m)[1][1], 2.0);
+  }
+  // t is held as k, and k / 2^24 is what is written back.
+  EXPECT_EQ(parseScene(withAnimation(R"({"t": 1})"), ".").animation->k, 1u << 24);
+}
+
+TEST(AnimationJson, ErrorsNameTheKey) {
+  const auto contains = [](const std::string& animation, const std::string& key) {
+    const std::string error = errorOf(withAnimation(animation));
+    EXPECT_NE(error.find(key), std::string::npos) << "error \"" << error << "\" for " << animation;
+  };
+  contains(R"({"t": 1.5})", "animation.t");
+  contains(R"({"degree": 4})", "animation.degree");
+  contains(R"({"delay": {"value": "fast"}})", "animation.delay.value");
+  contains(R"({"delay": {"value": -1}})", "animation.delay.value");
+  contains(R"({"delay": {"speed": 1}})", "animation.delay.speed: unknown key");
+  contains(R"({"delay": {"attribute": "w"}})", "animation.delay.attribute");
+  contains(R"({"ptf": "smooth"})", "animation.ptf");
+  contains(R"({"ptf": {"points": [[0, 0], 1]}})", "animation.ptf.points[1]");
+  contains(R"({"ptf_uniform_share": 2})", "animation.ptf_uniform_share");
+  contains(R"({"select": {"sphere": {"centre": [0, 0, 0]}}})", "animation.select.sphere.diameter");
+  contains(R"({"select": {"box": {"min": [0, 0, 0]}}})", "animation.select.box.max");
+  contains(R"({"bins": {"intensity": 0}})", "animation.bins.intensity");
+  contains(R"({"representations": {"histogram2d": {"placement": "left"}}})",
+           "animation.representations.histogram2d.placement");
+  contains(R"({"representations": {"histogram2d": {"placement": {"matrix": [1, 2]}}}})",
+           "animation.representations.histogram2d.placement.matrix");
+  contains(R"({"from": "histogram2d", "to": "histogram2d"})", "animation.to");
+  contains(R"({"from": "histogram2d", "to": "histogram_intensity"})", "animation.from");
+  contains(R"({"speed": 2})", "animation.speed: unknown key");
+  json mip = withAnimation("{}");
+  mip["mode"] = "mip";
+  EXPECT_NE(errorOf(mip).find("composite"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace voltra
