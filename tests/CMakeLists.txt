@@ -10,8 +10,10 @@ add_executable(voltra_unit_tests
   unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp unit/scene_plan_test.cpp unit/scene_enums_test.cpp
   unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp unit/line_lighting_test.cpp unit/splat_set_test.cpp
   unit/geometry_json_test.cpp unit/data_statistics_test.cpp unit/data_defaults_test.cpp unit/label_defaults_test.cpp
-  unit/framing_test.cpp)
-target_link_libraries(voltra_unit_tests PRIVATE voltra_reference voltra_plan voltra_scene voltra_volume GTest::gtest_main)
+  unit/framing_test.cpp unit/anim_attributes_test.cpp unit/anim_curves_test.cpp unit/anim_stagger_test.cpp
+  unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp)
+target_link_libraries(voltra_unit_tests PRIVATE voltra_anim voltra_reference voltra_plan voltra_scene voltra_volume
+  GTest::gtest_main)
 target_include_directories(voltra_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(voltra_unit_tests voltra_shader_reflection)
 target_compile_definitions(voltra_unit_tests PRIVATE VOLTRA_RAYCAST_REFLECTION="${VOLTRA_RAYCAST_REFLECTION}"

@@ -151,6 +151,9 @@ void validateScene(const Scene& scene, const Volume& volume) {
          nameOf(scene.mode), ")");
   }
   validateStep(scene.step, volume);
+  // engine/anim models transitions; no pass draws them, and a still image of t = 0 would pass
+  // for one.
+  if (scene.animation) fail("animation: the renderer does not draw transitions (docs/transitions.md)");
   if (scene.tile.x * scene.tile.y > 1024) fail("tile ", scene.tile.x, "x", scene.tile.y, " exceeds 1024 invocations");
 }
 

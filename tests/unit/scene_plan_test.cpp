@@ -106,6 +106,8 @@ TEST(ScenePlan, ForcedLayoutsThatCannotServeAreRefusedWithTheReason) {
   EXPECT_NE(refusal({{"value_atlas", "corners"}, {"shading", true}}).find("stored gradients"), std::string::npos);
   EXPECT_NE(refusal({{"classification", "pre"}, {"mode", "mip"}}).find("composite only"), std::string::npos);
   EXPECT_NE(refusal({{"step", 1e-6}}).find("2^24"), std::string::npos);
+  EXPECT_NE(refusal({{"animation", {{"from", "volume"}, {"to", "histogram2d"}}}}).find("does not draw transitions"),
+            std::string::npos);
 }
 
 TEST(ScenePlan, DeviceLimitsDecideTheLayout) {
