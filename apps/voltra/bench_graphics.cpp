@@ -73,13 +73,15 @@ nlohmann::json halfAndHalf(const nlohmann::json& workload, const char* renderMod
 
 nlohmann::json runGraphicsBench(gpu::Context& context, const nlohmann::json& workload, const Volume& volume, int frames,
                                 bool quick) {
-  std::vector<GraphicsRow> rows = {{"1M flat splats, 4 px", millionSplats("flat", "unsorted")},
+  // The raycast row first: on lavapipe, a raycast-only renderer created after renderers that
+  // drew splats or lines reads near-zero GPU timestamps for its dispatch (its image is right).
+  std::vector<GraphicsRow> rows = {{"128^3 raycast", halfAndHalf(workload, "raycast")},
+                                   {"1M flat splats, 4 px", millionSplats("flat", "unsorted")},
                                    {"2048 lines x 32", lines()},
-                                   {"128^3 raycast", halfAndHalf(workload, "raycast")},
                                    {"128^3 splats", halfAndHalf(workload, "splats")},
                                    {"128^3 hybrid at x/2", halfAndHalf(workload, "hybrid")}};
   if (!quick) {
-    rows.insert(rows.begin() + 1, {{"1M Gaussian splats, 4 px", millionSplats("gaussian", "unsorted")},
+    rows.insert(rows.begin() + 2, {{"1M Gaussian splats, 4 px", millionSplats("gaussian", "unsorted")},
                                    {"1M sorted splats, 4 px", millionSplats("flat", "sorted")},
                                    {"1M OIT splats, 4 px", millionSplats("flat", "weighted_oit")}});
     nlohmann::json splats = workload;
