@@ -115,6 +115,11 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
   PreparedScene prepared = prepareScene(options.scene, options.overrides);
   Scene scene = prepared.scene;
   const Volume& volume = prepared.volume.volume;
+  // The estimate's sources (step, early termination, tables, jitter) are the raycaster's.
+  if ((options.errorEstimate || options.targetRmse) && !scene.hasRaycast()) {
+    fail(options.targetRmse ? "--target-rmse" : "--error-estimate",
+         " estimates the raycaster's error; render_mode \"splats\" has no raycast");
+  }
   const OutputPrecision precision = outputPrecision(options.output);
   const bool thresholdNamed = !scene.earlyTerminationAuto;
   resolveEarlyTermination(scene, precision);

@@ -135,7 +135,7 @@ void Renderer::setEarlyTermination(std::optional<double> threshold) {
     fail("early_termination ", *threshold, " must be in (0, 1], or off");
   scene_.earlyTermination = threshold;
   scene_.earlyTerminationAuto = false;
-  useRaycastPass(plannedVariant(scene_, tables_.rampsOrNull(), plan_));
+  if (resources_) useRaycastPass(plannedVariant(scene_, tables_.rampsOrNull(), plan_));
 }
 
 void Renderer::setTableSizes(int lutSize, int preintegrationSize) {

@@ -192,6 +192,14 @@ TEST_F(Cli, TargetRmseRendersAtTheChosenSettings) {
   EXPECT_EQ(fixedReport["target_rmse"]["early_termination"], 0.95);
   EXPECT_EQ(fixedReport["target_rmse"]["early_termination_from"], "the scene");
   expectRefused("render --target-rmse 0", "--target-rmse");
+  // The sources are the raycaster's: a hybrid scene searches its raycast, splats alone have none.
+  const CommandResult hybrid =
+      voltra("render -o " + file("h.png").string() +
+             " --target-rmse 1e-2 --set render_mode=hybrid --set hybrid.index=20 --set image.width=32"
+             " --set image.height=32 --validation");
+  EXPECT_EQ(hybrid.exitCode, 0) << hybrid.output;
+  expectRefused("render --target-rmse 1e-2 --set render_mode=splats", "render_mode \"splats\" has no raycast");
+  expectRefused("render --error-estimate --set render_mode=splats", "--error-estimate estimates the raycaster's");
 }
 
 // A one-frame render takes the voxel atlas where "auto" would take corners for a series
