@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "io/byte_stream.hpp"
+#include "io/text_fields.hpp"
 #include "io/volume_limits.hpp"
 
 namespace voltra::io {
@@ -15,12 +16,6 @@ std::string lower(std::string_view text) {
   std::string out(text);
   std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
   return out;
-}
-
-std::string_view trim(std::string_view text) {
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
-  return text;
 }
 
 }  // namespace

@@ -9,23 +9,12 @@
 
 #include "core/error.hpp"
 #include "io/polyline_reader.hpp"
+#include "io/text_fields.hpp"
 
 namespace voltra::io {
 namespace {
 
-std::string upper(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = char(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
-
 bool isSpace(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && isSpace(s.front())) s.remove_prefix(1);
-  while (!s.empty() && isSpace(s.back())) s.remove_suffix(1);
-  return s;
-}
 
 // Bytes per value of a VTK data type name; 0 for names it does not know.
 int typeSize(const std::string& type) {

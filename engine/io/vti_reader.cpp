@@ -42,6 +42,25 @@ std::array<std::int64_t, 6> parseExtent(const char* text, const char* what) {
   return extent;
 }
 
+// Origin, Spacing and Direction (row-major; columns are the axes) of an ImageData or
+// PImageData element, where given.
+void readImageGeometry(const XMLElement* image, glm::dvec3& origin, glm::dvec3& spacing, glm::dmat3& direction) {
+  if (const char* text = image->Attribute("Origin")) {
+    const auto o = numbers(text, 3, "Origin");
+    origin = {o[0], o[1], o[2]};
+  }
+  if (const char* text = image->Attribute("Spacing")) {
+    const auto v = numbers(text, 3, "Spacing");
+    spacing = {v[0], v[1], v[2]};
+  }
+  if (const char* text = image->Attribute("Direction")) {
+    const auto m = numbers(text, 9, "Direction");
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) direction[c][r] = m[3 * r + c];
+    }
+  }
+}
+
 std::optional<SampleType> vtkType(std::string_view name) {
   if (name == "UInt8" || name == "unsigned_char") return SampleType::kUint8;
   if (name == "Int8" || name == "char") return SampleType::kInt8;
@@ -165,20 +184,7 @@ VtiDocument parseVti(std::string_view file) {
   const XMLElement* image = root->FirstChildElement("ImageData");
   if (!image) fail("no ImageData element");
   d.extent = parseExtent(image->Attribute("WholeExtent"), "WholeExtent");
-  if (const char* origin = image->Attribute("Origin")) {
-    const auto o = numbers(origin, 3, "Origin");
-    d.origin = {o[0], o[1], o[2]};
-  }
-  if (const char* spacing = image->Attribute("Spacing")) {
-    const auto s = numbers(spacing, 3, "Spacing");
-    d.spacing = {s[0], s[1], s[2]};
-  }
-  if (const char* direction = image->Attribute("Direction")) {
-    const auto m = numbers(direction, 9, "Direction");  // row-major; columns are the axes
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) d.direction[c][r] = m[3 * r + c];
-    }
-  }
+  readImageGeometry(image, d.origin, d.spacing, d.direction);
   const XMLElement* first = image->FirstChildElement("Piece");
   if (!first) fail("no Piece element");
   for (const XMLElement* piece = first; piece; piece = piece->NextSiblingElement("Piece")) {
@@ -356,20 +362,7 @@ PvtiDocument parsePvti(std::string_view text) {
   for (int axis = 0; axis < 3; ++axis) {
     if (d.extent[2 * axis] > d.extent[2 * axis + 1]) fail("WholeExtent: an empty range on axis ", axis);
   }
-  if (const char* origin = image->Attribute("Origin")) {
-    const auto o = numbers(origin, 3, "Origin");
-    d.origin = {o[0], o[1], o[2]};
-  }
-  if (const char* spacing = image->Attribute("Spacing")) {
-    const auto s = numbers(spacing, 3, "Spacing");
-    d.spacing = {s[0], s[1], s[2]};
-  }
-  if (const char* direction = image->Attribute("Direction")) {
-    const auto m = numbers(direction, 9, "Direction");
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) d.direction[c][r] = m[3 * r + c];
-    }
-  }
+  readImageGeometry(image, d.origin, d.spacing, d.direction);
   for (const XMLElement* piece = image->FirstChildElement("Piece"); piece; piece = piece->NextSiblingElement("Piece")) {
     const char* source = piece->Attribute("Source");
     if (!source || !*source) fail("piece ", d.sources.size(), " has no Source file");

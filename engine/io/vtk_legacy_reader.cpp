@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "io/byte_stream.hpp"
+#include "io/text_fields.hpp"
 #include "io/volume_limits.hpp"
 
 namespace voltra::io {
@@ -18,11 +19,6 @@ namespace {
 constexpr std::size_t kMaxLineLength = 4096;
 // ASCII values are parsed into a chunk of this many voxels, then converted into the volume.
 constexpr std::size_t kAsciiChunkVoxels = std::size_t(1) << 16;
-
-std::string upper(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::toupper(c)); });
-  return text;
-}
 
 std::string shown(const std::string& text) {
   return "\"" + (text.size() > 60 ? text.substr(0, 60) + "..." : text) + "\"";
