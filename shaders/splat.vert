@@ -24,7 +24,7 @@ layout(location = 1) flat out float splatDepth;
 
 void main() {
   vec4 classified = textureLod(transferTable, windowed * params.transferCoordinates.x + params.transferCoordinates.y, 0.0);
-  SplatVertex v = splatVertex(params, voxel, gradient, classified, kPerspective, kShading, kHeadlight, kShininessPower);
+  SplatVertex v = splatVertex(params, voxelCentre(params, voxel), gradient, classified, kPerspective, kShading, kHeadlight, kShininessPower);
   gl_Position = v.clip;
   gl_PointSize = v.pointSize;
   splatColor = v.color;

@@ -69,6 +69,62 @@ nlohmann::json halfAndHalf(const nlohmann::json& workload, const char* renderMod
   return document;
 }
 
+// The same 128^3 volume in transition to its 2D histogram, delayed by z, framed with it.
+nlohmann::json transition(const nlohmann::json& workload, const nlohmann::json& delay) {
+  nlohmann::json document = halfAndHalf(workload, "hybrid");
+  document.erase("hybrid");
+  document.erase("camera");
+  document["animation"] = {{"to", "histogram2d"}, {"degree", 3}, {"delay", {{"attribute", "z"}, {"value", delay}}}};
+  return document;
+}
+
+// Frames of one transition at t in {0, 1/4, 1/2, 1}: the rows of the transition target
+// (one renderer per delay; only the step changes between rows).
+void runTransitionRows(gpu::Context& context, const nlohmann::json& workload, int frames, bool quick,
+                       nlohmann::json& results) {
+  const std::vector<nlohmann::json> delays =
+      quick ? std::vector<nlohmann::json>{"optimal"} : std::vector<nlohmann::json>{0, "optimal"};
+  for (const nlohmann::json& delay : delays) {
+    Scene scene = parseScene(transition(workload, delay), ".");
+    const io::LoadedVolume own = io::loadVolume(scene.volume);
+    resolveDefaults(scene, own.volume);
+    render::Renderer renderer(context, scene, own.volume);
+    for (const double t : quick ? std::vector<double>{0.5} : std::vector<double>{0.0, 0.25, 0.5, 1.0}) {
+      renderer.setAnimationStep(uint32_t(std::llround(t * double(kTransitionSteps))));
+      std::vector<double> gpuMs;
+      std::map<std::string, std::vector<double>> passMs;
+      render::Frame frame;
+      for (int i = 0; i < frames; ++i) {
+        frame = renderer.render();
+        gpuMs.push_back(frame.gpuMs);
+        for (const render::PassTime& pass : frame.passes) passMs[pass.name].push_back(pass.ms);
+      }
+      nlohmann::json passes = nlohmann::json::object();
+      for (const auto& [name, ms] : passMs) passes[name + "_ms"] = median(ms, 1);
+      const auto pass = [&](const char* name) { return passes.value(std::string(name) + "_ms", 0.0); };
+      const std::string delayName = delay.is_string() ? "d_opt" : "d=" + delay.dump();
+      char name[64];
+      std::snprintf(name, sizeof name, "128^3 transition %s t=%.2f", delayName.c_str(), t);
+      const double medianMs = median(gpuMs, 1);
+      std::printf("%-26s %10.1f %10.1f %10.1f %10.1f %12zu %8zu\n", name, medianMs, pass("splats"), pass("lines"),
+                  pass("raycast"), frame.splatsDrawn, frame.linesDrawn);
+      std::fflush(stdout);
+      results.push_back({{"configuration", name},
+                         {"render_mode", nameOf(scene.renderMode)},
+                         {"transition",
+                          {{"t", t},
+                           {"delay", renderer.scene().animation->delay.value
+                                         ? nlohmann::json(*renderer.scene().animation->delay.value)
+                                         : nlohmann::json("optimal")}}},
+                         {"median_gpu_ms", medianMs},
+                         {"median_passes", passes},
+                         {"splats_drawn", frame.splatsDrawn},
+                         {"lines_drawn", frame.linesDrawn},
+                         {"image", {scene.image.width, scene.image.height}}});
+    }
+  }
+}
+
 }  // namespace
 
 nlohmann::json runGraphicsBench(gpu::Context& context, const nlohmann::json& workload, const Volume& volume, int frames,
@@ -126,6 +182,7 @@ nlohmann::json runGraphicsBench(gpu::Context& context, const nlohmann::json& wor
                        {"lines_drawn", frame.linesDrawn},
                        {"image", {scene.image.width, scene.image.height}}});
   }
+  runTransitionRows(context, workload, frames, quick, results);
   return results;
 }
 

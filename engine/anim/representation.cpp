@@ -23,36 +23,6 @@ std::vector<glm::dvec3> barPositions(const Histogram1d& histogram, HistogramScal
 
 }  // namespace
 
-glm::dmat4 volumePlacement(const Volume& volume) {
-  const glm::dmat3 a = volume.indexToWorld();
-  glm::dmat4 m(a);
-  m[3] = glm::dvec4(volume.origin, 1.0);
-  return m;
-}
-
-glm::dmat4 besideVolume(const Volume& volume) {
-  const glm::dmat4 toWorld = volumePlacement(volume);
-  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-  const glm::dvec3 dims(volume.dims());
-  for (int corner = 0; corner < 8; ++corner) {
-    const glm::dvec3 p((corner & 1) ? dims.x : 0.0, (corner & 2) ? dims.y : 0.0, (corner & 4) ? dims.z : 0.0);
-    const glm::dvec3 world(toWorld * glm::dvec4(p, 1.0));
-    lo = glm::min(lo, world);
-    hi = glm::max(hi, world);
-  }
-  const glm::dvec3 extent = hi - lo;
-  const double side = std::max({extent.x, extent.y, extent.z});
-  glm::dmat4 m(side);
-  m[3] = glm::dvec4(hi.x + 0.1 * side, lo.y, 0.5 * (lo.z + hi.z), 1.0);
-  return m;
-}
-
-glm::dmat4 placementOf(const Volume& volume, const AnimationSettings& settings, Representation representation) {
-  if (representation == Representation::kVolume) return volumePlacement(volume);
-  const RepresentationPlacement& placement = settings.placements[std::size_t(representation)];
-  return placement.matrix ? *placement.matrix : besideVolume(volume);
-}
-
 std::vector<glm::dvec3> localPositions(Representation representation, const RepresentationInputs& inputs) {
   if (!inputs.attributes) fail("representation positions need the voxel attributes");
   switch (representation) {

@@ -14,21 +14,10 @@
 #include "anim/histogram.hpp"
 #include "anim/voxel_attributes.hpp"
 #include "scene/animation_settings.hpp"
+#include "scene/placement.hpp"
 #include "volume/volume.hpp"
 
 namespace voltra::anim {
-
-// Index coordinates -> world: origin + direction * (p * spacing).
-glm::dmat4 volumePlacement(const Volume& volume);
-
-// The default histogram placement: a square as tall as the volume's world bounding box
-// (the largest of its extents), upright (local y = world +y), facing +z, beside the box on
-// its +x side with a gap of a tenth of the square, its bottom at the box's bottom and its
-// plane through the box's centre.
-glm::dmat4 besideVolume(const Volume& volume);
-
-// The placement of `representation`: the volume's own, the scene's matrix, or besideVolume.
-glm::dmat4 placementOf(const Volume& volume, const AnimationSettings& settings, Representation representation);
 
 // Local position of every animated voxel (in voxel order) in `representation`.
 struct RepresentationInputs {

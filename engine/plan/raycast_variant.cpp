@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "plan/transition_plan.hpp"
+
 namespace voltra {
 namespace {
 
@@ -26,7 +28,9 @@ RaycastVariant raycastVariant(const Scene& scene, const TransferRamps* ramps) {
   const bool surfaceModes = scene.mode == BlendMode::kComposite || scene.mode == BlendMode::kIsosurface;
   variant.shading = surfaceModes && scene.shading.enabled;
   variant.gradientOpacity = scene.mode == BlendMode::kComposite && scene.gradientOpacity > 0.0;
-  if (variant.shading || variant.gradientOpacity) variant.gradientSource = gradientSource(scene.gradient);
+  variant.keep = raycastKeepRule(scene);
+  if (variant.shading || variant.gradientOpacity || variant.keep == shader::kKeepByGradient)
+    variant.gradientSource = gradientSource(scene.gradient);
   const double shininess = scene.shading.shininess;
   if (variant.shading && shininess >= 1.0 && shininess <= 255.0 && shininess == std::floor(shininess)) {
     variant.shininessPower = int(shininess);
@@ -39,7 +43,9 @@ RaycastVariant raycastVariant(const Scene& scene, const TransferRamps* ramps) {
   variant.earlyTermination = scene.earlyTermination.has_value();
   variant.tile = scene.tile;
   variant.geometryLayer = scene.hasGeometry() && scene.compositing == GeometryCompositing::kInRay;
-  variant.crop = scene.renderMode == RenderMode::kHybrid && scene.hybrid.index > 0;
+  const bool coordinateDelay = scene.animation && scene.animation->delay.attribute != DelayAttribute::kIntensity &&
+                               scene.animation->delay.attribute != DelayAttribute::kGradient;
+  variant.crop = (scene.renderMode == RenderMode::kHybrid && scene.hybrid.index > 0) || coordinateDelay;
   if (ramps) {
     variant.exactTransfer = true;
     variant.alphaRamps = rampCapacity(int(ramps->alpha.size()));

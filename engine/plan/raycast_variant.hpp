@@ -33,8 +33,9 @@ struct RaycastVariant {
   int cornerBits = 0;             // values fetched from a corner atlas of 8- or 16-bit corners; 0: none
   bool wholeVolumeAtlas = false;  // one atlas slot holds the whole volume (BrickLayout::wholeVolume)
   // The graphics side (render_mode, splats, lines):
-  bool geometryLayer = false;  // splats and lines inserted into the march at their depth ("in_ray")
-  bool crop = false;           // a hybrid split: rays see the crop box, reconstruction clamped to it
+  bool geometryLayer = false;   // splats and lines inserted into the march at their depth ("in_ray")
+  bool crop = false;            // a hybrid split: rays see the crop box, reconstruction clamped to it
+  int keep = shader::kKeepAll;  // a transition's split by value (plan/transition_plan.hpp)
   glm::ivec2 tile{8, 8};
 
   bool operator==(const RaycastVariant&) const = default;

@@ -1,5 +1,7 @@
 #include "plan/scene_plan.hpp"
 
+#include "plan/transition_plan.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -151,9 +153,7 @@ void validateScene(const Scene& scene, const Volume& volume) {
          nameOf(scene.mode), ")");
   }
   validateStep(scene.step, volume);
-  // engine/anim models transitions; no pass draws them, and a still image of t = 0 would pass
-  // for one.
-  if (scene.animation) fail("animation: the renderer does not draw transitions (docs/transitions.md)");
+  validateAnimation(scene);
   if (scene.tile.x * scene.tile.y > 1024) fail("tile ", scene.tile.x, "x", scene.tile.y, " exceeds 1024 invocations");
 }
 

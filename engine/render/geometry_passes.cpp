@@ -6,10 +6,11 @@ namespace voltra::render {
 
 GeometryPasses::GeometryPasses(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene,
                                const Volume& volume, const FrameTargets& frame, const ClassificationTables& tables,
-                               const SplatSet& splats)
+                               const SplatSet& splats, const TransitionModel* transition)
     : context_(context),
       raycast_(scene.hasRaycast()),
       inRay_(scene.compositing == GeometryCompositing::kInRay || !scene.hasRaycast()),
+      transition_(transition),
       tableSampler_(context, vk::Filter::eLinear, "splat table sampler") {
   const bool oit = scene.hasSplats() && scene.splats.blend == SplatBlend::kWeightedOit;
   const GeometryOutput output = !inRay_ ? GeometryOutput::kOver : (oit ? GeometryOutput::kOit : GeometryOutput::kLayer);
@@ -20,8 +21,13 @@ GeometryPasses::GeometryPasses(gpu::Context& context, gpu::CommandSubmitter& sub
   if (scene.hasSplats()) {
     splatLut_ = &tables.splatLut;
     splatTable_ = std::make_unique<TransferTable>(context, submitter, tables.splatLut);
-    splats_ = std::make_unique<SplatPass>(context, submitter, scene, *splatTable_, tableSampler_, target(true));
-    splats_->setSplats(splats);
+    splats_ = std::make_unique<SplatPass>(context, submitter, scene, *splatTable_, tableSampler_, target(true),
+                                          transition ? transition->degree : 0);
+    if (transition) {
+      splats_->setSplats(transition->splats, transition->records, transition->settings.levels);
+    } else {
+      splats_->setSplats(splats);
+    }
   }
   if (scene.hasLines())
     lines_ = std::make_unique<LinePass>(context, submitter, scene, volume, target(!scene.hasSplats()));
@@ -63,7 +69,16 @@ void GeometryPasses::setFrame(const Scene& scene, const Volume& volume, const Vi
   static const TransferLut kNoTable;
   const shader::GeometryParams params =
       makeGeometryParams(scene, volume, frame, splatLut_ ? *splatLut_ : kNoTable, pointLimits(context_));
-  if (splats_) splats_->setFrame(params);
+  if (splats_ && transition_) {
+    shader::GeometryParams moving = params;
+    moving.liftWorld = glm::vec3(transition_->liftWorld);
+    moving.volumeCentre = glm::vec3(transition_->volumeCentre);
+    moving.outward = float(transition_->outward);
+    moving.reverse = transition_->settings.reverse ? 1u : 0u;
+    splats_->setFrame(moving);
+  } else if (splats_) {
+    splats_->setFrame(params);
+  }
   if (lines_) lines_->setFrame(params);
   const glm::ivec2 size(scene.image.width, scene.image.height);
   if (resolve_) resolve_->setFrame(allTiles(size, scene.tile), scene.image.background);
@@ -73,13 +88,23 @@ void GeometryPasses::setFrame(const Scene& scene, const Volume& volume, const Vi
   }
 }
 
+void GeometryPasses::setTransitionFrame(const TransitionFrame& frame) {
+  if (splats_)
+    splats_->setTransitionFrame(frame.state.splats.first, frame.state.splats.count, frame.positionParameters);
+}
+
 void GeometryPasses::reclassify(const Scene& scene, const Volume& volume, const ClassificationTables& tables,
-                                const SplatSet& splats) {
+                                const SplatSet& splats, const TransitionModel* transition) {
   if (lines_) lines_->reclassify(scene, volume);
   if (!splats_) return;
   splatLut_ = &tables.splatLut;
   splatTable_->update(tables.splatLut);
-  splats_->setSplats(splats);
+  transition_ = transition;
+  if (transition) {
+    splats_->setSplats(transition->splats, transition->records, transition->settings.levels);
+  } else {
+    splats_->setSplats(splats);
+  }
 }
 
 }  // namespace voltra::render

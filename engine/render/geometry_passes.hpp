@@ -15,6 +15,7 @@
 #include "gpu/sampler.hpp"
 #include "plan/classification_tables.hpp"
 #include "plan/splat_set.hpp"
+#include "plan/transition_plan.hpp"
 #include "render/frame_pass.hpp"
 #include "render/frame_targets.hpp"
 #include "render/geometry_layer.hpp"
@@ -31,8 +32,10 @@ namespace voltra::render {
 
 class GeometryPasses {
  public:
+  // `transition`: the scene's transition (its splat list replaces `splats`), or null.
   GeometryPasses(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene, const Volume& volume,
-                 const FrameTargets& frame, const ClassificationTables& tables, const SplatSet& splats);
+                 const FrameTargets& frame, const ClassificationTables& tables, const SplatSet& splats,
+                 const TransitionModel* transition = nullptr);
 
   // The layer the raycaster inserts into its march (compositing "in_ray"), else null.
   const GeometryLayer* insertedLayer() const;
@@ -41,8 +44,11 @@ class GeometryPasses {
 
   // The frame's camera; `raycastTiles` the tiles the raycaster runs (null: no raycast).
   void setFrame(const Scene& scene, const Volume& volume, const ViewFrame& frame, const TileSet* raycastTiles);
+  // A transition's frame: the splats in motion or arrived, each level's t_a.
+  void setTransitionFrame(const TransitionFrame& frame);
   // A new classification: the splats and their table, lines coloured by value.
-  void reclassify(const Scene& scene, const Volume& volume, const ClassificationTables& tables, const SplatSet& splats);
+  void reclassify(const Scene& scene, const Volume& volume, const ClassificationTables& tables, const SplatSet& splats,
+                  const TransitionModel* transition = nullptr);
 
   std::size_t splatsDrawn() const { return splats_ ? splats_->splatCount() : 0; }
   std::size_t linesDrawn() const { return lines_ ? lines_->segmentCount() : 0; }
@@ -52,6 +58,7 @@ class GeometryPasses {
   bool raycast_;
   bool inRay_;
   const TransferLut* splatLut_ = nullptr;
+  const TransitionModel* transition_ = nullptr;
   gpu::Sampler tableSampler_;
   std::unique_ptr<TransferTable> splatTable_;
   std::unique_ptr<GeometryLayer> layer_;

@@ -34,6 +34,8 @@ shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
   p.inverseAtlasSize = glm::vec3(1.0 / glm::dvec3(in.atlas->extent()));
   p.cropLo = glm::vec3(in.crop.lo);
   p.cropHi = glm::vec3(in.crop.hi);
+  p.keptValues = glm::vec2(in.keep.kept);
+  p.selectedValues = glm::vec2(in.keep.selected);
 
   p.stepWorld = float(g.stepWorld);
   p.voxelUnit = float(g.voxelUnit);

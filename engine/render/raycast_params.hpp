@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 
 #include "plan/splat_set.hpp"
+#include "plan/transition_plan.hpp"
 #include "scene/ray_geometry.hpp"
 #include "scene/scene.hpp"
 #include "shared/raycast_params.h"
@@ -24,6 +25,7 @@ struct ParamsInputs {
   glm::dvec2 preintegrationCoordinates{1.0, 0.0};  // pre-integration table
   const TransferRamps* ramps = nullptr;            // exact transfer function, if used
   CropBox crop;                                    // the raycaster's box (a hybrid split crops it)
+  RaycastKeep keep;                                // a transition's split by value
 };
 
 shader::RaycastParams makeRaycastParams(const ParamsInputs& inputs);

@@ -63,6 +63,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                   c.setBool(shader::kSpecWholeVolumeAtlas, variant.wholeVolumeAtlas);
                   c.setBool(shader::kSpecGeometryLayer, variant.geometryLayer);
                   c.setBool(shader::kSpecCrop, variant.crop);
+                  c.setInt(shader::kSpecKeep, variant.keep);
                   return desc;
                 }()),
       descriptors_(context, interface_),

@@ -46,9 +46,15 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
                      .cells = cells_,
                      .limits = planLimits(context_),
                      .expectedFrames = options.expectedFrames});
+  if (scene_.animation) {
+    Stopwatch time;
+    transition_ = std::make_unique<TransitionModel>(buildTransition(scene_, volume_, tables_));
+    log::info("transition: ", transition_->splats.splats.size(), " voxels animated over ", transition_->settings.levels,
+              " levels in ", time.elapsedMs(), " ms");
+  }
   if (scene_.hasGeometry()) {
     geometry_ = std::make_unique<GeometryPasses>(context_, submitter_, scene_, volume_, targets_, tables_,
-                                                 buildSplatSet(scene_, volume_, tables_));
+                                                 buildSplatSet(scene_, volume_, tables_), transition_.get());
   }
   if (scene_.hasRaycast()) {
     const BrickPlan occupancy = planOccupancy();
@@ -156,9 +162,17 @@ void Renderer::setWindow(glm::dvec2 window) {
   reclassify();
 }
 
+void Renderer::setAnimationStep(uint32_t k) {
+  if (!scene_.animation) fail("the scene has no animation: there is no transition step to set");
+  if (k > kTransitionSteps) fail("animation step ", k, " lies beyond 2^24 (t = k / 2^24 in [0, 1])");
+  scene_.animation->k = k;
+}
+
 void Renderer::reclassify() {
   Stopwatch time;
-  if (geometry_) geometry_->reclassify(scene_, volume_, tables_, buildSplatSet(scene_, volume_, tables_));
+  if (transition_) *transition_ = buildTransition(scene_, volume_, tables_);
+  if (geometry_)
+    geometry_->reclassify(scene_, volume_, tables_, buildSplatSet(scene_, volume_, tables_), transition_.get());
   if (resources_) {
     const BrickPlan occupancy = planOccupancy();
     resources_->update(tables_, occupancy, plan_.variant.classification == shader::kClassificationPre);
@@ -182,8 +196,22 @@ Frame Renderer::render(const CameraSettings& camera) {
   const RayGeometry geometry = makeRayGeometry(scene_, volume_, camera);
   std::vector<const FramePass*> passes = {&clear_};
   TileSet tiles = allTiles(targets_.size(), scene_.tile);
+  CropBox crop = raycastCrop(scene_, volume_.dims());
+  RaycastKeep keep;
+  bool raysSeeNothing = false;  // a transition whose animated voxels have all left the grid
+  if (transition_) {
+    const TransitionFrame moved = transitionFrame(*transition_, volume_.dims(), scene_.animation->k);
+    crop = moved.crop;
+    keep = moved.keep;
+    raysSeeNothing = transition_->active && moved.state.raycastFirstLevel == moved.state.raycastEndLevel &&
+                     moved.keep.selected == RaycastKeep{}.selected;
+    if (geometry_) geometry_->setTransitionFrame(moved);
+    stats_.splatsDrawn = geometry_ ? geometry_->splatsDrawn() : 0;
+  }
   if (raycast_) {
     tiles = visibleTiles(geometry, targets_.size(), raycast_->variant().tile, contributingBoxes_);
+    // No ray would take a visible sample: the composite puts the splats over the background.
+    if (raysSeeNothing) tiles.tiles.clear();
     raycast_->setFrame(makeRaycastParams({.scene = &scene_,
                                           .geometry = &geometry,
                                           .bricks = &resources_->volume().brickLayout(),
@@ -194,7 +222,8 @@ Frame Renderer::render(const CameraSettings& camera) {
                                           .preintegrationCoordinates = tableCoordinates(
                                               tables_.preintegration ? tables_.preintegration->size : 1),
                                           .ramps = tables_.rampsOrNull(),
-                                          .crop = raycastCrop(scene_, volume_.dims())}),
+                                          .crop = crop,
+                                          .keep = keep}),
                        tiles);
   }
   // Without a raycast every pixel is the clear's, and the layer's composite covers them.

@@ -14,6 +14,7 @@
 #include "gpu/timestamps.hpp"
 #include "plan/classification_tables.hpp"
 #include "plan/scene_plan.hpp"
+#include "plan/transition_plan.hpp"
 #include "render/clear_pass.hpp"
 #include "render/frame.hpp"
 #include "render/frame_targets.hpp"
@@ -70,6 +71,10 @@ class Renderer {
   // New table resolutions (lut_size, preintegration_size) re-bake the tables and replace
   // the device tables whose size changed; the bricks stay.
   void setTableSizes(int lutSize, int preintegrationSize);
+  // A transition's frame t = k / 2^24, k in [0, 2^24] (the scene's `animation`; throws
+  // without one). Per frame only: the host decides the levels that moved, the splats draw
+  // that range of their list and the raycaster keeps the rest; nothing is rebuilt.
+  void setAnimationStep(uint32_t k);
 
   // The scene as given, with the edits made since.
   const Scene& scene() const { return scene_; }
@@ -98,6 +103,7 @@ class Renderer {
   CellRanges cells_;
   ScenePlan plan_;
   RendererStats stats_;
+  std::unique_ptr<TransitionModel> transition_;  // scenes with `animation`
   std::unique_ptr<SceneResources> resources_;
   std::vector<IndexBox> contributingBoxes_;  // where rays can take samples (screen_tiles.hpp)
   FrameTargets targets_;

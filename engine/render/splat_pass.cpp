@@ -1,19 +1,23 @@
 #include "render/splat_pass.hpp"
 
+#include <array>
 #include <cmath>
 
+#include "core/error.hpp"
 #include "gpu/rendering.hpp"
 #include "gpu/staging.hpp"
 #include "render/splat_order.hpp"
 #include "shaders/splat_layer_frag.spv.h"
 #include "shaders/splat_oit_frag.spv.h"
 #include "shaders/splat_over_frag.spv.h"
+#include "shaders/splat_transition_vert.spv.h"
 #include "shaders/splat_vert.spv.h"
 
 namespace voltra::render {
 namespace {
 
 static_assert(sizeof(shader::SplatRecord) == 20, "the vertex layout below");
+static_assert(sizeof(shader::TransitionRecord) == 16, "the vertex layout below");
 
 std::span<const uint32_t> fragmentStage(GeometryOutput output) {
   switch (output) {
@@ -24,7 +28,7 @@ std::span<const uint32_t> fragmentStage(GeometryOutput output) {
   return kSplatLayerFragSpirv;
 }
 
-gpu::ShaderInterfaceDesc splatInterface(const GeometryTarget& target) {
+gpu::ShaderInterfaceDesc splatInterface(const GeometryTarget& target, bool transition) {
   using vk::DescriptorType;
   using Stage = vk::ShaderStageFlagBits;
   gpu::ShaderInterfaceDesc desc{
@@ -35,6 +39,9 @@ gpu::ShaderInterfaceDesc splatInterface(const GeometryTarget& target) {
   if (target.output == GeometryOutput::kOver) {
     desc.bindings.push_back({shader::kGeometryBindingRayInfo, DescriptorType::eStorageImage, 1, Stage::eFragment});
   }
+  if (transition) {
+    desc.bindings.push_back({shader::kGeometryBindingTransition, DescriptorType::eStorageBuffer, 1, Stage::eVertex});
+  }
   return desc;
 }
 
@@ -43,10 +50,11 @@ int shininessPower(const Scene& scene) {
   return scene.shading.enabled && n >= 1.0 && n <= 255.0 && n == std::floor(n) ? int(n) : 0;
 }
 
-gpu::GraphicsPipelineDesc splatPipeline(const Scene& scene, const GeometryTarget& target) {
+gpu::GraphicsPipelineDesc splatPipeline(const Scene& scene, const GeometryTarget& target, int trajectoryDegree) {
   gpu::GraphicsPipelineDesc desc{
-      .name = "splats",
-      .vertexSpirv = kSplatVertSpirv,
+      .name = trajectoryDegree > 0 ? "transition splats" : "splats",
+      .vertexSpirv = trajectoryDegree > 0 ? std::span<const uint32_t>(kSplatTransitionVertSpirv)
+                                          : std::span<const uint32_t>(kSplatVertSpirv),
       .fragmentSpirv = fragmentStage(target.output),
       .topology = gpu::Topology::kPoints,
       .vertexBindings = {{.binding = 0,
@@ -56,6 +64,13 @@ gpu::GraphicsPipelineDesc splatPipeline(const Scene& scene, const GeometryTarget
                            {.location = 1, .binding = 0, .format = vk::Format::eR32Sfloat, .offset = 4},
                            {.location = 2, .binding = 0, .format = vk::Format::eR32G32B32Sfloat, .offset = 8}},
       .colorAttachments = target.attachments()};
+  if (trajectoryDegree > 0) {
+    desc.vertexBindings.push_back(
+        {.binding = 1, .stride = sizeof(shader::TransitionRecord), .inputRate = vk::VertexInputRate::eVertex});
+    desc.vertexAttributes.push_back({.location = 3, .binding = 1, .format = vk::Format::eR32G32B32Sfloat, .offset = 0});
+    desc.vertexAttributes.push_back({.location = 4, .binding = 1, .format = vk::Format::eR32Uint, .offset = 12});
+    desc.vertexConstants.setInt(shader::kSplatSpecTrajectoryDegree, trajectoryDegree);
+  }
   desc.vertexConstants.setBool(shader::kGeometrySpecShading, scene.shading.enabled);
   desc.vertexConstants.setBool(shader::kGeometrySpecHeadlight, scene.light.type == LightType::kHeadlight);
   desc.vertexConstants.setBool(shader::kGeometrySpecPerspective, scene.camera.projection == Projection::kPerspective);
@@ -86,14 +101,16 @@ std::vector<float> splatDepths(const std::vector<shader::SplatRecord>& splats, c
 }  // namespace
 
 SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene,
-                     const TransferTable& table, const gpu::Sampler& tableSampler, const GeometryTarget& target)
+                     const TransferTable& table, const gpu::Sampler& tableSampler, const GeometryTarget& target,
+                     int trajectoryDegree)
     : context_(context),
       submitter_(submitter),
       target_(target),
+      trajectoryDegree_(trajectoryDegree),
       sorted_(scene.splats.blend == SplatBlend::kSorted),
       perspective_(scene.camera.projection == Projection::kPerspective),
-      interface_(context, splatInterface(target)),
-      pipeline_(context, interface_, splatPipeline(scene, target)),
+      interface_(context, splatInterface(target, trajectoryDegree > 0)),
+      pipeline_(context, interface_, splatPipeline(scene, target, trajectoryDegree)),
       descriptors_(context, interface_),
       params_(context, sizeof(shader::GeometryParams), vk::BufferUsageFlagBits::eUniformBuffer,
               gpu::MemoryUsage::kUpload, "splat parameters") {
@@ -104,8 +121,10 @@ SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, co
   }
 }
 
-void SplatPass::setSplats(const SplatSet& splats) {
+void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::TransitionRecord>& transition, int levels) {
   splats_ = splats.splats;
+  drawFirst_ = 0;
+  drawCount_ = trajectoryDegree_ > 0 ? 0 : splats_.size();
   const vk::DeviceSize bytes = std::max<vk::DeviceSize>(splats_.size() * sizeof(shader::SplatRecord), 4);
   vertices_ = std::make_unique<gpu::Buffer>(
       context_, bytes, vk::BufferUsageFlagBits::eVertexBuffer | vk::BufferUsageFlagBits::eTransferDst,
@@ -114,11 +133,38 @@ void SplatPass::setSplats(const SplatSet& splats) {
     gpu::uploadBuffer(context_, submitter_, *vertices_, std::as_bytes(std::span(splats_)),
                       {vk::PipelineStageFlagBits2::eVertexAttributeInput, vk::AccessFlagBits2::eVertexAttributeRead});
   }
+  if (trajectoryDegree_ > 0) {
+    if (transition.size() != splats_.size())
+      fail("a transition of ", splats_.size(), " splats with ", transition.size(), " destinations");
+    transition_ = std::make_unique<gpu::Buffer>(
+        context_, std::max<vk::DeviceSize>(transition.size() * sizeof(shader::TransitionRecord), 4),
+        vk::BufferUsageFlagBits::eVertexBuffer | vk::BufferUsageFlagBits::eTransferDst, gpu::MemoryUsage::kDeviceLocal,
+        "splat destinations");
+    if (!transition.empty()) {
+      gpu::uploadBuffer(context_, submitter_, *transition_, std::as_bytes(std::span(transition)),
+                        {vk::PipelineStageFlagBits2::eVertexAttributeInput, vk::AccessFlagBits2::eVertexAttributeRead});
+    }
+    positionParameters_ = std::make_unique<gpu::Buffer>(
+        context_, std::max<vk::DeviceSize>(vk::DeviceSize(levels) * sizeof(float), 4),
+        vk::BufferUsageFlagBits::eStorageBuffer, gpu::MemoryUsage::kUpload, "splat position parameters");
+    descriptors_.bindStorageBuffer(shader::kGeometryBindingTransition, positionParameters_->handle());
+  }
   if (sorted_) {
     order_ =
         std::make_unique<gpu::Buffer>(context_, std::max<vk::DeviceSize>(splats_.size() * sizeof(uint32_t), 4),
                                       vk::BufferUsageFlagBits::eIndexBuffer, gpu::MemoryUsage::kUpload, "splat order");
   }
+}
+
+void SplatPass::setTransitionFrame(uint64_t first, uint64_t count, const std::vector<float>& positionParameters) {
+  if (trajectoryDegree_ == 0) fail("a transition frame for splats that do not move");
+  if (first + count > splats_.size())
+    fail("transition splats [", first, ", ", first + count, ") beyond the list of ", splats_.size());
+  if (positionParameters.size() * sizeof(float) > positionParameters_->size())
+    fail(positionParameters.size(), " position parameters for a buffer of ", positionParameters_->size(), " bytes");
+  drawFirst_ = first;
+  drawCount_ = count;
+  if (!positionParameters.empty()) positionParameters_->write(std::span<const float>(positionParameters));
 }
 
 void SplatPass::setFrame(const shader::GeometryParams& params) {
@@ -132,12 +178,14 @@ void SplatPass::setFrame(const shader::GeometryParams& params) {
 void SplatPass::record(const vk::raii::CommandBuffer& cmd) const {
   const std::vector<gpu::RenderTarget> targets = target_.renderTargets();
   const gpu::RenderingScope rendering(cmd, target_.extent(), targets);
-  const vk::Buffer vertices = vertices_->handle();
+  const std::array<vk::Buffer, 2> vertices = {vertices_->handle(),
+                                              transition_ ? transition_->handle() : vk::Buffer(nullptr)};
   gpu::draw(cmd, pipeline_, descriptors_.handle(),
             {.extent = target_.extent(),
-             .vertexBuffers = std::span(&vertices, 1),
+             .vertexBuffers = std::span(vertices.data(), trajectoryDegree_ > 0 ? 2 : 1),
              .indexBuffer = sorted_ ? order_->handle() : vk::Buffer(nullptr),
-             .count = uint32_t(splats_.size())});
+             .count = uint32_t(drawCount_),
+             .first = uint32_t(drawFirst_)});
 }
 
 }  // namespace voltra::render

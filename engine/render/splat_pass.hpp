@@ -1,6 +1,8 @@
 // The splat pass: one point sprite per splatted voxel (plan/splat_set.hpp), drawn by the
 // graphics pipeline of shaders/splat.vert and a fragment stage for its target (the geometry
-// layer, an OIT layer, or over the raycast), in index order or back to front.
+// layer, an OIT layer, or over the raycast), in index order or back to front. In a
+// transition (trajectory degree > 0) shaders/splat_transition.vert places each splat on
+// its trajectory, and a frame draws the range of the splat list in motion or arrived.
 #pragma once
 
 #include <memory>
@@ -22,14 +24,18 @@ namespace voltra::render {
 
 class SplatPass : public FramePass {
  public:
+  // `trajectoryDegree`: 0 for splats at their voxels, else a transition's Bezier degree.
   SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene, const TransferTable& table,
-            const gpu::Sampler& tableSampler, const GeometryTarget& target);
+            const gpu::Sampler& tableSampler, const GeometryTarget& target, int trajectoryDegree = 0);
 
-  // The splats to draw (after a classification change too).
-  void setSplats(const SplatSet& splats);
+  // The splats to draw (after a classification change too); in a transition with their
+  // destinations and departure positions (`levels` of them), in the same order.
+  void setSplats(const SplatSet& splats, const std::vector<shader::TransitionRecord>& transition = {}, int levels = 0);
+  // A transition's frame: the records [first, first + count) and t_a per departure position.
+  void setTransitionFrame(uint64_t first, uint64_t count, const std::vector<float>& positionParameters);
   // The frame's parameters; with `blend: sorted` the splats' back-to-front order for its camera.
   void setFrame(const shader::GeometryParams& params);
-  std::size_t splatCount() const { return splats_.size(); }
+  std::size_t splatCount() const { return drawCount_; }
 
   std::string_view name() const override { return "splats"; }
   std::vector<ImageUse> uses() const override { return target_.uses(); }
@@ -39,6 +45,7 @@ class SplatPass : public FramePass {
   gpu::Context& context_;
   gpu::CommandSubmitter& submitter_;
   GeometryTarget target_;
+  int trajectoryDegree_;
   bool sorted_;
   bool perspective_;
   gpu::ShaderInterface interface_;
@@ -47,7 +54,11 @@ class SplatPass : public FramePass {
   gpu::Buffer params_;
   std::vector<shader::SplatRecord> splats_;  // for the per-frame sort
   std::unique_ptr<gpu::Buffer> vertices_;
-  std::unique_ptr<gpu::Buffer> order_;  // back-to-front indices (sorted only)
+  std::unique_ptr<gpu::Buffer> order_;               // back-to-front indices (sorted only)
+  std::unique_ptr<gpu::Buffer> transition_;          // TransitionRecords (transition only)
+  std::unique_ptr<gpu::Buffer> positionParameters_;  // t_a per departure position (transition only)
+  uint64_t drawFirst_ = 0;
+  uint64_t drawCount_ = 0;
 };
 
 }  // namespace voltra::render

@@ -151,6 +151,7 @@ void parseAnimation(ObjectReader& root, Scene& scene) {
           "must be in [0, 1]");
   animation.easing = reader.choice("easing", animation.easing);
   animation.split = reader.choice("split", animation.split);
+  animation.frozen = reader.boolean("frozen", animation.frozen);
   if (reader.has("select")) parseSelection(ObjectReader(reader.raw("select"), "animation.select"), animation.select);
   if (reader.has("bins")) parseBins(ObjectReader(reader.raw("bins"), "animation.bins"), animation);
   animation.histogramScale = reader.choice("histogram_scale", animation.histogramScale);
@@ -185,6 +186,7 @@ void writeAnimation(const Scene& scene, nlohmann::json& out) {
                     {"ptf_uniform_share", a.ptfUniformShare},
                     {"easing", nameOf(a.easing)},
                     {"split", nameOf(a.split)},
+                    {"frozen", a.frozen},
                     {"bins", {{"intensity", a.intensityBins}, {"gradient", a.gradientBins}}},
                     {"histogram_scale", nameOf(a.histogramScale)}};
   if (a.ptf == PtfKind::kPoints) {

@@ -62,6 +62,9 @@ struct AnimationSettings {
   double ptfUniformShare = 0.1;       // D13: beta
   Easing easing = Easing::kNone;
   TransitionSplit split = TransitionSplit::kAnalytic;
+  // Every voxel's destination is its own grid position: the splats replace the raycast
+  // voxel for voxel, so the image must not change with t (a check of the split).
+  bool frozen = false;
   VoxelSelection select;
   int intensityBins = 256;
   int gradientBins = 256;

@@ -74,6 +74,8 @@ void parseLines(ObjectReader reader, Scene& scene, const std::filesystem::path& 
 }  // namespace
 
 void parseGeometry(ObjectReader& root, Scene& scene, const std::filesystem::path& baseDirectory) {
+  // A transition (the key `animation`) is a hybrid of raycast and splats unless told otherwise.
+  if (root.has("animation")) scene.renderMode = RenderMode::kHybrid;
   scene.renderMode = root.choice("render_mode", scene.renderMode);
   const std::string renderMode(nameOf(scene.renderMode));
   if (root.has("hybrid")) {

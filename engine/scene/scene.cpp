@@ -11,6 +11,7 @@
 #include "core/stopwatch.hpp"
 #include "scene/data_defaults.hpp"
 #include "scene/framing.hpp"
+#include "scene/placement.hpp"
 #include "volume/contributing_bounds.hpp"
 #include "volume/volume.hpp"
 
@@ -117,7 +118,23 @@ DataDescription resolveDefaults(Scene& scene, const Volume& volume) {
     const BoxCorners corners = worldCorners(framed.lo, framed.hi, volume.origin, a);
     points.assign(corners.begin(), corners.end());
   }
-  if (!camera.target) camera.target = volume.origin + a * (0.5 * (framed.lo + framed.hi));
+  glm::dvec3 framedCentre = volume.origin + a * (0.5 * (framed.lo + framed.hi));
+  if (scene.animation) {
+    // A transition travels to a histogram beside the volume (lifted along its normal on the
+    // way): the view holds both.
+    const AnimationSettings& animation = *scene.animation;
+    const double lift = animation.degree >= 2 ? animation.lift : 0.0;
+    const BoxCorners square =
+        placedSquareCorners(placementOf(volume, animation, animation.reverse() ? animation.from : animation.to), lift);
+    points.insert(points.end(), square.begin(), square.end());
+    glm::dvec3 lo = points.front(), hi = points.front();
+    for (const glm::dvec3& point : points) {
+      lo = glm::min(lo, point);
+      hi = glm::max(hi, point);
+    }
+    framedCentre = 0.5 * (lo + hi);
+  }
+  if (!camera.target) camera.target = framedCentre;
   const glm::dvec3 view = camera.eye ? *camera.target - *camera.eye : -towardsEye;
   if (glm::length(view) == 0.0) fail("camera: eye and target coincide");
   auto parallelToView = [&](glm::dvec3 up) {

@@ -13,6 +13,7 @@
 #include "lib/raycast_inputs.glsl"
 #include "lib/raycast_variant.glsl"
 #include "lib/shading.glsl"
+#include "lib/transition_keep.glsl"
 
 // The slab before this sample, for pre-integration: from the windowed value `front` with
 // shading terms `frontTerms`, or a constant slab of this sample's value (`constant`: the
@@ -45,6 +46,7 @@ vec4 classifiedSample(RaycastParams params, vec4 atlasValue, vec3 coord, Lightin
   } else {
     float w = windowValue(params, atlasValue.r);
     vec4 c = kExactTransfer ? classifyExact(params, w, kAlphaRamps, kColorRamps, kStepExponent) : transferTable(w);
+    if (kKeep != kKeepAll && !keptInGrid(params, w, length(gWorld) * params.windowScale, kKeep)) c = vec4(0.0);
     vec3 color = kShading ? shadeColor(c.rgb, terms) : c.rgb;
     premultiplied = vec4(color * c.a, c.a);
   }

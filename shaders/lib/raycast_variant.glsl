@@ -27,9 +27,10 @@ layout(constant_id = kSpecCornerBits) const int kCornerBits = 0;
 layout(constant_id = kSpecWholeVolumeAtlas) const bool kWholeVolumeAtlas = false;
 layout(constant_id = kSpecGeometryLayer) const bool kGeometryLayer = false;
 layout(constant_id = kSpecCrop) const bool kCrop = false;
+layout(constant_id = kSpecKeep) const int kKeep = kKeepAll;
 
 const bool kCornerAtlas = kCornerBits != 0;
-const bool kNeedsGradient = kShading || kGradientOpacity;
+const bool kNeedsGradient = kShading || kGradientOpacity || kKeep == kKeepByGradient;
 const bool kPreclassified = kClassification == kClassificationPre;
 const bool kPreintegrated = kClassification == kClassificationPreintegrated;
 // Pre-integrated composite rays integrate slabs between samples, with a constant slab

@@ -27,10 +27,15 @@ struct SplatVertex {
   vec4 color;  // premultiplied
 };
 
-// `classified`: the transfer table's colour and opacity per voxel unit at the voxel's value.
-SplatVertex splatVertex(GeometryParams params, uint voxel, vec3 gradient, vec4 classified, bool perspective, bool shading,
-                        bool headlight, int shininessPower) {
-  vec3 world = indexToWorldPoint(params, vec3(voxelCoordinates(voxel, params.volumeDims)) + 0.5);
+// The world position of a voxel's centre.
+vec3 voxelCentre(GeometryParams params, uint voxel) {
+  return indexToWorldPoint(params, vec3(voxelCoordinates(voxel, params.volumeDims)) + 0.5);
+}
+
+// `world`: the splat's centre (the voxel's, or its place on a trajectory); `classified`: the
+// transfer table's colour and opacity per voxel unit at the voxel's value.
+SplatVertex splatVertex(GeometryParams params, vec3 world, vec3 gradient, vec4 classified, bool perspective,
+                        bool shading, bool headlight, int shininessPower) {
   ProjectedPoint projected = projectPoint(world, params.eye, params.forward, params.right, params.up,
                                           params.halfExtent, params.imageSize, perspective);
   SplatVertex v;

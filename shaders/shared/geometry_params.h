@@ -12,6 +12,7 @@ VOLTRA_SHARED_BEGIN
 VOLTRA_CONST(uint, kGeometryBindingParams, 0)
 VOLTRA_CONST(uint, kGeometryBindingTransfer, 1)   // 1D table of colour and opacity per voxel unit
 VOLTRA_CONST(uint, kGeometryBindingRayInfo, 2)    // the raycast's termination depth (compositing "over")
+VOLTRA_CONST(uint, kGeometryBindingTransition, 3) // a transition's t_a per departure position (float[])
 
 // Specialization constant ids of splat.vert / splat.frag and line.vert / line.frag.
 VOLTRA_CONST(uint, kSplatSpecKernel, 0)        // 0 Gaussian, 1 flat
@@ -21,6 +22,7 @@ VOLTRA_CONST(uint, kGeometrySpecPerspective, 3)
 VOLTRA_CONST(uint, kGeometrySpecShininessPower, 4)
 VOLTRA_CONST(uint, kGeometrySpecOutput, 5)        // kGeometryOutput*: what the fragment writes
 VOLTRA_CONST(uint, kGeometrySpecLit, 6)           // lines: illuminated
+VOLTRA_CONST(uint, kSplatSpecTrajectoryDegree, 7) // splats on Bezier trajectories of this degree; 0: at the grid
 
 VOLTRA_CONST(int, kSplatKernelGaussian, 0)
 VOLTRA_CONST(int, kSplatKernelFlat, 1)
@@ -37,6 +39,14 @@ struct SplatRecord {
   uint voxel;
   float windowed;
   float gradient[3];
+};
+
+// A transitioning splat's other end and its place in the departure order (16 bytes), in
+// the splat list's order: the destination in world coordinates (the histogram position, or
+// for a reverse transition its start there) and the departure position p of its level.
+struct TransitionRecord {
+  float destination[3];
+  uint position;
 };
 
 struct GeometryParams {
@@ -70,6 +80,13 @@ struct GeometryParams {
   float depthScale;
   // Lines: the diffuse exponent of (L.N)^p.
   float diffuseExponent;
+  // Transitions (kSplatSpecTrajectoryDegree > 0, lib/trajectory.glsl): the lift l n_h of the
+  // destination's plane in world units, the volume's centre and the cubic's outward factor,
+  // and whether the curve runs from the destination to the grid (reverse).
+  vec3 liftWorld;
+  vec3 volumeCentre;
+  float outward;
+  uint reverse;
 };
 
 VOLTRA_SHARED_END

@@ -62,6 +62,13 @@ VOLTRA_CONST(uint, kSpecCornerBits, 26)      // values come from a corner atlas 
 VOLTRA_CONST(uint, kSpecWholeVolumeAtlas, 27)  // one atlas slot holds the whole volume
 VOLTRA_CONST(uint, kSpecGeometryLayer, 28)     // splats and lines inserted into the march at their depth
 VOLTRA_CONST(uint, kSpecCrop, 29)              // rays see the crop box only, reconstruction clamped to it
+VOLTRA_CONST(uint, kSpecKeep, 30)              // a transition's split by value (kKeep*)
+
+// What a transition's raycast keeps in the grid by value (kSpecKeep, lib/transition_keep.glsl):
+// nothing removed, samples by windowed intensity, or by gradient magnitude.
+VOLTRA_CONST(int, kKeepAll, 0)
+VOLTRA_CONST(int, kKeepByIntensity, 1)
+VOLTRA_CONST(int, kKeepByGradient, 2)
 
 // Ramps of the exact transfer function (engine/volume/transfer_ramps.hpp).
 VOLTRA_CONST(int, kMaxRamps, 8)
@@ -134,6 +141,12 @@ struct RaycastParams {
   // renders, values reconstructed as if the volume ended at its faces.
   vec3 cropLo;
   vec3 cropHi;
+  // A transition's split by value (kSpecKeep): a sample stays where its value v lies in
+  // [keptValues.x, keptValues.y) or its windowed intensity outside the selection's
+  // [selectedValues.x, selectedValues.y]; v is the windowed intensity, or the gradient
+  // magnitude in windowed units per voxel unit. Infinite bounds where a side is open.
+  vec2 keptValues;
+  vec2 selectedValues;
 
   // Sampling (lib/ray_samples.glsl).
   float stepWorld;      // world units

@@ -46,6 +46,8 @@ const std::map<std::string, std::size_t> kMembers = {
     MEMBER(inverseAtlasSize),
     MEMBER(cropLo),
     MEMBER(cropHi),
+    MEMBER(keptValues),
+    MEMBER(selectedValues),
     MEMBER(stepWorld),
     MEMBER(voxelUnit),
     MEMBER(earlyTermination),

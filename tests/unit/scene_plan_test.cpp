@@ -106,8 +106,40 @@ TEST(ScenePlan, ForcedLayoutsThatCannotServeAreRefusedWithTheReason) {
   EXPECT_NE(refusal({{"value_atlas", "corners"}, {"shading", true}}).find("stored gradients"), std::string::npos);
   EXPECT_NE(refusal({{"classification", "pre"}, {"mode", "mip"}}).find("composite only"), std::string::npos);
   EXPECT_NE(refusal({{"step", 1e-6}}).find("2^24"), std::string::npos);
-  EXPECT_NE(refusal({{"animation", {{"from", "volume"}, {"to", "histogram2d"}}}}).find("does not draw transitions"),
+}
+
+TEST(ScenePlan, TransitionsChooseTheRaycastersSplitRule) {
+  const Planned still = plan({});
+  EXPECT_EQ(still.plan.variant.keep, shader::kKeepAll);
+  EXPECT_FALSE(still.plan.variant.crop);
+  const Planned byZ = plan({{"animation", {{"to", "histogram2d"}}}});
+  EXPECT_TRUE(byZ.plan.variant.crop);
+  EXPECT_EQ(byZ.plan.variant.keep, shader::kKeepByIntensity);  // only to keep nothing at the end
+  EXPECT_EQ(byZ.scene.renderMode, RenderMode::kHybrid);
+  const Planned byGradient = plan({{"animation", {{"to", "histogram2d"}, {"delay", {{"attribute", "gradient"}}}}}});
+  EXPECT_FALSE(byGradient.plan.variant.crop);
+  EXPECT_EQ(byGradient.plan.variant.keep, shader::kKeepByGradient);
+  EXPECT_EQ(byGradient.plan.variant.gradientSource, shader::kGradientStored);  // unshaded, yet the split reads it
+}
+
+TEST(ScenePlan, TransitionsTheSplitCannotDrawAreRefusedWithTheReason) {
+  const nlohmann::json animation = {{"from", "volume"}, {"to", "histogram2d"}};
+  EXPECT_EQ(refusal({{"animation", animation}}), "");
+  EXPECT_NE(refusal({{"animation", animation}, {"render_mode", "raycast"}}).find("render_mode \"hybrid\""),
             std::string::npos);
+  EXPECT_NE(refusal({{"animation", animation}, {"splats", {{"blend", "sorted"}}}}).find("\"sorted\""),
+            std::string::npos);
+  nlohmann::json cells = animation;
+  cells["split"] = "cells";
+  EXPECT_NE(refusal({{"animation", cells}}).find("\"cells\""), std::string::npos);
+  nlohmann::json sphere = animation;
+  sphere["select"] = {{"sphere", {{"centre", {1, 1, 1}}, {"diameter", 2}}}};
+  EXPECT_NE(refusal({{"animation", sphere}}).find("sphere or box"), std::string::npos);
+  nlohmann::json window = animation;
+  window["select"] = {{"window", {0, 1}}};
+  EXPECT_NE(refusal({{"animation", window}}).find("crop"), std::string::npos);  // the default delay is by z
+  window["delay"] = {{"attribute", "intensity"}};
+  EXPECT_EQ(refusal({{"animation", window}}), "");
 }
 
 TEST(ScenePlan, DeviceLimitsDecideTheLayout) {

@@ -1,0 +1,80 @@
+// A scene's transition as the renderer draws it (docs/transitions.md), decided on the host:
+// once per classification, the animated voxels' splat list in departure order with each
+// voxel's destination and departure position, and the raycaster's split rule; then per
+// frame t = k / 2^24 the range of the list to draw, each position's t_a and what the
+// raycaster keeps in the grid. Both renderers read the same integer decisions (D10), so a
+// voxel is drawn by exactly one of them. Pure functions of their inputs (no device).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "anim/levels.hpp"
+#include "anim/transition.hpp"
+#include "plan/classification_tables.hpp"
+#include "plan/splat_set.hpp"
+#include "scene/scene.hpp"
+#include "shared/geometry_params.h"
+#include "shared/raycast_params.h"
+#include "volume/volume.hpp"
+
+namespace voltra {
+
+// The raycaster's split by value (shaders/lib/transition_keep.glsl): a sample stays where
+// its value lies in [kept.x, kept.y) or its windowed intensity outside [selected.x, selected.y].
+struct RaycastKeep {
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  int rule = shader::kKeepAll;
+  glm::dvec2 kept{-kInf, kInf};  // windowed intensity, or gradient magnitude per voxel unit
+  glm::dvec2 selected{-kInf, kInf};
+  // `w`: windowed intensity; `m`: gradient magnitude in windowed units per voxel unit.
+  bool keeps(double w, double m) const {
+    if (rule == shader::kKeepAll) return true;
+    const double v = rule == shader::kKeepByGradient ? m : w;
+    return (v >= kept.x && v < kept.y) || !(w >= selected.x && w <= selected.y);
+  }
+};
+
+// Which rule a transition's raycast uses: coordinates crop (and by intensity only to keep
+// nothing), intensity and gradient compare. kKeepAll without an animation.
+int raycastKeepRule(const Scene& scene);
+
+struct TransitionModel {
+  bool active = false;  // some voxel is animated
+  anim::LevelTable levels;
+  anim::TransitionSettings settings;
+  std::vector<uint64_t> offsets;                  // per departure position, its first record; Q + 1 entries
+  SplatSet splats;                                // the splat list, in departure order
+  std::vector<shader::TransitionRecord> records;  // the same order
+  int degree = 1;
+  glm::dvec3 liftWorld{0.0};
+  glm::dvec3 volumeCentre{0.0};
+  double outward = 1.0;
+  double gradientPerVoxelUnit = 1.0;  // anim's world gradient -> the raycaster's per voxel unit
+  glm::dvec2 selectedWindowed{-RaycastKeep::kInf, RaycastKeep::kInf};
+  int keepRule = shader::kKeepAll;
+};
+
+// Fails where the scene's animation cannot be drawn (see validateAnimation). A scene whose
+// classification and selection animate no voxel gives an inactive model: the volume stays.
+TransitionModel buildTransition(const Scene& scene, const Volume& volume, const ClassificationTables& tables);
+
+struct TransitionFrame {
+  anim::TransitionState state;
+  std::vector<float> positionParameters;  // t_a per departure position (0: at its start, 1: arrived)
+  CropBox crop;                           // the raycaster's box
+  RaycastKeep keep;
+};
+
+TransitionFrame transitionFrame(const TransitionModel& model, glm::ivec3 volumeDims, uint32_t k);
+
+// What the renderer cannot draw in a transition, named: the raycaster's split needs composite
+// post-classification, splats that are not sorted on the host, and a selection the split
+// can test (a value window with intensity or gradient delays).
+void validateAnimation(const Scene& scene);
+
+}  // namespace voltra

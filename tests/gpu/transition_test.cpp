@@ -1,0 +1,366 @@
+// Transitions drawn by the hybrid (docs/transitions.md): each animated voxel is drawn by
+// exactly one of the raycaster (still in the grid) and the splats (on the way or arrived),
+// decided once per frame on the host. Checked with one voxel per pixel, nearest
+// reconstruction, flat 1-pixel splats and an orthographic axis view, where a splat at its
+// own grid position covers exactly the pixel its voxel's ray would: frozen transitions
+// (destinations = grid positions) must give the pure raycast at every t, and the splats
+// drawn must be the brute-force count of departed voxels. Then the destination: a 2D
+// histogram seen face-on at t = 1 covers exactly its non-empty bins; and the raycaster's
+// share under an intensity delay is the CPU reference with the transfer function cut.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "anim/levels.hpp"
+#include "anim/voxel_attributes.hpp"
+#include "plan/classification_tables.hpp"
+#include "reference/reference_renderer.hpp"
+#include "render/renderer.hpp"
+#include "support/gpu_fixture.hpp"
+#include "support/image_compare.hpp"
+#include "support/scene_builder.hpp"
+
+namespace voltra::test {
+namespace {
+
+constexpr uint32_t kSteps = 1u << 24;
+__extension__ typedef unsigned __int128 Wide;  // products reach 2^24 * 2^24 * Q
+
+nlohmann::json exactScene() {
+  return nlohmann::json::parse(R"({
+    "volume": {"generate": "blobs", "size": [8, 8, 8]},
+    "interpolation": "nearest", "step": 1, "early_termination": false, "transfer_evaluation": "table",
+    "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.2, 0.2, 0.3, 0.9, 0.05], [0.6, 0.9, 0.6, 0.3, 0.4],
+                                     [1, 1, 1, 1, 0.8]]},
+    "splats": {"kernel": "flat"},
+    "camera": {"projection": "orthographic", "eye": [4, 4, 30], "target": [4, 4, 4], "up": [0, 1, 0],
+               "ortho_height": 8},
+    "image": {"width": 8, "height": 8, "background": [0, 0, 0, 1]},
+    "tile": [8, 8]})");
+}
+
+double maxDifference(const render::Frame& a, const render::Frame& b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, double(std::abs(a.rgba[i] - b.rgba[i])));
+  return worst;
+}
+
+render::Frame pureRaycast(gpu::Context& context, nlohmann::json document) {
+  document.erase("splats");
+  document.erase("animation");
+  TestScene test = buildScene(document);
+  render::Renderer renderer(context, test.scene, test.volume.volume);
+  return renderer.render();
+}
+
+// The animated voxels' departure positions, by brute force: the voxels the splat table
+// shows, binned by the attribute, positions counted from the lowest occupied bin.
+std::vector<uint32_t> departurePositions(const TestScene& test) {
+  const Scene& scene = test.scene;
+  const Volume& volume = test.volume.volume;
+  const ClassificationTables tables = bakeClassificationTables(scene, volume);
+  const anim::VoxelAttributes attributes =
+      anim::computeVoxelAttributes(volume, tables.window, tables.splatLut, scene.animation->select);
+  const DelayAttribute attribute = scene.animation->delay.attribute;
+  std::vector<int> bins;
+  for (const anim::AnimatedVoxel& voxel : attributes.voxels) {
+    switch (attribute) {
+      case DelayAttribute::kX: bins.push_back(voxel.grid.x); break;
+      case DelayAttribute::kY: bins.push_back(voxel.grid.y); break;
+      case DelayAttribute::kZ: bins.push_back(voxel.grid.z); break;
+      case DelayAttribute::kIntensity: {
+        const int b = int(std::floor(voxel.intensity * scene.animation->intensityBins));
+        bins.push_back(std::min(b, scene.animation->intensityBins - 1));
+        break;
+      }
+      case DelayAttribute::kGradient: {
+        const int b = int(std::floor(voxel.gradient / attributes.gradientMax * scene.animation->gradientBins));
+        bins.push_back(std::min(b, scene.animation->gradientBins - 1));
+        break;
+      }
+    }
+  }
+  const int lowest = *std::min_element(bins.begin(), bins.end());
+  const int levels = *std::max_element(bins.begin(), bins.end()) - lowest + 1;
+  std::vector<uint32_t> positions;
+  for (const int b : bins) {
+    const int level = b - lowest;
+    positions.push_back(uint32_t(scene.animation->delay.order == DelayOrder::kAscending ? level : levels - 1 - level));
+  }
+  return positions;
+}
+
+// Splats a frame draws, by brute force from (5.14) in integers: position p has departed
+// iff k (d + 1) (Q - 1) > d p 2^24 and arrived iff k (d + 1) (Q - 1) >= (d p + Q - 1) 2^24.
+// Forward: the departed; reverse: those not yet arrived in the grid.
+std::size_t expectedSplats(const std::vector<uint32_t>& positions, uint32_t k, uint64_t d, bool reverse) {
+  const uint64_t q = *std::max_element(positions.begin(), positions.end()) + 1;
+  std::size_t count = 0;
+  for (const uint32_t p : positions) {
+    const Wide x = Wide(k) * (d + 1) * (q - 1);
+    const bool departed = q == 1 ? k > 0 : x > Wide(d) * p * kSteps;
+    const bool arrived = q == 1 ? Wide(k) * (d + 1) >= kSteps : x >= (Wide(d) * p + q - 1) * kSteps;
+    count += reverse ? !arrived : departed;
+  }
+  return count;
+}
+
+// Every subinterval border of Q levels with integer delay d (k at s_p and e_p, rounded both
+// ways), and 0, 1, 2^-24, 1 - 2^-24.
+std::vector<uint32_t> sweep(int levels, uint32_t d) {
+  std::set<uint32_t> ks = {0, 1, kSteps / 2, kSteps - 1, kSteps};
+  const double scale = double(d + 1) * double(levels - 1);
+  for (int p = 0; p < levels; ++p) {
+    for (const double border : {double(d) * p / scale, (double(d) * p + levels - 1) / scale}) {
+      const double k = border * kSteps;
+      for (const double r : {std::floor(k), std::floor(k) + 1.0})
+        if (r >= 0.0 && r <= kSteps) ks.insert(uint32_t(r));
+    }
+  }
+  return {ks.begin(), ks.end()};
+}
+
+TEST_F(GpuTest, TransitionAtTheStartIsThePureRaycast) {
+  const render::Frame expected = pureRaycast(context(), exactScene());
+  for (const char* attribute : {"z", "intensity", "gradient"}) {
+    nlohmann::json document = exactScene();
+    document["interpolation"] = "trilinear";
+    document["animation"] = {{"to", "histogram2d"}, {"delay", {{"attribute", attribute}, {"value", "optimal"}}}};
+    nlohmann::json pure = exactScene();
+    pure["interpolation"] = "trilinear";
+    TestScene test = buildScene(document);
+    render::Renderer renderer(context(), test.scene, test.volume.volume);
+    const render::Frame frame = renderer.render();
+    EXPECT_EQ(frame.splatsDrawn, 0u) << attribute;
+    EXPECT_LE(maxDifference(frame, pureRaycast(context(), pure)), 1e-6) << attribute;
+  }
+  (void)expected;
+}
+
+// One frozen transition swept over every subinterval border: the image stays the pure
+// raycast's, the splats drawn are the departed (or not yet arrived) voxels.
+std::size_t checkFrozenSweep(gpu::Context& context, const nlohmann::json& document, const std::string& name) {
+  const render::Frame expected = pureRaycast(context, document);
+  TestScene test = buildScene(document);
+  const std::vector<uint32_t> positions = departurePositions(test);
+  const int levels = int(*std::max_element(positions.begin(), positions.end())) + 1;
+  const bool reverse = test.scene.animation->reverse();
+  render::Renderer renderer(context, test.scene, test.volume.volume);
+  std::size_t splats = 0;
+  for (const uint32_t k : sweep(levels, 2)) {
+    renderer.setAnimationStep(k);
+    const render::Frame frame = renderer.render();
+    EXPECT_LE(maxDifference(frame, expected), 1e-6) << name << " k " << k;
+    EXPECT_EQ(frame.splatsDrawn, expectedSplats(positions, k, 2, reverse)) << name << " k " << k;
+    splats += frame.splatsDrawn;
+  }
+  return splats;
+}
+
+nlohmann::json frozenAnimation(const char* attribute, const char* order, bool reverse) {
+  return {{"from", reverse ? "histogram2d" : "volume"},
+          {"to", reverse ? "volume" : "histogram2d"},
+          {"frozen", true},
+          {"bins", {{"intensity", 8}, {"gradient", 8}}},
+          {"delay", {{"attribute", attribute}, {"order", order}, {"value", 2}}}};
+}
+
+TEST_F(GpuTest, FrozenTransitionsDrawEveryVoxelExactlyOnce) {
+  // A one-voxel-thick slab seen along z: each pixel holds one voxel, so whichever renderer
+  // draws it, the pixel must not change.
+  std::size_t splatsSeen = 0;
+  for (const char* attribute : {"x", "y", "intensity", "gradient"}) {
+    for (const bool reverse : {false, true}) {
+      for (const char* order : {"ascending", "descending"}) {
+        nlohmann::json document = exactScene();
+        document["volume"]["size"] = {8, 8, 1};
+        document["camera"]["target"] = {4, 4, 0.5};
+        document["animation"] = frozenAnimation(attribute, order, reverse);
+        splatsSeen +=
+            checkFrozenSweep(context(), document, std::string(attribute) + " " + order + (reverse ? " reverse" : ""));
+      }
+    }
+  }
+  EXPECT_GT(splatsSeen, 500u);
+}
+
+TEST_F(GpuTest, FrozenDepthDelaysDrawEveryVoxelExactlyOnce) {
+  // A cube seen along z, delayed by z: the splats of a pixel lie behind (or in front of)
+  // all its raycast samples, and are drawn back to front when the eye looks against the
+  // departure order (unsorted splats blend in list order).
+  std::size_t splatsSeen = 0;
+  for (const bool reverse : {false, true}) {
+    for (const char* order : {"ascending", "descending"}) {
+      nlohmann::json document = exactScene();
+      if (std::string(order) == "descending") document["camera"]["eye"] = {4, 4, -22};
+      document["animation"] = frozenAnimation("z", order, reverse);
+      splatsSeen += checkFrozenSweep(context(), document, std::string("z ") + order + (reverse ? " reverse" : ""));
+    }
+  }
+  EXPECT_GT(splatsSeen, 1000u);
+}
+
+TEST_F(GpuTest, TransitionDrawsTheDepartedCountAtEveryBorder) {
+  for (const char* attribute : {"z", "intensity"}) {
+    for (const uint32_t d : {0u, 1u, 5u}) {
+      nlohmann::json document = exactScene();
+      document["animation"] = {{"to", "histogram_intensity"},
+                               {"degree", 3},
+                               {"bins", {{"intensity", 6}}},
+                               {"delay", {{"attribute", attribute}, {"value", d}}}};
+      TestScene test = buildScene(document);
+      const std::vector<uint32_t> positions = departurePositions(test);
+      const int levels = int(*std::max_element(positions.begin(), positions.end())) + 1;
+      render::Renderer renderer(context(), test.scene, test.volume.volume);
+      for (const uint32_t k : sweep(levels, d)) {
+        renderer.setAnimationStep(k);
+        const render::Frame frame = renderer.render();
+        EXPECT_EQ(frame.splatsDrawn, expectedSplats(positions, k, d, false)) << attribute << " d " << d << " k " << k;
+        for (const float v : frame.rgba) ASSERT_TRUE(std::isfinite(v)) << attribute << " d " << d << " k " << k;
+      }
+    }
+  }
+}
+
+TEST_F(GpuTest, HistogramSeenFaceOnAtTheEndCoversItsNonEmptyBins) {
+  // The volume spans [0, 8]^3; its 2D histogram's square (side 8) stands beside it at
+  // x in [8.8, 16.8], y in [0, 8], z = 4. Seen face-on with one pixel per bin.
+  nlohmann::json document = exactScene();
+  document["animation"] = {{"to", "histogram2d"}, {"t", 1.0}, {"bins", {{"intensity", 8}, {"gradient", 8}}}};
+  document["camera"] = {{"projection", "orthographic"},
+                        {"eye", {12.8, 4, 30}},
+                        {"target", {12.8, 4, 4}},
+                        {"up", {0, 1, 0}},
+                        {"ortho_height", 8}};
+  TestScene test = buildScene(document);
+  render::Renderer renderer(context(), test.scene, test.volume.volume);
+  const render::Frame frame = renderer.render();
+
+  const ClassificationTables tables = bakeClassificationTables(test.scene, test.volume.volume);
+  const anim::VoxelAttributes attributes =
+      anim::computeVoxelAttributes(test.volume.volume, tables.window, tables.splatLut, {});
+  std::set<std::pair<int, int>> bins;  // (intensity bin, gradient bin), by brute force
+  for (const anim::AnimatedVoxel& voxel : attributes.voxels) {
+    const int i = std::min(int(std::floor(voxel.intensity * 8)), 7);
+    const int g =
+        attributes.gradientMax > 0 ? std::min(int(std::floor(voxel.gradient / attributes.gradientMax * 8)), 7) : 0;
+    bins.insert({i, g});
+  }
+  ASSERT_GT(bins.size(), 3u);
+  EXPECT_EQ(frame.splatsDrawn, attributes.voxels.size());
+  std::set<std::pair<int, int>> covered;
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 0; x < 8; ++x) {
+      const std::size_t i = (std::size_t(y) * 8 + x) * 4;
+      // Covered: brighter than the black background.
+      if (frame.rgba[i] + frame.rgba[i + 1] + frame.rgba[i + 2] > 0.0f) covered.insert({x, 7 - y});
+    }
+  }
+  EXPECT_EQ(covered, bins);
+}
+
+// The transfer function's opacity cut to zero below w (a jump there, evaluated exactly).
+nlohmann::json cutBelow(const nlohmann::json& points, double w) {
+  nlohmann::json cut = nlohmann::json::array();
+  cut.push_back({0.0, 0, 0, 0, 0});
+  cut.push_back({w, 0, 0, 0, 0});
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const double w0 = points[i][0], w1 = points[i + 1][0];
+    if (w >= w0 && w < w1) {
+      const double u = (w - w0) / (w1 - w0);
+      nlohmann::json at = {w};
+      for (int c = 1; c < 5; ++c) at.push_back((1 - u) * double(points[i][c]) + u * double(points[i + 1][c]));
+      cut.push_back(at);
+    }
+    if (double(points[i + 1][0]) > w) cut.push_back(points[i + 1]);
+  }
+  return cut;
+}
+
+TEST_F(GpuTest, IntensityDelayKeepsTheLevelsAtAndAboveTheThresholdInTheRaycast) {
+  // The histogram far off to the side, so that the frame shows the raycaster's share: at a
+  // border between subintervals (d = Q - 1, no overlap) no level is on its way.
+  nlohmann::json document = exactScene();
+  document["interpolation"] = "trilinear";
+  document["transfer_evaluation"] = "exact";
+  document["image"] = {{"width", 48}, {"height", 48}, {"background", {0, 0, 0, 1}}};
+  document["camera"] = {{"eye", {9, 7, 24}}, {"target", {4, 4, 4}}, {"fov_deg", 30}};
+  const int bins = 5;
+  const nlohmann::json far = {1, 0, 0, 1000, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};  // rows
+  document["animation"] = {{"to", "histogram_intensity"},
+                           {"bins", {{"intensity", bins}}},
+                           {"representations", {{"histogram_intensity", {{"placement", {{"matrix", far}}}}}}},
+                           {"delay", {{"attribute", "intensity"}, {"value", "optimal"}}}};
+  TestScene test = buildScene(document);
+  // Levels by brute force: windowed values of the animated voxels per bin.
+  const ClassificationTables tables = bakeClassificationTables(test.scene, test.volume.volume);
+  const anim::VoxelAttributes attributes =
+      anim::computeVoxelAttributes(test.volume.volume, tables.window, tables.splatLut, {});
+  std::map<int, std::pair<double, double>> ranges;
+  for (const anim::AnimatedVoxel& voxel : attributes.voxels) {
+    const int b = std::min(int(std::floor(voxel.intensity * bins)), bins - 1);
+    auto [it, fresh] = ranges.try_emplace(b, voxel.intensity, voxel.intensity);
+    it->second = {std::min(it->second.first, voxel.intensity), std::max(it->second.second, voxel.intensity)};
+  }
+  const int lowest = ranges.begin()->first, levels = ranges.rbegin()->first - lowest + 1;
+  ASSERT_GE(levels, 3);
+  render::Renderer renderer(context(), test.scene, test.volume.volume);
+  int compared = 0;
+  for (int departed = 1; departed < levels; ++departed) {
+    if (!ranges.count(lowest + departed)) continue;
+    // d = Q - 1: level p leaves after t = p / Q and arrives at (p + 1) / Q; one step before
+    // p / Q, level p - 1 is a hair from the far histogram, off the image.
+    const uint32_t k = uint32_t(std::floor(double(departed) / levels * double(kSteps)));
+    renderer.setAnimationStep(k);
+    const render::Frame frame = renderer.render();
+    ASSERT_EQ(frame.splatsDrawn, [&] {
+      std::size_t n = 0;
+      for (const anim::AnimatedVoxel& voxel : attributes.voxels)
+        n += std::min(int(std::floor(voxel.intensity * bins)), bins - 1) - lowest < departed;
+      return n;
+    }()) << departed;
+    double below = -1.0;
+    for (const auto& [b, range] : ranges)
+      if (b - lowest < departed) below = std::max(below, range.second);
+    const double threshold = 0.5 * (below + ranges.at(lowest + departed).first);
+    nlohmann::json cutDocument = document;
+    cutDocument.erase("animation");
+    cutDocument.erase("splats");
+    cutDocument["transfer_function"]["points"] = cutBelow(document["transfer_function"]["points"], threshold);
+    const TestScene cut = buildScene(cutDocument);
+    const reference::ReferenceImage expected = reference::renderReference(cut.scene, cut.volume.volume);
+    const std::string failure =
+        checkImages("transition_intensity_cut_" + std::to_string(departed), frame, expected, 2.0 / 255.0, 0.5 / 255.0);
+    EXPECT_TRUE(failure.empty()) << "levels departed " << departed << ": " << failure;
+    ++compared;
+  }
+  EXPECT_GE(compared, 2);
+}
+
+TEST_F(GpuTest, TransitionsStayFiniteAtTheExtremes) {
+  // The largest delay the 2^24 steps allow, t one step from either end, a single visible
+  // voxel, and a selection that holds nothing (the volume stays in the grid).
+  const render::Frame still = pureRaycast(context(), exactScene());
+  nlohmann::json document = exactScene();
+  document["animation"] = {{"to", "histogram2d"}, {"degree", 2}, {"delay", {{"attribute", "z"}, {"value", 8388607}}}};
+  TestScene huge = buildScene(document);
+  render::Renderer renderer(context(), huge.scene, huge.volume.volume);
+  for (const uint32_t k : {1u, kSteps - 1, kSteps}) {
+    renderer.setAnimationStep(k);
+    const render::Frame frame = renderer.render();
+    for (const float v : frame.rgba) ASSERT_TRUE(std::isfinite(v)) << k;
+  }
+  document["animation"]["select"] = {{"window", {5, 6}}};  // the blobs' values lie in [0, 1]
+  document["animation"]["delay"]["attribute"] = "intensity";
+  TestScene empty = buildScene(document);
+  render::Renderer emptyRenderer(context(), empty.scene, empty.volume.volume);
+  emptyRenderer.setAnimationStep(kSteps / 2);
+  const render::Frame frame = emptyRenderer.render();
+  EXPECT_EQ(frame.splatsDrawn, 0u);
+  EXPECT_LE(maxDifference(frame, still), 1e-6);
+}
+
+}  // namespace
+}  // namespace voltra::test
