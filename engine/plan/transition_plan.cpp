@@ -1,7 +1,9 @@
 #include "plan/transition_plan.hpp"
 
+#include "anim/bezier.hpp"
 #include "anim/histogram.hpp"
 #include "anim/representation.hpp"
+#include "anim/trajectory.hpp"
 #include "anim/voxel_attributes.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -136,6 +138,29 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
                                        : glm::dvec3(placement * glm::dvec4(local[v], 1.0));
     model.records.push_back({{float(destination.x), float(destination.y), float(destination.z)},
                              uint32_t(model.settings.positionOf(int(model.levels.levelOfVoxel[v])))});
+  }
+  if (animation.trajectories && !animation.frozen) {
+    const TrajectorySettings& wanted = *animation.trajectories;
+    const anim::TrajectoryShape shape{.degree = animation.degree, .lift = animation.lift, .outward = animation.outward};
+    for (const uint32_t v : order) {
+      const anim::AnimatedVoxel& voxel = attributes.voxels[v];
+      if (!anim::selected(volume, wanted.select, voxel.grid, volume.rawValueAt(voxel.grid))) continue;
+      if (++model.neighbourhood > std::size_t(wanted.maxLines)) continue;
+      const glm::dvec3 grid(toWorld * glm::dvec4(glm::dvec3(voxel.grid) + 0.5, 1.0));
+      const anim::ControlPolygon polygon =
+          anim::controlPolygon(grid, local[v], placement, model.volumeCentre, shape, model.settings.reverse);
+      Polyline line;
+      for (int s = 0; s <= wanted.segments; ++s) {
+        line.points.push_back(
+            anim::deCasteljau<double>(polygon.points, polygon.degree, double(s) / wanted.segments).position);
+      }
+      line.color = glm::dvec4(glm::dvec3(scene.transferFunction.evaluate(voxel.intensity)), 1.0);
+      model.trajectories.push_back(std::move(line));
+    }
+    if (model.neighbourhood > model.trajectories.size()) {
+      log::warning("trajectories: the neighbourhood holds ", model.neighbourhood,
+                   " animated voxels; drawing the first ", model.trajectories.size(), " (trajectories.max_lines)");
+    }
   }
   return model;
 }

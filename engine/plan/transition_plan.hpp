@@ -57,6 +57,10 @@ struct TransitionModel {
   double gradientPerVoxelUnit = 1.0;  // anim's world gradient -> the raycaster's per voxel unit
   glm::dvec2 selectedWindowed{-RaycastKeep::kInf, RaycastKeep::kInf};
   int keepRule = shader::kKeepAll;
+  // The neighbourhood's trajectories (the scene key `trajectories`): the curves the splats
+  // follow, sampled in double, coloured by the transfer function at each voxel's value.
+  std::vector<Polyline> trajectories;
+  std::size_t neighbourhood = 0;  // animated voxels the selection holds (lines are capped)
 };
 
 // Fails where the scene's animation cannot be drawn (see validateAnimation). A scene whose

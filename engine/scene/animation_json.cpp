@@ -124,9 +124,23 @@ void parseRepresentations(ObjectReader reader, AnimationSettings& animation) {
   reader.finish();
 }
 
+void parseTrajectories(ObjectReader reader, TrajectorySettings& trajectories) {
+  if (!reader.has("select")) fail("trajectories.select: missing (the neighbourhood: a sphere, box or window)");
+  parseSelection(ObjectReader(reader.raw("select"), "trajectories.select"), trajectories.select);
+  trajectories.maxLines = reader.integer("max_lines", trajectories.maxLines);
+  require(trajectories.maxLines >= 1 && trajectories.maxLines <= 65536, reader.child("max_lines"),
+          "must be in [1, 65536]");
+  trajectories.segments = reader.integer("segments", trajectories.segments);
+  require(trajectories.segments >= 1 && trajectories.segments <= 1024, reader.child("segments"),
+          "must be in [1, 1024]");
+  reader.finish();
+}
+
 }  // namespace
 
 void parseAnimation(ObjectReader& root, Scene& scene) {
+  if (root.has("trajectories") && !root.has("animation"))
+    fail("trajectories: the curves of a transition; the scene has no animation");
   if (!root.has("animation")) return;
   ObjectReader reader(root.raw("animation"), "animation");
   AnimationSettings animation;
@@ -158,6 +172,11 @@ void parseAnimation(ObjectReader& root, Scene& scene) {
   if (reader.has("representations"))
     parseRepresentations(ObjectReader(reader.raw("representations"), "animation.representations"), animation);
   reader.finish();
+  if (root.has("trajectories")) {
+    TrajectorySettings trajectories;
+    parseTrajectories(ObjectReader(root.raw("trajectories"), "trajectories"), trajectories);
+    animation.trajectories = trajectories;
+  }
   // §2.6: the raycaster leaves moved voxels out by thresholds on post-classified composite samples.
   if (scene.mode != BlendMode::kComposite || scene.classification != Classification::kPost)
     fail("animation: transitions render with mode \"composite\" and classification \"post\" (the scene has \"",
@@ -213,6 +232,15 @@ void writeAnimation(const Scene& scene, nlohmann::json& out) {
   }
   if (!representations.empty()) animation["representations"] = representations;
   out["animation"] = animation;
+  if (a.trajectories) {
+    const TrajectorySettings& t = *a.trajectories;
+    json select = json::object();
+    if (t.select.window) select["window"] = vec(*t.select.window);
+    if (t.select.sphere)
+      select["sphere"] = {{"centre", vec(t.select.sphere->centre)}, {"diameter", t.select.sphere->diameter}};
+    if (t.select.box) select["box"] = {{"min", vec(t.select.box->min)}, {"max", vec(t.select.box->max)}};
+    out["trajectories"] = {{"select", select}, {"max_lines", t.maxLines}, {"segments", t.segments}};
+  }
 }
 
 }  // namespace voltra

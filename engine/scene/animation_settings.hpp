@@ -49,6 +49,16 @@ struct RepresentationPlacement {
   std::optional<glm::dmat4> matrix;  // nullopt: beside the volume (anim/representation.hpp)
 };
 
+// The neighbourhood whose trajectories are drawn as illuminated lines (the scene key
+// `trajectories`, thesis §6.1.2): the animated voxels `select` keeps, at most `maxLines` of
+// them (the first in splat order), each curve in `segments` pieces. Drawn by the line pass
+// with the `lines` settings (width, opacity, rasterization, lighting).
+struct TrajectorySettings {
+  VoxelSelection select;
+  int maxLines = 256;
+  int segments = 32;
+};
+
 struct AnimationSettings {
   Representation from = Representation::kVolume;
   Representation to = Representation::kHistogram2d;
@@ -65,6 +75,7 @@ struct AnimationSettings {
   // Every voxel's destination is its own grid position: the splats replace the raycast
   // voxel for voxel, so the image must not change with t (a check of the split).
   bool frozen = false;
+  std::optional<TrajectorySettings> trajectories;
   VoxelSelection select;
   int intensityBins = 256;
   int gradientBins = 256;

@@ -323,5 +323,31 @@ TEST_F(Cli, ConstantVolumesRenderEmptyWithAWarning) {
   }
 }
 
+TEST_F(Cli, RendersATransitionFrameAtTheTGiven) {
+  const nlohmann::json scene = {
+      {"volume", {{"generate", "blobs"}, {"size", {16, 16, 16}}}},
+      {"image", {{"width", 48}, {"height", 32}}},
+      {"animation",
+       {{"to", "histogram2d"}, {"degree", 2}, {"delay", {{"attribute", "intensity"}, {"value", "optimal"}}}}},
+      {"trajectories", {{"select", {{"sphere", {{"centre", {8, 8, 8}}, {"diameter", 4}}}}}, {"max_lines", 3}}}};
+  const fs::path path = writeScene(scene);
+  std::size_t previous = 0;
+  for (const char* t : {"0", "0.5", "1"}) {
+    const CommandResult run =
+        voltra("render " + path.string() + " --set animation.t=" + t + " -o " + file("frame.png").string() +
+               " --report " + file("report.json").string() + " --validation");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
+    const std::size_t splats = report["splats_drawn"].get<std::size_t>();
+    EXPECT_GE(splats, previous) << t;  // forward: the departed prefix only grows
+    previous = splats;
+    EXPECT_EQ(report["lines_drawn"].get<std::size_t>(), 3u * 32u) << t;
+    EXPECT_DOUBLE_EQ(report["settings"]["animation"]["t"].get<double>(), std::stod(t));
+  }
+  EXPECT_GT(previous, 100u);
+  expectRefused("render " + path.string() + " --set splats.blend=sorted", "splats.blend \"sorted\"");
+  expectRefused("render " + path.string() + " --set animation.t=1.5", "animation.t");
+}
+
 }  // namespace
 }  // namespace voltra::test
