@@ -130,6 +130,16 @@ def table(group):
     return "\n".join(lines)
 
 
+def first_frame(results):
+    """The smallest first frame, or blank for rows that share a renderer (the transition's t)."""
+    values = [r["first_frame_ms"] for r in results if "first_frame_ms" in r]
+    return fmt_ms(min(values)) if values else ""
+
+
+# A 128^3 transition at 512^2: every frame, whatever t and delay, within this (the issue's target).
+TRANSITION_TARGET_MS = 300.0
+
+
 def graphics_table(group):
     """The graphics rows (splats, lines, hybrid), smallest over the runs."""
     order, rows = [], {}
@@ -151,7 +161,7 @@ def graphics_table(group):
         lines.append(f"| {name} | {results[0]['render_mode']} | {span([r['median_gpu_ms'] for r in results])} "
                      f"| {passes('splats_ms')} | {passes('lines_ms')} | {passes('raycast_ms')} "
                      f"| {results[0]['splats_drawn']} | {results[0]['lines_drawn']} "
-                     f"| {fmt_ms(min(r['first_frame_ms'] for r in results))} |")
+                     f"| {first_frame(results)} |")
     targets = []
     for name, (key, target) in GRAPHICS_TARGETS.items():
         values = [r["median_passes"].get(key) for r in rows.get(name, []) if key in r["median_passes"]]
@@ -164,6 +174,12 @@ def graphics_table(group):
         both = parts["128^3 raycast"] + parts["128^3 splats"]
         targets.append(f"- the 128³ hybrid split in half: {fmt_ms(parts['128^3 hybrid at x/2'])} ms against its two parts' "
                        f"{fmt_ms(both)} ms ({'met' if parts['128^3 hybrid at x/2'] <= both else 'not met'}).")
+    transition = {n: min(r["median_gpu_ms"] for r in rows[n]) for n in order if n.startswith("128^3 transition")}
+    if transition:
+        worst = max(transition, key=transition.get)
+        over = [n for n, ms in transition.items() if ms > TRANSITION_TARGET_MS]
+        targets.append(f"- the 128³ transition, every t: at most {fmt_ms(transition[worst])} ms ({worst}) against "
+                       f"{TRANSITION_TARGET_MS:.0f} ms ({'met' if not over else 'not met in ' + str(len(over)) + ' of ' + str(len(transition)) + ' rows'}).")
     return "\n".join(lines) + ("\n\nAgainst the graphics targets:\n\n" + "\n".join(targets) if targets else "")
 
 

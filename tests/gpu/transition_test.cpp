@@ -13,11 +13,16 @@
 #include <map>
 #include <set>
 
+#include "anim/bezier.hpp"
+#include "anim/histogram.hpp"
 #include "anim/levels.hpp"
+#include "anim/representation.hpp"
+#include "anim/trajectory.hpp"
 #include "anim/voxel_attributes.hpp"
 #include "plan/classification_tables.hpp"
 #include "reference/reference_renderer.hpp"
 #include "render/renderer.hpp"
+#include "scene/placement.hpp"
 #include "support/gpu_fixture.hpp"
 #include "support/image_compare.hpp"
 #include "support/scene_builder.hpp"
@@ -259,6 +264,63 @@ TEST_F(GpuTest, HistogramSeenFaceOnAtTheEndCoversItsNonEmptyBins) {
     }
   }
   EXPECT_EQ(covered, bins);
+}
+
+TEST_F(GpuTest, SplatsInFlightSitOnTheirCurves) {
+  // Degree 3 to the 2D histogram, no delay: at t every voxel is at t on its curve. Seen along
+  // -z over the volume and the histogram at two pixels per world unit, flat 2-pixel splats:
+  // the pixel under each voxel's CPU position is covered, and nothing is covered far from them.
+  nlohmann::json document = exactScene();
+  document["animation"] = {
+      {"to", "histogram2d"}, {"degree", 3}, {"t", 0.3}, {"bins", {{"intensity", 8}, {"gradient", 8}}}};
+  document["camera"] = {{"projection", "orthographic"},
+                        {"eye", {8.4, 4, 40}},
+                        {"target", {8.4, 4, 4}},
+                        {"up", {0, 1, 0}},
+                        {"ortho_height", 10}};
+  document["image"] = {{"width", 40}, {"height", 20}, {"background", {0, 0, 0, 1}}};
+  TestScene test = buildScene(document);
+  const Volume& volume = test.volume.volume;
+  render::Renderer renderer(context(), test.scene, volume);
+  const render::Frame frame = renderer.render();
+
+  const ClassificationTables tables = bakeClassificationTables(test.scene, volume);
+  const anim::VoxelAttributes attributes = anim::computeVoxelAttributes(volume, tables.window, tables.splatLut, {});
+  const anim::Histogram2d joint = anim::histogram2d(attributes, 8, 8);
+  const std::vector<glm::dvec3> local =
+      anim::localPositions(Representation::kHistogram2d, {.attributes = &attributes, .joint = &joint});
+  const glm::dmat4 placement = placementOf(volume, *test.scene.animation, Representation::kHistogram2d);
+  const double u = double(test.scene.animation->k) / kSteps;
+  ASSERT_EQ(frame.splatsDrawn, attributes.voxels.size());
+  // World (x, y) -> pixel: 40 x 20 pixels over x in [-1.6, 18.4], y in [-1, 9], rows downward.
+  const auto pixelOf = [](glm::dvec3 p) { return glm::dvec2(2.0 * (p.x + 1.6), 2.0 * (9.0 - p.y)); };
+  std::vector<glm::dvec2> centres;
+  for (std::size_t v = 0; v < attributes.voxels.size(); ++v) {
+    const glm::dvec3 grid = glm::dvec3(attributes.voxels[v].grid) + 0.5;
+    const anim::ControlPolygon polygon = anim::controlPolygon(grid, local[v], placement, glm::dvec3(4.0),
+                                                              {.degree = 3, .lift = 1.0, .outward = 1.0}, false);
+    centres.push_back(pixelOf(anim::deCasteljau<double>(polygon.points, 3, u).position));
+  }
+  const auto covered = [&](int x, int y) {
+    const std::size_t i = (std::size_t(y) * 40 + x) * 4;
+    return frame.rgba[i] + frame.rgba[i + 1] + frame.rgba[i + 2] > 0.0f;
+  };
+  int checked = 0;
+  for (const glm::dvec2 c : centres) {
+    const int x = int(std::floor(c.x)), y = int(std::floor(c.y));
+    if (x < 0 || y < 0 || x >= 40 || y >= 20) continue;
+    EXPECT_TRUE(covered(x, y)) << "splat at pixel (" << c.x << ", " << c.y << ")";
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+  for (int y = 0; y < 20; ++y) {
+    for (int x = 0; x < 40; ++x) {
+      if (!covered(x, y)) continue;
+      double nearest = 1e30;
+      for (const glm::dvec2 c : centres) nearest = std::min(nearest, glm::length(glm::dvec2(x + 0.5, y + 0.5) - c));
+      EXPECT_LE(nearest, 1.5) << "pixel (" << x << ", " << y << ") covered far from every splat";
+    }
+  }
 }
 
 // The transfer function's opacity cut to zero below w (a jump there, evaluated exactly).
