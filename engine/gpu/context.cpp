@@ -24,6 +24,13 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFl
   return VK_FALSE;
 }
 
+bool hasDeviceExtension(const vk::raii::PhysicalDevice& device, const char* name) {
+  for (const auto& extension : device.enumerateDeviceExtensionProperties()) {
+    if (std::strcmp(extension.extensionName, name) == 0) return true;
+  }
+  return false;
+}
+
 std::string lowercase(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
   return text;
@@ -68,6 +75,8 @@ Context::Context(const ContextOptions& options) {
     validationEnabled_ = true;
   }
 
+  for (const std::string& name : options.surfaceExtensions) extensions.push_back(name.c_str());
+
   const vk::ApplicationInfo appInfo{.pApplicationName = "voltra",
                                     .applicationVersion = VK_MAKE_API_VERSION(0, 0, 1, 0),
                                     .pEngineName = "voltra",
@@ -95,6 +104,7 @@ Context::Context(const ContextOptions& options) {
       .ppEnabledExtensionNames = extensions.data()};
   instance_ = vk::raii::Instance(loader_, instanceInfo);
   if (validationEnabled_) messenger_ = vk::raii::DebugUtilsMessengerEXT(instance_, messengerInfo);
+  if (options.createSurface) surface_ = vk::raii::SurfaceKHR(instance_, options.createSurface(*instance_));
 
   // Device selection: by name (option, then $VOLTRA_DEVICE), else the first that computes.
   std::string wanted = options.deviceName;
@@ -102,6 +112,7 @@ Context::Context(const ContextOptions& options) {
     if (const char* env = std::getenv("VOLTRA_DEVICE")) wanted = env;
   }
   std::string available;
+  std::string unpresentable;  // devices passed over because their queue cannot present to the window
   for (auto& candidate : instance_.enumeratePhysicalDevices()) {
     const auto properties = candidate.getProperties();
     const std::string name = properties.deviceName.data();
@@ -110,6 +121,12 @@ Context::Context(const ContextOptions& options) {
     const auto family = universalQueueFamily(candidate);
     if (!family) continue;
     if (!wanted.empty() && lowercase(name).find(lowercase(wanted)) == std::string::npos) continue;
+    // A window needs the same queue to present (one queue serves every pass).
+    if (*surface_ && (!hasDeviceExtension(candidate, VK_KHR_SWAPCHAIN_EXTENSION_NAME) ||
+                      !candidate.getSurfaceSupportKHR(*family, *surface_))) {
+      unpresentable += (unpresentable.empty() ? "" : ", ") + name;
+      continue;
+    }
     physicalDevice_ = std::move(candidate);
     queueFamily_ = *family;
     deviceName_ = name;
@@ -117,6 +134,8 @@ Context::Context(const ContextOptions& options) {
   }
   if (!*physicalDevice_) {
     if (available.empty()) fail("no Vulkan device found (Debian: apt-get install mesa-vulkan-drivers for lavapipe)");
+    if (!unpresentable.empty())
+      fail("no Vulkan device's compute+graphics queue can present to the window; devices: ", unpresentable);
     if (!wanted.empty()) fail("no Vulkan 1.3 compute device matches '", wanted, "'; devices: ", available);
     fail("no Vulkan 1.3 device with a compute+graphics queue; devices: ", available);
   }
@@ -168,10 +187,7 @@ Context::Context(const ContextOptions& options) {
   features_.largePoints = core.largePoints;
   features_.wideLines = core.wideLines;
   // Line modes: only where the extension is there (its features are then queried).
-  bool lineExtension = false;
-  for (const auto& extension : physicalDevice_.enumerateDeviceExtensionProperties()) {
-    if (std::strcmp(extension.extensionName, VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME) == 0) lineExtension = true;
-  }
+  const bool lineExtension = hasDeviceExtension(physicalDevice_, VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME);
   if (lineExtension) {
     const auto lineModes =
         physicalDevice_.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceLineRasterizationFeaturesEXT>()
@@ -194,6 +210,7 @@ Context::Context(const ContextOptions& options) {
   if (!lineExtension) enabled.unlink<vk::PhysicalDeviceLineRasterizationFeaturesEXT>();
   std::vector<const char*> deviceExtensions;
   if (lineExtension) deviceExtensions.push_back(VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME);
+  if (*surface_) deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   enabled.get<vk::PhysicalDeviceVulkan12Features>().hostQueryReset = VK_TRUE;
   enabled.get<vk::PhysicalDeviceVulkan12Features>().scalarBlockLayout = VK_TRUE;
   enabled.get<vk::PhysicalDeviceVulkan13Features>().synchronization2 = VK_TRUE;

@@ -1,11 +1,14 @@
 // The Vulkan context: instance, optional validation, the chosen physical device, one
 // logical device with one queue that does compute, graphics and transfer, and the
-// memory allocator. No window, no surface: everything renders offscreen. Graphics passes
-// use dynamic rendering (Vulkan 1.3), so no render pass objects exist.
+// memory allocator. Offscreen by default; given a window's surface (the viewer), the
+// queue must also present to it and the device gains VK_KHR_swapchain. Graphics passes
+// use dynamic rendering (Vulkan 1.3); only the viewer's overlay has a render pass.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "gpu/allocator.hpp"
 #include "gpu/validation_log.hpp"
@@ -16,6 +19,11 @@ namespace voltra::gpu {
 struct ContextOptions {
   bool validation = false;  // Khronos validation + synchronization validation, messages collected
   std::string deviceName;   // substring of the device name; empty: $VOLTRA_DEVICE, else first
+  // A window to present to: the instance extensions its surface needs, and the function
+  // that makes the surface once the instance exists (the context then owns it). Empty:
+  // offscreen, no surface, no swapchain extension.
+  std::vector<std::string> surfaceExtensions;
+  std::function<VkSurfaceKHR(VkInstance)> createSurface;
 };
 
 // What the renderer needs to know about the device, read once.
@@ -51,6 +59,7 @@ class Context {
   Context& operator=(const Context&) = delete;
   ~Context();
 
+  const vk::raii::Instance& instance() const { return instance_; }
   const vk::raii::Device& device() const { return device_; }
   const vk::raii::PhysicalDevice& physicalDevice() const { return physicalDevice_; }
   const vk::raii::Queue& queue() const { return queue_; }
@@ -62,6 +71,8 @@ class Context {
   MemoryAllocator& allocator() { return *allocator_; }
   ValidationLog& validationLog() { return validationLog_; }
   bool validationEnabled() const { return validationEnabled_; }
+  // The window's surface; null for an offscreen context.
+  vk::SurfaceKHR surface() const { return *surface_; }
 
   // True where the format can be sampled with linear filtering in optimal tiling.
   bool supportsLinearFilter(vk::Format format) const;
@@ -82,6 +93,7 @@ class Context {
   vk::raii::Context loader_;
   vk::raii::Instance instance_{nullptr};
   vk::raii::DebugUtilsMessengerEXT messenger_{nullptr};
+  vk::raii::SurfaceKHR surface_{nullptr};
   vk::raii::PhysicalDevice physicalDevice_{nullptr};
   uint32_t queueFamily_ = 0;
   std::string deviceName_;
