@@ -24,6 +24,9 @@ packages=(
   zlib1g-dev                            # gzip/zlib streams: NIfTI, MGH, MetaImage, vtk.js, VTK XML, NRRD checks
   clang libclang-rt-14-dev libomp-dev   # scripts/fuzz.sh: libFuzzer, its sanitizer runtimes, OpenMP for clang
   clang-format                          # scripts/format.sh; the suite checks that C++ sources are formatted
+  libglfw3-dev                          # voltra view: the window, its input and its Vulkan surface
+  libimgui-dev libstb-dev               # voltra view: Dear ImGui 1.86 panels (its backends are built from the package's sources)
+  xvfb xauth                            # the viewer's test runs it under xvfb-run; so do the VTK peers' renders
 )
 
 missing=()

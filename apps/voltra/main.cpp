@@ -14,6 +14,7 @@
 #include "presets_command.hpp"
 #include "render_command.hpp"
 #include "study_command.hpp"
+#include "view/view_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace voltra;
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
   app::addPresetsCommand(app, presets);
   app::StudyOptions study;
   app::addStudyCommand(app, study, gpu);
+  app::ViewOptions view;
+  app::addViewCommand(app, view, gpu);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -59,6 +62,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("info")) return app::runInfo(info);
     if (app.got_subcommand("presets")) return app::runPresets(presets);
     if (app.got_subcommand("study")) return app::runStudy(study, gpu);
+    if (app.got_subcommand("view")) return app::runView(view, gpu);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "voltra: error: %s\n", error.what());
     return 1;

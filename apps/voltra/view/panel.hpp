@@ -1,0 +1,62 @@
+// The viewer's panels (Dear ImGui windows). Each draws from and edits a PanelContext: the
+// settings being edited and what the last frame measured. A panel only edits the settings
+// and raises requests; the viewer's loop decides how an edit reaches the renderers
+// (render_levels.hpp). A new panel (transitions, a 2D histogram) is one more Panel.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/frame.hpp"
+#include "scene/scene.hpp"
+#include "view/camera_controller.hpp"
+#include "view/refinement_policy.hpp"
+#include "view/value_bins.hpp"
+
+namespace voltra::view {
+
+// What the status line shows: the frame on screen and how it was made.
+struct ViewStatus {
+  Stage stage = Stage::kIdle;
+  glm::ivec2 size{0};      // of the frame shown (before upscaling)
+  glm::ivec2 fullSize{0};  // the full-quality image
+  int accumulated = 0;
+  double renderMs = 0.0;  // wall time of the last render, read-back included
+  double loopMs = 0.0;    // last frame to frame
+  double buildMs = 0.0;   // the last renderer built (an edit without change path, a new level)
+  double uploadGpuMs = 0.0;
+  std::vector<render::PassTime> passes;
+  uint64_t samples = 0;
+  std::string message;  // the last refused edit, or the last file written
+};
+
+struct PanelRequests {
+  bool resetCamera = false;
+  std::optional<AxisView> view;
+  bool screenshot = false;
+  bool saveScene = false;
+};
+
+struct PanelContext {
+  Scene& settings;  // edited in place; `edited` says it changed this frame
+  const ValueBins& bins;
+  const ViewStatus& status;
+  std::string& screenshotPath;
+  std::string& scenePath;
+  bool edited = false;
+  PanelRequests requests;
+};
+
+class Panel {
+ public:
+  virtual ~Panel() = default;
+  virtual void draw(PanelContext& context) = 0;
+};
+
+std::unique_ptr<Panel> makeRenderingPanel();
+std::unique_ptr<Panel> makeTransferPanel();
+std::unique_ptr<Panel> makeStatusPanel();
+
+}  // namespace voltra::view

@@ -1,0 +1,93 @@
+#include "view/render_levels.hpp"
+
+#include "core/error.hpp"
+#include "core/stopwatch.hpp"
+#include "scene/scene_json.hpp"
+
+namespace voltra::view {
+namespace {
+
+bool samePoints(const TransferFunction& a, const TransferFunction& b) {
+  if (a.points().size() != b.points().size()) return false;
+  for (std::size_t i = 0; i < a.points().size(); ++i) {
+    if (a.points()[i].value != b.points()[i].value || a.points()[i].rgba != b.points()[i].rgba) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+glm::ivec2 levelSize(glm::ivec2 full, int divisor) { return (full + divisor - 1) / divisor; }
+
+bool sameExceptChangePaths(const Scene& a, const Scene& b) {
+  Scene aligned = a;
+  aligned.transferFunction = b.transferFunction;
+  aligned.window = b.window;
+  aligned.step = b.step;
+  aligned.earlyTermination = b.earlyTermination;
+  aligned.earlyTerminationAuto = b.earlyTerminationAuto;
+  aligned.camera = b.camera;
+  aligned.jitterSeed = b.jitterSeed;
+  return sceneToJson(aligned) == sceneToJson(b);
+}
+
+RenderLevels::RenderLevels(gpu::Context& context, const Volume& volume, Scene scene, std::vector<int> divisors)
+    : context_(context), volume_(volume), scene_(std::move(scene)) {
+  for (int divisor : divisors) {
+    if (divisor < 1) fail("render level divisor ", divisor);
+    levels_.push_back({.divisor = divisor, .renderer = nullptr});
+  }
+}
+
+glm::ivec2 RenderLevels::size(int level) const {
+  return levelSize({scene_.image.width, scene_.image.height}, levels_[level].divisor);
+}
+
+bool RenderLevels::update(const Scene& next) {
+  if (!sameExceptChangePaths(scene_, next)) {
+    scene_ = next;
+    for (Level& level : levels_) level.renderer.reset();
+    return true;
+  }
+  const Scene previous = scene_;
+  scene_ = next;
+  if (render::Renderer* last = levels_[lastLevel_].renderer.get()) {
+    try {
+      applyChangePaths(*last);
+    } catch (...) {
+      scene_ = previous;
+      applyChangePaths(*last);  // what it held before: possible, it rendered with it
+      throw;
+    }
+  }
+  return false;
+}
+
+void RenderLevels::applyChangePaths(render::Renderer& renderer) const {
+  const Scene& have = renderer.scene();
+  if (have.window != scene_.window && scene_.window) renderer.setWindow(*scene_.window);
+  if (!samePoints(have.transferFunction, scene_.transferFunction)) renderer.setTransferFunction(scene_.transferFunction);
+  if (have.step != scene_.step) renderer.setStep(scene_.step);
+  if (have.earlyTermination != scene_.earlyTermination) renderer.setEarlyTermination(scene_.earlyTermination);
+}
+
+render::Frame RenderLevels::render(int level, const CameraSettings& camera, uint32_t jitterSeed) {
+  Level& chosen = levels_.at(level);
+  lastBuildMs_ = 0.0;
+  if (!chosen.renderer) {
+    Stopwatch build;
+    Scene scaled = scene_;
+    const glm::ivec2 pixels = size(level);
+    scaled.image.width = pixels.x;
+    scaled.image.height = pixels.y;
+    chosen.renderer = std::make_unique<render::Renderer>(context_, scaled, volume_);
+    lastBuildMs_ = build.elapsedMs();
+  } else {
+    applyChangePaths(*chosen.renderer);
+  }
+  lastLevel_ = level;
+  chosen.renderer->setJitterSeed(jitterSeed);
+  return chosen.renderer->render(camera);
+}
+
+}  // namespace voltra::view

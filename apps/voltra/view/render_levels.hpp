@@ -1,0 +1,64 @@
+// The renderers the viewer draws with: one per resolution level (the window's size divided
+// by 1, 2, 3, 4), built on first use from the same volume. A Renderer's image size has no
+// change path, so each level is its own Renderer; the edits that have one (transfer
+// function, window, step, early termination) reach every level through it, and any other
+// edit (mode, shading, jitter, interpolation, light, the window's size, ...) drops the
+// renderers, which the next frame of each level builds again.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gpu/context.hpp"
+#include "render/frame.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene.hpp"
+#include "volume/volume.hpp"
+
+namespace voltra::view {
+
+// The level's image for a full image of `full` pixels: each side divided, rounded up.
+glm::ivec2 levelSize(glm::ivec2 full, int divisor);
+
+// True where `a` and `b` differ only in what a Renderer's change paths or render() take
+// (transfer function, window, step, early termination, camera, jitter seed).
+bool sameExceptChangePaths(const Scene& a, const Scene& b);
+
+class RenderLevels {
+ public:
+  // `scene`: defaults resolved, early termination resolved; the full level's image is its image.
+  RenderLevels(gpu::Context& context, const Volume& volume, Scene scene, std::vector<int> divisors = {1, 2, 3, 4});
+
+  const Scene& scene() const { return scene_; }
+  // New settings. The change paths are taken at once by the level drawn last (so that a
+  // change it refuses throws here and leaves the settings as they were) and by the others
+  // at their next frame. Returns true where the renderers had to be dropped.
+  bool update(const Scene& next);
+
+  int count() const { return static_cast<int>(levels_.size()); }
+  glm::ivec2 size(int level) const;
+  bool built(int level) const { return levels_[level].renderer != nullptr; }
+  // Renders level `level` (building it first where needed) with the scene's settings.
+  render::Frame render(int level, const CameraSettings& camera, uint32_t jitterSeed);
+  // Milliseconds the last render() spent building its renderer (0 when it existed).
+  double lastBuildMs() const { return lastBuildMs_; }
+
+ private:
+  struct Level {
+    int divisor = 1;
+    std::unique_ptr<render::Renderer> renderer;
+  };
+  void applyChangePaths(render::Renderer& renderer) const;
+
+  gpu::Context& context_;
+  const Volume& volume_;
+  Scene scene_;
+  std::vector<Level> levels_;
+  int lastLevel_ = 0;
+  double lastBuildMs_ = 0.0;
+};
+
+}  // namespace voltra::view
