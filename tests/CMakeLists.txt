@@ -11,9 +11,10 @@ add_executable(voltra_unit_tests
   unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp unit/line_lighting_test.cpp unit/splat_set_test.cpp
   unit/geometry_json_test.cpp unit/data_statistics_test.cpp unit/data_defaults_test.cpp unit/label_defaults_test.cpp
   unit/framing_test.cpp unit/anim_attributes_test.cpp unit/anim_curves_test.cpp unit/anim_stagger_test.cpp
-  unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp)
+  unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp unit/view_camera_test.cpp
+  unit/view_edits_test.cpp unit/view_refinement_test.cpp)
 target_link_libraries(voltra_unit_tests PRIVATE voltra_anim voltra_reference voltra_plan voltra_scene voltra_volume
-  GTest::gtest_main)
+  voltra_view_logic GTest::gtest_main)
 target_include_directories(voltra_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(voltra_unit_tests voltra_shader_reflection)
 target_compile_definitions(voltra_unit_tests PRIVATE VOLTRA_RAYCAST_REFLECTION="${VOLTRA_RAYCAST_REFLECTION}"
@@ -44,7 +45,7 @@ target_include_directories(voltra_test_dicom SYSTEM PRIVATE ${ITKGDCM_INCLUDE_DI
 target_link_libraries(voltra_test_dicom PUBLIC glm::glm PRIVATE gdcmMSFF gdcmDSED gdcmCommon)
 
 add_executable(voltra_cli_tests cli/assets_test.cpp cli/cli_test.cpp cli/info_test.cpp cli/study_test.cpp
-  cli/usage_test.cpp)
+  cli/usage_test.cpp cli/view_test.cpp)
 target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support voltra_test_dicom PkgConfig::OpenImageIO
   GTest::gtest_main)
 target_compile_definitions(voltra_cli_tests PRIVATE VOLTRA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -1,0 +1,190 @@
+// `voltra view` as a user's script drives it: under Xvfb (xvfb-run wraps the viewer alone),
+// a scripted run on a small dataset orbits, edits the transfer function, takes a screenshot
+// and saves the scene; `voltra render` of the saved scene must give the screenshot. Without
+// a display the viewer is one error line. Every run has --validation.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "run_voltra.hpp"
+#include "support/gpu_fixture.hpp"
+
+namespace voltra::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kNucleon = std::string(VOLTRA_SHARED_DATA_DIR) + "/nucleon/nucleon.nrrd";
+
+std::vector<float> readRgba(const fs::path& path, int& width, int& height) {
+  auto input = OIIO::ImageInput::open(path.string());
+  if (!input) return {};
+  width = input->spec().width;
+  height = input->spec().height;
+  std::vector<float> pixels(std::size_t(width) * height * input->spec().nchannels);
+  input->read_image(0, 0, 0, input->spec().nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+  return pixels;
+}
+
+nlohmann::json readJson(const fs::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+glm::dvec3 vec3(const nlohmann::json& v) { return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
+
+class View : public GpuTest {
+ protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    if (IsSkipped() || HasFatalFailure()) return;
+    directory_ = makeTestDirectory("voltra-view-");
+  }
+  void TearDown() override {
+    if (!directory_.empty()) fs::remove_all(directory_);
+    GpuTest::TearDown();
+  }
+  fs::path file(const std::string& name) const { return directory_ / name; }
+  // The viewer on its own X server: the test suite needs xvfb-run (scripts/setup.sh installs it).
+  CommandResult viewUnderXvfb(const std::string& arguments) {
+    if (std::system("command -v xvfb-run > /dev/null") != 0) {
+      ADD_FAILURE() << "xvfb-run is missing (Debian: apt-get install xvfb xauth)";
+      return {};
+    }
+    CommandResult run;
+    const std::string command = "xvfb-run -a -s '-screen 0 320x240x24' " + std::string(VOLTRA_BINARY) + " view " +
+                                arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    char buffer[4096];
+    while (pipe && fgets(buffer, sizeof(buffer), pipe)) run.output += buffer;
+    const int status = pipe ? pclose(pipe) : -1;
+    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return run;
+  }
+  fs::path directory_;
+};
+
+TEST_F(View, ScriptedEditsAndScreenshotMatchRenderOfTheSavedScene) {
+  // The default scene's camera, for the orbit's check.
+  const CommandResult start = runVoltra("render " + kNucleon + " --set image.width=64 --set image.height=64 -o " +
+                                        file("start.png").string() + " --report " + file("start.json").string());
+  ASSERT_EQ(start.exitCode, 0) << start.output;
+  const nlohmann::json startCamera = readJson(file("start.json"))["settings"]["camera"];
+
+  // Six frames of 10 degrees of azimuth, then a red, more opaque point in the middle of the
+  // transfer function, a narrower window and a finer step, then still, screenshot, save.
+  const nlohmann::json script = {
+      {"events",
+       {{{"orbit", {10, 0}}, {"frames", 6}},
+        {{"add_point", {0.5, 1.0, 0.1, 0.1, 0.8}}},
+        {{"set", {{"window", {20, 200}}, {"step", 0.25}}}},
+        {{"orbit", {0, 0}}, {"frames", 3}},
+        {{"still", true}},
+        {{"screenshot", file("view.png").string()}},
+        {{"screenshot", file("view.exr").string()}},
+        {{"save_scene", file("saved.json").string()}}}}};
+  std::ofstream(file("events.json")) << script.dump();
+  const CommandResult run =
+      viewUnderXvfb(kNucleon + " --set image.width=64 --set image.height=64 --budget-ms 1 --validation --script " +
+                    file("events.json").string() + " --frames-log " + file("frames.json").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("frames "), std::string::npos) << run.output;
+
+  // The orbit: 60 degrees about up through the target, at the same distance.
+  const nlohmann::json saved = readJson(file("saved.json"));
+  const glm::dvec3 target = vec3(startCamera["target"]);
+  const glm::dvec3 before = vec3(startCamera["eye"]) - target, after = vec3(saved["camera"]["eye"]) - target;
+  EXPECT_NEAR(glm::length(after), glm::length(before), 1e-9 * glm::length(before));
+  EXPECT_NEAR(std::acos(glm::dot(before, after) / (glm::length(before) * glm::length(after))) * 180.0 / M_PI, 60.0,
+              1e-6);
+  // The edits, as the saved scene names them.
+  EXPECT_EQ(saved["window"], nlohmann::json({20.0, 200.0}));
+  EXPECT_EQ(saved["step"], 0.25);
+  bool redPoint = false;
+  for (const auto& point : saved["transfer_function"]["points"]) {
+    redPoint |= point == nlohmann::json({0.5, 1.0, 0.1, 0.1, 0.8});
+  }
+  EXPECT_TRUE(redPoint) << saved["transfer_function"].dump();
+
+  // The frames log: the orbit rendered at the coarsest level (a 1 ms budget fits nothing),
+  // the still frame at full size.
+  const nlohmann::json log = readJson(file("frames.json"));
+  int interactive = 0, full = 0;
+  for (const auto& frame : log["frames"]) {
+    if (frame["stage"] == "interactive") {
+      ++interactive;
+      EXPECT_EQ(frame["width"], 16) << frame.dump();
+    }
+    if (frame["stage"] == "full") {
+      ++full;
+      EXPECT_EQ(frame["width"], 64) << frame.dump();
+    }
+  }
+  EXPECT_GE(interactive, 9);
+  EXPECT_GE(full, 1);
+
+  // The saved scene, rendered: the viewer's full-quality frame within the suite's tolerances.
+  const CommandResult render =
+      runVoltra("render " + file("saved.json").string() + " -o " + file("render.png").string() + " --validation");
+  ASSERT_EQ(render.exitCode, 0) << render.output;
+  int w = 0, h = 0, rw = 0, rh = 0;
+  const std::vector<float> shot = readRgba(file("view.png"), w, h);
+  const std::vector<float> rendered = readRgba(file("render.png"), rw, rh);
+  ASSERT_EQ(w, 64);
+  ASSERT_EQ(h, 64);
+  ASSERT_EQ(rw, w);
+  ASSERT_EQ(rh, h);
+  ASSERT_EQ(shot.size(), rendered.size());
+  double maxAbs = 0.0, sumSquares = 0.0, redSum = 0.0, greenSum = 0.0;
+  for (std::size_t i = 0; i < shot.size(); ++i) {
+    const double d = std::abs(double(shot[i]) - rendered[i]);
+    maxAbs = std::max(maxAbs, d);
+    sumSquares += d * d;
+    if (i % 4 == 0) redSum += shot[i];
+    if (i % 4 == 1) greenSum += shot[i];
+  }
+  EXPECT_LE(maxAbs, 2.0 / 255.0);
+  EXPECT_LE(std::sqrt(sumSquares / double(shot.size())), 0.5 / 255.0);
+  // Not an empty frame, and the red point shows.
+  EXPECT_GT(redSum, 0.05 * w * h);
+  EXPECT_GT(redSum, 1.5 * greenSum);
+  // The EXR holds the same frame in float.
+  int ew = 0, eh = 0;
+  const std::vector<float> exr = readRgba(file("view.exr"), ew, eh);
+  ASSERT_EQ(exr.size(), shot.size());
+  for (std::size_t i = 0; i < exr.size(); ++i) {
+    ASSERT_NEAR(std::round(std::clamp(exr[i], 0.0f, 1.0f) * 255.0f) / 255.0f, shot[i], 1e-6) << i;
+  }
+}
+
+TEST_F(View, WithoutADisplayIsOneErrorLine) {
+  CommandResult bare;
+  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(VOLTRA_BINARY) + " view " + kNucleon +
+                              " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  while (pipe && fgets(buffer, sizeof(buffer), pipe)) bare.output += buffer;
+  const int status = pipe ? pclose(pipe) : -1;
+  bare.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  EXPECT_EQ(bare.exitCode, 1) << bare.output;
+  EXPECT_EQ(bare.output.rfind("voltra: error: no display", 0), 0u) << bare.output;
+  EXPECT_EQ(std::count(bare.output.begin(), bare.output.end(), '\n'), 1) << bare.output;
+}
+
+TEST_F(View, ABadScriptIsOneErrorLineNamingTheEvent) {
+  std::ofstream(file("bad.json")) << R"({"events": [{"orbit": [1, 0]}, {"zoom": -2}]})";
+  const CommandResult run = viewUnderXvfb(kNucleon + " --script " + file("bad.json").string());
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find("voltra: error: script '"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("event 1 (zoom): the factor must be positive"), std::string::npos) << run.output;
+  EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+}
+
+}  // namespace
+}  // namespace voltra::test
