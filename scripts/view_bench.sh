@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The viewer's benchmark (docs/viewer.md): `voltra view` on the 256^3 workload volume of
 # ../shared/bench (shaded, step 0.5) in a 768x768 window under Xvfb, replaying an orbit of
-# 2 degrees per frame, a pause, and a second orbit; prints the frame times and leaves the
+# 2 degrees per frame (once every resolution level is built), a pause, and a second orbit; prints the frame times and leaves the
 # frames log in $TMPDIR/voltra-bench/view-frames.json. A benchmark, not a test: the figures
 # depend on the machine and its load. Arguments go to `voltra view` (e.g. --budget-ms 60).
 set -euo pipefail
@@ -19,6 +19,7 @@ scene["volume"]["file"] = work + "/vol256.raw"
 scene["image"]["width"] = scene["image"]["height"] = 768
 json.dump(scene, open(work + "/view-scene.json", "w"), indent=1)
 events = {"events": [
+    {"still": True},
     {"orbit": [2, 0], "frames": 60},
     {"still": True},
     {"idle": 10},

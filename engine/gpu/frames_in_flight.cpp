@@ -25,12 +25,13 @@ FramesInFlight::FramesInFlight(Context& context, int count) : context_(context) 
     slot.pool = vk::raii::CommandPool(
         context.device(), vk::CommandPoolCreateInfo{.flags = vk::CommandPoolCreateFlagBits::eResetCommandBuffer,
                                                     .queueFamilyIndex = context.queueFamily()});
-    vk::raii::CommandBuffers buffers(context.device(),
-                                     vk::CommandBufferAllocateInfo{.commandPool = *slot.pool,
-                                                                   .level = vk::CommandBufferLevel::ePrimary,
-                                                                   .commandBufferCount = 1});
+    vk::raii::CommandBuffers buffers(
+        context.device(),
+        vk::CommandBufferAllocateInfo{
+            .commandPool = *slot.pool, .level = vk::CommandBufferLevel::ePrimary, .commandBufferCount = 1});
     slot.commands = std::move(buffers.front());
-    slot.submitted = vk::raii::Fence(context.device(), vk::FenceCreateInfo{.flags = vk::FenceCreateFlagBits::eSignaled});
+    slot.submitted =
+        vk::raii::Fence(context.device(), vk::FenceCreateInfo{.flags = vk::FenceCreateFlagBits::eSignaled});
     slot.acquired = vk::raii::Semaphore(context.device(), vk::SemaphoreCreateInfo{});
     context.setName(*slot.commands, concat("frame slot ", i));
     slots_.push_back(std::move(slot));

@@ -15,8 +15,9 @@ OverlayTargets::OverlayTargets(Context& context, const Swapchain& swapchain) : c
                                              .initialLayout = vk::ImageLayout::eColorAttachmentOptimal,
                                              .finalLayout = vk::ImageLayout::ePresentSrcKHR};
   const vk::AttachmentReference reference{.attachment = 0, .layout = vk::ImageLayout::eColorAttachmentOptimal};
-  const vk::SubpassDescription subpass{
-      .pipelineBindPoint = vk::PipelineBindPoint::eGraphics, .colorAttachmentCount = 1, .pColorAttachments = &reference};
+  const vk::SubpassDescription subpass{.pipelineBindPoint = vk::PipelineBindPoint::eGraphics,
+                                       .colorAttachmentCount = 1,
+                                       .pColorAttachments = &reference};
   // The image's contents come from a copy (the frame's blit): the UI draws after it.
   const vk::SubpassDependency dependency{
       .srcSubpass = VK_SUBPASS_EXTERNAL,
@@ -26,11 +27,11 @@ OverlayTargets::OverlayTargets(Context& context, const Swapchain& swapchain) : c
       .srcAccessMask = vk::AccessFlagBits::eTransferWrite | vk::AccessFlagBits::eColorAttachmentWrite,
       .dstAccessMask = vk::AccessFlagBits::eColorAttachmentRead | vk::AccessFlagBits::eColorAttachmentWrite};
   renderPass_ = vk::raii::RenderPass(context.device(), vk::RenderPassCreateInfo{.attachmentCount = 1,
-                                                                                 .pAttachments = &attachment,
-                                                                                 .subpassCount = 1,
-                                                                                 .pSubpasses = &subpass,
-                                                                                 .dependencyCount = 1,
-                                                                                 .pDependencies = &dependency});
+                                                                                .pAttachments = &attachment,
+                                                                                .subpassCount = 1,
+                                                                                .pSubpasses = &subpass,
+                                                                                .dependencyCount = 1,
+                                                                                .pDependencies = &dependency});
   context.setName(*renderPass_, "overlay render pass");
   // The UI library allocates a set per texture: its font atlas, and few others.
   const vk::DescriptorPoolSize sizes[] = {{.type = vk::DescriptorType::eCombinedImageSampler, .descriptorCount = 16}};

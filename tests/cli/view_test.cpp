@@ -10,6 +10,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
 #include "run_voltra.hpp"
@@ -58,8 +59,8 @@ class View : public GpuTest {
       return {};
     }
     CommandResult run;
-    const std::string command = "xvfb-run -a -s '-screen 0 320x240x24' " + std::string(VOLTRA_BINARY) + " view " +
-                                arguments + " 2>&1";
+    const std::string command =
+        "xvfb-run -a -s '-screen 0 320x240x24' " + std::string(VOLTRA_BINARY) + " view " + arguments + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
     char buffer[4096];
     while (pipe && fgets(buffer, sizeof(buffer), pipe)) run.output += buffer;
@@ -79,16 +80,15 @@ TEST_F(View, ScriptedEditsAndScreenshotMatchRenderOfTheSavedScene) {
 
   // Six frames of 10 degrees of azimuth, then a red, more opaque point in the middle of the
   // transfer function, a narrower window and a finer step, then still, screenshot, save.
-  const nlohmann::json script = {
-      {"events",
-       {{{"orbit", {10, 0}}, {"frames", 6}},
-        {{"add_point", {0.5, 1.0, 0.1, 0.1, 0.8}}},
-        {{"set", {{"window", {20, 200}}, {"step", 0.25}}}},
-        {{"orbit", {0, 0}}, {"frames", 3}},
-        {{"still", true}},
-        {{"screenshot", file("view.png").string()}},
-        {{"screenshot", file("view.exr").string()}},
-        {{"save_scene", file("saved.json").string()}}}}};
+  const nlohmann::json script = {{"events",
+                                  {{{"orbit", {10, 0}}, {"frames", 6}},
+                                   {{"add_point", {0.5, 1.0, 0.1, 0.1, 0.8}}},
+                                   {{"set", {{"window", {20, 200}}, {"step", 0.25}}}},
+                                   {{"orbit", {0, 0}}, {"frames", 3}},
+                                   {{"still", true}},
+                                   {{"screenshot", file("view.png").string()}},
+                                   {{"screenshot", file("view.exr").string()}},
+                                   {{"save_scene", file("saved.json").string()}}}}};
   std::ofstream(file("events.json")) << script.dump();
   const CommandResult run =
       viewUnderXvfb(kNucleon + " --set image.width=64 --set image.height=64 --budget-ms 1 --validation --script " +
@@ -119,7 +119,7 @@ TEST_F(View, ScriptedEditsAndScreenshotMatchRenderOfTheSavedScene) {
   for (const auto& frame : log["frames"]) {
     if (frame["stage"] == "interactive") {
       ++interactive;
-      EXPECT_EQ(frame["width"], 16) << frame.dump();
+      EXPECT_EQ(frame["width"], 8) << frame.dump();  // 64 / 8
     }
     if (frame["stage"] == "full") {
       ++full;
@@ -154,6 +154,14 @@ TEST_F(View, ScriptedEditsAndScreenshotMatchRenderOfTheSavedScene) {
   // Not an empty frame, and the red point shows.
   EXPECT_GT(redSum, 0.05 * w * h);
   EXPECT_GT(redSum, 1.5 * greenSum);
+  // And not the scene it started from: the orbit and the edits show.
+  int sw = 0, sh = 0;
+  const std::vector<float> before0 = readRgba(file("start.png"), sw, sh);
+  ASSERT_EQ(before0.size(), shot.size());
+  double startDifference = 0.0;
+  for (std::size_t i = 0; i < shot.size(); ++i)
+    startDifference = std::max(startDifference, double(std::abs(shot[i] - before0[i])));
+  EXPECT_GT(startDifference, 0.2);
   // The EXR holds the same frame in float.
   int ew = 0, eh = 0;
   const std::vector<float> exr = readRgba(file("view.exr"), ew, eh);
@@ -165,8 +173,8 @@ TEST_F(View, ScriptedEditsAndScreenshotMatchRenderOfTheSavedScene) {
 
 TEST_F(View, WithoutADisplayIsOneErrorLine) {
   CommandResult bare;
-  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(VOLTRA_BINARY) + " view " + kNucleon +
-                              " 2>&1";
+  const std::string command =
+      "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(VOLTRA_BINARY) + " view " + kNucleon + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   char buffer[4096];
   while (pipe && fgets(buffer, sizeof(buffer), pipe)) bare.output += buffer;

@@ -117,7 +117,8 @@ TEST(ViewScript, BadEventsAreRefusedNamingTheEvent) {
             "event 0: two actions ('orbit' and 'zoom'); one per event");
   EXPECT_EQ(message(R"({"events": [{"view": "+w"}]})"),
             "event 0 (view): expected one of \"+x\", \"-x\", \"+y\", \"-y\", \"+z\", \"-z\", got \"+w\"");
-  EXPECT_EQ(message(R"({"events": [{"still": true, "frames": 3}]})"), "event 0 (still): only orbit, pan and zoom take frames");
+  EXPECT_EQ(message(R"({"events": [{"still": true, "frames": 3}]})"),
+            "event 0 (still): only orbit, pan and zoom take frames");
   EXPECT_EQ(message(R"({"events": [{"move_point": [1.5, 0, 0]}]})"),
             "event 0 (move_point): a point index is a whole number from 0, got 1.5");
   EXPECT_EQ(message(R"({"events": [{"orbit": [1, 0]}], "extra": 1})").substr(0, 20), "expected an object {");

@@ -23,7 +23,7 @@ TEST(ViewRefinement, PredictionsScaleTheNearestMeasuredLevelByPixels) {
   EXPECT_DOUBLE_EQ(predictedMs(levels, 0), 160.0);  // 16 times the pixels
   EXPECT_DOUBLE_EQ(predictedMs(levels, 1), 40.0);
   EXPECT_EQ(levelForBudget(levels, 80.0), 1);
-  levels[1].ms = 90.0;  // measured slower than predicted: the next level down
+  levels[1].ms = 90.0;                             // measured slower than predicted: the next level down
   EXPECT_DOUBLE_EQ(predictedMs(levels, 2), 40.0);  // from level 1, the nearest: 90 * 4 / 9
   EXPECT_EQ(levelForBudget(levels, 80.0), 2);
   levels[0].ms = 70.0;
@@ -33,8 +33,8 @@ TEST(ViewRefinement, PredictionsScaleTheNearestMeasuredLevelByPixels) {
 
 TEST(ViewRefinement, StagesFollowTheTimeSinceInput) {
   RefinementPolicy policy;
-  RefinementInputs inputs{.msSinceInput = 20.0, .fullFrameCurrent = true, .accumulated = 4, .jitter = true,
-                          .levels = levels768()};
+  RefinementInputs inputs{
+      .msSinceInput = 20.0, .fullFrameCurrent = true, .accumulated = 4, .jitter = true, .levels = levels768()};
   EXPECT_EQ(nextStep(inputs, policy).stage, Stage::kInteractive);
   EXPECT_EQ(nextStep(inputs, policy).level, 3);
   inputs.msSinceInput = policy.stillMs;

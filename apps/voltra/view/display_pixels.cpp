@@ -8,7 +8,8 @@
 namespace voltra::view {
 
 DisplayPixels toDisplayPixels(int width, int height, std::span<const float> rgba) {
-  if (rgba.size() != std::size_t(width) * height * 4) fail("display: ", rgba.size(), " floats for ", width, "x", height);
+  if (rgba.size() != std::size_t(width) * height * 4)
+    fail("display: ", rgba.size(), " floats for ", width, "x", height);
   DisplayPixels out{.width = width, .height = height, .rgba = std::vector<std::uint8_t>(rgba.size())};
   for (std::size_t i = 0; i < rgba.size(); ++i) {
     const float v = (i % 4 == 3) ? 1.0f : std::clamp(std::isfinite(rgba[i]) ? rgba[i] : 0.0f, 0.0f, 1.0f);

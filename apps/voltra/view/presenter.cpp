@@ -85,9 +85,9 @@ void Presenter::ensureSlotTargets(SlotTargets& targets, int width, int height) {
   // The slot's fence has been waited for: nothing uses the old ones.
   targets.image.reset();
   targets.staging.reset();
-  targets.staging = std::make_unique<gpu::Buffer>(context_, vk::DeviceSize(width) * height * 4,
-                                                  vk::BufferUsageFlagBits::eTransferSrc, gpu::MemoryUsage::kUpload,
-                                                  "viewer pixels");
+  targets.staging =
+      std::make_unique<gpu::Buffer>(context_, vk::DeviceSize(width) * height * 4, vk::BufferUsageFlagBits::eTransferSrc,
+                                    gpu::MemoryUsage::kUpload, "viewer pixels");
   targets.image = std::make_unique<gpu::Image>(
       context_, gpu::ImageDesc{.format = kPixelFormat,
                                .extent = {uint32_t(width), uint32_t(height), 1},
@@ -142,11 +142,12 @@ bool Presenter::present(const DisplayPixels& pixels, ImDrawData* ui) {
   if (hasPixels) {
     gpu::imageBarrier(cmd, targets.image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
                       gpu::access::kNone, transferWrite);
-    const vk::BufferImageCopy copy{
-        .bufferOffset = 0,
-        .imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor, .mipLevel = 0, .baseArrayLayer = 0,
-                             .layerCount = 1},
-        .imageExtent = {uint32_t(pixels.width), uint32_t(pixels.height), 1}};
+    const vk::BufferImageCopy copy{.bufferOffset = 0,
+                                   .imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor,
+                                                        .mipLevel = 0,
+                                                        .baseArrayLayer = 0,
+                                                        .layerCount = 1},
+                                   .imageExtent = {uint32_t(pixels.width), uint32_t(pixels.height), 1}};
     cmd.copyBufferToImage(targets.staging->handle(), targets.image->handle(), vk::ImageLayout::eTransferDstOptimal,
                           copy);
     gpu::imageBarrier(cmd, targets.image->handle(), vk::ImageLayout::eTransferDstOptimal,
@@ -164,11 +165,11 @@ bool Presenter::present(const DisplayPixels& pixels, ImDrawData* ui) {
     const auto [lo, hi] = fitted(pixels.width, pixels.height, swapchain_.extent());
     const vk::ImageSubresourceLayers layers{
         .aspectMask = vk::ImageAspectFlagBits::eColor, .mipLevel = 0, .baseArrayLayer = 0, .layerCount = 1};
-    const vk::ImageBlit blit{.srcSubresource = layers,
-                             .srcOffsets = std::array<vk::Offset3D, 2>{vk::Offset3D{0, 0, 0},
-                                                                       vk::Offset3D{pixels.width, pixels.height, 1}},
-                             .dstSubresource = layers,
-                             .dstOffsets = std::array<vk::Offset3D, 2>{lo, hi}};
+    const vk::ImageBlit blit{
+        .srcSubresource = layers,
+        .srcOffsets = std::array<vk::Offset3D, 2>{vk::Offset3D{0, 0, 0}, vk::Offset3D{pixels.width, pixels.height, 1}},
+        .dstSubresource = layers,
+        .dstOffsets = std::array<vk::Offset3D, 2>{lo, hi}};
     cmd.blitImage(targets.image->handle(), vk::ImageLayout::eTransferSrcOptimal, target,
                   vk::ImageLayout::eTransferDstOptimal, blit, vk::Filter::eLinear);
   }

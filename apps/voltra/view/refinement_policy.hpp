@@ -11,15 +11,15 @@
 namespace voltra::view {
 
 struct RefinementPolicy {
-  double budgetMs = 80.0;      // render time per interactive frame (leaves ~20 ms of 100 for the rest)
-  double stillMs = 150.0;      // no input for this long: the user is still
-  int maxAccumulated = 16;     // jittered frames averaged (the first at the scene's seed)
-  double smoothing = 0.5;      // weight of a new measurement in a level's running time
+  double budgetMs = 80.0;   // render time per interactive frame (leaves ~20 ms of 100 for the rest)
+  double stillMs = 150.0;   // no input for this long: the user is still
+  int maxAccumulated = 16;  // jittered frames averaged (the first at the scene's seed)
+  double smoothing = 0.5;   // weight of a new measurement in a level's running time
 };
 
 struct RenderLevelTiming {
-  double pixels = 0.0;   // of the level's image
-  double ms = -1.0;      // running render time; negative: not measured yet
+  double pixels = 0.0;  // of the level's image
+  double ms = -1.0;     // running render time; negative: not measured yet
 };
 
 struct RefinementInputs {

@@ -66,22 +66,34 @@ bool RenderLevels::update(const Scene& next) {
 void RenderLevels::applyChangePaths(render::Renderer& renderer) const {
   const Scene& have = renderer.scene();
   if (have.window != scene_.window && scene_.window) renderer.setWindow(*scene_.window);
-  if (!samePoints(have.transferFunction, scene_.transferFunction)) renderer.setTransferFunction(scene_.transferFunction);
+  if (!samePoints(have.transferFunction, scene_.transferFunction))
+    renderer.setTransferFunction(scene_.transferFunction);
   if (have.step != scene_.step) renderer.setStep(scene_.step);
   if (have.earlyTermination != scene_.earlyTermination) renderer.setEarlyTermination(scene_.earlyTermination);
+}
+
+int RenderLevels::nextUnbuilt() const {
+  for (int level = count() - 1; level >= 0; --level) {
+    if (!levels_[level].renderer) return level;
+  }
+  return -1;
+}
+
+double RenderLevels::build(int level) {
+  Stopwatch watch;
+  Scene scaled = scene_;
+  const glm::ivec2 pixels = size(level);
+  scaled.image.width = pixels.x;
+  scaled.image.height = pixels.y;
+  levels_.at(level).renderer = std::make_unique<render::Renderer>(context_, scaled, volume_);
+  return watch.elapsedMs();
 }
 
 render::Frame RenderLevels::render(int level, const CameraSettings& camera, uint32_t jitterSeed) {
   Level& chosen = levels_.at(level);
   lastBuildMs_ = 0.0;
   if (!chosen.renderer) {
-    Stopwatch build;
-    Scene scaled = scene_;
-    const glm::ivec2 pixels = size(level);
-    scaled.image.width = pixels.x;
-    scaled.image.height = pixels.y;
-    chosen.renderer = std::make_unique<render::Renderer>(context_, scaled, volume_);
-    lastBuildMs_ = build.elapsedMs();
+    lastBuildMs_ = build(level);
   } else {
     applyChangePaths(*chosen.renderer);
   }

@@ -1,5 +1,6 @@
 // The renderers the viewer draws with: one per resolution level (the window's size divided
-// by 1, 2, 3, 4), built on first use from the same volume. A Renderer's image size has no
+// by 1, 2, 3, 4, 6, 8), each built on first use, or ahead while the viewer is idle, from
+// the same volume. A Renderer's image size has no
 // change path, so each level is its own Renderer; the edits that have one (transfer
 // function, window, step, early termination) reach every level through it, and any other
 // edit (mode, shading, jitter, interpolation, light, the window's size, ...) drops the
@@ -30,7 +31,8 @@ bool sameExceptChangePaths(const Scene& a, const Scene& b);
 class RenderLevels {
  public:
   // `scene`: defaults resolved, early termination resolved; the full level's image is its image.
-  RenderLevels(gpu::Context& context, const Volume& volume, Scene scene, std::vector<int> divisors = {1, 2, 3, 4});
+  RenderLevels(gpu::Context& context, const Volume& volume, Scene scene,
+               std::vector<int> divisors = {1, 2, 3, 4, 6, 8});
 
   const Scene& scene() const { return scene_; }
   // New settings. The change paths are taken at once by the level drawn last (so that a
@@ -41,6 +43,10 @@ class RenderLevels {
   int count() const { return static_cast<int>(levels_.size()); }
   glm::ivec2 size(int level) const;
   bool built(int level) const { return levels_[level].renderer != nullptr; }
+  // The coarsest level not built yet (the first an interaction would need), or -1.
+  int nextUnbuilt() const;
+  // Builds `level`'s renderer now; returns the milliseconds it took.
+  double build(int level);
   // Renders level `level` (building it first where needed) with the scene's settings.
   render::Frame render(int level, const CameraSettings& camera, uint32_t jitterSeed);
   // Milliseconds the last render() spent building its renderer (0 when it existed).

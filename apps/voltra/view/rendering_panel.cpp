@@ -20,6 +20,7 @@ class RenderingPanel final : public Panel {
  public:
   void draw(PanelContext& c) override {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(250, 0), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Rendering")) {
       ImGui::End();
       return;
@@ -54,13 +55,14 @@ class RenderingPanel final : public Panel {
         c.edited = true;
       }
     }
-    c.edited |= ImGui::Checkbox("jitter (refines by averaging seeds)", &s.jitter);
-    ImGui::TextDisabled("edits without a change path rebuild on release");
+    c.edited |= ImGui::Checkbox("jitter", &s.jitter);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("jittered rays; still frames average seeds");
+    ImGui::TextDisabled("mode, shading, jitter: rebuilt on release");
     ImGui::Separator();
     if (ImGui::Button("reset camera")) c.requests.resetCamera = true;
     static const char* kViews[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
     for (int i = 0; i < 6; ++i) {
-      ImGui::SameLine();
+      if (i > 0) ImGui::SameLine();
       if (ImGui::Button(kViews[i])) c.requests.view = static_cast<AxisView>(i);
     }
     ImGui::Separator();

@@ -10,9 +10,9 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kActions[] = {"orbit", "pan",  "zoom",  "view",       "reset",     "set",    "add_point",
-                                    "move_point", "colour_point", "delete_point", "idle", "still", "screenshot",
-                                    "save_scene", "resize"};
+constexpr const char* kActions[] = {"orbit", "pan",       "zoom",       "view",         "reset",
+                                    "set",   "add_point", "move_point", "colour_point", "delete_point",
+                                    "idle",  "still",     "screenshot", "save_scene",   "resize"};
 
 double number(const json& value, const std::string& where) {
   if (!value.is_number()) fail(where, ": expected a number, got ", value.dump());
@@ -76,7 +76,8 @@ ScriptEvent parseEvent(const json& item, std::size_t index) {
   } else if (action == "idle") {
     e.kind = ScriptEvent::Kind::kIdle;
     const double frames = number(v, at);
-    if (frames < 1 || frames > 1e6 || frames != std::floor(frames)) fail(at, ": a whole number of frames, got ", frames);
+    if (frames < 1 || frames > 1e6 || frames != std::floor(frames))
+      fail(at, ": a whole number of frames, got ", frames);
     e.frames = static_cast<int>(frames);
   } else if (action == "set") {
     e.kind = ScriptEvent::Kind::kSet;
@@ -142,9 +143,9 @@ std::vector<ScriptEvent> loadScript(const std::filesystem::path& file) {
 }
 
 std::string describe(const ScriptEvent& event) {
-  static constexpr const char* kNames[] = {"orbit", "pan",       "zoom",  "view",       "reset",
+  static constexpr const char* kNames[] = {"orbit", "pan",       "zoom",       "view",         "reset",
                                            "set",   "add_point", "move_point", "colour_point", "delete_point",
-                                           "idle",  "still",     "screenshot", "save_scene", "resize"};
+                                           "idle",  "still",     "screenshot", "save_scene",   "resize"};
   return concat("event ", event.source, " (", kNames[static_cast<int>(event.kind)], ")");
 }
 

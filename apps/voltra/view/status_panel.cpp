@@ -25,10 +25,10 @@ class StatusPanel final : public Panel {
         std::snprintf(item, sizeof(item), "%s %.1f ", pass.name.c_str(), pass.ms);
         passes += item;
       }
-      ImGui::Text("%s %dx%d of %dx%d%s | render %.1f ms, frame %.1f ms (%.1f/s) | %s| %.2f M samples",
-                  std::string(stageName(s.stage)).c_str(), s.size.x, s.size.y, s.fullSize.x, s.fullSize.y,
-                  s.accumulated > 1 ? (" x" + std::to_string(s.accumulated)).c_str() : "", s.renderMs, s.loopMs,
-                  s.loopMs > 0.0 ? 1000.0 / s.loopMs : 0.0, passes.c_str(), double(s.samples) * 1e-6);
+      ImGui::TextWrapped("%s %dx%d of %dx%d%s | render %.1f ms, frame %.1f ms (%.1f/s) | %s| %.2f M samples",
+                         std::string(stageName(s.stage)).c_str(), s.size.x, s.size.y, s.fullSize.x, s.fullSize.y,
+                         s.accumulated > 1 ? (" x" + std::to_string(s.accumulated)).c_str() : "", s.renderMs, s.loopMs,
+                         s.loopMs > 0.0 ? 1000.0 / s.loopMs : 0.0, passes.c_str(), double(s.samples) * 1e-6);
       if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
     }
     ImGui::End();

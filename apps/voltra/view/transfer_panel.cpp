@@ -75,8 +75,7 @@ class TransferPanel final : public Panel {
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(30, 30, 36, 255));
     const ValueBins& bins = c.bins;
-    std::vector<double> counts(bins.counts.begin(), bins.counts.end());
-    drawBars(draw, origin, size, counts);
+    drawBars(draw, origin, size, windowedCounts(bins, {bins.lo, bins.hi}, int(size.x / 2)));
     const double span = bins.hi - bins.lo;
     auto xOf = [&](double v) { return origin.x + float((v - bins.lo) / span) * size.x; };
     for (int h = 0; h < 2; ++h) {
@@ -128,7 +127,8 @@ class TransferPanel final : public Panel {
       draw->AddCircle(at, kPointRadius + 1.0f,
                       int(i) == selected_ ? IM_COL32(255, 200, 60, 255) : IM_COL32(255, 255, 255, 160));
     }
-    ImGui::InvisibleButton("transfer curve", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    ImGui::InvisibleButton("transfer curve", size,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     const double value = std::clamp(double(mouse.x - origin.x) / size.x, 0.0, 1.0);
     const double alpha = std::clamp(1.0 - double(mouse.y - origin.y) / size.y, 0.0, 1.0);
@@ -196,7 +196,7 @@ class TransferPanel final : public Panel {
     if (!refusal_.empty()) ImGui::TextWrapped("%s", refusal_.c_str());
   }
 
-  static constexpr float kWidth = 360.0f;
+  static constexpr float kWidth = 300.0f;
   int selected_ = -1;
   int dragging_ = -1;
   int handle_ = -1;

@@ -37,11 +37,12 @@ Viewer::Viewer(gpu::Context& context, Window& window, const Volume& volume, Scen
       policy_{.budgetMs = options_.budgetMs},
       ui_(window),
       presenter_(context, window),
-      levels_(context, volume, [&] {
-        const glm::ivec2 pixels = window.framebufferSize();
-        if (pixels.x > 0 && pixels.y > 0) scene.image.width = pixels.x, scene.image.height = pixels.y;
-        return scene;
-      }()),
+      levels_(context, volume,
+              [&] {
+                const glm::ivec2 pixels = window.framebufferSize();
+                if (pixels.x > 0 && pixels.y > 0) scene.image.width = pixels.x, scene.image.height = pixels.y;
+                return scene;
+              }()),
       bins_(binValues(volume, kHistogramBins)),
       start_(std::chrono::steady_clock::now()) {
   panels_.push_back(makeRenderingPanel());
@@ -187,7 +188,12 @@ void Viewer::renderStep() {
   lastStage_ = step.stage;
   nlohmann::json entry = {{"frame", frameIndex_}, {"t_ms", nowMs()}, {"stage", stageName(step.stage)}};
   if (step.stage == Stage::kIdle) {
+    // Idle time builds the levels not built yet, coarsest first, so that the first drag
+    // does not wait for one.
+    const int unbuilt = levels_.nextUnbuilt();
     entry["render_ms"] = 0.0;
+    entry["build_ms"] = unbuilt >= 0 ? levels_.build(unbuilt) : 0.0;
+    if (unbuilt >= 0) entry["level"] = unbuilt;
     log_.push_back(entry);
     status_.stage = Stage::kIdle;
     return;
@@ -199,6 +205,7 @@ void Viewer::renderStep() {
   const double buildMs = levels_.lastBuildMs();
   const double renderMs = watch.elapsedMs() - buildMs;
   timings_[step.level].ms = smoothedMs(timings_[step.level].ms, renderMs, policy_.smoothing);
+  Stopwatch display;
   if (step.stage == Stage::kInteractive) {
     shown_ = toDisplayPixels(frame.width, frame.height, frame.rgba);
   } else if (step.stage == Stage::kFull) {
@@ -212,6 +219,7 @@ void Viewer::renderStep() {
     ++accumulated_;
     shown_ = toDisplayPixels(frame.width, frame.height, mean_);
   }
+  entry["display_ms"] = display.elapsedMs();  // the read-back's conversion to 8 bits (and the mean)
   status_.stage = step.stage;
   status_.size = {frame.width, frame.height};
   status_.fullSize = {scene.image.width, scene.image.height};
@@ -266,7 +274,8 @@ Scene Viewer::withSettings(const nlohmann::json& keys) const {
   nlohmann::json document = sceneToJson(current);
   for (const auto& [key, value] : keys.items()) {
     if (key == "volume" || key.starts_with("volume.") || key == "image" || key.starts_with("image."))
-      fail("set: '", key, "' cannot change in the viewer (the volume is loaded; the window's size is the image's: use resize)");
+      fail("set: '", key,
+           "' cannot change in the viewer (the volume is loaded; the window's size is the image's: use resize)");
     applyOverride(document, key + "=" + value.dump());
   }
   Scene next = parseScene(document, ".");
@@ -332,7 +341,9 @@ bool Viewer::stepScript() {
         pending_ = edited_;
         break;
       case ScriptEvent::Kind::kIdle: done = ++eventFrame_ >= e.frames; break;
-      case ScriptEvent::Kind::kStill: done = lastStage_ == Stage::kIdle && fullCurrent_; break;
+      case ScriptEvent::Kind::kStill:
+        done = lastStage_ == Stage::kIdle && fullCurrent_ && levels_.nextUnbuilt() < 0;
+        break;
       case ScriptEvent::Kind::kScreenshot: writeScreenshot(e.path); break;
       case ScriptEvent::Kind::kSaveScene: saveScene(e.path); break;
       case ScriptEvent::Kind::kResize:

@@ -66,7 +66,7 @@ class Viewer {
 
   CameraSettings home_;
   CameraSettings camera_;
-  Scene edited_;                 // what the panels show and edit
+  Scene edited_;                  // what the panels show and edit
   std::optional<Scene> pending_;  // an edit not yet given to the renderers
   std::vector<RenderLevelTiming> timings_;
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
+#include <glm/glm.hpp>
 
 struct GLFWwindow;
 
@@ -16,7 +16,7 @@ namespace voltra::view {
 // What the user did since the last frame, gathered by the window's callbacks.
 struct InputState {
   glm::dvec2 cursor{0.0};
-  glm::dvec2 drag{0.0};  // cursor motion while a button is held, in window pixels
+  glm::dvec2 drag{0.0};                     // cursor motion while a button is held, in window pixels
   bool buttons[3] = {false, false, false};  // left, right, middle
   double scroll = 0.0;
   std::vector<int> keys;  // GLFW key codes pressed (and repeated)
