@@ -13,7 +13,8 @@ DisplayPixels toDisplayPixels(int width, int height, std::span<const float> rgba
   DisplayPixels out{.width = width, .height = height, .rgba = std::vector<std::uint8_t>(rgba.size())};
   for (std::size_t i = 0; i < rgba.size(); ++i) {
     const float v = (i % 4 == 3) ? 1.0f : std::clamp(std::isfinite(rgba[i]) ? rgba[i] : 0.0f, 0.0f, 1.0f);
-    out.rgba[i] = static_cast<std::uint8_t>(std::lround(double(v) * 255.0));
+    // v >= 0: adding one half and truncating rounds half away from zero, as std::round.
+    out.rgba[i] = static_cast<std::uint8_t>(double(v) * 255.0 + 0.5);
   }
   return out;
 }

@@ -26,7 +26,6 @@ struct ViewStatus {
   double renderMs = 0.0;  // wall time of the last render, read-back included
   double loopMs = 0.0;    // last frame to frame
   double buildMs = 0.0;   // the last renderer built (an edit without change path, a new level)
-  double uploadGpuMs = 0.0;
   std::vector<render::PassTime> passes;
   uint64_t samples = 0;
   std::string message;  // the last refused edit, or the last file written

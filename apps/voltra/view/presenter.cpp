@@ -95,7 +95,6 @@ void Presenter::ensureSlotTargets(SlotTargets& targets, int width, int height) {
                                .usage = vk::ImageUsageFlagBits::eTransferDst | vk::ImageUsageFlagBits::eTransferSrc |
                                         vk::ImageUsageFlagBits::eSampled,
                                .name = "viewer image"});
-  if (!targets.timer) targets.timer = std::make_unique<gpu::GpuTimer>(context_, 2);
   targets.width = width;
   targets.height = height;
 }
@@ -109,11 +108,6 @@ bool Presenter::present(const DisplayPixels& pixels, ImDrawData* ui) {
   gpu::FrameSlot& slot = frames_.next();
   slot_ = (slot_ + 1) % kFramesInFlight;
   SlotTargets& targets = slotTargets_[slot_];
-  if (targets.timed) {
-    uploadGpuMs_ = targets.timer->milliseconds(0);
-    blitGpuMs_ = targets.timer->milliseconds(1);
-    targets.timed = false;
-  }
   const std::optional<uint32_t> index = swapchain_.acquire(*slot.acquired);
   if (!index) {
     recreateSwapchain();
@@ -131,14 +125,12 @@ bool Presenter::present(const DisplayPixels& pixels, ImDrawData* ui) {
   const vk::raii::CommandBuffer& cmd = slot.commands;
   cmd.reset();
   cmd.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
-  targets.timer->reset();
   const vk::Image target = swapchain_.image(*index);
   const gpu::Access acquiredAccess{vk::PipelineStageFlagBits2::eAllTransfer, vk::AccessFlagBits2::eNone};
   const gpu::Access transferWrite{vk::PipelineStageFlagBits2::eAllTransfer, vk::AccessFlagBits2::eTransferWrite};
   const gpu::Access transferRead{vk::PipelineStageFlagBits2::eAllTransfer, vk::AccessFlagBits2::eTransferRead};
   const gpu::Access attachment{vk::PipelineStageFlagBits2::eColorAttachmentOutput,
                                vk::AccessFlagBits2::eColorAttachmentRead | vk::AccessFlagBits2::eColorAttachmentWrite};
-  targets.timer->begin(cmd, 0);
   if (hasPixels) {
     gpu::imageBarrier(cmd, targets.image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
                       gpu::access::kNone, transferWrite);
@@ -153,8 +145,6 @@ bool Presenter::present(const DisplayPixels& pixels, ImDrawData* ui) {
     gpu::imageBarrier(cmd, targets.image->handle(), vk::ImageLayout::eTransferDstOptimal,
                       vk::ImageLayout::eTransferSrcOptimal, transferWrite, transferRead);
   }
-  targets.timer->end(cmd, 0);
-  targets.timer->begin(cmd, 1);
   gpu::imageBarrier(cmd, target, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal, acquiredAccess,
                     transferWrite);
   const vk::ClearColorValue background{std::array<float, 4>{0.0f, 0.0f, 0.0f, 1.0f}};
@@ -181,7 +171,6 @@ bool Presenter::present(const DisplayPixels& pixels, ImDrawData* ui) {
   cmd.beginRenderPass(pass, vk::SubpassContents::eInline);
   if (ui) ImGui_ImplVulkan_RenderDrawData(ui, *cmd);
   cmd.endRenderPass();
-  targets.timer->end(cmd, 1);
   cmd.end();
 
   const vk::SemaphoreSubmitInfo wait{.semaphore = *slot.acquired, .stageMask = acquiredAccess.stage};
@@ -195,7 +184,6 @@ bool Presenter::present(const DisplayPixels& pixels, ImDrawData* ui) {
                                            .signalSemaphoreInfoCount = 1,
                                            .pSignalSemaphoreInfos = &signal},
                            *slot.submitted);
-  targets.timed = true;
   if (!swapchain_.present(*index)) recreateSwapchain();
   return true;
 }

@@ -1,7 +1,7 @@
 // Puts frames on the window: the frame's 8-bit pixels go into a staging buffer, are copied
 // to an image of the frame's size and blitted (scaled, linear) onto the swapchain image,
 // and the UI is drawn over it by Dear ImGui's Vulkan backend, whose lifetime this class
-// holds. Two frames in flight, each with its own staging buffer, image and timer. A window
+// holds. Two frames in flight, each with its own staging buffer and image. A window
 // of a new size (or a surface out of date) recreates the swapchain; a minimised window
 // presents nothing.
 #pragma once
@@ -15,7 +15,6 @@
 #include "gpu/image.hpp"
 #include "gpu/overlay_targets.hpp"
 #include "gpu/swapchain.hpp"
-#include "gpu/timestamps.hpp"
 #include "view/display_pixels.hpp"
 #include "view/window.hpp"
 
@@ -36,18 +35,11 @@ class Presenter {
   // False where nothing was presented (minimised; a swapchain recreated first).
   bool present(const DisplayPixels& pixels, ImDrawData* ui);
 
-  // GPU time of the last finished frame's copy of its pixels into the image (its
-  // read-back-and-upload cost on the device side), and of its blit and UI.
-  double uploadGpuMs() const { return uploadGpuMs_; }
-  double blitAndUiGpuMs() const { return blitGpuMs_; }
-
  private:
   struct SlotTargets {
     std::unique_ptr<gpu::Buffer> staging;
     std::unique_ptr<gpu::Image> image;
     int width = 0, height = 0;  // the image's size
-    std::unique_ptr<gpu::GpuTimer> timer;
-    bool timed = false;  // its timer holds a finished frame's intervals
   };
   void recreateSwapchain();
   void ensureSlotTargets(SlotTargets& targets, int width, int height);
@@ -60,8 +52,6 @@ class Presenter {
   std::vector<SlotTargets> slotTargets_;
   int slot_ = -1;
   bool uiBackend_ = false;
-  double uploadGpuMs_ = 0.0;
-  double blitGpuMs_ = 0.0;
 };
 
 }  // namespace voltra::view

@@ -120,15 +120,14 @@ void Viewer::frame() {
     status_.message = error.what();
   }
   renderStep();
+  Stopwatch present;
   presenter_.present(shown_, ImGui::GetDrawData());
-  status_.uploadGpuMs = presenter_.uploadGpuMs();
+  log_.back()["present_ms"] = present.elapsedMs();
 
   const double end = nowMs();
   status_.loopMs = end - (frameIndex_ > 0 ? lastLoopMs_ : loopStart);
   lastLoopMs_ = end;
   log_.back()["frame_ms"] = status_.loopMs;
-  log_.back()["upload_gpu_ms"] = presenter_.uploadGpuMs();
-  log_.back()["blit_and_ui_gpu_ms"] = presenter_.blitAndUiGpuMs();
   ++frameIndex_;
   if (event_ >= options_.script.size() && !options_.script.empty()) window_.requestClose();
 }
