@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -91,7 +92,7 @@ TEST_F(View, ScriptedEditsAndScreenshotMatchRenderOfTheSavedScene) {
                                    {{"save_scene", file("saved.json").string()}}}}};
   std::ofstream(file("events.json")) << script.dump();
   const CommandResult run =
-      viewUnderXvfb(kNucleon + " --set image.width=64 --set image.height=64 --budget-ms 1 --validation --script " +
+      viewUnderXvfb(kNucleon + " --set image.width=64 --set image.height=64 --budget-ms 0.01 --validation --script " +
                     file("events.json").string() + " --frames-log " + file("frames.json").string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_NE(run.output.find("frames "), std::string::npos) << run.output;
@@ -112,11 +113,16 @@ TEST_F(View, ScriptedEditsAndScreenshotMatchRenderOfTheSavedScene) {
   }
   EXPECT_TRUE(redPoint) << saved["transfer_function"].dump();
 
-  // The frames log: the orbit rendered at the coarsest level (a 1 ms budget fits nothing),
-  // the still frame at full size.
+  // The frames log: the orbit rendered at the coarsest level (a budget of 0.01 ms fits
+  // nothing), the still frame at full size; the edits took change paths (no renderer built
+  // again after the first of each level).
   const nlohmann::json log = readJson(file("frames.json"));
   int interactive = 0, full = 0;
+  std::set<int> builtLevels;
   for (const auto& frame : log["frames"]) {
+    if (frame.value("build_ms", 0.0) > 0.0) {
+      EXPECT_TRUE(builtLevels.insert(frame["level"].get<int>()).second) << "level built twice: " << frame.dump();
+    }
     if (frame["stage"] == "interactive") {
       ++interactive;
       EXPECT_EQ(frame["width"], 8) << frame.dump();  // 64 / 8
@@ -169,6 +175,25 @@ TEST_F(View, ScriptedEditsAndScreenshotMatchRenderOfTheSavedScene) {
   for (std::size_t i = 0; i < exr.size(); ++i) {
     ASSERT_NEAR(std::round(std::clamp(exr[i], 0.0f, 1.0f) * 255.0f) / 255.0f, shot[i], 1e-6) << i;
   }
+}
+
+TEST_F(View, AResizedWindowRendersAtItsNewSize) {
+  const nlohmann::json script = {{"events",
+                                  {{{"resize", {72, 56}}},
+                                   {{"still", true}},
+                                   {{"screenshot", file("resized.png").string()}},
+                                   {{"save_scene", file("resized.json").string()}}}}};
+  std::ofstream(file("resize.json")) << script.dump();
+  const CommandResult run = viewUnderXvfb(
+      kNucleon + " --set image.width=64 --set image.height=64 --validation --script " + file("resize.json").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  int w = 0, h = 0;
+  EXPECT_FALSE(readRgba(file("resized.png"), w, h).empty());
+  EXPECT_EQ(w, 72);
+  EXPECT_EQ(h, 56);
+  const nlohmann::json saved = readJson(file("resized.json"));
+  EXPECT_EQ(saved["image"]["width"], 72);
+  EXPECT_EQ(saved["image"]["height"], 56);
 }
 
 TEST_F(View, WithoutADisplayIsOneErrorLine) {

@@ -31,7 +31,7 @@ void addViewCommand(CLI::App& app, ViewOptions& options, GpuOptions& gpu) {
   view->add_option("--script", options.script, "replay the input of an events file (docs/viewer.md), then close");
   view->add_option("--frames-log", options.framesLog, "write every frame's times to this JSON file on closing");
   view->add_option("--budget-ms", options.budgetMs, "render time per frame while the camera moves")
-      ->check(CLI::Range(1.0, 10000.0));
+      ->check(CLI::Range(0.01, 10000.0));
   addGpuOptions(*view, gpu);
 }
 
