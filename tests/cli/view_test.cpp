@@ -217,6 +217,20 @@ TEST_F(View, ABadScriptIsOneErrorLineNamingTheEvent) {
   EXPECT_NE(run.output.find("voltra: error: script '"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("event 1 (zoom): the factor must be positive"), std::string::npos) << run.output;
   EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+  // An edit the renderer refuses, while the script runs: one line naming the event.
+  const nlohmann::json refusedScript = {{"events",
+                                         {{{"orbit", {1, 0}}},
+                                          {{"set", {{"transfer_evaluation", "exact"}, {"step", 0.3}}}},
+                                          {{"screenshot", file("never.png").string()}}}}};
+  std::ofstream(file("refused.json")) << refusedScript.dump();
+  const CommandResult refused =
+      viewUnderXvfb(kNucleon + " --set image.width=32 --set image.height=32 --script " + file("refused.json").string());
+  EXPECT_EQ(refused.exitCode, 1) << refused.output;
+  EXPECT_EQ(
+      refused.output.rfind("voltra: error: script event 1 (set): transfer_evaluation \"exact\" is not possible", 0), 0u)
+      << refused.output;
+  EXPECT_EQ(std::count(refused.output.begin(), refused.output.end(), '\n'), 1) << refused.output;
+  EXPECT_FALSE(fs::exists(file("never.png")));
 }
 
 }  // namespace

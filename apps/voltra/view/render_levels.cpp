@@ -45,8 +45,19 @@ glm::ivec2 RenderLevels::size(int level) const {
 
 bool RenderLevels::update(const Scene& next) {
   if (!sameExceptChangePaths(scene_, next)) {
+    // The level drawn last is built at once, so that settings the renderer refuses throw
+    // here and leave the renderers as they were.
+    const Scene previous = scene_;
     scene_ = next;
+    std::unique_ptr<render::Renderer> first;
+    try {
+      first = makeRenderer(lastLevel_);
+    } catch (...) {
+      scene_ = previous;
+      throw;
+    }
     for (Level& level : levels_) level.renderer.reset();
+    levels_[lastLevel_].renderer = std::move(first);
     return true;
   }
   const Scene previous = scene_;
@@ -79,13 +90,17 @@ int RenderLevels::nextUnbuilt() const {
   return -1;
 }
 
-double RenderLevels::build(int level) {
-  Stopwatch watch;
+std::unique_ptr<render::Renderer> RenderLevels::makeRenderer(int level) const {
   Scene scaled = scene_;
   const glm::ivec2 pixels = size(level);
   scaled.image.width = pixels.x;
   scaled.image.height = pixels.y;
-  levels_.at(level).renderer = std::make_unique<render::Renderer>(context_, scaled, volume_);
+  return std::make_unique<render::Renderer>(context_, scaled, volume_);
+}
+
+double RenderLevels::build(int level) {
+  Stopwatch watch;
+  levels_.at(level).renderer = makeRenderer(level);
   return watch.elapsedMs();
 }
 

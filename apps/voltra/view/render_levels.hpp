@@ -37,7 +37,9 @@ class RenderLevels {
   const Scene& scene() const { return scene_; }
   // New settings. The change paths are taken at once by the level drawn last (so that a
   // change it refuses throws here and leaves the settings as they were) and by the others
-  // at their next frame. Returns true where the renderers had to be dropped.
+  // at their next frame. Settings without a change path drop the renderers, the level
+  // drawn last built again at once (a refusal likewise throws and changes nothing).
+  // Returns true where the renderers were dropped.
   bool update(const Scene& next);
 
   int count() const { return static_cast<int>(levels_.size()); }
@@ -58,6 +60,7 @@ class RenderLevels {
     std::unique_ptr<render::Renderer> renderer;
   };
   void applyChangePaths(render::Renderer& renderer) const;
+  std::unique_ptr<render::Renderer> makeRenderer(int level) const;
 
   gpu::Context& context_;
   const Volume& volume_;

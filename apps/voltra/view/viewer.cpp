@@ -138,6 +138,8 @@ bool Viewer::applyPending() {
   if (!sameExceptChangePaths(levels_.scene(), *pending_) && ImGui::IsAnyItemActive()) return false;
   Scene next = std::move(*pending_);
   pending_.reset();
+  const std::optional<ScriptEvent> event = std::move(pendingEvent_);
+  pendingEvent_.reset();
   try {
     const bool rebuilt = levels_.update(next);
     if (rebuilt) {
@@ -146,7 +148,7 @@ bool Viewer::applyPending() {
     status_.message.clear();
   } catch (const Error& error) {
     edited_ = levels_.scene();
-    if (event_ < options_.script.size()) throw;
+    if (event) fail("script ", describe(*event), ": ", error.what());
     status_.message = error.what();
     return false;
   }
@@ -263,6 +265,9 @@ void Viewer::writeScreenshot(const std::filesystem::path& path) {
 void Viewer::saveScene(const std::filesystem::path& path) {
   Scene scene = levels_.scene();
   scene.camera = camera_;
+  // Absolute, so that the file renders from any folder.
+  if (!scene.volume.file.empty()) scene.volume.file = std::filesystem::absolute(scene.volume.file);
+  if (scene.lines.file) scene.lines.file = std::filesystem::absolute(*scene.lines.file);
   app::writeJson(path, sceneToJson(scene));
   status_.message = "wrote " + path.string();
 }
@@ -354,6 +359,7 @@ bool Viewer::stepScript() {
   } catch (const Error& error) {
     fail("script ", describe(e), ": ", error.what());
   }
+  if (pending_) pendingEvent_ = e;  // a refused edit names its event
   if (done) {
     ++event_;
     eventFrame_ = 0;

@@ -66,8 +66,9 @@ class Viewer {
 
   CameraSettings home_;
   CameraSettings camera_;
-  Scene edited_;                  // what the panels show and edit
-  std::optional<Scene> pending_;  // an edit not yet given to the renderers
+  Scene edited_;                             // what the panels show and edit
+  std::optional<Scene> pending_;             // an edit not yet given to the renderers
+  std::optional<ScriptEvent> pendingEvent_;  // the scripted event that made it
   std::vector<RenderLevelTiming> timings_;
 
   double lastInputMs_ = -1e9;
