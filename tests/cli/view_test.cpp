@@ -233,5 +233,51 @@ TEST_F(View, ABadScriptIsOneErrorLineNamingTheEvent) {
   EXPECT_FALSE(fs::exists(file("never.png")));
 }
 
+TEST_F(View, ATransitionStepTakesTheChangePathAndMatchesRender) {
+  // A transition scene; the script moves t, which must reach the renderers through
+  // setAnimationStep (no level built twice), and the saved scene renders the same frame.
+  const nlohmann::json scene = {
+      {"volume", {{"generate", "blobs"}, {"size", {16, 16, 16}}}},
+      {"image", {{"width", 48}, {"height", 48}}},
+      {"animation", {{"to", "histogram2d"}, {"degree", 2}, {"delay", {{"attribute", "z"}, {"value", "optimal"}}}}}};
+  std::ofstream(file("scene.json")) << scene.dump();
+  const nlohmann::json script = {{"events",
+                                  {{{"orbit", {0, 0}}, {"frames", 2}},
+                                   {{"set", {{"animation.t", 0.4}}}},
+                                   {{"orbit", {0, 0}}, {"frames", 2}},
+                                   {{"still", true}},
+                                   {{"screenshot", file("view.png").string()}},
+                                   {{"save_scene", file("saved.json").string()}}}}};
+  std::ofstream(file("events.json")) << script.dump();
+  const CommandResult run =
+      viewUnderXvfb(file("scene.json").string() + " --validation --script " + file("events.json").string() +
+                    " --frames-log " + file("frames.json").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const nlohmann::json saved = readJson(file("saved.json"));
+  EXPECT_DOUBLE_EQ(saved["animation"]["t"].get<double>(), std::round(0.4 * 16777216.0) / 16777216.0);
+  const nlohmann::json log = readJson(file("frames.json"));
+  EXPECT_EQ(log["edits_rebuilt"], 0) << "the step of t rebuilt the renderers";
+  std::set<int> builtLevels;
+  for (const auto& frame : log["frames"]) {
+    if (frame.value("build_ms", 0.0) > 0.0) {
+      EXPECT_TRUE(builtLevels.insert(frame["level"].get<int>()).second) << "level built twice: " << frame.dump();
+    }
+  }
+  const CommandResult render =
+      runVoltra("render " + file("saved.json").string() + " -o " + file("render.png").string() + " --validation");
+  ASSERT_EQ(render.exitCode, 0) << render.output;
+  int w = 0, h = 0, rw = 0, rh = 0;
+  const std::vector<float> shot = readRgba(file("view.png"), w, h);
+  const std::vector<float> rendered = readRgba(file("render.png"), rw, rh);
+  ASSERT_EQ(shot.size(), rendered.size());
+  double maxAbs = 0.0, sum = 0.0;
+  for (std::size_t i = 0; i < shot.size(); ++i) {
+    maxAbs = std::max(maxAbs, double(std::abs(shot[i] - rendered[i])));
+    sum += shot[i];
+  }
+  EXPECT_LE(maxAbs, 2.0 / 255.0);
+  EXPECT_GT(sum, 0.0);
+}
+
 }  // namespace
 }  // namespace voltra::test

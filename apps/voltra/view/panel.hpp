@@ -57,5 +57,7 @@ class Panel {
 std::unique_ptr<Panel> makeRenderingPanel();
 std::unique_ptr<Panel> makeTransferPanel();
 std::unique_ptr<Panel> makeStatusPanel();
+// Scenes with `animation`: t = k / 2^24 (a slider, steps of 1, 2^8 and 2^16, play).
+std::unique_ptr<Panel> makeTransitionPanel();
 
 }  // namespace voltra::view

@@ -28,6 +28,7 @@ bool sameExceptChangePaths(const Scene& a, const Scene& b) {
   aligned.earlyTerminationAuto = b.earlyTerminationAuto;
   aligned.camera = b.camera;
   aligned.jitterSeed = b.jitterSeed;
+  if (aligned.animation && b.animation) aligned.animation->k = b.animation->k;
   return sceneToJson(aligned) == sceneToJson(b);
 }
 
@@ -81,6 +82,8 @@ void RenderLevels::applyChangePaths(render::Renderer& renderer) const {
     renderer.setTransferFunction(scene_.transferFunction);
   if (have.step != scene_.step) renderer.setStep(scene_.step);
   if (have.earlyTermination != scene_.earlyTermination) renderer.setEarlyTermination(scene_.earlyTermination);
+  if (scene_.animation && have.animation && have.animation->k != scene_.animation->k)
+    renderer.setAnimationStep(scene_.animation->k);
 }
 
 int RenderLevels::nextUnbuilt() const {

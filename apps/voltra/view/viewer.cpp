@@ -48,6 +48,7 @@ Viewer::Viewer(gpu::Context& context, Window& window, const Volume& volume, Scen
   panels_.push_back(makeRenderingPanel());
   panels_.push_back(makeTransferPanel());
   panels_.push_back(makeStatusPanel());
+  if (levels_.scene().animation) panels_.push_back(makeTransitionPanel());
   home_ = levels_.scene().camera;
   camera_ = home_;
   edited_ = levels_.scene();
@@ -142,6 +143,7 @@ bool Viewer::applyPending() {
   pendingEvent_.reset();
   try {
     const bool rebuilt = levels_.update(next);
+    rebuilds_ += rebuilt ? 1 : 0;
     if (rebuilt) {
       for (RenderLevelTiming& timing : timings_) timing.ms = -1.0;
     }
@@ -371,6 +373,7 @@ void Viewer::writeFramesLog() const {
   app::writeJson(*options_.framesLog, {{"device", context_.driverDescription()},
                                        {"budget_ms", policy_.budgetMs},
                                        {"full_quality_after_input_ms", stillMs_},
+                                       {"edits_rebuilt", rebuilds_},
                                        {"frames", log_}});
 }
 

@@ -89,6 +89,7 @@ class Viewer {
   int eventFrame_ = 0;
   double lastInputOfStillMs_ = 0.0;
   std::vector<double> stillMs_;  // per "still": from the last input to the full-quality frame
+  int rebuilds_ = 0;             // edits without a change path: the renderers built again
 
   std::chrono::steady_clock::time_point start_;
   double lastLoopMs_ = 0.0;
