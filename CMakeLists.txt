@@ -34,6 +34,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 # cairo draws `voltra study`'s chart (apps/voltra/plot): anti-aliased paths, text, PNG.
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
+# FFmpeg's libraries write `voltra animate`'s MP4 (engine/io/video_writer.cpp).
+pkg_check_modules(LibAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)

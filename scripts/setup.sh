@@ -11,6 +11,8 @@ packages=(
   libglm-dev                            # vector math shared in spirit with GLSL
   libopenimageio-dev                    # image output (PNG, EXR, TIFF)
   libcairo2-dev                         # voltra study's chart: anti-aliased lines, text, PNG
+  libavcodec-dev libavformat-dev        # voltra animate's MP4: FFmpeg's encoders (H.264 through libx264) and muxer
+  libswscale-dev libavutil-dev          # the RGBA -> YUV 4:2:0 conversion, and the libraries' common utilities
   nlohmann-json3-dev                    # scene files and reports
   libcli11-dev                          # command line
   libgtest-dev                          # tests

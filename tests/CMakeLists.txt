@@ -43,6 +43,11 @@ target_include_directories(voltra_test_dicom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(voltra_test_dicom SYSTEM PRIVATE ${ITKGDCM_INCLUDE_DIRS})
 target_link_libraries(voltra_test_dicom PUBLIC glm::glm PRIVATE gdcmMSFF gdcmDSED gdcmCommon)
 
+# Reads videos back through libavformat and libavcodec, for the writer's and animate's tests.
+add_library(voltra_test_video STATIC support/video_probe.cpp)
+target_include_directories(voltra_test_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(voltra_test_video PRIVATE PkgConfig::LibAV)
+
 add_executable(voltra_cli_tests cli/assets_test.cpp cli/cli_test.cpp cli/info_test.cpp cli/study_test.cpp
   cli/usage_test.cpp)
 target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support voltra_test_dicom PkgConfig::OpenImageIO
@@ -64,16 +69,16 @@ gtest_discover_tests(voltra_study_tests DISCOVERY_TIMEOUT 60)
 
 # Volume I/O (engine/io, docs/io.md): every dataset of ../shared/data against its README,
 # geometry, formats made in the tests (DICOM series and multi-frame files, NIfTI-2, OpenVDB,
-# stacks, legacy VTK, SLC, MINC2, VTK pieces), corrupt variants. No GPU, so that
-# scripts/test.sh can also run it under ASan and UBSan.
+# stacks, legacy VTK, SLC, MINC2, VTK pieces), corrupt variants; the MP4 writer, read back
+# through libavformat. No GPU, so that scripts/test.sh can also run it under ASan and UBSan.
 add_executable(voltra_io_tests
   io/corrupt_test.cpp io/dataset_test.cpp io/dicom_frames_test.cpp io/dicom_test.cpp io/formats_test.cpp
   io/geometry_test.cpp io/minc_test.cpp io/parsers_test.cpp io/polyline_reader_test.cpp io/slc_test.cpp
-  io/vti_pieces_test.cpp io/vtk_legacy_test.cpp)
+  io/video_writer_test.cpp io/vti_pieces_test.cpp io/vtk_legacy_test.cpp)
 # libminc2 writes the MINC test files (minc2.h includes HDF5's headers).
 target_include_directories(voltra_io_tests SYSTEM PRIVATE ${ITKMINC_INCLUDE_DIRS})
-target_link_libraries(voltra_io_tests PRIVATE voltra_io voltra_test_dicom minc2 PkgConfig::OpenImageIO
-  GTest::gtest_main)
+target_link_libraries(voltra_io_tests PRIVATE voltra_io voltra_test_dicom voltra_test_video minc2
+  PkgConfig::OpenImageIO GTest::gtest_main)
 target_compile_definitions(voltra_io_tests PRIVATE VOLTRA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(voltra_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
