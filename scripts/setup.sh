@@ -10,7 +10,7 @@ packages=(
   glslang-tools                         # GLSL -> SPIR-V at build time
   libglm-dev                            # vector math shared in spirit with GLSL
   libopenimageio-dev                    # image output (PNG, EXR, TIFF)
-  libcairo2-dev                         # voltra study's chart: anti-aliased lines, text, PNG
+  libcairo2-dev                         # voltra study's chart and the histogram charts: anti-aliased lines, text
   libavcodec-dev libavformat-dev        # voltra animate's MP4: FFmpeg's encoders (H.264 through libx264) and muxer
   libswscale-dev libavutil-dev          # the RGBA -> YUV 4:2:0 conversion, and the libraries' common utilities
   nlohmann-json3-dev                    # scene files and reports

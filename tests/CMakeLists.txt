@@ -48,22 +48,24 @@ add_library(voltra_test_video STATIC support/video_probe.cpp)
 target_include_directories(voltra_test_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voltra_test_video PRIVATE PkgConfig::LibAV)
 
-add_executable(voltra_cli_tests cli/assets_test.cpp cli/cli_test.cpp cli/info_test.cpp cli/study_test.cpp
-  cli/usage_test.cpp)
-target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support voltra_test_dicom PkgConfig::OpenImageIO
+add_executable(voltra_cli_tests cli/assets_test.cpp cli/cli_test.cpp cli/histogram_test.cpp cli/info_test.cpp
+  cli/study_test.cpp cli/usage_test.cpp)
+# voltra_anim: the CPU histogram a histogram chart is checked against.
+target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support voltra_test_dicom voltra_anim PkgConfig::OpenImageIO
   GTest::gtest_main)
 target_compile_definitions(voltra_cli_tests PRIVATE VOLTRA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_precompile_headers(voltra_cli_tests REUSE_FROM voltra_gpu)
 add_dependencies(voltra_cli_tests voltra)
 gtest_discover_tests(voltra_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-# `voltra study`'s parts without a GPU: the plot module, sweeps and designs, error
-# metrics, the Pareto front, progress and tables.
+# `voltra study`'s parts without a GPU: the plot module (and the histogram charts), sweeps
+# and designs, error metrics, the Pareto front, progress and tables.
 add_executable(voltra_study_tests
-  plot/chart_layout_test.cpp plot/chart_png_test.cpp plot/log_axis_test.cpp study/metrics_test.cpp study/pareto_test.cpp
-  study/sweep_test.cpp)
+  plot/chart_layout_test.cpp plot/chart_png_test.cpp plot/histogram_chart_test.cpp plot/log_axis_test.cpp
+  study/metrics_test.cpp study/pareto_test.cpp study/sweep_test.cpp)
 # OpenImageIO reads the charts' PNGs back.
-target_link_libraries(voltra_study_tests PRIVATE voltra_study voltra_plot PkgConfig::OpenImageIO GTest::gtest_main)
+target_link_libraries(voltra_study_tests PRIVATE voltra_study voltra_plot voltra_histogram_render PkgConfig::OpenImageIO
+  GTest::gtest_main)
 target_precompile_headers(voltra_study_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_study_tests DISCOVERY_TIMEOUT 60)
 

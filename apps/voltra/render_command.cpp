@@ -8,6 +8,7 @@
 #include "core/log.hpp"
 #include "core/stopwatch.hpp"
 #include "gpu/context.hpp"
+#include "histogram_command.hpp"
 #include "io/image_writer.hpp"
 #include "render/error_estimate.hpp"
 #include "render/renderer.hpp"
@@ -113,6 +114,7 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
   if (options.targetRmse && !(*options.targetRmse > 0.0 && std::isfinite(*options.targetRmse)))
     fail("--target-rmse ", *options.targetRmse, ": must be a positive RMSE, e.g. 1e-3");
   PreparedScene prepared = prepareScene(options.scene, options.overrides);
+  if (prepared.scene.histogramImage()) return runHistogramRender(options, prepared, total.elapsedMs());
   Scene scene = prepared.scene;
   const Volume& volume = prepared.volume.volume;
   // The estimate's sources (step, early termination, tables, jitter) are the raycaster's.

@@ -93,6 +93,10 @@ std::vector<PlannedConfiguration> planConfigurations(const Design& design, const
     } catch (const Error& error) {
       fail("--sweep configuration ", i + 1, " (", label, "): ", error.what());
     }
+    if (scene.histogramImage()) {
+      fail("--sweep configuration ", i + 1, " (", label, "): render_mode \"", nameOf(scene.renderMode),
+           "\" draws a chart of the histogram, which a study does not measure");
+    }
     // What the base scene took from the file's header (CT window, patient view) holds for
     // every configuration: the file is loaded once.
     if (scene.volume.modality.empty()) scene.volume.modality = baseScene.volume.modality;

@@ -41,6 +41,15 @@ PatientView patientView(glm::dvec3 extent) {
 
 }  // namespace
 
+std::optional<Representation> Scene::histogramImage() const {
+  switch (renderMode) {
+    case RenderMode::kHistogram2d: return Representation::kHistogram2d;
+    case RenderMode::kHistogramIntensity: return Representation::kHistogramIntensity;
+    case RenderMode::kHistogramGradient: return Representation::kHistogramGradient;
+    default: return std::nullopt;
+  }
+}
+
 std::optional<TransferRamps> exactTransfer(const Scene& scene) {
   if (scene.transferEvaluation == TransferEvaluation::kTable) return std::nullopt;
   std::string whyNot;

@@ -171,8 +171,10 @@ struct Scene {
   GeometryCompositing compositing = GeometryCompositing::kInRay;
   std::optional<AnimationSettings> animation;  // a transition (docs/transitions.md); none: static
 
-  bool hasSplats() const { return renderMode != RenderMode::kRaycast; }
-  bool hasRaycast() const { return renderMode != RenderMode::kSplats; }
+  bool hasSplats() const { return renderMode == RenderMode::kSplats || renderMode == RenderMode::kHybrid; }
+  bool hasRaycast() const { return renderMode == RenderMode::kRaycast || renderMode == RenderMode::kHybrid; }
+  // The histogram a histogram render mode draws as a chart (no renderer); nullopt otherwise.
+  std::optional<Representation> histogramImage() const;
   bool hasLines() const { return lines.segmentCount() > 0; }
   // Splats or lines: a geometry layer that the raycast meets (GeometryCompositing).
   bool hasGeometry() const { return hasSplats() || hasLines(); }

@@ -30,8 +30,10 @@ enum class ValueAtlas { kAuto, kVoxels, kCorners };
 // only); "auto" the whole volume where it fits (plan/scene_plan.hpp).
 enum class AtlasSlots { kAuto, kPerBrick, kWholeVolume };
 // Who draws the volume: the raycaster, point-sprite splats of its voxels, or both on
-// either side of a grid plane (HybridSplit), each voxel by exactly one of them.
-enum class RenderMode { kRaycast, kSplats, kHybrid };
+// either side of a grid plane (HybridSplit), each voxel by exactly one of them. The
+// histogram modes draw no volume: a chart of a histogram of the animated voxels on its
+// own (anim/histogram_image.hpp), made on the CPU.
+enum class RenderMode { kRaycast, kSplats, kHybrid, kHistogram2d, kHistogramIntensity, kHistogramGradient };
 enum class Axis { kX, kY, kZ };
 // A splat's footprint: a truncated Gaussian (peak 1) or the flat point square.
 enum class SplatKernel { kGaussian, kFlat };
@@ -116,8 +118,12 @@ struct EnumNames<AtlasSlots> {
 
 template <>
 struct EnumNames<RenderMode> {
-  static constexpr NamedValue<RenderMode> kTable[] = {
-      {RenderMode::kRaycast, "raycast"}, {RenderMode::kSplats, "splats"}, {RenderMode::kHybrid, "hybrid"}};
+  static constexpr NamedValue<RenderMode> kTable[] = {{RenderMode::kRaycast, "raycast"},
+                                                      {RenderMode::kSplats, "splats"},
+                                                      {RenderMode::kHybrid, "hybrid"},
+                                                      {RenderMode::kHistogram2d, "histogram2d"},
+                                                      {RenderMode::kHistogramIntensity, "histogram_intensity"},
+                                                      {RenderMode::kHistogramGradient, "histogram_gradient"}};
 };
 template <>
 struct EnumNames<Axis> {
@@ -235,7 +241,7 @@ static_assert(tableIsComplete<BlendMode>(6) && tableIsComplete<Interpolation>(2)
               tableIsComplete<Classification>(3) && tableIsComplete<GradientMethod>(2) &&
               tableIsComplete<Projection>(2) && tableIsComplete<LightType>(2) &&
               tableIsComplete<TransferEvaluation>(3) && tableIsComplete<ValueAtlas>(3) &&
-              tableIsComplete<AtlasSlots>(3) && tableIsComplete<RenderMode>(3) && tableIsComplete<Axis>(3) &&
+              tableIsComplete<AtlasSlots>(3) && tableIsComplete<RenderMode>(6) && tableIsComplete<Axis>(3) &&
               tableIsComplete<SplatKernel>(2) && tableIsComplete<SplatBlend>(3) &&
               tableIsComplete<GeometryCompositing>(2) && tableIsComplete<LineMode>(4) &&
               tableIsComplete<Representation>(4) && tableIsComplete<DelayAttribute>(5) &&

@@ -50,6 +50,29 @@ TEST(GeometryJson, KeysRoundTrip) {
   EXPECT_EQ(again.lines.diffuseExponent, 2.0);
 }
 
+TEST(GeometryJson, HistogramModesDrawAChartAndNeitherRaycastNorSplats) {
+  const std::pair<const char*, Representation> modes[] = {{"histogram2d", Representation::kHistogram2d},
+                                                          {"histogram_intensity", Representation::kHistogramIntensity},
+                                                          {"histogram_gradient", Representation::kHistogramGradient}};
+  for (const auto& [name, representation] : modes) {
+    json document = base();
+    document["render_mode"] = name;
+    const Scene scene = parseScene(document, ".");
+    EXPECT_FALSE(scene.hasRaycast()) << name;
+    EXPECT_FALSE(scene.hasSplats()) << name;
+    EXPECT_EQ(scene.histogramImage(), representation) << name;
+    EXPECT_EQ(parseScene(sceneToJson(scene), ".").renderMode, scene.renderMode) << name;
+    document["splats"] = {{"kernel", "flat"}};
+    EXPECT_NE(errorOf(document).find("splats: applies to render_mode \"splats\" or \"hybrid\""), std::string::npos)
+        << errorOf(document);
+  }
+  for (const char* drawn : {"raycast", "splats", "hybrid"}) {
+    json document = base();
+    document["render_mode"] = drawn;
+    EXPECT_FALSE(parseScene(document, ".").histogramImage()) << drawn;
+  }
+}
+
 TEST(GeometryJson, KeysThatDoNotApplyAreRefusedNamingBoth) {
   json splats = base();
   splats["splats"] = {{"kernel", "flat"}};
