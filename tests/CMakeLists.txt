@@ -11,7 +11,7 @@ add_executable(voltra_unit_tests
   unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp unit/line_lighting_test.cpp unit/splat_set_test.cpp
   unit/geometry_json_test.cpp unit/data_statistics_test.cpp unit/data_defaults_test.cpp unit/label_defaults_test.cpp
   unit/framing_test.cpp unit/anim_attributes_test.cpp unit/anim_curves_test.cpp unit/anim_stagger_test.cpp
-  unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp)
+  unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp unit/anim_frame_steps_test.cpp)
 target_link_libraries(voltra_unit_tests PRIVATE voltra_anim voltra_reference voltra_plan voltra_scene voltra_volume
   GTest::gtest_main)
 target_include_directories(voltra_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -48,11 +48,12 @@ add_library(voltra_test_video STATIC support/video_probe.cpp)
 target_include_directories(voltra_test_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voltra_test_video PRIVATE PkgConfig::LibAV)
 
-add_executable(voltra_cli_tests cli/assets_test.cpp cli/cli_test.cpp cli/histogram_test.cpp cli/info_test.cpp
-  cli/study_test.cpp cli/usage_test.cpp)
-# voltra_anim: the CPU histogram a histogram chart is checked against.
-target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support voltra_test_dicom voltra_anim PkgConfig::OpenImageIO
-  GTest::gtest_main)
+add_executable(voltra_cli_tests cli/animate_test.cpp cli/assets_test.cpp cli/cli_test.cpp cli/histogram_test.cpp
+  cli/info_test.cpp cli/study_test.cpp cli/usage_test.cpp)
+# voltra_anim: the CPU histogram a histogram chart is checked against; voltra_test_video
+# reads animate's MP4 back.
+target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support voltra_test_dicom voltra_test_video voltra_anim
+  PkgConfig::OpenImageIO GTest::gtest_main)
 target_compile_definitions(voltra_cli_tests PRIVATE VOLTRA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_precompile_headers(voltra_cli_tests REUSE_FROM voltra_gpu)
 add_dependencies(voltra_cli_tests voltra)

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "animate_command.hpp"
 #include "bench_command.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -25,6 +26,8 @@ int main(int argc, char** argv) {
   app::GpuOptions gpu;
   app::RenderOptions render;
   app::addRenderCommand(app, render, gpu);
+  app::AnimateOptions animate;
+  app::addAnimateCommand(app, animate, gpu);
   app::BenchOptions bench;
   app::addBenchCommand(app, bench, gpu);
   app::InfoOptions info;
@@ -55,6 +58,7 @@ int main(int argc, char** argv) {
   if (verbosity > 0) log::setLevel(verbosity > 1 ? log::Level::kDebug : log::Level::kInfo);
   try {
     if (app.got_subcommand("render")) return app::runRender(render, gpu);
+    if (app.got_subcommand("animate")) return app::runAnimate(animate, gpu);
     if (app.got_subcommand("bench")) return app::runBench(bench, gpu);
     if (app.got_subcommand("info")) return app::runInfo(info);
     if (app.got_subcommand("presets")) return app::runPresets(presets);
