@@ -29,17 +29,20 @@ TEST(Usage, ErrorsAreOneLineAndExitOne) {
   expectUsageError("render -o out.png --frames 0", "--frames");
   expectUsageError("info", "file is required");
   expectUsageError("", "subcommand");
-  expectUsageError("paint", "unknown command 'paint' (the commands are render, bench, info");
+  expectUsageError("animate -o out.mp4", "--frames is required");
+  expectUsageError("paint", "unknown command 'paint' (the commands are render, animate, bench, info");
 }
 
 TEST(Usage, HelpStillPrintsTheUsage) {
-  for (const std::string& arguments : {std::string("--help"), std::string("render --help")}) {
+  for (const std::string& arguments :
+       {std::string("--help"), std::string("render --help"), std::string("animate --help")}) {
     const CommandResult run = runVoltra(arguments);
     EXPECT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("Usage"), std::string::npos) << run.output;
     EXPECT_EQ(run.output.find("voltra: error"), std::string::npos) << run.output;
   }
   EXPECT_NE(runVoltra("render --help").output.find("--output"), std::string::npos);
+  EXPECT_NE(runVoltra("animate --help").output.find("--frames"), std::string::npos);
 }
 
 // `info` and `render` take the same spellings of volume keys: the one the error message
