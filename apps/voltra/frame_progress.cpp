@@ -28,7 +28,11 @@ void FrameProgress::frameDone(int done, double elapsedMs) {
   std::fflush(out_);
 }
 
+FrameProgress::~FrameProgress() { finish(); }
+
 void FrameProgress::finish() {
+  if (finished_) return;
+  finished_ = true;
   if (interactive_ && lastWidth_ > 0) std::fprintf(out_, "\n");
   std::fflush(out_);
 }

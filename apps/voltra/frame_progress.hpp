@@ -11,6 +11,10 @@ namespace voltra::app {
 class FrameProgress {
  public:
   FrameProgress(int frames, bool interactive, std::FILE* out = stderr);
+  // Ends a bar left unfinished (a failed run), so that the error starts its own line.
+  ~FrameProgress();
+  FrameProgress(const FrameProgress&) = delete;
+  FrameProgress& operator=(const FrameProgress&) = delete;
 
   // After frame `done` - 1 (done frames so far), which took `elapsedMs` in all.
   void frameDone(int done, double elapsedMs);
@@ -25,6 +29,7 @@ class FrameProgress {
   bool interactive_;
   std::FILE* out_;
   std::size_t lastWidth_ = 0;
+  bool finished_ = false;
 };
 
 }  // namespace voltra::app
