@@ -36,17 +36,6 @@ bool finiteImage(const std::vector<float>& rgba) {
   return std::all_of(rgba.begin(), rgba.end(), [](float v) { return std::isfinite(v); });
 }
 
-// The renderer's transition step, where the renderer has one; where it has none, its plan
-// has refused the scene's `animation` already.
-template <typename Renderer>
-void setAnimationStep(Renderer& renderer, uint32_t k) {
-  if constexpr (requires { renderer.setAnimationStep(k); }) {
-    renderer.setAnimationStep(k);
-  } else {
-    fail("animation: the renderer does not draw transitions (docs/transitions.md)");
-  }
-}
-
 }  // namespace
 
 void addAnimateCommand(CLI::App& app, AnimateOptions& options, GpuOptions& gpu) {
@@ -90,7 +79,7 @@ int runAnimate(const AnimateOptions& options, const GpuOptions& gpu) {
   }
   if (scene.histogramImage()) {
     fail("render_mode \"", nameOf(scene.renderMode),
-         "\" draws a chart of the histogram; voltra animate renders the transition (render_mode \"raycast\")");
+         "\" draws a chart of the histogram; voltra animate renders the transition (render_mode \"hybrid\")");
   }
   const std::vector<uint32_t> steps = anim::frameSteps(k0, k1, options.frames);
   FrameSink sink(options.output, scene.image.width, scene.image.height, options.fps);
@@ -104,7 +93,7 @@ int runAnimate(const AnimateOptions& options, const GpuOptions& gpu) {
   Stopwatch rendering;
   for (std::size_t i = 0; i < steps.size(); ++i) {
     Stopwatch frameTime;
-    setAnimationStep(renderer, steps[i]);
+    renderer.setAnimationStep(steps[i]);
     const render::Frame frame = renderer.render();
     if (!finiteImage(frame.rgba)) fail("frame ", i, " has non-finite pixels (a renderer bug; please report it)");
     if (context.validationLog().count() > 0) {

@@ -1,13 +1,19 @@
-// `voltra animate` through the binary: its refusals, each one `voltra: error:` line with exit
-// status 1 and no file left, before any frame renders.
+// `voltra animate` through the binary: N numbered images and an MP4 read back through
+// libavformat (frame count, size, rate), the report's steps and counts, the progress lines;
+// and its refusals, each one `voltra: error:` line with exit status 1 and no file left,
+// before any frame renders. Every run that renders has --validation.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "anim/frame_steps.hpp"
 #include "run_voltra.hpp"
+#include "support/gpu_fixture.hpp"
+#include "support/video_probe.hpp"
 
 namespace voltra::test {
 namespace {
@@ -49,8 +55,83 @@ nlohmann::json staticScene() {
 
 nlohmann::json transitionScene() {
   nlohmann::json scene = staticScene();
-  scene["animation"] = {{"to", "histogram2d"}};
+  scene["render_mode"] = "hybrid";
+  scene["animation"] = {{"to", "histogram2d"}, {"delay", {{"attribute", "z"}, {"value", "optimal"}}}};
   return scene;
+}
+
+// The runs that render: a GPU test, skipped (or failed under VOLTRA_REQUIRE_GPU) without one.
+class AnimateRenders : public GpuTest {
+ protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    if (IsSkipped() || HasFatalFailure()) return;
+    directory_ = makeTestDirectory("voltra-animate-");
+    std::ofstream(directory_ / "scene.json") << transitionScene().dump();
+  }
+  void TearDown() override {
+    if (!directory_.empty()) fs::remove_all(directory_);
+    GpuTest::TearDown();
+  }
+  fs::path file(const std::string& name) const { return directory_ / name; }
+  std::string scene() const { return (directory_ / "scene.json").string(); }
+  fs::path directory_;
+};
+
+TEST_F(AnimateRenders, WritesNumberedImagesAtEvenlySpacedStepsWithAReport) {
+  const CommandResult run = runVoltra("animate " + scene() + " --frames 4 -o " + file("f_%02d.png").string() +
+                                      " --report " + file("r.json").string() + " --validation");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  for (int i = 0; i < 4; ++i) {
+    const fs::path frame = file("f_0" + std::to_string(i) + ".png");
+    auto input = OIIO::ImageInput::open(frame.string());
+    ASSERT_TRUE(input) << frame;
+    EXPECT_EQ(input->spec().width, 32);
+    EXPECT_EQ(input->spec().height, 32);
+  }
+  EXPECT_FALSE(fs::exists(file("f_04.png")));
+  // stderr is no terminal here: a line at each tenth, which for 4 frames is every frame.
+  EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 4) << run.output;
+  EXPECT_NE(run.output.find("voltra animate: 4/4 frames, "), std::string::npos) << run.output;
+
+  const auto report = nlohmann::json::parse(std::ifstream(file("r.json")));
+  const std::vector<uint32_t> steps = anim::frameSteps(0, 1u << 24, 4);
+  ASSERT_EQ(report["frames"].size(), 4u);
+  EXPECT_EQ(report["frame_count"], 4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& frame = report["frames"][i];
+    EXPECT_EQ(frame["k"], steps[i]);
+    EXPECT_EQ(frame["t"], double(steps[i]) / double(1u << 24));
+    EXPECT_TRUE(frame["passes"].contains("raycast_ms")) << frame;
+    EXPECT_TRUE(frame["passes"].contains("splats_ms")) << frame;
+    EXPECT_GT(frame["gpu_ms"].get<double>(), 0.0);
+  }
+  // Nothing has left at t = 0; at t = 1 every animated voxel is a splat in the histogram.
+  EXPECT_EQ(report["frames"][0]["splats_drawn"], 0);
+  EXPECT_GT(report["frames"][3]["splats_drawn"].get<std::size_t>(), report["frames"][1]["splats_drawn"]);
+}
+
+TEST_F(AnimateRenders, WritesAnMp4WhoseFramesSizeAndRateReadBack) {
+  const CommandResult run =
+      runVoltra("animate " + scene() + " --frames 6 --fps 12 --from 0.25 --to 0.75 -o " + file("t.mp4").string() +
+                " --report " + file("r.json").string() + " --validation");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const VideoProbe video = probeVideo(file("t.mp4"));
+  EXPECT_EQ(video.codec, "h264");
+  EXPECT_EQ(video.width, 32);
+  EXPECT_EQ(video.height, 32);
+  EXPECT_EQ(video.decodedFrames, 6);
+  EXPECT_EQ(video.streamFrames, 6);
+  EXPECT_DOUBLE_EQ(video.fps, 12.0);
+  EXPECT_NEAR(video.durationSeconds, 0.5, 1e-9);
+  const auto report = nlohmann::json::parse(std::ifstream(file("r.json")));
+  EXPECT_EQ(report["encoder"], "libx264");
+  EXPECT_EQ(report["frames"][0]["k"], 1u << 22);
+  EXPECT_EQ(report["frames"][5]["k"], 3u << 22);
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(directory_)) left.push_back(entry.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"r.json", "scene.json", "t.mp4"})) << "no temporary file stays";
 }
 
 TEST_F(AnimateCli, ASceneWithoutAnimationIsRefused) {
