@@ -18,6 +18,12 @@ bool isVideoName(const std::string& output) {
   return ext == ".mp4";
 }
 
+[[noreturn]] void refusePattern(const std::string& output, const std::string& why) {
+  fail("output '", output, "': ", why,
+       " (a sequence of images is named with one %d for the frame number, e.g. frames_%04d.png; a video ends in "
+       ".mp4)");
+}
+
 }  // namespace
 
 fs::path FramePattern::path(int index) const {
@@ -27,14 +33,9 @@ fs::path FramePattern::path(int index) const {
 }
 
 FramePattern parseFramePattern(const std::string& output) {
-  const auto refuse = [&](const std::string& why) -> FramePattern {
-    fail("output '", output, "': ", why,
-         " (a sequence of images is named with one %d for the frame number, e.g. frames_%04d.png; a video ends in "
-         ".mp4)");
-  };
   const std::size_t percent = output.find('%');
-  if (percent == std::string::npos) return refuse("no %d for the frame number");
-  if (output.find('%', percent + 1) != std::string::npos) return refuse("more than one %");
+  if (percent == std::string::npos) refusePattern(output, "no %d for the frame number");
+  if (output.find('%', percent + 1) != std::string::npos) refusePattern(output, "more than one %");
   FramePattern pattern;
   std::size_t i = percent + 1;
   if (i < output.size() && output[i] == '0') {
@@ -42,11 +43,13 @@ FramePattern parseFramePattern(const std::string& output) {
     ++i;
   }
   if (i < output.size() && std::isdigit(static_cast<unsigned char>(output[i]))) pattern.width = output[i++] - '0';
-  if (i >= output.size() || output[i] != 'd')
-    return refuse("'" + output.substr(percent, i + 1 - percent) + "' is not %d, %4d or %04d");
+  if (i >= output.size() || output[i] != 'd') {
+    const std::size_t end = std::min(i + 1, output.size());
+    refusePattern(output, "'" + output.substr(percent, end - percent) + "' is not %d, %4d or %04d");
+  }
   pattern.prefix = output.substr(0, percent);
   pattern.suffix = output.substr(i + 1);
-  if (pattern.suffix.find('/') != std::string::npos) return refuse("the %d is in a folder's name");
+  if (pattern.suffix.find('/') != std::string::npos) refusePattern(output, "the %d is in a folder's name");
   return pattern;
 }
 
