@@ -1,6 +1,7 @@
 // The steps k of `voltra animate`'s frames against their definition, checked in exact
 // integers: k_i - k0 - i (k1 - k0) / (N - 1) lies in (-1/2, 1/2] (halves round up), the
 // first is k0, the last k1.
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -17,8 +18,12 @@ TEST(AnimFrameSteps, EvenlySpacedIntegersFromTheFirstToTheLast) {
   std::uniform_int_distribution<uint32_t> step(0, kTransitionSteps);
   std::uniform_int_distribution<int> count(2, 400);
   for (int trial = 0; trial < 500; ++trial) {
-    const uint32_t k0 = step(random), k1 = trial % 5 == 0 ? k0 : step(random);
-    const int frames = trial % 7 == 0 ? int(std::abs(int64_t(k1) - int64_t(k0))) + 2 : count(random);
+    // Every fifth range is empty; every seventh spans a few steps only, with more frames than steps.
+    const uint32_t k0 = step(random);
+    const uint32_t k1 = trial % 5 == 0   ? k0
+                        : trial % 7 == 0 ? std::min(k0 + uint32_t(trial % 13), kTransitionSteps)
+                                         : step(random);
+    const int frames = trial % 7 == 0 ? int(k1 - k0) + 2 : count(random);
     const std::vector<uint32_t> steps = frameSteps(k0, k1, frames);
     ASSERT_EQ(steps.size(), std::size_t(frames));
     EXPECT_EQ(steps.front(), k0);
