@@ -7,13 +7,14 @@ include(GoogleTest)
 add_executable(voltra_unit_tests
   unit/brick_size_test.cpp unit/bricking_test.cpp unit/reconstruction_test.cpp unit/scene_json_test.cpp unit/transfer_function_test.cpp
   unit/volume_test.cpp unit/preintegration_order_test.cpp unit/sparse_volume_test.cpp
-  unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp unit/scene_plan_test.cpp unit/scene_enums_test.cpp
+  unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp unit/scene_plan_test.cpp unit/transition_plan_test.cpp unit/scene_enums_test.cpp
   unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp unit/line_lighting_test.cpp unit/splat_set_test.cpp
   unit/geometry_json_test.cpp unit/data_statistics_test.cpp unit/data_defaults_test.cpp unit/label_defaults_test.cpp
   unit/framing_test.cpp unit/anim_attributes_test.cpp unit/anim_curves_test.cpp unit/anim_stagger_test.cpp
-  unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp unit/anim_frame_steps_test.cpp)
+  unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp unit/anim_frame_steps_test.cpp
+  unit/view_camera_test.cpp unit/view_edits_test.cpp unit/view_refinement_test.cpp)
 target_link_libraries(voltra_unit_tests PRIVATE voltra_anim voltra_reference voltra_plan voltra_scene voltra_volume
-  GTest::gtest_main)
+  voltra_view_logic GTest::gtest_main)
 target_include_directories(voltra_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(voltra_unit_tests voltra_shader_reflection)
 target_compile_definitions(voltra_unit_tests PRIVATE VOLTRA_RAYCAST_REFLECTION="${VOLTRA_RAYCAST_REFLECTION}"
@@ -49,7 +50,7 @@ target_include_directories(voltra_test_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voltra_test_video PRIVATE PkgConfig::LibAV)
 
 add_executable(voltra_cli_tests cli/animate_test.cpp cli/assets_test.cpp cli/cli_test.cpp cli/histogram_test.cpp
-  cli/info_test.cpp cli/study_test.cpp cli/usage_test.cpp)
+  cli/info_test.cpp cli/study_test.cpp cli/usage_test.cpp cli/view_test.cpp)
 # voltra_anim: the CPU histogram a histogram chart is checked against; voltra_test_video
 # reads animate's MP4 back.
 target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support voltra_test_dicom voltra_test_video voltra_anim
