@@ -233,5 +233,23 @@ TEST_F(View, ABadScriptIsOneErrorLineNamingTheEvent) {
   EXPECT_FALSE(fs::exists(file("never.png")));
 }
 
+// A histogram render mode is a chart `voltra render` writes, not a rendering to show, at
+// the start or set by a script.
+TEST_F(View, AHistogramRenderModeIsOneErrorLine) {
+  const CommandResult run = viewUnderXvfb(kNucleon + " --set render_mode=histogram2d");
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_EQ(run.output.rfind("voltra: error: render_mode \"histogram2d\" is a chart of the histogram", 0), 0u)
+      << run.output;
+  EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+  std::ofstream(file("chart.json")) << R"({"events": [{"set": {"render_mode": "histogram_intensity"}}]})";
+  const CommandResult scripted =
+      viewUnderXvfb(kNucleon + " --set image.width=32 --set image.height=32 --script " + file("chart.json").string());
+  EXPECT_EQ(scripted.exitCode, 1) << scripted.output;
+  EXPECT_NE(scripted.output.find("set: render_mode \"histogram_intensity\" is a chart of the histogram"),
+            std::string::npos)
+      << scripted.output;
+  EXPECT_EQ(std::count(scripted.output.begin(), scripted.output.end(), '\n'), 1) << scripted.output;
+}
+
 }  // namespace
 }  // namespace voltra::test

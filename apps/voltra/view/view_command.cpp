@@ -42,6 +42,10 @@ int runView(const ViewOptions& options, const GpuOptions& gpu) {
   if (options.framesLog) checkOutputFolder(*options.framesLog, "--frames-log");
   PreparedScene prepared = prepareScene(options.scene, options.overrides);
   Scene scene = prepared.scene;
+  if (scene.histogramImage()) {
+    fail("render_mode \"", nameOf(scene.renderMode),
+         "\" is a chart of the histogram, which voltra render writes; voltra view shows a rendering");
+  }
   // The window shows 8-bit values: "auto" early termination takes a PNG's threshold, which
   // a saved scene then names, so `voltra render` of it draws the same image.
   resolveEarlyTermination(scene, OutputPrecision::kEightBit);

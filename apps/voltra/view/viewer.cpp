@@ -283,6 +283,9 @@ Scene Viewer::withSettings(const nlohmann::json& keys) const {
     applyOverride(document, key + "=" + value.dump());
   }
   Scene next = parseScene(document, ".");
+  if (next.histogramImage())
+    fail("set: render_mode \"", nameOf(next.renderMode),
+         "\" is a chart of the histogram; the viewer shows a rendering");
   resolveDefaults(next, volume_);
   resolveEarlyTermination(next, OutputPrecision::kEightBit);
   return next;
