@@ -11,8 +11,8 @@ add_executable(voltra_unit_tests
   unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp unit/line_lighting_test.cpp unit/splat_set_test.cpp
   unit/geometry_json_test.cpp unit/data_statistics_test.cpp unit/data_defaults_test.cpp unit/label_defaults_test.cpp
   unit/framing_test.cpp unit/anim_attributes_test.cpp unit/anim_curves_test.cpp unit/anim_stagger_test.cpp
-  unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp unit/view_camera_test.cpp
-  unit/view_edits_test.cpp unit/view_refinement_test.cpp unit/view_transition_steps_test.cpp)
+  unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp unit/anim_frame_steps_test.cpp
+  unit/view_camera_test.cpp unit/view_edits_test.cpp unit/view_refinement_test.cpp unit/view_transition_steps_test.cpp)
 target_link_libraries(voltra_unit_tests PRIVATE voltra_anim voltra_reference voltra_plan voltra_scene voltra_volume
   voltra_view_logic GTest::gtest_main)
 target_include_directories(voltra_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -44,37 +44,45 @@ target_include_directories(voltra_test_dicom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(voltra_test_dicom SYSTEM PRIVATE ${ITKGDCM_INCLUDE_DIRS})
 target_link_libraries(voltra_test_dicom PUBLIC glm::glm PRIVATE gdcmMSFF gdcmDSED gdcmCommon)
 
-add_executable(voltra_cli_tests cli/assets_test.cpp cli/cli_test.cpp cli/info_test.cpp cli/study_test.cpp
-  cli/usage_test.cpp cli/view_test.cpp)
-target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support voltra_test_dicom PkgConfig::OpenImageIO
-  GTest::gtest_main)
+# Reads videos back through libavformat and libavcodec, for the writer's and animate's tests.
+add_library(voltra_test_video STATIC support/video_probe.cpp)
+target_include_directories(voltra_test_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(voltra_test_video PRIVATE PkgConfig::LibAV)
+
+add_executable(voltra_cli_tests cli/animate_test.cpp cli/assets_test.cpp cli/cli_test.cpp cli/histogram_test.cpp
+  cli/info_test.cpp cli/study_test.cpp cli/usage_test.cpp cli/view_test.cpp)
+# voltra_anim: the CPU histogram a histogram chart is checked against; voltra_test_video
+# reads animate's MP4 back.
+target_link_libraries(voltra_cli_tests PRIVATE voltra_test_support voltra_test_dicom voltra_test_video voltra_anim
+  PkgConfig::OpenImageIO GTest::gtest_main)
 target_compile_definitions(voltra_cli_tests PRIVATE VOLTRA_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_precompile_headers(voltra_cli_tests REUSE_FROM voltra_gpu)
 add_dependencies(voltra_cli_tests voltra)
 gtest_discover_tests(voltra_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-# `voltra study`'s parts without a GPU: the plot module, sweeps and designs, error
-# metrics, the Pareto front, progress and tables.
+# `voltra study`'s parts without a GPU: the plot module (and the histogram charts), sweeps
+# and designs, error metrics, the Pareto front, progress and tables.
 add_executable(voltra_study_tests
-  plot/chart_layout_test.cpp plot/chart_png_test.cpp plot/log_axis_test.cpp study/metrics_test.cpp study/pareto_test.cpp
-  study/sweep_test.cpp)
+  plot/chart_layout_test.cpp plot/chart_png_test.cpp plot/histogram_chart_test.cpp plot/log_axis_test.cpp
+  study/metrics_test.cpp study/pareto_test.cpp study/sweep_test.cpp)
 # OpenImageIO reads the charts' PNGs back.
-target_link_libraries(voltra_study_tests PRIVATE voltra_study voltra_plot PkgConfig::OpenImageIO GTest::gtest_main)
+target_link_libraries(voltra_study_tests PRIVATE voltra_study voltra_plot voltra_histogram_render PkgConfig::OpenImageIO
+  GTest::gtest_main)
 target_precompile_headers(voltra_study_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_study_tests DISCOVERY_TIMEOUT 60)
 
 # Volume I/O (engine/io, docs/io.md): every dataset of ../shared/data against its README,
 # geometry, formats made in the tests (DICOM series and multi-frame files, NIfTI-2, OpenVDB,
-# stacks, legacy VTK, SLC, MINC2, VTK pieces), corrupt variants. No GPU, so that
-# scripts/test.sh can also run it under ASan and UBSan.
+# stacks, legacy VTK, SLC, MINC2, VTK pieces), corrupt variants; the MP4 writer, read back
+# through libavformat. No GPU, so that scripts/test.sh can also run it under ASan and UBSan.
 add_executable(voltra_io_tests
   io/corrupt_test.cpp io/dataset_test.cpp io/dicom_frames_test.cpp io/dicom_test.cpp io/formats_test.cpp
   io/geometry_test.cpp io/minc_test.cpp io/parsers_test.cpp io/polyline_reader_test.cpp io/slc_test.cpp
-  io/vti_pieces_test.cpp io/vtk_legacy_test.cpp)
+  io/video_writer_test.cpp io/vti_pieces_test.cpp io/vtk_legacy_test.cpp)
 # libminc2 writes the MINC test files (minc2.h includes HDF5's headers).
 target_include_directories(voltra_io_tests SYSTEM PRIVATE ${ITKMINC_INCLUDE_DIRS})
-target_link_libraries(voltra_io_tests PRIVATE voltra_io voltra_test_dicom minc2 PkgConfig::OpenImageIO
-  GTest::gtest_main)
+target_link_libraries(voltra_io_tests PRIVATE voltra_io voltra_test_dicom voltra_test_video minc2
+  PkgConfig::OpenImageIO GTest::gtest_main)
 target_compile_definitions(voltra_io_tests PRIVATE VOLTRA_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(voltra_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
