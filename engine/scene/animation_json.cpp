@@ -234,12 +234,12 @@ void writeAnimation(const Scene& scene, nlohmann::json& out) {
   out["animation"] = animation;
   if (a.trajectories) {
     const TrajectorySettings& t = *a.trajectories;
-    json select = json::object();
-    if (t.select.window) select["window"] = vec(*t.select.window);
+    json neighbourhood = json::object();
+    if (t.select.window) neighbourhood["window"] = vec(*t.select.window);
     if (t.select.sphere)
-      select["sphere"] = {{"centre", vec(t.select.sphere->centre)}, {"diameter", t.select.sphere->diameter}};
-    if (t.select.box) select["box"] = {{"min", vec(t.select.box->min)}, {"max", vec(t.select.box->max)}};
-    out["trajectories"] = {{"select", select}, {"max_lines", t.maxLines}, {"segments", t.segments}};
+      neighbourhood["sphere"] = {{"centre", vec(t.select.sphere->centre)}, {"diameter", t.select.sphere->diameter}};
+    if (t.select.box) neighbourhood["box"] = {{"min", vec(t.select.box->min)}, {"max", vec(t.select.box->max)}};
+    out["trajectories"] = {{"select", neighbourhood}, {"max_lines", t.maxLines}, {"segments", t.segments}};
   }
 }
 

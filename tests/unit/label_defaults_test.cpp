@@ -45,7 +45,9 @@ TEST(LabelDefaults, ALabelMapIsShownAsLabels) {
   for (double label : {0.0, 1.0, 2.0, 3.0}) {
     const glm::dvec4 rgba = scene.transferFunction.evaluate((label + 0.5) / 4.0);
     EXPECT_EQ(rgba.a, label == 0.0 ? 0.0 : kLabelOpacity) << label;
-    if (label > 0.0) EXPECT_EQ(glm::dvec3(rgba), labelColour(int(label) - 1)) << label;
+    if (label > 0.0) {
+      EXPECT_EQ(glm::dvec3(rgba), labelColour(int(label) - 1)) << label;
+    }
   }
   // The scene's own keys win; `labels: false` shows the numbers as measurements.
   Scene trilinear = fileScene({{"interpolation", "trilinear"}});
