@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "render/renderer.hpp"
+#include "support/exact_split_scene.hpp"
 #include "support/geometry_reference.hpp"
 #include "support/gpu_fixture.hpp"
 #include "support/image_compare.hpp"
@@ -14,27 +15,8 @@
 namespace voltra::test {
 namespace {
 
-nlohmann::json exactScene() {
-  return nlohmann::json::parse(R"({
-    "volume": {"generate": "blobs", "size": [8, 8, 8]},
-    "interpolation": "nearest", "step": 1, "early_termination": false, "transfer_evaluation": "table",
-    "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.2, 0.2, 0.3, 0.9, 0.05], [0.6, 0.9, 0.6, 0.3, 0.4],
-                                     [1, 1, 1, 1, 0.8]]},
-    "splats": {"kernel": "flat"},
-    "camera": {"projection": "orthographic", "eye": [4, 4, 30], "target": [4, 4, 4], "up": [0, 1, 0],
-               "ortho_height": 8},
-    "image": {"width": 8, "height": 8, "background": [0, 0, 0, 1]},
-    "tile": [8, 8]})");
-}
-
-double maxDifference(const render::Frame& a, const render::Frame& b) {
-  double worst = 0.0;
-  for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, double(std::abs(a.rgba[i] - b.rgba[i])));
-  return worst;
-}
-
 TEST_F(GpuTest, HybridSplitsDrawEveryVoxelExactlyOnce) {
-  nlohmann::json pure = exactScene();
+  nlohmann::json pure = exactSplitScene();
   pure.erase("splats");
   TestScene raycastOnly = buildScene(pure);
   render::Renderer raycaster(context(), raycastOnly.scene, raycastOnly.volume.volume);
@@ -46,7 +28,7 @@ TEST_F(GpuTest, HybridSplitsDrawEveryVoxelExactlyOnce) {
   int splatsSeen = 0;
   for (const char* axis : {"x", "y", "z"}) {
     for (int index = 0; index <= 8; ++index) {
-      nlohmann::json document = exactScene();
+      nlohmann::json document = exactSplitScene();
       document["render_mode"] = "hybrid";
       document["hybrid"] = {{"axis", axis}, {"index", index}};
       TestScene test = buildScene(document);
@@ -62,7 +44,7 @@ TEST_F(GpuTest, HybridSplitsDrawEveryVoxelExactlyOnce) {
 
 TEST_F(GpuTest, InRaySplatsAreAttenuatedByTheVolumeInFront) {
   // Splats (z below 4) behind a semi-transparent raycast slab (z from 4), seen from +z.
-  nlohmann::json document = exactScene();
+  nlohmann::json document = exactSplitScene();
   document["render_mode"] = "hybrid";
   document["hybrid"] = {{"axis", "z"}, {"index", 4}};
   document["image"] = {{"width", 32}, {"height", 32}};

@@ -23,6 +23,7 @@
 #include "reference/reference_renderer.hpp"
 #include "render/renderer.hpp"
 #include "scene/placement.hpp"
+#include "support/exact_split_scene.hpp"
 #include "support/gpu_fixture.hpp"
 #include "support/image_compare.hpp"
 #include "support/scene_builder.hpp"
@@ -32,25 +33,6 @@ namespace {
 
 constexpr uint32_t kSteps = 1u << 24;
 __extension__ typedef unsigned __int128 Wide;  // products reach 2^24 * 2^24 * Q
-
-nlohmann::json exactScene() {
-  return nlohmann::json::parse(R"({
-    "volume": {"generate": "blobs", "size": [8, 8, 8]},
-    "interpolation": "nearest", "step": 1, "early_termination": false, "transfer_evaluation": "table",
-    "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.2, 0.2, 0.3, 0.9, 0.05], [0.6, 0.9, 0.6, 0.3, 0.4],
-                                     [1, 1, 1, 1, 0.8]]},
-    "splats": {"kernel": "flat"},
-    "camera": {"projection": "orthographic", "eye": [4, 4, 30], "target": [4, 4, 4], "up": [0, 1, 0],
-               "ortho_height": 8},
-    "image": {"width": 8, "height": 8, "background": [0, 0, 0, 1]},
-    "tile": [8, 8]})");
-}
-
-double maxDifference(const render::Frame& a, const render::Frame& b) {
-  double worst = 0.0;
-  for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, double(std::abs(a.rgba[i] - b.rgba[i])));
-  return worst;
-}
 
 render::Frame pureRaycast(gpu::Context& context, nlohmann::json document) {
   document.erase("splats");
@@ -128,12 +110,12 @@ std::vector<uint32_t> sweep(int levels, uint32_t d) {
 }
 
 TEST_F(GpuTest, TransitionAtTheStartIsThePureRaycast) {
-  const render::Frame expected = pureRaycast(context(), exactScene());
+  const render::Frame expected = pureRaycast(context(), exactSplitScene());
   for (const char* attribute : {"z", "intensity", "gradient"}) {
-    nlohmann::json document = exactScene();
+    nlohmann::json document = exactSplitScene();
     document["interpolation"] = "trilinear";
     document["animation"] = {{"to", "histogram2d"}, {"delay", {{"attribute", attribute}, {"value", "optimal"}}}};
-    nlohmann::json pure = exactScene();
+    nlohmann::json pure = exactSplitScene();
     pure["interpolation"] = "trilinear";
     TestScene test = buildScene(document);
     render::Renderer renderer(context(), test.scene, test.volume.volume);
@@ -179,7 +161,7 @@ TEST_F(GpuTest, FrozenTransitionsDrawEveryVoxelExactlyOnce) {
   for (const char* attribute : {"x", "y", "intensity", "gradient"}) {
     for (const bool reverse : {false, true}) {
       for (const char* order : {"ascending", "descending"}) {
-        nlohmann::json document = exactScene();
+        nlohmann::json document = exactSplitScene();
         document["volume"]["size"] = {8, 8, 1};
         document["camera"]["target"] = {4, 4, 0.5};
         document["animation"] = frozenAnimation(attribute, order, reverse);
@@ -198,7 +180,7 @@ TEST_F(GpuTest, FrozenDepthDelaysDrawEveryVoxelExactlyOnce) {
   std::size_t splatsSeen = 0;
   for (const bool reverse : {false, true}) {
     for (const char* order : {"ascending", "descending"}) {
-      nlohmann::json document = exactScene();
+      nlohmann::json document = exactSplitScene();
       if (std::string(order) == "descending") document["camera"]["eye"] = {4, 4, -22};
       document["animation"] = frozenAnimation("z", order, reverse);
       splatsSeen += checkFrozenSweep(context(), document, std::string("z ") + order + (reverse ? " reverse" : ""));
@@ -210,7 +192,7 @@ TEST_F(GpuTest, FrozenDepthDelaysDrawEveryVoxelExactlyOnce) {
 TEST_F(GpuTest, TransitionDrawsTheDepartedCountAtEveryBorder) {
   for (const char* attribute : {"z", "intensity"}) {
     for (const uint32_t d : {0u, 1u, 5u}) {
-      nlohmann::json document = exactScene();
+      nlohmann::json document = exactSplitScene();
       document["animation"] = {{"to", "histogram_intensity"},
                                {"degree", 3},
                                {"bins", {{"intensity", 6}}},
@@ -232,7 +214,7 @@ TEST_F(GpuTest, TransitionDrawsTheDepartedCountAtEveryBorder) {
 TEST_F(GpuTest, HistogramSeenFaceOnAtTheEndCoversItsNonEmptyBins) {
   // The volume spans [0, 8]^3; its 2D histogram's square (side 8) stands beside it at
   // x in [8.8, 16.8], y in [0, 8], z = 4. Seen face-on with one pixel per bin.
-  nlohmann::json document = exactScene();
+  nlohmann::json document = exactSplitScene();
   document["animation"] = {{"to", "histogram2d"}, {"t", 1.0}, {"bins", {{"intensity", 8}, {"gradient", 8}}}};
   document["camera"] = {{"projection", "orthographic"},
                         {"eye", {12.8, 4, 30}},
@@ -270,7 +252,7 @@ TEST_F(GpuTest, SplatsInFlightSitOnTheirCurves) {
   // Degree 3 to the 2D histogram, no delay: at t every voxel is at t on its curve. Seen along
   // -z over the volume and the histogram at two pixels per world unit, flat 2-pixel splats:
   // the pixel under each voxel's CPU position is covered, and nothing is covered far from them.
-  nlohmann::json document = exactScene();
+  nlohmann::json document = exactSplitScene();
   document["animation"] = {
       {"to", "histogram2d"}, {"degree", 3}, {"t", 0.3}, {"bins", {{"intensity", 8}, {"gradient", 8}}}};
   document["camera"] = {{"projection", "orthographic"},
@@ -344,7 +326,7 @@ nlohmann::json cutBelow(const nlohmann::json& points, double w) {
 TEST_F(GpuTest, IntensityDelayKeepsTheLevelsAtAndAboveTheThresholdInTheRaycast) {
   // The histogram far off to the side, so that the frame shows the raycaster's share: at a
   // border between subintervals (d = Q - 1, no overlap) no level is on its way.
-  nlohmann::json document = exactScene();
+  nlohmann::json document = exactSplitScene();
   document["interpolation"] = "trilinear";
   document["transfer_evaluation"] = "exact";
   document["image"] = {{"width", 48}, {"height", 48}, {"background", {0, 0, 0, 1}}};
@@ -404,8 +386,8 @@ TEST_F(GpuTest, IntensityDelayKeepsTheLevelsAtAndAboveTheThresholdInTheRaycast) 
 TEST_F(GpuTest, TransitionsStayFiniteAtTheExtremes) {
   // The largest delay the 2^24 steps allow, t one step from either end, a single visible
   // voxel, and a selection that holds nothing (the volume stays in the grid).
-  const render::Frame still = pureRaycast(context(), exactScene());
-  nlohmann::json document = exactScene();
+  const render::Frame still = pureRaycast(context(), exactSplitScene());
+  nlohmann::json document = exactSplitScene();
   document["animation"] = {{"to", "histogram2d"}, {"degree", 2}, {"delay", {{"attribute", "z"}, {"value", 8388607}}}};
   TestScene huge = buildScene(document);
   render::Renderer renderer(context(), huge.scene, huge.volume.volume);
