@@ -97,6 +97,11 @@ std::vector<PlannedConfiguration> planConfigurations(const Design& design, const
       fail("--sweep configuration ", i + 1, " (", label, "): render_mode \"", nameOf(scene.renderMode),
            "\" draws a chart of the histogram, which a study does not measure");
     }
+    if (scene.animation) {
+      fail("--sweep configuration ", i + 1, " (", label,
+           "): animation: the study's reference renderer draws no transition, so its errors would measure the "
+           "transition itself");
+    }
     // What the base scene took from the file's header (CT window, patient view) holds for
     // every configuration: the file is loaded once.
     if (scene.volume.modality.empty()) scene.volume.modality = baseScene.volume.modality;

@@ -265,6 +265,7 @@ TEST_F(StudyCommand, RefusesBadSweepsAndOutputs) {
   expectRefused("--sweep step=0,1" + o, "step: must be > 0");
   expectRefused("--sweep step=1 --sweep step=2" + o, "given twice");
   expectRefused("--sweep volume.file=a.raw" + o, "one volume");
+  expectRefused("--sweep animation.t=0.5" + o, "draws no transition");
   expectRefused("--steps 1 --sweep step=1" + o, "--steps");
   expectRefused("--target 50" + o, "--target");
   expectRefused("--sweep step=1 --target-rmse 1e-3,x" + o, "is not a number");
