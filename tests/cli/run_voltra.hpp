@@ -17,8 +17,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult runVoltra(const std::string& arguments) {
-  const std::string command = std::string(VOLTRA_BINARY) + " " + arguments + " 2>&1";
+// A shell command line, its stderr joined to stdout.
+inline CommandResult runCommand(const std::string& commandLine) {
+  const std::string command = commandLine + " 2>&1";
   CommandResult run;
   FILE* pipe = popen(command.c_str(), "r");
   char buffer[4096];
@@ -26,6 +27,10 @@ inline CommandResult runVoltra(const std::string& arguments) {
   const int status = pipe ? pclose(pipe) : -1;
   run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
+}
+
+inline CommandResult runVoltra(const std::string& arguments) {
+  return runCommand(std::string(VOLTRA_BINARY) + " " + arguments);
 }
 
 // A fresh folder per test, named after it, removed afterwards.

@@ -59,15 +59,7 @@ class View : public GpuTest {
       ADD_FAILURE() << "xvfb-run is missing (Debian: apt-get install xvfb xauth)";
       return {};
     }
-    CommandResult run;
-    const std::string command =
-        "xvfb-run -a -s '-screen 0 320x240x24' " + std::string(VOLTRA_BINARY) + " view " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    char buffer[4096];
-    while (pipe && fgets(buffer, sizeof(buffer), pipe)) run.output += buffer;
-    const int status = pipe ? pclose(pipe) : -1;
-    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
+    return runCommand("xvfb-run -a -s '-screen 0 320x240x24' " + std::string(VOLTRA_BINARY) + " view " + arguments);
   }
   fs::path directory_;
 };
@@ -197,14 +189,8 @@ TEST_F(View, AResizedWindowRendersAtItsNewSize) {
 }
 
 TEST_F(View, WithoutADisplayIsOneErrorLine) {
-  CommandResult bare;
-  const std::string command =
-      "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(VOLTRA_BINARY) + " view " + kNucleon + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  while (pipe && fgets(buffer, sizeof(buffer), pipe)) bare.output += buffer;
-  const int status = pipe ? pclose(pipe) : -1;
-  bare.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const CommandResult bare =
+      runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(VOLTRA_BINARY) + " view " + kNucleon);
   EXPECT_EQ(bare.exitCode, 1) << bare.output;
   EXPECT_EQ(bare.output.rfind("voltra: error: no display", 0), 0u) << bare.output;
   EXPECT_EQ(std::count(bare.output.begin(), bare.output.end(), '\n'), 1) << bare.output;
