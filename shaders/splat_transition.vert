@@ -2,8 +2,9 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 // Splats in a transition (docs/transitions.md): each voxel of the drawn range of the splat
-// list sits on its trajectory at its level's t_a, which the host decided once for the frame
-// (0: still at its start, 1: arrived). Otherwise as splat.vert.
+// list sits on its trajectory from its origin to its destination at its level's t_a, which
+// the host decided once for the frame (0: still at its start, 1: arrived). Otherwise as
+// splat.vert.
 
 #include "shared/geometry_params.h"
 #include "lib/splat_vertex.glsl"
@@ -19,18 +20,18 @@ layout(binding = kGeometryBindingParams, scalar) uniform Params { GeometryParams
 layout(binding = kGeometryBindingTransfer) uniform sampler1D transferTable;
 layout(binding = kGeometryBindingTransition, std430) readonly buffer Parameters { float positionParameter[]; };
 
-layout(location = 0) in uint voxel;
 layout(location = 1) in float windowed;
 layout(location = 2) in vec3 gradient;
-layout(location = 3) in vec3 destination;
-layout(location = 4) in uint position;
+layout(location = 3) in vec3 origin;
+layout(location = 4) in vec3 destination;
+layout(location = 5) in uint position;
 
 layout(location = 0) flat out vec4 splatColor;
 layout(location = 1) flat out float splatDepth;
 
 void main() {
   vec4 classified = textureLod(transferTable, windowed * params.transferCoordinates.x + params.transferCoordinates.y, 0.0);
-  vec3 world = trajectoryPoint(voxelCentre(params, voxel), destination, params.liftWorld, params.volumeCentre,
+  vec3 world = trajectoryPoint(origin, destination, params.liftWorld, params.volumeCentre,
                                params.outward, kDegree, params.reverse != 0u, positionParameter[position]);
   SplatVertex v = splatVertex(params, world, gradient, classified, kPerspective, kShading, kHeadlight, kShininessPower);
   gl_Position = v.clip;

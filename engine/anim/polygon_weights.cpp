@@ -117,4 +117,22 @@ std::vector<double> meanValueWeights(glm::dvec2 p, std::span<const glm::dvec2> p
   return weights;
 }
 
+std::vector<double> weightState(glm::dvec2 p, std::span<const glm::dvec2> polygon) {
+  if (polygon.size() != 3) return meanValueWeights(p, polygon);
+  const glm::dvec3 l = barycentric(p, polygon[0], polygon[1], polygon[2]);
+  const double tiny = 1e-14 * std::sqrt(squaredExtent(polygon));
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (glm::length(p - polygon[i]) <= tiny) {
+      std::vector<double> unit(3, 0.0);
+      unit[i] = 1.0;
+      return unit;
+    }
+  }
+  if (l.x < 0.0 || l.y < 0.0 || l.z < 0.0) {
+    const BoundaryPoint q = nearestBoundaryPoint(p, polygon);
+    return edgeWeights(3, q.edge, q.along);
+  }
+  return {l.x, l.y, l.z};
+}
+
 }  // namespace voltra::anim

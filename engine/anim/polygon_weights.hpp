@@ -30,6 +30,12 @@ struct BoundaryPoint {
 };
 BoundaryPoint nearestBoundaryPoint(glm::dvec2 p, std::span<const glm::dvec2> polygon);
 
+// A weight point's weights (D7): barycentric (5.10) in a triangle, mean value coordinates
+// (5.11) in a larger polygon; outside, the nearest boundary point's; on a vertex (closer
+// than 1e-14 of the polygon's size), that vertex's unit weight exactly. Fails for a
+// degenerate polygon, naming it.
+std::vector<double> weightState(glm::dvec2 p, std::span<const glm::dvec2> polygon);
+
 // Even-odd rule; points on the boundary count as either.
 bool insidePolygon(glm::dvec2 p, std::span<const glm::dvec2> polygon);
 

@@ -2,6 +2,7 @@
 
 #include "anim/bezier.hpp"
 #include "anim/histogram.hpp"
+#include "anim/polygon_weights.hpp"
 #include "anim/representation.hpp"
 #include "anim/trajectory.hpp"
 #include "anim/voxel_attributes.hpp"
@@ -21,14 +22,9 @@ std::optional<int> coordinateAxis(DelayAttribute attribute) {
   }
 }
 
-// The histogram a transition travels to, or (reverse) from.
-Representation histogramOf(const AnimationSettings& animation) {
-  return animation.reverse() ? animation.from : animation.to;
-}
-
-std::vector<glm::dvec3> histogramPositions(const AnimationSettings& animation,
-                                           const anim::VoxelAttributes& attributes) {
-  const Representation histogram = histogramOf(animation);
+// Every animated voxel's position in `histogram`, in its local frame.
+std::vector<glm::dvec3> histogramPositions(const AnimationSettings& animation, const anim::VoxelAttributes& attributes,
+                                           Representation histogram) {
   anim::RepresentationInputs inputs{.attributes = &attributes, .scale = animation.histogramScale};
   anim::Histogram1d oneD;
   anim::Histogram2d joint;
@@ -48,6 +44,26 @@ std::vector<glm::dvec3> histogramPositions(const AnimationSettings& animation,
     case Representation::kVolume: break;
   }
   return anim::localPositions(histogram, inputs);
+}
+
+// The weights of the start and end states, one per endpoint (D7); fails for a polygon
+// without area, naming it.
+struct EndpointWeights {
+  std::vector<double> from, to;
+};
+EndpointWeights endpointWeights(const WeightStates& states) {
+  try {
+    return {anim::weightState(states.from, states.polygon), anim::weightState(states.to, states.polygon)};
+  } catch (const Error& error) {
+    fail("animation.endpoints.polygon: ", error.what());
+  }
+}
+
+// A state is the volume's alone when its weight there is exactly 1 (a point on its vertex).
+bool isVolumeState(const WeightStates& states, const std::vector<double>& weights) {
+  for (std::size_t i = 0; i < weights.size(); ++i)
+    if (states.representations[i] == Representation::kVolume) return weights[i] == 1.0;
+  return false;
 }
 
 }  // namespace
@@ -87,6 +103,15 @@ void validateAnimation(const Scene& scene) {
     fail("animation.select.window with delay by \"", nameOf(animation.delay.attribute),
          "\": the raycaster's crop would take unselected voxels too; delay by intensity or gradient");
   }
+  if (animation.endpoints) {
+    if (animation.degree != 1)
+      fail("animation.degree: weight states move each voxel on a straight line (D8); the degree is ", animation.degree);
+    if (animation.frozen)
+      fail(
+          "animation.frozen: pins the voxels of a transition between the volume and one histogram, not of weight "
+          "states");
+    endpointWeights(*animation.endpoints);
+  }
 }
 
 TransitionModel buildTransition(const Scene& scene, const Volume& volume, const ClassificationTables& tables) {
@@ -118,13 +143,57 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
   const std::vector<uint32_t> order = anim::splatOrder(model.settings, model.levels);
 
   const glm::dmat4 toWorld = volumePlacement(volume);
-  const glm::dmat4 placement = placementOf(volume, animation, histogramOf(animation));
-  const std::vector<glm::dvec3> local =
-      animation.frozen ? std::vector<glm::dvec3>{} : histogramPositions(animation, attributes);
-  model.degree = animation.frozen ? 1 : animation.degree;
-  model.liftWorld = glm::dvec3(placement * glm::dvec4(0.0, 0.0, animation.lift, 0.0));
+  const auto gridPosition = [&](const anim::AnimatedVoxel& voxel) {
+    return glm::dvec3(toWorld * glm::dvec4(glm::dvec3(voxel.grid) + 0.5, 1.0));
+  };
   model.volumeCentre = glm::dvec3(toWorld * glm::dvec4(0.5 * glm::dvec3(volume.dims()), 1.0));
   model.outward = animation.outward;
+  model.degree = animation.frozen ? 1 : animation.degree;
+  model.reverseCurve = model.settings.reverse;
+  model.gridShare = model.settings.reverse ? GridShare::kAfterArrival : GridShare::kUntilDeparture;
+
+  // Each voxel's two ends in the world, in voxel order (D5, D8).
+  std::vector<glm::dvec3> origins(attributes.voxels.size()), destinations(attributes.voxels.size());
+  std::vector<glm::dvec3> local;  // in the histogram's frame (two endpoints)
+  glm::dmat4 placement(1.0);
+  if (animation.endpoints) {
+    const WeightStates& states = *animation.endpoints;
+    const EndpointWeights weights = endpointWeights(states);
+    const bool fromVolume = isVolumeState(states, weights.from), toVolume = isVolumeState(states, weights.to);
+    if (fromVolume && toVolume) {
+      log::warning("animation.endpoints: from and to are both the volume's vertex; nothing moves");
+      model.active = false;
+      return model;
+    }
+    model.gridShare = fromVolume ? GridShare::kUntilDeparture : toVolume ? GridShare::kAfterArrival : GridShare::kNever;
+    model.settings.reverse = model.gridShare == GridShare::kAfterArrival;
+    model.reverseCurve = false;  // origin and destination are the two states' own ends
+    for (std::size_t i = 0; i < states.representations.size(); ++i) {
+      const Representation r = states.representations[i];
+      const std::vector<glm::dvec3> positions =
+          r == Representation::kVolume ? std::vector<glm::dvec3>{} : histogramPositions(animation, attributes, r);
+      const glm::dmat4 frame = placementOf(volume, animation, r);
+      for (std::size_t v = 0; v < attributes.voxels.size(); ++v) {
+        const glm::dvec3 x = r == Representation::kVolume ? gridPosition(attributes.voxels[v])
+                                                          : glm::dvec3(frame * glm::dvec4(positions[v], 1.0));
+        origins[v] += weights.from[i] * x;
+        destinations[v] += weights.to[i] * x;
+      }
+    }
+  } else {
+    const Representation histogram = animation.histograms().front();
+    placement = placementOf(volume, animation, histogram);
+    model.liftWorld = glm::dvec3(placement * glm::dvec4(0.0, 0.0, animation.lift, 0.0));
+    if (!animation.frozen) local = histogramPositions(animation, attributes, histogram);
+    for (std::size_t v = 0; v < attributes.voxels.size(); ++v) {
+      origins[v] = gridPosition(attributes.voxels[v]);
+      // Frozen: every voxel's destination is its own grid position (the exactly-once check).
+      destinations[v] = animation.frozen ? origins[v] : glm::dvec3(placement * glm::dvec4(local[v], 1.0));
+    }
+  }
+  const auto toFloat = [](glm::dvec3 p, float(&out)[3]) {
+    for (int i = 0; i < 3; ++i) out[i] = float(p[i]);
+  };
   model.splats.splats.reserve(order.size());
   model.records.reserve(order.size());
   for (const uint32_t v : order) {
@@ -132,12 +201,11 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
     const glm::dvec3 gradient = anim::indexGradient(volume, voxel.grid);
     model.splats.splats.push_back(
         {voxel.index, float(voxel.intensity), {float(gradient.x), float(gradient.y), float(gradient.z)}});
-    // Frozen: every voxel's destination is its own grid position (the exactly-once check).
-    const glm::dvec3 destination = animation.frozen
-                                       ? glm::dvec3(toWorld * glm::dvec4(glm::dvec3(voxel.grid) + 0.5, 1.0))
-                                       : glm::dvec3(placement * glm::dvec4(local[v], 1.0));
-    model.records.push_back({{float(destination.x), float(destination.y), float(destination.z)},
-                             uint32_t(model.settings.positionOf(int(model.levels.levelOfVoxel[v])))});
+    shader::TransitionRecord record{};
+    toFloat(origins[v], record.origin);
+    toFloat(destinations[v], record.destination);
+    record.position = uint32_t(model.settings.positionOf(int(model.levels.levelOfVoxel[v])));
+    model.records.push_back(record);
   }
   if (animation.trajectories && !animation.frozen) {
     const TrajectorySettings& wanted = *animation.trajectories;
@@ -146,9 +214,10 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
       const anim::AnimatedVoxel& voxel = attributes.voxels[v];
       if (!anim::selected(volume, wanted.select, voxel.grid, volume.rawValueAt(voxel.grid))) continue;
       if (++model.neighbourhood > std::size_t(wanted.maxLines)) continue;
-      const glm::dvec3 grid(toWorld * glm::dvec4(glm::dvec3(voxel.grid) + 0.5, 1.0));
       const anim::ControlPolygon polygon =
-          anim::controlPolygon(grid, local[v], placement, model.volumeCentre, shape, model.settings.reverse);
+          animation.endpoints ? anim::ControlPolygon{.points = {origins[v], destinations[v]}, .degree = 1}
+                              : anim::controlPolygon(origins[v], local[v], placement, model.volumeCentre, shape,
+                                                     model.settings.reverse);
       Polyline line;
       for (int s = 0; s <= wanted.segments; ++s) {
         line.points.push_back(
@@ -173,6 +242,11 @@ TransitionFrame transitionFrame(const TransitionModel& model, glm::ivec3 volumeD
   frame.keep.selected = model.selectedWindowed;
   if (!model.active) return frame;
   frame.state = anim::transitionState(model.settings, model.offsets, k);
+  if (model.gridShare == GridShare::kNever) {
+    // Between two blended states no animated voxel is in the grid: all are splats, always.
+    frame.state.splats = {0, model.offsets.back()};
+    frame.state.raycastFirstLevel = frame.state.raycastEndLevel = 0;
+  }
   const anim::TransitionState& state = frame.state;
   frame.positionParameters.assign(std::size_t(model.settings.levels), 0.0f);
   for (uint32_t p = 0; p < state.arrived; ++p) frame.positionParameters[p] = 1.0f;

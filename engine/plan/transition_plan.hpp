@@ -43,8 +43,15 @@ struct RaycastKeep {
 // nothing), intensity and gradient compare. kKeepAll without an animation.
 int raycastKeepRule(const Scene& scene);
 
+// When an animated voxel is drawn by the raycaster: before it departs (a transition from
+// the volume), after it arrives (to the volume), or never (weight states, neither of which
+// is the volume's alone).
+enum class GridShare { kUntilDeparture, kAfterArrival, kNever };
+
 struct TransitionModel {
   bool active = false;  // some voxel is animated
+  GridShare gridShare = GridShare::kUntilDeparture;
+  bool reverseCurve = false;  // the shader runs each control polygon backwards
   anim::LevelTable levels;
   anim::TransitionSettings settings;
   std::vector<uint64_t> offsets;                  // per departure position, its first record; Q + 1 entries
@@ -78,7 +85,8 @@ TransitionFrame transitionFrame(const TransitionModel& model, glm::ivec3 volumeD
 
 // What the renderer cannot draw in a transition, named: the raycaster's split needs composite
 // post-classification, splats that are not sorted on the host, and a selection the split
-// can test (a value window with intensity or gradient delays).
+// can test (a value window with intensity or gradient delays); weight states move on straight
+// lines (D8) over a polygon that has an area.
 void validateAnimation(const Scene& scene);
 
 }  // namespace voltra

@@ -74,7 +74,7 @@ void GeometryPasses::setFrame(const Scene& scene, const Volume& volume, const Vi
     moving.liftWorld = glm::vec3(transition_->liftWorld);
     moving.volumeCentre = glm::vec3(transition_->volumeCentre);
     moving.outward = float(transition_->outward);
-    moving.reverse = transition_->settings.reverse ? 1u : 0u;
+    moving.reverse = transition_->reverseCurve ? 1u : 0u;
     splats_->setFrame(moving);
   } else if (splats_) {
     splats_->setFrame(params);

@@ -17,7 +17,7 @@ namespace voltra::render {
 namespace {
 
 static_assert(sizeof(shader::SplatRecord) == 20, "the vertex layout below");
-static_assert(sizeof(shader::TransitionRecord) == 16, "the vertex layout below");
+static_assert(sizeof(shader::TransitionRecord) == 28, "the vertex layout below");
 
 std::span<const uint32_t> fragmentStage(GeometryOutput output) {
   switch (output) {
@@ -65,10 +65,14 @@ gpu::GraphicsPipelineDesc splatPipeline(const Scene& scene, const GeometryTarget
                            {.location = 2, .binding = 0, .format = vk::Format::eR32G32B32Sfloat, .offset = 8}},
       .colorAttachments = target.attachments()};
   if (trajectoryDegree > 0) {
+    // A moving splat starts at its record's origin, not at its voxel's grid position.
+    desc.vertexAttributes.erase(desc.vertexAttributes.begin());
     desc.vertexBindings.push_back(
         {.binding = 1, .stride = sizeof(shader::TransitionRecord), .inputRate = vk::VertexInputRate::eVertex});
     desc.vertexAttributes.push_back({.location = 3, .binding = 1, .format = vk::Format::eR32G32B32Sfloat, .offset = 0});
-    desc.vertexAttributes.push_back({.location = 4, .binding = 1, .format = vk::Format::eR32Uint, .offset = 12});
+    desc.vertexAttributes.push_back(
+        {.location = 4, .binding = 1, .format = vk::Format::eR32G32B32Sfloat, .offset = 12});
+    desc.vertexAttributes.push_back({.location = 5, .binding = 1, .format = vk::Format::eR32Uint, .offset = 24});
     desc.vertexConstants.setInt(shader::kSplatSpecTrajectoryDegree, trajectoryDegree);
   }
   desc.vertexConstants.setBool(shader::kGeometrySpecShading, scene.shading.enabled);

@@ -124,6 +124,54 @@ void parseRepresentations(ObjectReader reader, AnimationSettings& animation) {
   reader.finish();
 }
 
+// A weight point: [x, y] in the polygon's plane, or a representation's name for its vertex.
+glm::dvec2 weightPoint(const json& value, const std::string& path, const WeightStates& states) {
+  if (!value.is_string()) return ObjectReader::vectorValue<2>(value, path);
+  const std::string name = value.get<std::string>();
+  for (std::size_t i = 0; i < states.representations.size(); ++i)
+    if (nameOf(states.representations[i]) == name) return states.polygon[i];
+  fail(path, ": \"", name, "\" is not one of animation.endpoints.representations");
+}
+
+void parseEndpoints(ObjectReader reader, WeightStates& states) {
+  if (!reader.has("representations")) fail(reader.child("representations"), ": missing");
+  const json& names = reader.raw("representations");
+  const std::string namesPath = reader.child("representations");
+  if (!names.is_array() || names.size() < 3)
+    fail(namesPath, ": expected 3 or 4 representation names (two endpoints are animation.from and .to), got ",
+         describe(names));
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string path = namesPath + "[" + std::to_string(i) + "]";
+    if (!names[i].is_string()) fail(path, ": expected a representation name, got ", describe(names[i]));
+    const auto representation = valueNamed<Representation>(names[i].get<std::string>());
+    if (!representation) fail(path, ": \"", names[i].get<std::string>(), "\" is not a representation");
+    for (const Representation before : states.representations)
+      if (before == *representation) fail(path, ": \"", names[i].get<std::string>(), "\" is named twice");
+    states.representations.push_back(*representation);
+  }
+  const std::size_t n = states.representations.size();
+  if (reader.has("polygon")) {
+    const json& polygon = reader.raw("polygon");
+    if (!polygon.is_array() || polygon.size() != n)
+      fail(reader.child("polygon"), ": expected ", n, " points [x, y], one per representation, got ",
+           describe(polygon));
+    for (std::size_t i = 0; i < n; ++i)
+      states.polygon.push_back(
+          ObjectReader::vectorValue<2>(polygon[i], reader.child("polygon") + "[" + std::to_string(i) + "]"));
+  } else {
+    // A regular polygon on the unit circle, the first vertex at the top.
+    for (std::size_t i = 0; i < n; ++i) {
+      const double angle = 2.0 * std::acos(-1.0) * (0.25 + double(i) / double(n));
+      states.polygon.push_back({std::cos(angle), std::sin(angle)});
+    }
+  }
+  for (const char* key : {"from", "to"}) {
+    if (!reader.has(key)) fail(reader.child(key), ": missing (a weight point [x, y] or a representation's name)");
+    (std::string(key) == "from" ? states.from : states.to) = weightPoint(reader.raw(key), reader.child(key), states);
+  }
+  reader.finish();
+}
+
 void parseTrajectories(ObjectReader reader, TrajectorySettings& trajectories) {
   if (!reader.has("select")) fail("trajectories.select: missing (the neighbourhood: a sphere, box or window)");
   parseSelection(ObjectReader(reader.raw("select"), "trajectories.select"), trajectories.select);
@@ -144,6 +192,13 @@ void parseAnimation(ObjectReader& root, Scene& scene) {
   if (!root.has("animation")) return;
   ObjectReader reader(root.raw("animation"), "animation");
   AnimationSettings animation;
+  if (reader.has("endpoints")) {
+    if (reader.has("from") || reader.has("to"))
+      fail("animation.endpoints: the weight states give the transition's ends; animation.from and .to do not apply");
+    WeightStates states;
+    parseEndpoints(ObjectReader(reader.raw("endpoints"), "animation.endpoints"), states);
+    animation.endpoints = std::move(states);
+  }
   animation.from = reader.choice("from", animation.from);
   animation.to = reader.choice("to", animation.to);
   if (animation.from == animation.to)
@@ -195,9 +250,7 @@ void writeAnimation(const Scene& scene, nlohmann::json& out) {
   json delay = {
       {"attribute", nameOf(a.delay.attribute)}, {"order", nameOf(a.delay.order)}, {"min_steps", a.delay.minSteps}};
   delay["value"] = a.delay.value ? json(*a.delay.value) : json("optimal");
-  json animation = {{"from", nameOf(a.from)},
-                    {"to", nameOf(a.to)},
-                    {"t", a.t()},
+  json animation = {{"t", a.t()},
                     {"degree", a.degree},
                     {"lift", a.lift},
                     {"outward", a.outward},
@@ -208,6 +261,18 @@ void writeAnimation(const Scene& scene, nlohmann::json& out) {
                     {"frozen", a.frozen},
                     {"bins", {{"intensity", a.intensityBins}, {"gradient", a.gradientBins}}},
                     {"histogram_scale", nameOf(a.histogramScale)}};
+  if (a.endpoints) {
+    json names = json::array(), polygon = json::array();
+    for (const Representation r : a.endpoints->representations) names.push_back(nameOf(r));
+    for (const glm::dvec2& p : a.endpoints->polygon) polygon.push_back(vec(p));
+    animation["endpoints"] = {{"representations", names},
+                              {"polygon", polygon},
+                              {"from", vec(a.endpoints->from)},
+                              {"to", vec(a.endpoints->to)}};
+  } else {
+    animation["from"] = nameOf(a.from);
+    animation["to"] = nameOf(a.to);
+  }
   if (a.ptf == PtfKind::kPoints) {
     json points = json::array();
     for (const glm::dvec2& p : a.ptfPoints) points.push_back(vec(p));

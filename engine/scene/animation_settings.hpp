@@ -59,9 +59,21 @@ struct TrajectorySettings {
   int segments = 32;
 };
 
+// More than two endpoints (thesis §5.2.2, D7, D8): the representations sit at the vertices
+// of a 2D polygon, a weight point in it gives each its weight (barycentric in a triangle,
+// mean value coordinates beyond), and the transition runs from the weight state of `from`
+// to that of `to`, each voxel on the straight line between its two blended positions.
+struct WeightStates {
+  std::vector<Representation> representations;  // distinct, at least 3
+  std::vector<glm::dvec2> polygon;              // one vertex per representation
+  glm::dvec2 from{0.0};
+  glm::dvec2 to{0.0};
+};
+
 struct AnimationSettings {
-  Representation from = Representation::kVolume;
+  Representation from = Representation::kVolume;  // unused with `endpoints`
   Representation to = Representation::kHistogram2d;
+  std::optional<WeightStates> endpoints;
   uint32_t k = 0;  // t = k / 2^24; the key `t` is rounded to it
   int degree = 1;
   double lift = 1.0;     // D5: l, in the histogram's local units (1 = one plane width)
@@ -83,7 +95,15 @@ struct AnimationSettings {
   // Indexed by Representation; the volume's entry is unused (its frame is the volume's own).
   std::array<RepresentationPlacement, 4> placements;
 
-  bool reverse() const { return to == Representation::kVolume; }
+  bool reverse() const { return !endpoints && to == Representation::kVolume; }
+  // The histograms the transition uses, in order: the one of from/to, or the endpoints'.
+  std::vector<Representation> histograms() const {
+    if (!endpoints) return {reverse() ? from : to};
+    std::vector<Representation> result;
+    for (const Representation r : endpoints->representations)
+      if (r != Representation::kVolume) result.push_back(r);
+    return result;
+  }
   double t() const { return double(k) / double(kTransitionSteps); }
 };
 

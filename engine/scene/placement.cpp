@@ -32,7 +32,13 @@ glm::dmat4 besideVolume(const Volume& volume) {
 glm::dmat4 placementOf(const Volume& volume, const AnimationSettings& settings, Representation representation) {
   if (representation == Representation::kVolume) return volumePlacement(volume);
   const RepresentationPlacement& placement = settings.placements[std::size_t(representation)];
-  return placement.matrix ? *placement.matrix : besideVolume(volume);
+  if (placement.matrix) return *placement.matrix;
+  // Several histograms (weight states) stand in a row, each a gap of a tenth beyond the last.
+  const std::vector<Representation> histograms = settings.histograms();
+  const auto slot = std::find(histograms.begin(), histograms.end(), representation) - histograms.begin();
+  glm::dmat4 m = besideVolume(volume);
+  if (slot < std::ptrdiff_t(histograms.size())) m[3] += double(slot) * 1.1 * m[0];
+  return m;
 }
 
 BoxCorners placedSquareCorners(const glm::dmat4& placement, double lift) {

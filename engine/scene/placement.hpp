@@ -21,7 +21,8 @@ glm::dmat4 volumePlacement(const Volume& volume);
 // plane through the box's centre.
 glm::dmat4 besideVolume(const Volume& volume);
 
-// The placement of `representation`: the volume's own, the scene's matrix, or besideVolume.
+// The placement of `representation`: the volume's own, the scene's matrix, or besideVolume
+// (the n-th of a transition's histograms moved n x 1.1 squares along +x).
 glm::dmat4 placementOf(const Volume& volume, const AnimationSettings& settings, Representation representation);
 
 // The world corners of a histogram's unit square lifted by [0, lift] along its local z.

@@ -129,13 +129,14 @@ DataDescription resolveDefaults(Scene& scene, const Volume& volume) {
   }
   glm::dvec3 framedCentre = volume.origin + a * (0.5 * (framed.lo + framed.hi));
   if (scene.animation) {
-    // A transition travels to a histogram beside the volume (lifted along its normal on the
+    // A transition travels to histograms beside the volume (lifted along its normal on the
     // way): the view holds both.
     const AnimationSettings& animation = *scene.animation;
     const double lift = animation.degree >= 2 ? animation.lift : 0.0;
-    const BoxCorners square =
-        placedSquareCorners(placementOf(volume, animation, animation.reverse() ? animation.from : animation.to), lift);
-    points.insert(points.end(), square.begin(), square.end());
+    for (const Representation histogram : animation.histograms()) {
+      const BoxCorners square = placedSquareCorners(placementOf(volume, animation, histogram), lift);
+      points.insert(points.end(), square.begin(), square.end());
+    }
     glm::dvec3 lo = points.front(), hi = points.front();
     for (const glm::dvec3& point : points) {
       lo = glm::min(lo, point);

@@ -41,10 +41,12 @@ struct SplatRecord {
   float gradient[3];
 };
 
-// A transitioning splat's other end and its place in the departure order (16 bytes), in
-// the splat list's order: the destination in world coordinates (the histogram position, or
-// for a reverse transition its start there) and the departure position p of its level.
+// A transitioning splat's two ends and its place in the departure order (28 bytes), in
+// the splat list's order, world coordinates: the origin (its grid position, or with weight
+// states the blend of the start state) and the destination (the histogram position, or for
+// a reverse transition its start there), and the departure position p of its level.
 struct TransitionRecord {
+  float origin[3];
   float destination[3];
   uint position;
 };

@@ -349,5 +349,28 @@ TEST_F(Cli, RendersATransitionFrameAtTheTGiven) {
   expectRefused("render " + path.string() + " --set animation.t=1.5", "animation.t");
 }
 
+TEST_F(Cli, RendersAWeightStateOfThreeEndpoints) {
+  const nlohmann::json scene = {
+      {"volume", {{"generate", "blobs"}, {"size", {16, 16, 16}}}},
+      {"image", {{"width", 48}, {"height", 32}}},
+      {"animation",
+       {{"endpoints",
+         {{"representations", {"volume", "histogram2d", "histogram_gradient"}}, {"from", "volume"}, {"to", {0, 0}}}},
+        {"t", 0.5}}},
+      {"trajectories", {{"select", {{"sphere", {{"centre", {8, 8, 8}}, {"diameter", 4}}}}}, {"max_lines", 3}}}};
+  const fs::path path = writeScene(scene);
+  const CommandResult run = voltra("render " + path.string() + " -o " + file("frame.png").string() + " --report " +
+                                   file("report.json").string() + " --validation");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
+  EXPECT_GT(report["splats_drawn"].get<std::size_t>(), 100u);
+  EXPECT_EQ(report["lines_drawn"].get<std::size_t>(), 3u * 32u);
+  EXPECT_EQ(report["settings"]["animation"]["endpoints"]["representations"][2], "histogram_gradient");
+  expectRefused("render " + path.string() + " --set animation.endpoints.polygon=[[0,0],[1,1],[2,2]]",
+                "degenerate triangle");
+  expectRefused("render " + path.string() + " --set animation.degree=3", "straight line");
+  expectRefused("render " + path.string() + " --set animation.to=volume", "animation.from and .to do not apply");
+}
+
 }  // namespace
 }  // namespace voltra::test

@@ -16,6 +16,7 @@
 #include "anim/bezier.hpp"
 #include "anim/histogram.hpp"
 #include "anim/levels.hpp"
+#include "anim/polygon_weights.hpp"
 #include "anim/representation.hpp"
 #include "anim/trajectory.hpp"
 #include "anim/voxel_attributes.hpp"
@@ -301,6 +302,97 @@ TEST_F(GpuTest, SplatsInFlightSitOnTheirCurves) {
       double nearest = 1e30;
       for (const glm::dvec2 c : centres) nearest = std::min(nearest, glm::length(glm::dvec2(x + 0.5, y + 0.5) - c));
       EXPECT_LE(nearest, 1.5) << "pixel (" << x << ", " << y << ") covered far from every splat";
+    }
+  }
+}
+
+// Weight states over three endpoints (D8): each splat on the straight line between its two
+// blended positions Σ λ_A,i X_i and Σ λ_B,i X_i, at its t_a; with neither state the volume's
+// alone, every voxel is a splat and the raycaster draws none. Seen along -z over the volume
+// and both histograms (the second beside the first), flat 1-pixel splats at 2 pixels per
+// world unit: the pixel under each CPU position is covered, and nothing far from them.
+TEST_F(GpuTest, ThreeEndpointWeightStatesDrawSplatsOnTheirBlendedLines) {
+  struct Case {
+    nlohmann::json from, to;
+    double t;
+  };
+  for (const Case& c : {Case{"volume", {0.1, -0.2}, 0.3}, Case{"histogram2d", "histogram_intensity", 0.5}}) {
+    nlohmann::json document = exactSplitScene();
+    document["animation"] = {
+        {"endpoints",
+         {{"representations", {"volume", "histogram2d", "histogram_intensity"}}, {"from", c.from}, {"to", c.to}}},
+        {"t", c.t},
+        {"bins", {{"intensity", 8}, {"gradient", 8}}}};
+    document["camera"] = {{"projection", "orthographic"},
+                          {"eye", {12.4, 4, 40}},
+                          {"target", {12.4, 4, 4}},
+                          {"up", {0, 1, 0}},
+                          {"ortho_height", 10}};
+    document["image"] = {{"width", 56}, {"height", 20}, {"background", {0, 0, 0, 1}}};
+    TestScene test = buildScene(document);
+    const Volume& volume = test.volume.volume;
+    render::Renderer renderer(context(), test.scene, volume);
+    const render::Frame frame = renderer.render();
+
+    const AnimationSettings& animation = *test.scene.animation;
+    const ClassificationTables tables = bakeClassificationTables(test.scene, volume);
+    const anim::VoxelAttributes attributes = anim::computeVoxelAttributes(volume, tables.window, tables.splatLut, {});
+    const anim::Histogram2d joint = anim::histogram2d(attributes, 8, 8);
+    const anim::Histogram1d intensity = anim::histogram1d(attributes, DelayAttribute::kIntensity, 8);
+    const std::vector<glm::dvec3> in2d =
+        anim::localPositions(Representation::kHistogram2d, {.attributes = &attributes, .joint = &joint});
+    const std::vector<glm::dvec3> in1d =
+        anim::localPositions(Representation::kHistogramIntensity, {.attributes = &attributes, .intensity = &intensity});
+    // Beside the volume (x from 8.8), the second histogram 1.1 squares further.
+    const glm::dmat4 first = placementOf(volume, animation, Representation::kHistogram2d);
+    glm::dmat4 second = first;
+    second[3].x += 1.1 * 8.0;
+    const auto weightsOf = [&](const nlohmann::json& point) {
+      const std::vector<glm::dvec2>& polygon = animation.endpoints->polygon;
+      if (point.is_string()) {
+        std::vector<double> unit(3, 0.0);
+        unit[point == "volume" ? 0 : point == "histogram2d" ? 1 : 2] = 1.0;
+        return unit;
+      }
+      return anim::weightState({point[0].get<double>(), point[1].get<double>()}, polygon);
+    };
+    const std::vector<double> wa = weightsOf(c.from), wb = weightsOf(c.to);
+    EXPECT_EQ(frame.splatsDrawn, attributes.voxels.size());  // no delay: all have left at t > 0
+    const auto pixelOf = [](glm::dvec3 p) { return glm::dvec2(2.0 * (p.x + 1.6), 2.0 * (9.0 - p.y)); };
+    std::vector<glm::dvec2> centres;
+    for (std::size_t v = 0; v < attributes.voxels.size(); ++v) {
+      const glm::dvec3 x[3] = {glm::dvec3(attributes.voxels[v].grid) + 0.5,
+                               glm::dvec3(first * glm::dvec4(in2d[v], 1.0)),
+                               glm::dvec3(second * glm::dvec4(in1d[v], 1.0))};
+      glm::dvec3 a(0.0), b(0.0);
+      for (int i = 0; i < 3; ++i) {
+        a += wa[i] * x[i];
+        b += wb[i] * x[i];
+      }
+      centres.push_back(pixelOf((1.0 - c.t) * a + c.t * b));
+    }
+    const auto covered = [&](int x, int y) {
+      const std::size_t i = (std::size_t(y) * 56 + x) * 4;
+      return frame.rgba[i] + frame.rgba[i + 1] + frame.rgba[i + 2] > 0.0f;
+    };
+    int checked = 0;
+    for (const glm::dvec2 p : centres) {
+      const int x = int(std::floor(p.x)), y = int(std::floor(p.y));
+      // A position within a 1e-4 pixel of a pixel border may round to either side.
+      if (x < 0 || y < 0 || x >= 56 || y >= 20 || std::abs(p.x - std::round(p.x)) < 1e-4 ||
+          std::abs(p.y - std::round(p.y)) < 1e-4)
+        continue;
+      EXPECT_TRUE(covered(x, y)) << "splat at pixel (" << p.x << ", " << p.y << ")";
+      ++checked;
+    }
+    EXPECT_GT(checked, 100);
+    for (int y = 0; y < 20; ++y) {
+      for (int x = 0; x < 56; ++x) {
+        if (!covered(x, y)) continue;
+        double nearest = 1e30;
+        for (const glm::dvec2 p : centres) nearest = std::min(nearest, glm::length(glm::dvec2(x + 0.5, y + 0.5) - p));
+        EXPECT_LE(nearest, 1.5) << "pixel (" << x << ", " << y << ") covered far from every splat";
+      }
     }
   }
 }

@@ -162,5 +162,26 @@ TEST(AnimPolygonWeights, BarycentricReproducesVerticesAndRejectsDegenerateTriang
   EXPECT_THROW(meanValueWeights({0, 0}, std::vector<glm::dvec2>{{0, 0}, {1, 1}}), Error);
 }
 
+TEST(AnimPolygonWeights, WeightStatesAreConvexOnVerticesEdgesAndOutside) {
+  // A triangle takes (5.10) inside, exactly e_i within 1e-14 of a vertex, and the nearest
+  // boundary point's weights outside, so every state is a convex combination.
+  const std::vector<glm::dvec2> triangle{{1, 1}, {4, 2}, {2, 5}};
+  const glm::dvec2 inside(2.2, 2.5);
+  const glm::dvec3 l = barycentric(inside, triangle[0], triangle[1], triangle[2]);
+  EXPECT_EQ(weightState(inside, triangle), (std::vector<double>{l.x, l.y, l.z}));
+  EXPECT_EQ(weightState(triangle[1] + glm::dvec2(1e-15, 0), triangle), (std::vector<double>{0, 1, 0}));
+  const std::vector<double> below = weightState({2.5, 0.0}, triangle);  // nearest the edge (1,1)-(4,2)
+  EXPECT_EQ(below[2], 0.0);
+  EXPECT_GE(below[0], 0.0);
+  EXPECT_GE(below[1], 0.0);
+  EXPECT_NEAR(below[0] + below[1], 1.0, 1e-15);
+  const glm::dvec2 foot = below[0] * triangle[0] + below[1] * triangle[1];  // the foot of the perpendicular
+  EXPECT_NEAR(glm::dot(foot - glm::dvec2(2.5, 0.0), triangle[1] - triangle[0]), 0.0, 1e-12);
+  // A square takes mean value coordinates (5.11).
+  const std::vector<glm::dvec2> square{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  EXPECT_EQ(weightState({0.5, 1.5}, square), meanValueWeights({0.5, 1.5}, square));
+  EXPECT_THROW(weightState({0, 0}, std::vector<glm::dvec2>{{0, 0}, {1, 1}, {2, 2}}), Error);
+}
+
 }  // namespace
 }  // namespace voltra::anim

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "scene/animation_json.hpp"
 #include "scene/scene_json.hpp"
 
 namespace voltra {
@@ -62,6 +63,28 @@ TEST(AnimationJson, KeysRoundTrip) {
     EXPECT_EQ((*m)[3][0], 10.0);  // row 0, column 3: the translation
     EXPECT_EQ((*m)[1][1], 2.0);
   }
+  {
+    // Weight states: names for vertices, the default polygon regular on the unit circle.
+    const Scene scene =
+        parseScene(withAnimation(R"({"endpoints": {"representations": ["volume", "histogram2d", "histogram_gradient"],
+                                        "from": "volume", "to": [0.1, -0.2]}})"),
+                   ".");
+    const WeightStates& states = *scene.animation->endpoints;
+    ASSERT_EQ(states.polygon.size(), 3u);
+    EXPECT_EQ(states.from, states.polygon[0]);
+    EXPECT_NEAR(states.polygon[0].y, 1.0, 1e-15);
+    EXPECT_NEAR(states.polygon[1].x, -std::sqrt(0.75), 1e-15);
+    EXPECT_NEAR(states.polygon[2].y, -0.5, 1e-15);
+    EXPECT_EQ(states.to, glm::dvec2(0.1, -0.2));
+    EXPECT_EQ(scene.animation->histograms(),
+              (std::vector<Representation>{Representation::kHistogram2d, Representation::kHistogramGradient}));
+    nlohmann::json written;
+    writeAnimation(scene, written);
+    const Scene again = parseScene(withAnimation(written["animation"].dump()), ".");
+    EXPECT_EQ(again.animation->endpoints->representations, states.representations);
+    EXPECT_EQ(again.animation->endpoints->polygon, states.polygon);
+    EXPECT_EQ(again.animation->endpoints->to, states.to);
+  }
   // t is held as k, and k / 2^24 is what is written back.
   EXPECT_EQ(parseScene(withAnimation(R"({"t": 1})"), ".").animation->k, 1u << 24);
 }
@@ -90,6 +113,18 @@ TEST(AnimationJson, ErrorsNameTheKey) {
   contains(R"({"from": "histogram2d", "to": "histogram2d"})", "animation.to");
   contains(R"({"from": "histogram2d", "to": "histogram_intensity"})", "animation.from");
   contains(R"({"speed": 2})", "animation.speed: unknown key");
+  const std::string three = R"("representations": ["volume", "histogram2d", "histogram_intensity"])";
+  contains(R"({"endpoints": {"representations": ["volume", "histogram2d"], "from": [0, 0], "to": [0, 0]}})",
+           "animation.endpoints.representations");
+  contains(R"({"endpoints": {"representations": ["volume", "volume", "histogram2d"], "from": [0, 0], "to": [0, 0]}})",
+           "animation.endpoints.representations[1]");
+  contains("{\"endpoints\": {" + three + R"(, "polygon": [[0, 0], [1, 0]], "from": [0, 0], "to": [0, 0]}})",
+           "animation.endpoints.polygon");
+  contains("{\"endpoints\": {" + three + R"(, "from": "histogram_gradient", "to": [0, 0]}})",
+           "animation.endpoints.from");
+  contains("{\"endpoints\": {" + three + R"(, "from": [0, 0]}})", "animation.endpoints.to: missing");
+  contains("{\"to\": \"histogram2d\", \"endpoints\": {" + three + R"(, "from": [0, 0], "to": [0, 0]}})",
+           "animation.endpoints");
   json mip = withAnimation("{}");
   mip["mode"] = "mip";
   EXPECT_NE(errorOf(mip).find("composite"), std::string::npos);

@@ -1,11 +1,15 @@
 // The host's half of a drawn transition (plan/transition_plan.hpp) without a device: the
 // splat list in departure order, each frame's t_a table and the raycaster's crop at the
-// subinterval borders, and the neighbourhood's trajectories as the curves the splats follow.
+// subinterval borders, the neighbourhood's trajectories as the curves the splats follow, and
+// weight states' blended ends and grid shares (D8).
 #include <gtest/gtest.h>
 
 #include "anim/bezier.hpp"
+#include "anim/polygon_weights.hpp"
+#include "anim/representation.hpp"
 #include "plan/classification_tables.hpp"
 #include "plan/transition_plan.hpp"
+#include "scene/placement.hpp"
 #include "scene/scene_json.hpp"
 #include "volume/generate.hpp"
 #include "volume/splat_visibility.hpp"
@@ -126,6 +130,98 @@ TEST(TransitionPlan, ASelectionHoldingNothingLeavesTheVolumeInTheGrid) {
   const TransitionFrame frame = transitionFrame(b.model, {12, 10, 8}, kSteps / 2);
   EXPECT_EQ(frame.state.splats.count, 0u);
   EXPECT_TRUE(frame.keep.keeps(0.5, 0.0));
+}
+
+json threeEndpoints(const json& from, const json& to) {
+  return {{"representations", {"volume", "histogram2d", "histogram_intensity"}}, {"from", from}, {"to", to}};
+}
+
+glm::dvec3 toDouble(const float (&p)[3]) { return {p[0], p[1], p[2]}; }
+
+TEST(TransitionPlan, WeightStatesBlendTheEndpointsPositions) {
+  const Built b = build({{"endpoints", threeEndpoints("volume", {0.2, -0.1})}, {"delay", {{"attribute", "z"}}}});
+  ASSERT_TRUE(b.model.active);
+  EXPECT_EQ(b.model.gridShare, GridShare::kUntilDeparture);
+  EXPECT_FALSE(b.model.reverseCurve);
+  EXPECT_EQ(b.model.degree, 1);
+  // Each representation's positions, placed independently: the intensity histogram is the
+  // second in a row beside the volume, 1.1 squares along +x from the first.
+  const AnimationSettings& animation = *b.scene.animation;
+  const anim::VoxelAttributes attributes =
+      anim::computeVoxelAttributes(b.volume, b.tables.window, b.tables.splatLut, {});
+  const anim::Histogram2d joint = anim::histogram2d(attributes, 256, 256);
+  const anim::Histogram1d intensity = anim::histogram1d(attributes, DelayAttribute::kIntensity, 256);
+  const std::vector<glm::dvec3> in2d =
+      anim::localPositions(Representation::kHistogram2d, {.attributes = &attributes, .joint = &joint});
+  const std::vector<glm::dvec3> in1d =
+      anim::localPositions(Representation::kHistogramIntensity, {.attributes = &attributes, .intensity = &intensity});
+  glm::dmat4 second = besideVolume(b.volume);
+  second[3].x += 1.1 * second[0].x;
+  const glm::dmat4 first = besideVolume(b.volume);
+  EXPECT_EQ(placementOf(b.volume, animation, Representation::kHistogramIntensity), second);
+  const std::vector<double> w = anim::weightState({0.2, -0.1}, animation.endpoints->polygon);
+  ASSERT_EQ(b.model.records.size(), attributes.voxels.size());
+  std::vector<std::size_t> attributeOf(12 * 10 * 8, SIZE_MAX);
+  for (std::size_t v = 0; v < attributes.voxels.size(); ++v) attributeOf[attributes.voxels[v].index] = v;
+  for (std::size_t i = 0; i < b.model.records.size(); ++i) {
+    const std::size_t v = attributeOf[b.model.splats.splats[i].voxel];
+    ASSERT_NE(v, SIZE_MAX);
+    const glm::dvec3 grid = glm::dvec3(attributes.voxels[v].grid) + 0.5;  // unit spacing, origin 0
+    const glm::dvec3 expected = w[0] * grid + w[1] * glm::dvec3(first * glm::dvec4(in2d[v], 1.0)) +
+                                w[2] * glm::dvec3(second * glm::dvec4(in1d[v], 1.0));
+    EXPECT_EQ(toDouble(b.model.records[i].origin), grid) << i;
+    EXPECT_LT(glm::length(toDouble(b.model.records[i].destination) - expected), 1e-6 * glm::length(expected)) << i;
+  }
+}
+
+TEST(TransitionPlan, WeightStatesShareTheGridByWhichStateIsTheVolume) {
+  const uint64_t total = build({{"delay", {{"attribute", "intensity"}}}}).model.records.size();
+  {
+    // Neither state is the volume's alone: every animated voxel is a splat at every t.
+    const Built b = build({{"endpoints", threeEndpoints("histogram2d", "histogram_intensity")},
+                           {"delay", {{"attribute", "intensity"}, {"value", 2}}}});
+    EXPECT_EQ(b.model.gridShare, GridShare::kNever);
+    for (const uint32_t k : {0u, kSteps / 3, kSteps}) {
+      const TransitionFrame frame = transitionFrame(b.model, {12, 10, 8}, k);
+      EXPECT_EQ(frame.state.splats.first, 0u) << k;
+      EXPECT_EQ(frame.state.splats.count, total) << k;
+      EXPECT_EQ(frame.state.raycastFirstLevel, frame.state.raycastEndLevel) << k;
+      for (const double value : {0.0, 0.3, 0.7, 1.0}) EXPECT_FALSE(frame.keep.keeps(value, 0.0)) << k << " " << value;
+    }
+    const Built z = build({{"endpoints", threeEndpoints("histogram2d", {0, 0})}, {"delay", {{"attribute", "z"}}}});
+    EXPECT_FALSE(transitionFrame(z.model, {12, 10, 8}, 0).keep.keeps(0.5, 0.0));
+  }
+  {
+    // To the volume: as a reverse transition, in the grid once arrived.
+    const Built b = build({{"endpoints", threeEndpoints({0, 0}, "volume")}, {"delay", {{"attribute", "intensity"}}}});
+    EXPECT_EQ(b.model.gridShare, GridShare::kAfterArrival);
+    EXPECT_FALSE(b.model.reverseCurve);
+    const TransitionFrame start = transitionFrame(b.model, {12, 10, 8}, 0);
+    EXPECT_EQ(start.state.splats.count, total);
+    const TransitionFrame end = transitionFrame(b.model, {12, 10, 8}, kSteps);
+    EXPECT_EQ(end.state.splats.count, 0u);
+    EXPECT_TRUE(end.keep.keeps(0.5, 0.0));
+  }
+  // Both the volume's vertex: nothing moves, the volume stays.
+  EXPECT_FALSE(build({{"endpoints", threeEndpoints("volume", "volume")}}).model.active);
+}
+
+TEST(TransitionPlan, WeightStatesRefuseCurvesAndFlatPolygons) {
+  const auto errorOf = [](const json& animation) -> std::string {
+    try {
+      build(animation);
+    } catch (const Error& error) {
+      return error.what();
+    }
+    return "";
+  };
+  EXPECT_NE(errorOf({{"endpoints", threeEndpoints("volume", "histogram2d")}, {"degree", 2}}).find("animation.degree"),
+            std::string::npos);
+  json flat = threeEndpoints("volume", "histogram2d");
+  flat["polygon"] = {{0, 0}, {1, 1}, {2, 2}};
+  const std::string error = errorOf({{"endpoints", flat}});
+  EXPECT_NE(error.find("animation.endpoints.polygon"), std::string::npos) << error;
+  EXPECT_NE(error.find("degenerate triangle"), std::string::npos) << error;
 }
 
 }  // namespace
