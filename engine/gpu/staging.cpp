@@ -109,6 +109,18 @@ void uploadBuffer(Context& context, CommandSubmitter& submitter, const Buffer& b
   });
 }
 
+std::vector<std::byte> readBuffer(Context& context, CommandSubmitter& submitter, const Buffer& buffer, Access before) {
+  Buffer readback(context, buffer.size(), vk::BufferUsageFlagBits::eTransferDst, MemoryUsage::kReadback,
+                  buffer.name() + " readback");
+  submitter.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
+    bufferBarrier(cmd, buffer.handle(), before, access::kTransferRead);
+    cmd.copyBuffer(buffer.handle(), readback.handle(), vk::BufferCopy{.size = buffer.size()});
+    bufferBarrier(cmd, readback.handle(), access::kTransferWrite, access::kHostRead);
+  });
+  auto mapped = readback.mapped();
+  return {mapped.begin(), mapped.end()};
+}
+
 std::vector<std::byte> readImage(Context& context, CommandSubmitter& submitter, const Image& image, ImageState before) {
   const auto extent = image.extent();
   const vk::DeviceSize bytes = vk::DeviceSize(extent.width) * extent.height * extent.depth * texelSize(image.format());

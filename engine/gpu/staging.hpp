@@ -41,6 +41,9 @@ void uploadImageRegions(Context& context, CommandSubmitter& submitter, const Ima
 void uploadBuffer(Context& context, CommandSubmitter& submitter, const Buffer& buffer, std::span<const std::byte> data,
                   Access after);
 
+// Copies a whole buffer back (it needs eTransferSrc); `before` says how it was last written.
+std::vector<std::byte> readBuffer(Context& context, CommandSubmitter& submitter, const Buffer& buffer, Access before);
+
 // Copies a whole image back; `before` says how the image was last used, and the image is
 // left in eTransferSrcOptimal.
 std::vector<std::byte> readImage(Context& context, CommandSubmitter& submitter, const Image& image, ImageState before);

@@ -1,10 +1,10 @@
 #include "plan/transition_plan.hpp"
 
-#include "anim/bezier.hpp"
+#include <algorithm>
+
 #include "anim/histogram.hpp"
 #include "anim/polygon_weights.hpp"
 #include "anim/representation.hpp"
-#include "anim/trajectory.hpp"
 #include "anim/voxel_attributes.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -154,8 +154,6 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
 
   // Each voxel's two ends in the world, in voxel order (D5, D8).
   std::vector<glm::dvec3> origins(attributes.voxels.size()), destinations(attributes.voxels.size());
-  std::vector<glm::dvec3> local;  // in the histogram's frame (two endpoints)
-  glm::dmat4 placement(1.0);
   if (animation.endpoints) {
     const WeightStates& states = *animation.endpoints;
     const EndpointWeights weights = endpointWeights(states);
@@ -182,9 +180,10 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
     }
   } else {
     const Representation histogram = animation.histograms().front();
-    placement = placementOf(volume, animation, histogram);
+    const glm::dmat4 placement = placementOf(volume, animation, histogram);
     model.liftWorld = glm::dvec3(placement * glm::dvec4(0.0, 0.0, animation.lift, 0.0));
-    if (!animation.frozen) local = histogramPositions(animation, attributes, histogram);
+    const std::vector<glm::dvec3> local =
+        animation.frozen ? std::vector<glm::dvec3>{} : histogramPositions(animation, attributes, histogram);
     for (std::size_t v = 0; v < attributes.voxels.size(); ++v) {
       origins[v] = gridPosition(attributes.voxels[v]);
       // Frozen: every voxel's destination is its own grid position (the exactly-once check).
@@ -209,26 +208,21 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
   }
   if (animation.trajectories && !animation.frozen) {
     const TrajectorySettings& wanted = *animation.trajectories;
-    const anim::TrajectoryShape shape{.degree = animation.degree, .lift = animation.lift, .outward = animation.outward};
-    for (const uint32_t v : order) {
-      const anim::AnimatedVoxel& voxel = attributes.voxels[v];
+    model.trajectories.segments = wanted.segments;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const anim::AnimatedVoxel& voxel = attributes.voxels[order[i]];
       if (!anim::selected(volume, wanted.select, voxel.grid, volume.rawValueAt(voxel.grid))) continue;
       if (++model.neighbourhood > std::size_t(wanted.maxLines)) continue;
-      const anim::ControlPolygon polygon =
-          animation.endpoints ? anim::ControlPolygon{.points = {origins[v], destinations[v]}, .degree = 1}
-                              : anim::controlPolygon(origins[v], local[v], placement, model.volumeCentre, shape,
-                                                     model.settings.reverse);
-      Polyline line;
-      for (int s = 0; s <= wanted.segments; ++s) {
-        line.points.push_back(
-            anim::deCasteljau<double>(polygon.points, polygon.degree, double(s) / wanted.segments).position);
-      }
-      line.color = glm::dvec4(glm::dvec3(scene.transferFunction.evaluate(voxel.intensity)), 1.0);
-      model.trajectories.push_back(std::move(line));
+      shader::TrajectorySource source{};
+      std::copy(std::begin(model.records[i].origin), std::end(model.records[i].origin), source.origin);
+      std::copy(std::begin(model.records[i].destination), std::end(model.records[i].destination), source.destination);
+      source.color = glm::vec4(glm::vec3(scene.transferFunction.evaluate(voxel.intensity)), 1.0f);
+      model.trajectories.sources.push_back(source);
     }
-    if (model.neighbourhood > model.trajectories.size()) {
+    if (model.neighbourhood > model.trajectories.sources.size()) {
       log::warning("trajectories: the neighbourhood holds ", model.neighbourhood,
-                   " animated voxels; drawing the first ", model.trajectories.size(), " (trajectories.max_lines)");
+                   " animated voxels; drawing the first ", model.trajectories.sources.size(),
+                   " (trajectories.max_lines)");
     }
   }
   return model;

@@ -20,6 +20,7 @@
 #include "scene/scene.hpp"
 #include "shared/geometry_params.h"
 #include "shared/raycast_params.h"
+#include "shared/trajectory_lines.h"
 #include "volume/volume.hpp"
 
 namespace voltra {
@@ -48,6 +49,14 @@ int raycastKeepRule(const Scene& scene);
 // is the volume's alone).
 enum class GridShare { kUntilDeparture, kAfterArrival, kNever };
 
+// The neighbourhood's trajectories (the scene key `trajectories`): per line, the ends of its
+// voxel's curve (as its TransitionRecord's) and the transfer function's colour at its value.
+// The device samples them (render/trajectory_lines.hpp), with the model's degree and shape.
+struct TrajectoryCurves {
+  std::vector<shader::TrajectorySource> sources;
+  int segments = 32;
+};
+
 struct TransitionModel {
   bool active = false;  // some voxel is animated
   GridShare gridShare = GridShare::kUntilDeparture;
@@ -64,9 +73,7 @@ struct TransitionModel {
   double gradientPerVoxelUnit = 1.0;  // anim's world gradient -> the raycaster's per voxel unit
   glm::dvec2 selectedWindowed{-RaycastKeep::kInf, RaycastKeep::kInf};
   int keepRule = shader::kKeepAll;
-  // The neighbourhood's trajectories (the scene key `trajectories`): the curves the splats
-  // follow, sampled in double, coloured by the transfer function at each voxel's value.
-  std::vector<Polyline> trajectories;
+  TrajectoryCurves trajectories;
   std::size_t neighbourhood = 0;  // animated voxels the selection holds (lines are capped)
 };
 

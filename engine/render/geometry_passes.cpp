@@ -29,8 +29,8 @@ GeometryPasses::GeometryPasses(gpu::Context& context, gpu::CommandSubmitter& sub
       splats_->setSplats(splats);
     }
   }
-  if (scene.hasLines())
-    lines_ = std::make_unique<LinePass>(context, submitter, scene, volume, target(!scene.hasSplats()));
+  if (scene.hasLines() || (transition && !transition->trajectories.sources.empty()))
+    lines_ = std::make_unique<LinePass>(context, submitter, scene, volume, target(!scene.hasSplats()), transition);
   if (raycast_ && inRay_ && oit) {
     resolve_ = std::make_unique<LayerCompositePass>(context, *layer_, frame, true, LayerTarget::kLayer, scene.tile);
     resolve_->warmUp(submitter);

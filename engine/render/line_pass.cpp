@@ -6,6 +6,7 @@
 #include "gpu/rendering.hpp"
 #include "gpu/staging.hpp"
 #include "plan/line_colors.hpp"
+#include "render/trajectory_lines.hpp"
 #include "shaders/line_layer_frag.spv.h"
 #include "shaders/line_oit_frag.spv.h"
 #include "shaders/line_over_frag.spv.h"
@@ -91,7 +92,7 @@ std::vector<LineVertex> lineVertices(const Scene& scene, const Volume& volume) {
 }
 
 LinePass::LinePass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene, const Volume& volume,
-                   const GeometryTarget& target)
+                   const GeometryTarget& target, const TransitionModel* transition)
     : context_(context),
       submitter_(submitter),
       target_(target),
@@ -101,15 +102,20 @@ LinePass::LinePass(gpu::Context& context, gpu::CommandSubmitter& submitter, cons
       descriptors_(context, interface_),
       params_(context, sizeof(shader::GeometryParams), vk::BufferUsageFlagBits::eUniformBuffer,
               gpu::MemoryUsage::kUpload, "line parameters"),
-      vertices_(context, std::max<vk::DeviceSize>(scene.lines.segmentCount() * 2 * sizeof(LineVertex), 4),
-                vk::BufferUsageFlagBits::eVertexBuffer | vk::BufferUsageFlagBits::eTransferDst,
-                gpu::MemoryUsage::kDeviceLocal, "line vertices") {
+      trajectoryVertices_(transition ? trajectoryVertexCount(*transition) : 0),
+      vertices_(
+          context,
+          std::max<vk::DeviceSize>((scene.lines.segmentCount() * 2 + trajectoryVertices_) * sizeof(LineVertex), 4),
+          vk::BufferUsageFlagBits::eVertexBuffer | vk::BufferUsageFlagBits::eTransferDst |
+              (trajectoryVertices_ > 0 ? vk::BufferUsageFlagBits::eStorageBuffer : vk::BufferUsageFlags{}),
+          gpu::MemoryUsage::kDeviceLocal, "line vertices") {
   const gpu::DeviceLimits& limits = context.limits();
   if (width_ != 1.0f && (width_ < limits.lineWidthRange[0] || width_ > limits.lineWidthRange[1])) {
     fail("lines.width ", width_, " is outside the device's line widths [", limits.lineWidthRange[0], ", ",
          limits.lineWidthRange[1], "]");
   }
   upload(lineVertices(scene, volume));
+  if (trajectoryVertices_ > 0) writeTrajectoryLines(context, submitter, *transition, vertices_, staticVertices_);
   descriptors_.bindUniformBuffer(shader::kGeometryBindingParams, params_.handle());
   if (target_.output == GeometryOutput::kOver) {
     descriptors_.bindStorageImage(shader::kGeometryBindingRayInfo, target_.frame->rayInfo().view());
@@ -117,7 +123,9 @@ LinePass::LinePass(gpu::Context& context, gpu::CommandSubmitter& submitter, cons
 }
 
 void LinePass::upload(const std::vector<LineVertex>& vertices) {
-  vertexCount_ = uint32_t(vertices.size());
+  if (trajectoryVertices_ > 0 && staticVertices_ > 0 && vertices.size() != staticVertices_)
+    fail("lines: ", vertices.size(), " vertices would overwrite the trajectories after ", staticVertices_);
+  staticVertices_ = uint32_t(vertices.size());
   if (vertices.empty()) return;
   gpu::uploadBuffer(context_, submitter_, vertices_, std::as_bytes(std::span(vertices)),
                     {vk::PipelineStageFlagBits2::eVertexAttributeInput, vk::AccessFlagBits2::eVertexAttributeRead});
@@ -138,7 +146,7 @@ void LinePass::record(const vk::raii::CommandBuffer& cmd) const {
   gpu::draw(cmd, pipeline_, descriptors_.handle(),
             {.extent = target_.extent(),
              .vertexBuffers = std::span(&vertices, 1),
-             .count = vertexCount_,
+             .count = staticVertices_ + trajectoryVertices_,
              .lineWidth = width_});
 }
 

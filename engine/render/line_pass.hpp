@@ -1,6 +1,7 @@
 // The line pass: the scene's polylines as segments (two vertices each, carrying the
-// segment's tangent), drawn by shaders/line.vert and a fragment stage for the target,
-// lit by the corrected Zoeckler terms (shaders/lib/line_lighting.glsl).
+// segment's tangent), and a transition's trajectories generated on the device after them,
+// drawn by shaders/line.vert and a fragment stage for the target, lit by the corrected
+// Zoeckler terms (shaders/lib/line_lighting.glsl).
 #pragma once
 
 #include <vector>
@@ -12,6 +13,7 @@
 #include "gpu/context.hpp"
 #include "gpu/graphics_pipeline.hpp"
 #include "gpu/shader_interface.hpp"
+#include "plan/transition_plan.hpp"
 #include "render/frame_pass.hpp"
 #include "render/geometry_output.hpp"
 #include "scene/scene.hpp"
@@ -31,13 +33,14 @@ std::vector<LineVertex> lineVertices(const Scene& scene, const Volume& volume);
 
 class LinePass : public FramePass {
  public:
+  // With a transition, its trajectories follow the scene's lines (written on the device).
   LinePass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene, const Volume& volume,
-           const GeometryTarget& target);
+           const GeometryTarget& target, const TransitionModel* transition = nullptr);
 
   void setFrame(const shader::GeometryParams& params);
   // A new classification: lines coloured by value take the new colours.
   void reclassify(const Scene& scene, const Volume& volume);
-  std::size_t segmentCount() const { return vertexCount_ / 2; }
+  std::size_t segmentCount() const { return (staticVertices_ + trajectoryVertices_) / 2; }
 
   std::string_view name() const override { return "lines"; }
   std::vector<ImageUse> uses() const override { return target_.uses(); }
@@ -54,7 +57,8 @@ class LinePass : public FramePass {
   gpu::GraphicsPipeline pipeline_;
   gpu::DescriptorSet descriptors_;
   gpu::Buffer params_;
-  uint32_t vertexCount_ = 0;
+  uint32_t staticVertices_ = 0;      // the scene's lines, from vertex 0
+  uint32_t trajectoryVertices_ = 0;  // then the transition's trajectories
   gpu::Buffer vertices_;
 };
 

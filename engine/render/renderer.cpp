@@ -53,7 +53,7 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
               " levels in ", time.elapsedMs(), " ms");
   }
   if (scene_.hasGeometry()) {
-    geometry_ = std::make_unique<GeometryPasses>(context_, submitter_, drawnScene(), volume_, targets_, tables_,
+    geometry_ = std::make_unique<GeometryPasses>(context_, submitter_, scene_, volume_, targets_, tables_,
                                                  buildSplatSet(scene_, volume_, tables_), transition_.get());
   }
   if (scene_.hasRaycast()) {
@@ -162,15 +162,6 @@ void Renderer::setWindow(glm::dvec2 window) {
   reclassify();
 }
 
-Scene Renderer::drawnScene() const {
-  Scene drawn = scene_;
-  if (transition_) {
-    drawn.lines.polylines.insert(drawn.lines.polylines.end(), transition_->trajectories.begin(),
-                                 transition_->trajectories.end());
-  }
-  return drawn;
-}
-
 void Renderer::setAnimationStep(uint32_t k) {
   if (!scene_.animation) fail("the scene has no animation: there is no transition step to set");
   if (k > kTransitionSteps) fail("animation step ", k, " lies beyond 2^24 (t = k / 2^24 in [0, 1])");
@@ -181,12 +172,12 @@ void Renderer::reclassify() {
   Stopwatch time;
   if (transition_) {
     // The trajectories stay the neighbourhood's at construction (the line pass's buffer).
-    std::vector<Polyline> trajectories = std::move(transition_->trajectories);
+    TrajectoryCurves trajectories = std::move(transition_->trajectories);
     *transition_ = buildTransition(scene_, volume_, tables_);
     transition_->trajectories = std::move(trajectories);
   }
   if (geometry_)
-    geometry_->reclassify(drawnScene(), volume_, tables_, buildSplatSet(scene_, volume_, tables_), transition_.get());
+    geometry_->reclassify(scene_, volume_, tables_, buildSplatSet(scene_, volume_, tables_), transition_.get());
   if (resources_) {
     const BrickPlan occupancy = planOccupancy();
     resources_->update(tables_, occupancy, plan_.variant.classification == shader::kClassificationPre);

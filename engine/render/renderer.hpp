@@ -90,8 +90,6 @@ class Renderer {
   // Where rays can take samples, for planning the tiles that run.
   std::vector<IndexBox> contributingBoxes(const BrickPlan& occupancy) const;
   void reclassify();
-  // The scene the graphics passes draw: with a transition's trajectories among its lines.
-  Scene drawnScene() const;
   // Makes `variant` the current raycast pass: a spare one of that variant if there is one
   // (a rebuilt pipeline compiles again), else a new one.
   void useRaycastPass(const RaycastVariant& variant);

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <set>
 
@@ -20,9 +21,13 @@
 #include "anim/representation.hpp"
 #include "anim/trajectory.hpp"
 #include "anim/voxel_attributes.hpp"
+#include "gpu/staging.hpp"
 #include "plan/classification_tables.hpp"
+#include "plan/transition_plan.hpp"
 #include "reference/reference_renderer.hpp"
+#include "render/line_pass.hpp"
 #include "render/renderer.hpp"
+#include "render/trajectory_lines.hpp"
 #include "scene/placement.hpp"
 #include "support/exact_split_scene.hpp"
 #include "support/gpu_fixture.hpp"
@@ -394,6 +399,79 @@ TEST_F(GpuTest, ThreeEndpointWeightStatesDrawSplatsOnTheirBlendedLines) {
         EXPECT_LE(nearest, 1.5) << "pixel (" << x << ", " << y << ") covered far from every splat";
       }
     }
+  }
+}
+
+// The neighbourhood's trajectories as the device writes them (render/trajectory_lines.hpp):
+// every segment's ends on the CPU's double curve (anim::controlPolygon, deCasteljau<double>)
+// within float rounding, its tangent the unit chord, its colour the line's; the vertices
+// before `firstVertex` are left alone. Forward degree 3 and reverse degree 2.
+TEST_F(GpuTest, TrajectoryLinesWrittenOnTheDeviceAreTheCpuCurves) {
+  for (const bool reverse : {false, true}) {
+    nlohmann::json document = exactSplitScene();
+    document["animation"] = {{"degree", reverse ? 2 : 3},
+                             {"bins", {{"intensity", 8}, {"gradient", 8}}},
+                             {"delay", {{"attribute", "intensity"}, {"value", 2}}}};
+    if (reverse) {
+      document["animation"]["from"] = "histogram2d";
+      document["animation"]["to"] = "volume";
+    }
+    document["trajectories"] = {
+        {"select", {{"sphere", {{"centre", {4, 4, 4}}, {"diameter", 5}}}}}, {"max_lines", 20}, {"segments", 12}};
+    TestScene test = buildScene(document);
+    const Volume& volume = test.volume.volume;
+    const ClassificationTables tables = bakeClassificationTables(test.scene, volume);
+    const TransitionModel model = buildTransition(test.scene, volume, tables);
+    ASSERT_EQ(model.trajectories.sources.size(), 20u);
+
+    constexpr uint32_t kFirst = 6;
+    const uint32_t count = render::trajectoryVertexCount(model);
+    ASSERT_EQ(count, 20u * 12u * 2u);
+    gpu::CommandSubmitter submitter(context());
+    const gpu::Buffer buffer(context(), (kFirst + count) * sizeof(render::LineVertex),
+                             vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferSrc |
+                                 vk::BufferUsageFlagBits::eTransferDst,
+                             gpu::MemoryUsage::kDeviceLocal, "trajectory test vertices");
+    const std::vector<std::byte> zeros(buffer.size(), std::byte{0});
+    gpu::uploadBuffer(context(), submitter, buffer, zeros, gpu::access::kTransferRead);
+    render::writeTrajectoryLines(context(), submitter, model, buffer, kFirst);
+    const std::vector<std::byte> bytes = gpu::readBuffer(context(), submitter, buffer, gpu::access::kTransferRead);
+    std::vector<render::LineVertex> vertices(kFirst + count);
+    std::memcpy(vertices.data(), bytes.data(), vertices.size() * sizeof(render::LineVertex));
+    for (uint32_t i = 0; i < kFirst; ++i) EXPECT_EQ(vertices[i].color, glm::vec4(0.0f)) << i;
+
+    // The CPU's curves, from the histogram positions placed independently of the model.
+    const AnimationSettings& animation = *test.scene.animation;
+    const anim::VoxelAttributes attributes = anim::computeVoxelAttributes(volume, tables.window, tables.splatLut, {});
+    const anim::Histogram2d joint = anim::histogram2d(attributes, 8, 8);
+    const std::vector<glm::dvec3> local =
+        anim::localPositions(Representation::kHistogram2d, {.attributes = &attributes, .joint = &joint});
+    std::map<uint32_t, std::size_t> attributeOf;
+    for (std::size_t v = 0; v < attributes.voxels.size(); ++v) attributeOf[attributes.voxels[v].index] = v;
+    const glm::dmat4 placement = placementOf(volume, animation, Representation::kHistogram2d);
+    const anim::TrajectoryShape shape{.degree = animation.degree, .lift = 1.0, .outward = 1.0};
+    std::size_t line = 0;
+    for (std::size_t i = 0; i < model.splats.splats.size() && line < 20; ++i) {
+      const std::size_t v = attributeOf.at(model.splats.splats[i].voxel);
+      const glm::dvec3 grid = glm::dvec3(attributes.voxels[v].grid) + 0.5;
+      if (glm::length(grid - glm::dvec3(4.0)) > 2.5) continue;
+      const anim::ControlPolygon polygon =
+          anim::controlPolygon(grid, local[v], placement, glm::dvec3(4.0), shape, reverse);
+      for (int s = 0; s < 12; ++s) {
+        const glm::dvec3 a = anim::deCasteljau<double>(polygon.points, polygon.degree, s / 12.0).position;
+        const glm::dvec3 b = anim::deCasteljau<double>(polygon.points, polygon.degree, (s + 1) / 12.0).position;
+        const render::LineVertex& first = vertices[kFirst + (line * 12 + s) * 2];
+        const render::LineVertex& second = vertices[kFirst + (line * 12 + s) * 2 + 1];
+        const double scale = 1e-5 * (1.0 + glm::length(a) + glm::length(b));
+        EXPECT_LT(glm::length(glm::dvec3(first.position) - a), scale) << line << " " << s;
+        EXPECT_LT(glm::length(glm::dvec3(second.position) - b), scale) << line << " " << s;
+        EXPECT_LT(glm::length(glm::dvec3(first.tangent) - glm::normalize(b - a)), 1e-3) << line << " " << s;
+        EXPECT_EQ(first.tangent, second.tangent);
+        EXPECT_EQ(first.color, model.trajectories.sources[line].color);
+      }
+      ++line;
+    }
+    EXPECT_EQ(line, 20u);
   }
 }
 

@@ -41,6 +41,8 @@ Built build(const json& animation, const json& extra = json::object()) {
   return b;
 }
 
+glm::dvec3 toDouble(const float (&p)[3]) { return {p[0], p[1], p[2]}; }
+
 TEST(TransitionPlan, SplatListHoldsTheShownVoxelsInDepartureOrder) {
   const Built b = build({{"delay", {{"attribute", "z"}, {"order", "descending"}, {"value", 1}}}});
   std::size_t shown = 0;  // brute force: the voxels the splat table shows
@@ -93,32 +95,27 @@ TEST(TransitionPlan, FramesCropTheGridToTheLevelsNotYetDeparted) {
   EXPECT_THROW(transitionFrame(b.model, {12, 10, 8}, kSteps + 1), Error);
 }
 
-TEST(TransitionPlan, TrajectoriesAreTheCurvesTheSplatsFollow) {
+TEST(TransitionPlan, TrajectoriesAreTheNeighbourhoodsCurvesInSplatOrder) {
   const json trajectories = {
       {"select", {{"sphere", {{"centre", {6, 5, 4}}, {"diameter", 5}}}}}, {"max_lines", 7}, {"segments", 16}};
   const Built b = build({{"degree", 3}, {"delay", {{"attribute", "intensity"}}}}, {{"trajectories", trajectories}});
   ASSERT_GT(b.model.neighbourhood, 7u);  // capped
-  ASSERT_EQ(b.model.trajectories.size(), 7u);
-  // The first animated voxels in splat order that the sphere holds, by brute force.
+  ASSERT_EQ(b.model.trajectories.sources.size(), 7u);
+  EXPECT_EQ(b.model.trajectories.segments, 16);
+  // The first animated voxels in splat order that the sphere holds, by brute force: each
+  // line's ends are its splat's, its colour the transfer function's at its value.
   std::size_t line = 0;
   for (std::size_t i = 0; i < b.model.splats.splats.size() && line < 7; ++i) {
     const uint32_t v = b.model.splats.splats[i].voxel;
     const glm::dvec3 centre(v % 12 + 0.5, (v / 12) % 10 + 0.5, v / 120 + 0.5);  // unit spacing, origin 0
     if (glm::length(centre - glm::dvec3(6, 5, 4)) > 2.5) continue;
-    const std::vector<glm::dvec3>& points = b.model.trajectories[line].points;
-    ASSERT_EQ(points.size(), 17u);
-    EXPECT_EQ(points.front(), centre) << line;
-    const glm::dvec3 destination(b.model.records[i].destination[0], b.model.records[i].destination[1],
-                                 b.model.records[i].destination[2]);
-    EXPECT_LT(glm::length(points.back() - destination), 1e-5 * glm::length(destination)) << line;
-    // The shader's float curve (its twin deCasteljau<float>) at every vertex: float rounding.
-    const glm::vec3 g(centre), h(destination), lift(b.model.liftWorld), c(b.model.volumeCentre);
-    const std::array<glm::vec3, 4> polygon = {g, g + float(b.model.outward) * (g - c), h + lift, h};
-    for (int s = 0; s <= 16; ++s) {
-      const glm::vec3 onGpu = anim::deCasteljau<float>(polygon, 3, float(s) / 16.0f).position;
-      EXPECT_LT(glm::length(glm::dvec3(onGpu) - points[std::size_t(s)]), 1e-5 * (1.0 + glm::length(points[s])))
-          << line << " " << s;
-    }
+    const shader::TrajectorySource& source = b.model.trajectories.sources[line];
+    EXPECT_EQ(toDouble(source.origin), centre) << line;
+    EXPECT_EQ(toDouble(source.destination), toDouble(b.model.records[i].destination)) << line;
+    const glm::dvec3 colour(b.scene.transferFunction.evaluate(b.model.splats.splats[i].windowed));
+    EXPECT_NEAR(source.color.r, colour.r, 1e-6) << line;
+    EXPECT_NEAR(source.color.b, colour.b, 1e-6) << line;
+    EXPECT_EQ(source.color.a, 1.0f);
     ++line;
   }
   EXPECT_EQ(line, 7u);
@@ -135,8 +132,6 @@ TEST(TransitionPlan, ASelectionHoldingNothingLeavesTheVolumeInTheGrid) {
 json threeEndpoints(const json& from, const json& to) {
   return {{"representations", {"volume", "histogram2d", "histogram_intensity"}}, {"from", from}, {"to", to}};
 }
-
-glm::dvec3 toDouble(const float (&p)[3]) { return {p[0], p[1], p[2]}; }
 
 TEST(TransitionPlan, WeightStatesBlendTheEndpointsPositions) {
   const Built b = build({{"endpoints", threeEndpoints("volume", {0.2, -0.1})}, {"delay", {{"attribute", "z"}}}});
