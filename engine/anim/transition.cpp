@@ -57,6 +57,11 @@ std::vector<uint32_t> splatOrder(const TransitionSettings& transition, const Lev
   return order;
 }
 
+MovedLevels movedLevelsAt(const TransitionSettings& transition, uint32_t k) {
+  return transition.exact() ? movedLevelsExact(k, uint32_t(transition.delay), transition.levels)
+                            : movedLevels(transition.ptf(double(k) / kStepCount), transition.delay, transition.levels);
+}
+
 TransitionState transitionState(const TransitionSettings& transition, const std::vector<uint64_t>& offsets,
                                 uint32_t k) {
   if (offsets.size() != std::size_t(transition.levels) + 1)
@@ -65,8 +70,7 @@ TransitionState transitionState(const TransitionSettings& transition, const std:
   state.k = k;
   state.t = double(k) / kStepCount;
   state.tPrime = transition.ptf(state.t);
-  const MovedLevels moved = transition.exact() ? movedLevelsExact(k, uint32_t(transition.delay), transition.levels)
-                                               : movedLevels(state.tPrime, transition.delay, transition.levels);
+  const MovedLevels moved = movedLevelsAt(transition, k);
   state.departed = moved.departed;
   state.arrived = moved.arrived;
   for (uint32_t p = moved.arrived; p < moved.departed; ++p) {

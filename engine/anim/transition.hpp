@@ -11,6 +11,7 @@
 
 #include "anim/levels.hpp"
 #include "anim/ptf.hpp"
+#include "anim/stagger.hpp"
 #include "scene/animation_settings.hpp"
 
 namespace voltra::anim {
@@ -64,6 +65,10 @@ struct TransitionState {
   uint32_t raycastFirstLevel = 0;
   uint32_t raycastEndLevel = 0;
 };
+
+// The departed and arrived counts at t = k / 2^24, as transitionState decides them: in
+// integers where the transition is exact (D10), else in doubles from t' = f(t).
+MovedLevels movedLevelsAt(const TransitionSettings& transition, uint32_t k);
 
 TransitionState transitionState(const TransitionSettings& transition, const std::vector<uint64_t>& offsets, uint32_t k);
 

@@ -81,6 +81,9 @@ class Renderer {
   // The scene with the plan's choices for "auto" settings (the report's `settings`).
   Scene settings() const { return plannedSettings(scene_, plan_); }
   const ScenePlan& plan() const { return plan_; }
+  // The transition as built (scenes with `animation`; null without one): its settings say
+  // where levels depart and arrive, which the viewer's border jumps read.
+  const TransitionModel* transition() const { return transition_.get(); }
   const RendererStats& stats() const { return stats_; }
   const RaycastVariant& variant() const { return raycast_ ? raycast_->variant() : plan_.variant; }
 
