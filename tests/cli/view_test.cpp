@@ -265,6 +265,90 @@ TEST_F(View, ATransitionStepTakesTheChangePathAndMatchesRender) {
   EXPECT_GT(sum, 0.0);
 }
 
+// Border jumps ("border" events, the panel's buttons and [ ]) take the change path and land
+// on the k where a level departs or arrives: with the identity PTF level 0 departs at the
+// first step (t' > s_0 = 0) and, at the optimal delay d = Q - 1, arrives at e_0 = 1 / Q.
+TEST_F(View, BorderJumpsLandOnLevelBordersThroughTheChangePath) {
+  const nlohmann::json scene = {
+      {"volume", {{"generate", "blobs"}, {"size", {16, 16, 16}}}},
+      {"image", {{"width", 32}, {"height", 32}}},
+      {"animation", {{"to", "histogram2d"}, {"delay", {{"attribute", "z"}, {"value", "optimal"}}}}}};
+  std::ofstream(file("scene.json")) << scene.dump();
+  const nlohmann::json script = {{"events",
+                                  {{{"border", "next"}},
+                                   {{"save_scene", file("first.json").string()}},
+                                   {{"border", "next"}},
+                                   {{"save_scene", file("second.json").string()}},
+                                   {{"border", "previous"}},
+                                   {{"save_scene", file("back.json").string()}}}}};
+  std::ofstream(file("events.json")) << script.dump();
+  const CommandResult run =
+      viewUnderXvfb(file("scene.json").string() + " --validation --script " + file("events.json").string() +
+                    " --frames-log " + file("frames.json").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto kOf = [&](const char* name) {
+    return std::llround(readJson(file(name))["animation"]["t"].get<double>() * 16777216.0);
+  };
+  EXPECT_EQ(kOf("first.json"), 1);
+  const long long second = kOf("second.json");
+  bool arrivalOfLevelZero = false;  // ceil(2^24 / Q) for the scene's Q levels along z
+  for (long long q = 2; q <= 16; ++q) arrivalOfLevelZero |= second == (16777216 + q - 1) / q;
+  EXPECT_TRUE(arrivalOfLevelZero) << second;
+  EXPECT_EQ(kOf("back.json"), 1);
+  EXPECT_EQ(readJson(file("frames.json"))["edits_rebuilt"], 0);
+}
+
+// Patient views (LPS) move the camera to the named side, with superior up for the lateral
+// view and anterior up for the one from the head; the error estimate on demand equals
+// `voltra render --error-estimate` of the saved scene (the same renderer, settings and
+// 8-bit output). Without a patient frame a patient view is refused naming the event.
+TEST_F(View, PatientViewsAndTheErrorEstimateOfTheFullFrame) {
+  const nlohmann::json script = {{"events",
+                                  {{{"view", "left"}},
+                                   {{"save_scene", file("left.json").string()}},
+                                   {{"view", "superior"}},
+                                   {{"still", true}},
+                                   {{"error_estimate", true}},
+                                   {{"save_scene", file("superior.json").string()}}}}};
+  std::ofstream(file("events.json")) << script.dump();
+  const CommandResult run =
+      viewUnderXvfb(kNucleon +
+                    " --set image.width=32 --set image.height=32 --set volume.patient_frame=true"
+                    " --validation --script " +
+                    file("events.json").string() + " --frames-log " + file("frames.json").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto sideOf = [](const nlohmann::json& camera) {
+    return glm::normalize(vec3(camera["eye"]) - vec3(camera["target"]));
+  };
+  const nlohmann::json left = readJson(file("left.json"))["camera"];
+  EXPECT_NEAR(glm::distance(sideOf(left), glm::dvec3(1, 0, 0)), 0.0, 1e-9) << left.dump();  // LPS: left is +x
+  EXPECT_NEAR(glm::distance(vec3(left["up"]), glm::dvec3(0, 0, 1)), 0.0, 1e-9) << left.dump();
+  const nlohmann::json superior = readJson(file("superior.json"))["camera"];
+  EXPECT_NEAR(glm::distance(sideOf(superior), glm::dvec3(0, 0, 1)), 0.0, 1e-9) << superior.dump();
+  EXPECT_NEAR(glm::distance(vec3(superior["up"]), glm::dvec3(0, -1, 0)), 0.0, 1e-9) << superior.dump();
+
+  const nlohmann::json estimates = readJson(file("frames.json"))["error_estimates"];
+  ASSERT_EQ(estimates.size(), 1u);
+  const CommandResult render =
+      runVoltra("render " + file("superior.json").string() + " -o " + file("render.png").string() +
+                " --error-estimate --report " + file("report.json").string() + " --validation");
+  ASSERT_EQ(render.exitCode, 0) << render.output;
+  const nlohmann::json reported = readJson(file("report.json"))["error_estimate"];
+  const double viewed = estimates[0]["rmse"].get<double>(), rendered = reported["rmse"].get<double>();
+  EXPECT_GT(rendered, 0.0);
+  EXPECT_NEAR(viewed, rendered, 1e-3 * rendered) << estimates.dump() << "\n" << reported.dump();
+  EXPECT_EQ(estimates[0]["rmse_by_source"].size(), reported["by_source"].size());
+
+  std::ofstream(file("patient.json")) << R"({"events": [{"view": "anterior"}]})";
+  const CommandResult refused = viewUnderXvfb(
+      kNucleon + " --set image.width=32 --set image.height=32 --set volume.patient_frame=false --script " +
+      file("patient.json").string());
+  EXPECT_EQ(refused.exitCode, 1) << refused.output;
+  EXPECT_EQ(refused.output.rfind("voltra: error: script event 0 (view): the volume has no patient frame", 0), 0u)
+      << refused.output;
+  EXPECT_EQ(std::count(refused.output.begin(), refused.output.end(), '\n'), 1) << refused.output;
+}
+
 // A histogram render mode is a chart `voltra render` writes, not a rendering to show, at
 // the start or set by a script.
 TEST_F(View, AHistogramRenderModeIsOneErrorLine) {

@@ -1,6 +1,8 @@
 // The viewer's camera moves (apps/voltra/view/camera_controller.hpp) against rotations,
 // shifts and distances written out by hand.
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -95,6 +97,67 @@ TEST(ViewCamera, AxisViewsLookAlongTheAxisWithAnUpAcrossIt) {
   expectNear(*fromAbove.up, glm::dvec3(0.0, 1.0, 0.0));
   EXPECT_EQ(parseAxisView("-z"), AxisView::kMinusZ);
   EXPECT_EQ(parseAxisView("z"), std::nullopt);
+}
+
+// Patient views, LPS (+x left, +y posterior, +z superior): the eye on the named side, up
+// superior (anterior for the superior and inferior views), the image's right the
+// radiological one: cross(forward, up).
+TEST(ViewCamera, PatientViewsPutTheEyeOnTheNamedSideOfAnLpsPatient) {
+  const CameraSettings start = frontCamera(5.0);  // target (1, 2, 3), distance 5
+  struct Expected {
+    PatientView view;
+    glm::dvec3 eye, up, right;
+  };
+  const Expected expected[] = {
+      {PatientView::kAnterior, {1, -3, 3}, {0, 0, 1}, {1, 0, 0}},    // the patient's left on the right
+      {PatientView::kPosterior, {1, 7, 3}, {0, 0, 1}, {-1, 0, 0}},   // from behind: the right on the right
+      {PatientView::kLeft, {6, 2, 3}, {0, 0, 1}, {0, 1, 0}},         // posterior on the right
+      {PatientView::kRight, {-4, 2, 3}, {0, 0, 1}, {0, -1, 0}},      // anterior on the right
+      {PatientView::kSuperior, {1, 2, 8}, {0, -1, 0}, {-1, 0, 0}},   // from the head, anterior up
+      {PatientView::kInferior, {1, 2, -2}, {0, -1, 0}, {1, 0, 0}}};  // from the feet: left on the right
+  for (const Expected& e : expected) {
+    SCOPED_TRACE(std::string(patientViewName(e.view)));
+    const CameraSettings view = patientView(start, e.view);
+    expectNear(*view.eye, e.eye);
+    expectNear(*view.target, *start.target);
+    expectNear(*view.up, e.up);
+    const glm::dvec3 forward = glm::normalize(*view.target - *view.eye);
+    expectNear(glm::cross(forward, *view.up), e.right);
+    EXPECT_EQ(parsePatientView(patientViewName(e.view)), e.view);
+  }
+  EXPECT_EQ(parsePatientView("front"), std::nullopt);
+  EXPECT_EQ(parsePatientView("+x"), std::nullopt);
+}
+
+// The readers hand oblique scans over in LPS world coordinates (origin + direction x index x
+// spacing), so a rotated direction matrix moves the voxels, not the patient's sides: the
+// anterior view's eye is nearest the most anterior corner of the box (the smallest world y).
+TEST(ViewCamera, TheAnteriorViewFacesTheAnteriorCornerOfAnObliqueScan) {
+  const double a = 30.0 * kPi / 180.0, b = 20.0 * kPi / 180.0;
+  const glm::dmat3 aboutZ(glm::dvec3(std::cos(a), std::sin(a), 0), glm::dvec3(-std::sin(a), std::cos(a), 0),
+                          glm::dvec3(0, 0, 1));
+  const glm::dmat3 aboutX(glm::dvec3(1, 0, 0), glm::dvec3(0, std::cos(b), std::sin(b)),
+                          glm::dvec3(0, -std::sin(b), std::cos(b)));
+  const glm::dmat3 direction = aboutZ * aboutX;                          // columns: the index axes in LPS
+  const glm::dvec3 origin(-40.0, 15.0, 7.0), extent(90.0, 120.0, 60.0);  // dims x spacing, mm
+  std::vector<glm::dvec3> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.push_back(origin + direction * (extent * glm::dvec3(i & 1, (i >> 1) & 1, (i >> 2) & 1)));
+  CameraSettings camera;
+  camera.target = origin + direction * (0.5 * extent);
+  camera.eye = *camera.target + glm::dvec3(0.0, 0.0, 500.0);
+  camera.up = glm::dvec3(0.0, 1.0, 0.0);
+  const CameraSettings anterior = patientView(camera, PatientView::kAnterior);
+  EXPECT_LT(anterior.eye->y, camera.target->y);
+  std::size_t nearest = 0, mostAnterior = 0;
+  for (std::size_t i = 1; i < corners.size(); ++i) {
+    if (glm::length(corners[i] - *anterior.eye) < glm::length(corners[nearest] - *anterior.eye)) nearest = i;
+    if (corners[i].y < corners[mostAnterior].y) mostAnterior = i;
+  }
+  EXPECT_EQ(nearest, mostAnterior);
+  // The rotated index axes change nothing of the view itself: it looks along +y (posterior).
+  expectNear(glm::normalize(*anterior.target - *anterior.eye), glm::dvec3(0.0, 1.0, 0.0));
+  EXPECT_NEAR(glm::length(*anterior.eye - *anterior.target), 500.0, 1e-9);
 }
 
 }  // namespace

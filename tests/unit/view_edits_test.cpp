@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "scene/output_precision.hpp"
+#include "view/change_paths.hpp"
 #include "view/display_pixels.hpp"
 #include "view/script.hpp"
 #include "view/transfer_edits.hpp"
@@ -14,6 +15,37 @@ namespace {
 
 TransferFunction threePoints() {
   return TransferFunction({{0.0, {0, 0, 0, 0}}, {0.5, {1, 0, 0, 0.5}}, {1.0, {1, 1, 1, 1}}});
+}
+
+// The rendering panel's hint line: the step takes a change path, every other setting it
+// edits (interpolation, classification, shading, the light, gradient opacity, jitter, mode)
+// rebuilds the renderers.
+TEST(ViewChangePaths, TheRenderingPanelsSettingsRebuildExceptTheStep) {
+  const Scene base;
+  Scene step = base;
+  step.step = 0.25;
+  EXPECT_TRUE(sameExceptChangePaths(base, step));
+  Scene window = base;
+  window.window = glm::dvec2(10.0, 20.0);
+  EXPECT_TRUE(sameExceptChangePaths(base, window));
+  const auto rebuilds = [&](auto edit) {
+    Scene next = base;
+    edit(next);
+    return !sameExceptChangePaths(base, next);
+  };
+  EXPECT_TRUE(rebuilds([](Scene& s) { s.interpolation = Interpolation::kNearest; }));
+  EXPECT_TRUE(rebuilds([](Scene& s) { s.classification = Classification::kPreintegrated; }));
+  EXPECT_TRUE(rebuilds([](Scene& s) { s.light.type = LightType::kDirectional; }));
+  EXPECT_TRUE(rebuilds([](Scene& s) { s.light.direction = glm::normalize(glm::dvec3(1.0, 0.0, 1.0)); }));
+  EXPECT_TRUE(rebuilds([](Scene& s) { s.gradientOpacity = 2.0; }));
+  EXPECT_TRUE(rebuilds([](Scene& s) { s.shading.enabled = true; }));
+  // The coefficients count where shading is on (the panel shows them only then).
+  Scene shaded = base, shinier = base;
+  shaded.shading.enabled = shinier.shading.enabled = true;
+  shinier.shading.ks = 0.9;
+  EXPECT_FALSE(sameExceptChangePaths(shaded, shinier));
+  EXPECT_TRUE(rebuilds([](Scene& s) { s.jitter = true; }));
+  EXPECT_TRUE(rebuilds([](Scene& s) { s.mode = BlendMode::kMip; }));
 }
 
 TEST(ViewTransferEdits, AddedPointsTakeTheirPlaceByValue) {
@@ -89,12 +121,19 @@ TEST(ViewDisplayPixels, TheRunningMeanIsTheMeanOfTheFrames) {
 TEST(ViewScript, EventsParseWithTheirAmounts) {
   const auto events = parseScript(nlohmann::json::parse(R"({"events": [
       {"orbit": [2, -1], "frames": 30}, {"view": "-y"}, {"set": {"step": 0.25}},
-      {"move_point": [1, 0.4, 0.2]}, {"still": true}, {"screenshot": "a.png"}, {"resize": [64, 48]}]})"));
-  ASSERT_EQ(events.size(), 7u);
+      {"move_point": [1, 0.4, 0.2]}, {"still": true}, {"screenshot": "a.png"}, {"resize": [64, 48]},
+      {"view": "inferior"}, {"border": "previous"}]})"));
+  ASSERT_EQ(events.size(), 9u);
   EXPECT_EQ(events[0].kind, ScriptEvent::Kind::kOrbit);
   EXPECT_EQ(events[0].frames, 30);
   EXPECT_EQ(events[0].amount, glm::dvec2(2, -1));
   EXPECT_EQ(events[1].view, AxisView::kMinusY);
+  EXPECT_EQ(events[1].patientView, std::nullopt);
+  EXPECT_EQ(events[7].kind, ScriptEvent::Kind::kView);
+  EXPECT_EQ(events[7].patientView, PatientView::kInferior);
+  EXPECT_EQ(events[8].kind, ScriptEvent::Kind::kBorder);
+  EXPECT_EQ(events[8].direction, -1);
+  EXPECT_EQ(describe(events[8]), "event 8 (border)");
   EXPECT_EQ(events[2].settings["step"], 0.25);
   EXPECT_EQ(events[3].index, 1u);
   EXPECT_DOUBLE_EQ(events[3].point.rgba.a, 0.2);
@@ -116,7 +155,9 @@ TEST(ViewScript, BadEventsAreRefusedNamingTheEvent) {
   EXPECT_EQ(message(R"({"events": [{"orbit": [1, 0], "zoom": 2}]})"),
             "event 0: two actions ('orbit' and 'zoom'); one per event");
   EXPECT_EQ(message(R"({"events": [{"view": "+w"}]})"),
-            "event 0 (view): expected one of \"+x\", \"-x\", \"+y\", \"-y\", \"+z\", \"-z\", got \"+w\"");
+            "event 0 (view): expected one of \"+x\", \"-x\", \"+y\", \"-y\", \"+z\", \"-z\", \"anterior\", "
+            "\"posterior\", \"left\", \"right\", \"superior\", \"inferior\", got \"+w\"");
+  EXPECT_EQ(message(R"({"events": [{"border": 1}]})"), "event 0 (border): expected \"next\" or \"previous\", got 1");
   EXPECT_EQ(message(R"({"events": [{"still": true, "frames": 3}]})"),
             "event 0 (still): only orbit, pan and zoom take frames");
   EXPECT_EQ(message(R"({"events": [{"move_point": [1.5, 0, 0]}]})"),

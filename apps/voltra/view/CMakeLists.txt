@@ -3,11 +3,12 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(ImGui REQUIRED IMPORTED_TARGET imgui)
 
 # The viewer's logic without a window or a device: camera moves, the refinement policy,
-# transfer-function edits, histograms, scripts, display pixels (unit-tested, also under ASan).
-add_library(voltra_view_logic STATIC camera_controller.cpp display_pixels.cpp refinement_policy.cpp script.cpp
-  transfer_edits.cpp transition_steps.cpp value_bins.cpp)
+# transfer-function edits, histograms, scripts, display pixels, the UI scale (unit-tested, also
+# under ASan).
+add_library(voltra_view_logic STATIC camera_controller.cpp change_paths.cpp display_pixels.cpp refinement_policy.cpp script.cpp
+  transfer_edits.cpp transition_steps.cpp ui_scale.cpp value_bins.cpp)
 target_include_directories(voltra_view_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(voltra_view_logic PUBLIC voltra_scene voltra_volume nlohmann_json::nlohmann_json)
+target_link_libraries(voltra_view_logic PUBLIC voltra_anim voltra_scene voltra_volume nlohmann_json::nlohmann_json)
 
 # Debian ships Dear ImGui's platform and renderer backends as sources only: built here from
 # the package's files, as they are (their warnings are not ours).

@@ -95,4 +95,37 @@ std::optional<AxisView> parseAxisView(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+
+struct PatientSide {
+  std::string_view name;
+  glm::dvec3 towardsEye;  // from the target, in LPS
+  glm::dvec3 up;
+};
+
+// LPS: anterior is -y, posterior +y, left +x, right -x, superior +z, inferior -z.
+constexpr PatientSide kPatientSides[] = {{"anterior", {0, -1, 0}, {0, 0, 1}}, {"posterior", {0, 1, 0}, {0, 0, 1}},
+                                         {"left", {1, 0, 0}, {0, 0, 1}},      {"right", {-1, 0, 0}, {0, 0, 1}},
+                                         {"superior", {0, 0, 1}, {0, -1, 0}}, {"inferior", {0, 0, -1}, {0, -1, 0}}};
+
+}  // namespace
+
+CameraSettings patientView(const CameraSettings& camera, PatientView view) {
+  const Frame f = frameOf(camera);
+  const PatientSide& side = kPatientSides[static_cast<int>(view)];
+  CameraSettings out = camera;
+  out.eye = f.target + side.towardsEye * f.distance;
+  out.up = side.up;
+  return out;
+}
+
+std::optional<PatientView> parsePatientView(std::string_view name) {
+  for (int i = 0; i < 6; ++i) {
+    if (name == kPatientSides[i].name) return static_cast<PatientView>(i);
+  }
+  return std::nullopt;
+}
+
+std::string_view patientViewName(PatientView view) { return kPatientSides[static_cast<int>(view)].name; }
+
 }  // namespace voltra::view

@@ -1,5 +1,6 @@
 // The viewer's camera moves as pure functions of a resolved camera (eye, target and up
-// set): orbit about the target, pan in the image plane, zoom, the six axis views. The
+// set): orbit about the target, pan in the image plane, zoom, the six axis views and the
+// six patient views. The
 // mouse and keys (input_bindings.hpp) and scripted events both end here.
 #pragma once
 
@@ -31,5 +32,22 @@ CameraSettings axisView(const CameraSettings& camera, AxisView view, glm::dvec3 
 
 // "+x", "-x", ..., "-z"; nullopt for any other name.
 std::optional<AxisView> parseAxisView(std::string_view name);
+
+// Views from the patient's sides, for data whose world axes are the patient's: every reader
+// that knows the patient frame (DICOM, NIfTI, MGH, NRRD with an anatomical space, MetaImage,
+// MINC) hands the volume over in LPS (+x left, +y posterior, +z superior; docs/io.md), so the
+// direction matrix is already in the world and the sides are world axes.
+enum class PatientView { kAnterior, kPosterior, kLeft, kRight, kSuperior, kInferior };
+
+// The eye on the named side of the patient at the camera's distance from the target,
+// looking at it. Up is superior for the anterior, posterior, left and right views and
+// anterior for the superior and inferior ones. That gives the radiological conventions:
+// from the front the patient's left is on the image's right (as facing the patient), and
+// from the feet (inferior, the radiological axial view) likewise with anterior up.
+CameraSettings patientView(const CameraSettings& camera, PatientView view);
+
+// "anterior", "posterior", "left", "right", "superior", "inferior"; nullopt otherwise.
+std::optional<PatientView> parsePatientView(std::string_view name);
+std::string_view patientViewName(PatientView view);
 
 }  // namespace voltra::view

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "anim/transition.hpp"
 #include "render/frame.hpp"
 #include "scene/scene.hpp"
 #include "view/camera_controller.hpp"
@@ -28,14 +29,17 @@ struct ViewStatus {
   double buildMs = 0.0;   // the last renderer built (an edit without change path, a new level)
   std::vector<render::PassTime> passes;
   uint64_t samples = 0;
-  std::string message;  // the last refused edit, or the last file written
+  std::string message;   // the last refused edit, or the last file written
+  std::string estimate;  // the error estimate of the full-quality frame shown; empty: none asked, or stale
 };
 
 struct PanelRequests {
   bool resetCamera = false;
   std::optional<AxisView> view;
+  std::optional<PatientView> patientView;
   bool screenshot = false;
   bool saveScene = false;
+  bool errorEstimate = false;
 };
 
 struct PanelContext {
@@ -44,6 +48,10 @@ struct PanelContext {
   const ViewStatus& status;
   std::string& screenshotPath;
   std::string& scenePath;
+  // The transition's settings as the renderers built them (scenes with `animation`), read
+  // only: the level borders the transition panel jumps to. Null until a renderer exists.
+  const anim::TransitionSettings* transition = nullptr;
+  float uiScale = 1.0f;  // fixed sizes in screen units are multiplied by it (HiDPI)
   bool edited = false;
   PanelRequests requests;
 };

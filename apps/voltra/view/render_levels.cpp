@@ -2,7 +2,6 @@
 
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
-#include "scene/scene_json.hpp"
 
 namespace voltra::view {
 namespace {
@@ -18,19 +17,6 @@ bool samePoints(const TransferFunction& a, const TransferFunction& b) {
 }  // namespace
 
 glm::ivec2 levelSize(glm::ivec2 full, int divisor) { return (full + divisor - 1) / divisor; }
-
-bool sameExceptChangePaths(const Scene& a, const Scene& b) {
-  Scene aligned = a;
-  aligned.transferFunction = b.transferFunction;
-  aligned.window = b.window;
-  aligned.step = b.step;
-  aligned.earlyTermination = b.earlyTermination;
-  aligned.earlyTerminationAuto = b.earlyTerminationAuto;
-  aligned.camera = b.camera;
-  aligned.jitterSeed = b.jitterSeed;
-  if (aligned.animation && b.animation) aligned.animation->k = b.animation->k;
-  return sceneToJson(aligned) == sceneToJson(b);
-}
 
 RenderLevels::RenderLevels(gpu::Context& context, const Volume& volume, Scene scene, std::vector<int> divisors)
     : context_(context), volume_(volume), scene_(std::move(scene)) {
@@ -84,6 +70,24 @@ void RenderLevels::applyChangePaths(render::Renderer& renderer) const {
   if (have.earlyTermination != scene_.earlyTermination) renderer.setEarlyTermination(scene_.earlyTermination);
   if (scene_.animation && have.animation && have.animation->k != scene_.animation->k)
     renderer.setAnimationStep(scene_.animation->k);
+}
+
+render::ErrorEstimate RenderLevels::estimateError(const render::Frame& frame, const CameraSettings& camera) {
+  Level& full = levels_.at(0);
+  if (!full.renderer || frame.width != size(0).x || frame.height != size(0).y)
+    fail("error estimate: the full-quality frame is not level 0's current one");
+  applyChangePaths(*full.renderer);
+  full.renderer->setJitterSeed(scene_.jitterSeed);
+  return render::estimateError(*full.renderer, frame, camera, OutputPrecision::kEightBit);
+}
+
+const anim::TransitionSettings* RenderLevels::transitionSettings() const {
+  for (const Level& level : levels_) {
+    if (!level.renderer) continue;
+    const TransitionModel* model = level.renderer->transition();
+    return model && model->active ? &model->settings : nullptr;
+  }
+  return nullptr;
 }
 
 int RenderLevels::nextUnbuilt() const {

@@ -14,19 +14,17 @@
 #include <glm/glm.hpp>
 
 #include "gpu/context.hpp"
+#include "render/error_estimate.hpp"
 #include "render/frame.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
+#include "view/change_paths.hpp"
 #include "volume/volume.hpp"
 
 namespace voltra::view {
 
 // The level's image for a full image of `full` pixels: each side divided, rounded up.
 glm::ivec2 levelSize(glm::ivec2 full, int divisor);
-
-// True where `a` and `b` differ only in what a Renderer's change paths or render() take
-// (transfer function, window, step, early termination, camera, jitter seed).
-bool sameExceptChangePaths(const Scene& a, const Scene& b);
 
 class RenderLevels {
  public:
@@ -53,6 +51,14 @@ class RenderLevels {
   render::Frame render(int level, const CameraSettings& camera, uint32_t jitterSeed);
   // Milliseconds the last render() spent building its renderer (0 when it existed).
   double lastBuildMs() const { return lastBuildMs_; }
+  // The error estimate (render/error_estimate.hpp) of `frame`, level 0's full-quality render
+  // with `camera` at the scene's jitter seed, as the window's 8 bits show it. Renders several
+  // frames more at full size (seconds on lavapipe); the renderer's settings are restored.
+  render::ErrorEstimate estimateError(const render::Frame& frame, const CameraSettings& camera);
+  // The transition's settings as a built renderer resolved them (every level has the same:
+  // they depend on the scene and the volume, not the image size); null where no level is
+  // built, the scene has no animation or it animates no voxel.
+  const anim::TransitionSettings* transitionSettings() const;
 
  private:
   struct Level {

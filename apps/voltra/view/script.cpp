@@ -10,9 +10,9 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kActions[] = {"orbit", "pan",       "zoom",       "view",         "reset",
-                                    "set",   "add_point", "move_point", "colour_point", "delete_point",
-                                    "idle",  "still",     "screenshot", "save_scene",   "resize"};
+constexpr const char* kActions[] = {
+    "orbit",        "pan",  "zoom",  "view",       "reset",      "set",    "add_point", "move_point",    "colour_point",
+    "delete_point", "idle", "still", "screenshot", "save_scene", "resize", "border",    "error_estimate"};
 
 double number(const json& value, const std::string& where) {
   if (!value.is_number()) fail(where, ": expected a number, got ", value.dump());
@@ -67,12 +67,20 @@ ScriptEvent parseEvent(const json& item, std::size_t index) {
     if (!(e.factor > 0.0)) fail(at, ": the factor must be positive, got ", e.factor);
   } else if (action == "view") {
     e.kind = ScriptEvent::Kind::kView;
-    const auto view = v.is_string() ? parseAxisView(v.get<std::string>()) : std::nullopt;
-    if (!view) fail(at, ": expected one of \"+x\", \"-x\", \"+y\", \"-y\", \"+z\", \"-z\", got ", v.dump());
-    e.view = *view;
-  } else if (action == "reset" || action == "still") {
+    const std::string name = v.is_string() ? v.get<std::string>() : std::string();
+    const auto view = parseAxisView(name);
+    e.patientView = parsePatientView(name);
+    if (!view && !e.patientView)
+      fail(at,
+           ": expected one of \"+x\", \"-x\", \"+y\", \"-y\", \"+z\", \"-z\", \"anterior\", \"posterior\", "
+           "\"left\", \"right\", \"superior\", \"inferior\", got ",
+           v.dump());
+    if (view) e.view = *view;
+  } else if (action == "reset" || action == "still" || action == "error_estimate") {
     if (v != json(true)) fail(at, ": expected true, got ", v.dump());
-    e.kind = action == "reset" ? ScriptEvent::Kind::kReset : ScriptEvent::Kind::kStill;
+    e.kind = action == "reset"   ? ScriptEvent::Kind::kReset
+             : action == "still" ? ScriptEvent::Kind::kStill
+                                 : ScriptEvent::Kind::kErrorEstimate;
   } else if (action == "idle") {
     e.kind = ScriptEvent::Kind::kIdle;
     const double frames = number(v, at);
@@ -104,6 +112,15 @@ ScriptEvent parseEvent(const json& item, std::size_t index) {
     e.kind = action == "screenshot" ? ScriptEvent::Kind::kScreenshot : ScriptEvent::Kind::kSaveScene;
     if (!v.is_string() || v.get<std::string>().empty()) fail(at, ": expected a file name, got ", v.dump());
     e.path = v.get<std::string>();
+  } else if (action == "border") {
+    e.kind = ScriptEvent::Kind::kBorder;
+    if (v == json("next")) {
+      e.direction = 1;
+    } else if (v == json("previous")) {
+      e.direction = -1;
+    } else {
+      fail(at, ": expected \"next\" or \"previous\", got ", v.dump());
+    }
   } else if (action == "resize") {
     e.kind = ScriptEvent::Kind::kResize;
     const auto a = numbers(v, 2, at);
@@ -143,9 +160,10 @@ std::vector<ScriptEvent> loadScript(const std::filesystem::path& file) {
 }
 
 std::string describe(const ScriptEvent& event) {
-  static constexpr const char* kNames[] = {"orbit", "pan",       "zoom",       "view",         "reset",
-                                           "set",   "add_point", "move_point", "colour_point", "delete_point",
-                                           "idle",  "still",     "screenshot", "save_scene",   "resize"};
+  static constexpr const char* kNames[] = {"orbit",  "pan",           "zoom",       "view",         "reset",
+                                           "set",    "add_point",     "move_point", "colour_point", "delete_point",
+                                           "idle",   "still",         "screenshot", "save_scene",   "resize",
+                                           "border", "error_estimate"};
   return concat("event ", event.source, " (", kNames[static_cast<int>(event.kind)], ")");
 }
 

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,30 +20,34 @@ namespace voltra::view {
 
 struct ScriptEvent {
   enum class Kind {
-    kOrbit,        // "orbit": [azimuth, elevation] degrees per frame, "frames": N
-    kPan,          // "pan": [x, y] view heights per frame, "frames": N
-    kZoom,         // "zoom": factor per frame, "frames": N
-    kView,         // "view": "+x" ... "-z"
-    kReset,        // "reset": true
-    kSet,          // "set": {"step": 0.25, "window": [a, b], ...}: scene keys, as --set takes them
-    kAddPoint,     // "add_point": [v, r, g, b, a]
-    kMovePoint,    // "move_point": [index, v, a]
-    kColourPoint,  // "colour_point": [index, r, g, b]
-    kDeletePoint,  // "delete_point": index
-    kIdle,         // "idle": N frames without input
-    kStill,        // "still": true: wait until the refinement has converged
-    kScreenshot,   // "screenshot": "file.png" (or .exr, .tiff): the full-quality frame
-    kSaveScene,    // "save_scene": "file.json"
-    kResize,       // "resize": [width, height]
+    kOrbit,          // "orbit": [azimuth, elevation] degrees per frame, "frames": N
+    kPan,            // "pan": [x, y] view heights per frame, "frames": N
+    kZoom,           // "zoom": factor per frame, "frames": N
+    kView,           // "view": "+x" ... "-z", or a patient view: "anterior", ... "inferior"
+    kReset,          // "reset": true
+    kSet,            // "set": {"step": 0.25, "window": [a, b], ...}: scene keys, as --set takes them
+    kAddPoint,       // "add_point": [v, r, g, b, a]
+    kMovePoint,      // "move_point": [index, v, a]
+    kColourPoint,    // "colour_point": [index, r, g, b]
+    kDeletePoint,    // "delete_point": index
+    kIdle,           // "idle": N frames without input
+    kStill,          // "still": true: wait until the refinement has converged
+    kScreenshot,     // "screenshot": "file.png" (or .exr, .tiff): the full-quality frame
+    kSaveScene,      // "save_scene": "file.json"
+    kResize,         // "resize": [width, height]
+    kBorder,         // "border": "next" or "previous": t to the next level border (transitions)
+    kErrorEstimate,  // "error_estimate": true: the full-quality frame's, into the frames log
   };
   Kind kind = Kind::kIdle;
   int frames = 1;
   glm::dvec2 amount{0.0};  // orbit, pan; resize
   double factor = 1.0;     // zoom
+  int direction = 0;       // border: +1 next, -1 previous
   AxisView view = AxisView::kPlusZ;
-  nlohmann::json settings;  // set
-  std::size_t index = 0;    // point edits
-  ControlPoint point;       // add_point; move_point (value, alpha); colour_point (rgb)
+  std::optional<PatientView> patientView;  // view: a patient view rather than an axis view
+  nlohmann::json settings;                 // set
+  std::size_t index = 0;                   // point edits
+  ControlPoint point;                      // add_point; move_point (value, alpha); colour_point (rgb)
   std::filesystem::path path;
   std::size_t source = 0;  // its index in the file, for messages
 };

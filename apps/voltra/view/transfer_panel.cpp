@@ -70,7 +70,7 @@ class TransferPanel final : public Panel {
   void windowStrip(PanelContext& c) {
     if (!c.settings.window) return;
     glm::dvec2& window = *c.settings.window;
-    const ImVec2 size(kWidth, 40.0f);
+    const ImVec2 size(kWidth * c.uiScale, 40.0f * c.uiScale);
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(30, 30, 36, 255));
@@ -107,7 +107,7 @@ class TransferPanel final : public Panel {
 
   void curve(PanelContext& c) {
     TransferFunction& function = c.settings.transferFunction;
-    const ImVec2 size(kWidth, 150.0f);
+    const ImVec2 size(kWidth * c.uiScale, 150.0f * c.uiScale);
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(30, 30, 36, 255));
@@ -123,8 +123,8 @@ class TransferPanel final : public Panel {
     draw->AddPolyline(line.data(), int(line.size()), IM_COL32(230, 230, 230, 255), ImDrawFlags_None, 1.5f);
     for (std::size_t i = 0; i < points.size(); ++i) {
       const ImVec2 at = pointAt(points[i]);
-      draw->AddCircleFilled(at, kPointRadius, colourOf(points[i].rgba));
-      draw->AddCircle(at, kPointRadius + 1.0f,
+      draw->AddCircleFilled(at, kPointRadius * c.uiScale, colourOf(points[i].rgba));
+      draw->AddCircle(at, kPointRadius * c.uiScale + 1.0f,
                       int(i) == selected_ ? IM_COL32(255, 200, 60, 255) : IM_COL32(255, 255, 255, 160));
     }
     ImGui::InvisibleButton("transfer curve", size,
@@ -135,7 +135,7 @@ class TransferPanel final : public Panel {
     int hovered = -1;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const ImVec2 at = pointAt(points[i]);
-      if (std::hypot(at.x - mouse.x, at.y - mouse.y) <= kPointRadius + 3.0f) hovered = int(i);
+      if (std::hypot(at.x - mouse.x, at.y - mouse.y) <= kPointRadius * c.uiScale + 3.0f) hovered = int(i);
     }
     try {
       if (ImGui::IsItemActivated() && hovered >= 0) dragging_ = selected_ = hovered;

@@ -1,8 +1,10 @@
 // The transitions panel (scenes with `animation`): t as a slider and as k of t = k / 2^24,
-// stepped by 1, 2^8 and 2^16 (buttons and the mouse wheel over the slider), and play/pause
-// at a speed. Each change edits the settings' k, which reaches the renderers through their
-// change path (Renderer::setAnimationStep): nothing is rebuilt.
+// stepped by 1, 2^8 and 2^16 (buttons and the mouse wheel over the slider), jumps to the
+// previous and next level border (buttons, [ and ]), and play/pause at a speed. Each change edits the settings' k,
+// which reaches the renderers through their change path (Renderer::setAnimationStep): nothing is rebuilt.
 #include <imgui.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 
 #include "view/panel.hpp"
 #include "view/transition_steps.hpp"
@@ -34,6 +36,7 @@ class TransitionPanel final : public Panel {
         ImGui::Text("%lld", static_cast<long long>(step));
         ImGui::PopID();
       }
+      borders(c, animation);
       if (ImGui::Button(playing_ ? "pause" : "play")) playing_ = !playing_;
       ImGui::SameLine();
       ImGui::SliderFloat("speed (t/s)", &speed_, -0.5f, 0.5f, "%.3f");
@@ -47,6 +50,28 @@ class TransitionPanel final : public Panel {
   }
 
  private:
+  // Jumps to the previous or next k at which a level departs or arrives (nextBorderK); the
+  // keys act while no text field has the keyboard. Dear ImGui 1.86's GLFW backend indexes
+  // KeysDown by GLFW key code.
+  static void borders(PanelContext& c, AnimationSettings& animation) {
+    if (!c.transition) {
+      ImGui::TextDisabled("level borders: once the renderer is built");
+      return;
+    }
+    const bool keys = !ImGui::GetIO().WantTextInput;
+    int direction = 0;
+    if (ImGui::Button("< border") || (keys && ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET))) direction = -1;
+    ImGui::SameLine();
+    if (ImGui::Button("border >") || (keys && ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET))) direction = 1;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the next k at which a level departs or arrives ([ and ])");
+    if (direction != 0) {
+      if (const std::optional<uint32_t> k = nextBorderK(*c.transition, animation.k, direction)) animation.k = *k;
+    }
+    const anim::MovedLevels moved = anim::movedLevelsAt(*c.transition, animation.k);
+    ImGui::SameLine();
+    ImGui::Text("%u departed, %u arrived of %d", moved.departed, moved.arrived, c.transition->levels);
+  }
+
   bool playing_ = false;
   float speed_ = 0.1f;
 };

@@ -32,6 +32,9 @@ void addViewCommand(CLI::App& app, ViewOptions& options, GpuOptions& gpu) {
   view->add_option("--frames-log", options.framesLog, "write every frame's times to this JSON file on closing");
   view->add_option("--budget-ms", options.budgetMs, "render time per frame while the camera moves")
       ->check(CLI::Range(0.01, 10000.0));
+  view->add_option("--ui-scale", options.uiScale,
+                   "scale of the panels and their text (default: the monitor's content scale)")
+      ->check(CLI::Range(0.5, 4.0));
   addGpuOptions(*view, gpu);
 }
 
@@ -57,7 +60,10 @@ int runView(const ViewOptions& options, const GpuOptions& gpu) {
                         .createSurface = [&window](VkInstance instance) { return window.createSurface(instance); }});
   {
     view::Viewer viewer(context, window, prepared.volume.volume, scene,
-                        {.budgetMs = options.budgetMs, .script = std::move(events), .framesLog = options.framesLog});
+                        {.budgetMs = options.budgetMs,
+                         .script = std::move(events),
+                         .framesLog = options.framesLog,
+                         .uiScale = options.uiScale});
     viewer.run();
   }
   if (context.validationLog().count() > 0) {

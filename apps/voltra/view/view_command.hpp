@@ -18,6 +18,7 @@ struct ViewOptions {
   std::optional<std::string> script;
   std::optional<std::string> framesLog;
   double budgetMs = 80.0;
+  std::optional<double> uiScale;
 };
 
 void addViewCommand(CLI::App& app, ViewOptions& options, GpuOptions& gpu);

@@ -14,6 +14,8 @@
 #include "scene/scene_json.hpp"
 #include "view/input_bindings.hpp"
 #include "view/transfer_edits.hpp"
+#include "view/transition_steps.hpp"
+#include "view/ui_scale.hpp"
 
 namespace voltra::view {
 namespace {
@@ -35,7 +37,8 @@ Viewer::Viewer(gpu::Context& context, Window& window, const Volume& volume, Scen
       volume_(volume),
       options_(std::move(options)),
       policy_{.budgetMs = options_.budgetMs},
-      ui_(window),
+      ui_(window,
+          chooseUiScale(window.contentScale(), window.framebufferSize(), window.windowSize(), options_.uiScale)),
       presenter_(context, window),
       levels_(context, volume,
               [&] {
@@ -94,17 +97,21 @@ void Viewer::frame() {
                       .bins = bins_,
                       .status = status_,
                       .screenshotPath = screenshotPath_,
-                      .scenePath = scenePath_};
+                      .scenePath = scenePath_,
+                      .transition = levels_.transitionSettings(),
+                      .uiScale = ui_.scale()};
   for (const auto& panel : panels_) panel->draw(panels);
   ImGui::Render();
 
   bool changed = false;
-  const InputEffect effect = applyInput(input, camera_, home_, std::max(1, window_.framebufferSize().y),
-                                        !ui_.wantsMouse(), !ui_.wantsKeyboard());
+  // The cursor moves in screen units: a drag of the window's height, in those, pans one view height.
+  const InputEffect effect =
+      applyInput(input, camera_, home_, std::max(1, window_.windowSize().y), !ui_.wantsMouse(), !ui_.wantsKeyboard());
   changed |= effect.cameraMoved;
   if (effect.quit) window_.requestClose();
   if (panels.requests.resetCamera) camera_ = home_, changed = true;
   if (panels.requests.view) camera_ = axisView(camera_, *panels.requests.view, *home_.up), changed = true;
+  if (panels.requests.patientView) camera_ = patientView(camera_, *panels.requests.patientView), changed = true;
   if (panels.edited) pending_ = edited_;
   if (scripted) changed |= stepScript();
   changed |= applyPending();
@@ -113,10 +120,12 @@ void Viewer::frame() {
     lastInputMs_ = nowMs();
     fullCurrent_ = false;
     accumulated_ = 0;
+    status_.estimate.clear();  // it was of another frame
   }
   try {
     if (panels.requests.screenshot) writeScreenshot(screenshotPath_);
     if (panels.requests.saveScene) saveScene(scenePath_);
+    if (panels.requests.errorEstimate) estimateError();
   } catch (const Error& error) {
     status_.message = error.what();
   }
@@ -274,6 +283,30 @@ void Viewer::saveScene(const std::filesystem::path& path) {
   status_.message = "wrote " + path.string();
 }
 
+void Viewer::estimateError() {
+  const Scene& scene = levels_.scene();
+  if (!scene.hasRaycast())
+    fail("the error estimate is the raycaster's; render_mode \"", nameOf(scene.renderMode), "\" has no raycast");
+  ensureFullFrame();
+  const render::ErrorEstimate estimate = levels_.estimateError(fullFrame_, camera_);
+  char text[160];
+  std::snprintf(text, sizeof(text), "error estimate: RMSE %.2f/255, max %.1f/255 (%.0f ms):", estimate.rmse * 255.0,
+                estimate.maxAbs * 255.0, estimate.extraMs);
+  status_.estimate = text;
+  nlohmann::json sources = nlohmann::json::object();
+  for (const render::SourceEstimate& source : estimate.sources) {
+    std::snprintf(text, sizeof(text), " %s %.2f", source.name.c_str(), source.size.rmse * 255.0);
+    status_.estimate += text;
+    sources[source.name] = source.size.rmse;
+  }
+  estimates_.push_back({{"frame", frameIndex_},
+                        {"rmse", estimate.rmse},
+                        {"max_abs", estimate.maxAbs},
+                        {"extra_ms", estimate.extraMs},
+                        {"rmse_by_source", sources}});
+  log::info(status_.estimate);
+}
+
 Scene Viewer::withSettings(const nlohmann::json& keys) const {
   Scene current = levels_.scene();
   current.camera = camera_;
@@ -315,7 +348,9 @@ bool Viewer::stepScript() {
         done = ++eventFrame_ >= e.frames;
         break;
       case ScriptEvent::Kind::kView:
-        camera_ = axisView(camera_, e.view, *home_.up);
+        if (e.patientView && !levels_.scene().volume.patientFrame.value_or(false))
+          fail("the volume has no patient frame (its header names none; volume.patient_frame sets one)");
+        camera_ = e.patientView ? patientView(camera_, *e.patientView) : axisView(camera_, e.view, *home_.up);
         changed = true;
         break;
       case ScriptEvent::Kind::kReset:
@@ -355,6 +390,24 @@ bool Viewer::stepScript() {
         break;
       case ScriptEvent::Kind::kScreenshot: writeScreenshot(e.path); break;
       case ScriptEvent::Kind::kSaveScene: saveScene(e.path); break;
+      case ScriptEvent::Kind::kErrorEstimate: estimateError(); break;
+      case ScriptEvent::Kind::kBorder: {
+        if (!edited_.animation) fail("the scene has no animation");
+        const anim::TransitionSettings* transition = levels_.transitionSettings();
+        if (!transition) {
+          bool anyBuilt = false;
+          for (int level = 0; level < levels_.count(); ++level) anyBuilt |= levels_.built(level);
+          if (anyBuilt) fail("the transition animates no voxel: it has no level border");
+          done = false;  // no renderer yet to say where the borders are: the next frame builds one
+          break;
+        }
+        if (const std::optional<uint32_t> k = nextBorderK(*transition, edited_.animation->k, e.direction)) {
+          edited_.animation->k = *k;
+          pending_ = edited_;
+          changed = true;
+        }
+        break;
+      }
       case ScriptEvent::Kind::kResize:
         window_.setSize(int(e.amount.x), int(e.amount.y));
         done = window_.framebufferSize() == glm::ivec2(e.amount) && levels_.scene().image.width == int(e.amount.x) &&
@@ -377,6 +430,7 @@ void Viewer::writeFramesLog() const {
                                        {"budget_ms", policy_.budgetMs},
                                        {"full_quality_after_input_ms", stillMs_},
                                        {"edits_rebuilt", rebuilds_},
+                                       {"error_estimates", estimates_},
                                        {"frames", log_}});
 }
 

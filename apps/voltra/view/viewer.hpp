@@ -29,6 +29,7 @@ struct ViewerOptions {
   double budgetMs = 80.0;
   std::vector<ScriptEvent> script;  // empty: interactive; else replayed, then the window closes
   std::optional<std::filesystem::path> framesLog;
+  std::optional<double> uiScale;  // --ui-scale; else the monitor's (ui_scale.hpp)
 };
 
 class Viewer {
@@ -49,6 +50,7 @@ class Viewer {
   void ensureFullFrame();
   void writeScreenshot(const std::filesystem::path& path);
   void saveScene(const std::filesystem::path& path);
+  void estimateError();
   Scene withSettings(const nlohmann::json& keys) const;
   void writeFramesLog() const;
   double nowMs() const;
@@ -95,6 +97,7 @@ class Viewer {
   double lastLoopMs_ = 0.0;
   int frameIndex_ = 0;
   nlohmann::json log_ = nlohmann::json::array();
+  nlohmann::json estimates_ = nlohmann::json::array();  // the frames log's error_estimates
 };
 
 }  // namespace voltra::view

@@ -110,6 +110,18 @@ glm::ivec2 Window::framebufferSize() const {
   return {width, height};
 }
 
+glm::ivec2 Window::windowSize() const {
+  int width = 0, height = 0;
+  glfwGetWindowSize(window_, &width, &height);
+  return {width, height};
+}
+
+glm::dvec2 Window::contentScale() const {
+  float x = 1.0f, y = 1.0f;
+  glfwGetWindowContentScale(window_, &x, &y);
+  return {x, y};
+}
+
 void Window::setSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
 
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }

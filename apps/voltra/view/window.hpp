@@ -39,6 +39,10 @@ class Window {
   VkSurfaceKHR createSurface(VkInstance instance) const;
   // Pixels (HiDPI: more than the window's size in screen units); 0 x 0 while minimised.
   glm::ivec2 framebufferSize() const;
+  // Screen units, which the cursor's coordinates are in (on a Retina screen half the pixels).
+  glm::ivec2 windowSize() const;
+  // The monitor's content scale as GLFW reports it (1 under Xvfb).
+  glm::dvec2 contentScale() const;
   void setSize(int width, int height);
   bool shouldClose() const;
   void requestClose();
