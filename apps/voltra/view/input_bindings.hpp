@@ -14,7 +14,7 @@ struct InputEffect {
 };
 
 // `mouseFree`, `keysFree`: false while the UI has them (the pointer over a panel, a field
-// being typed in). `viewHeight`: the window's height in pixels.
+// being typed in). `viewHeight`: the window's height in screen units (the cursor's, not pixels).
 InputEffect applyInput(const InputState& input, CameraSettings& camera, const CameraSettings& home, double viewHeight,
                        bool mouseFree, bool keysFree);
 
