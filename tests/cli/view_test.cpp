@@ -59,7 +59,11 @@ class View : public GpuTest {
       ADD_FAILURE() << "xvfb-run is missing (Debian: apt-get install xvfb xauth)";
       return {};
     }
-    return runCommand("xvfb-run -a -s '-screen 0 320x240x24' " + std::string(VOLTRA_BINARY) + " view " + arguments);
+    // -noreset: an X server that resets when its last client leaves signals xvfb-run (SIGUSR1)
+    // again, which can interrupt its clean-up and make it exit 5 (about one run in three where
+    // the viewer exits at once with an error) and leave the server running.
+    return runCommand("xvfb-run -a -s '-screen 0 320x240x24 -noreset' " + std::string(VOLTRA_BINARY) + " view " +
+                      arguments);
   }
   fs::path directory_;
 };
