@@ -2,6 +2,7 @@
 
 #include "anim/bezier.hpp"
 #include "anim/histogram.hpp"
+#include "anim/neighbourhood.hpp"
 #include "anim/representation.hpp"
 #include "anim/trajectory.hpp"
 #include "anim/voxel_attributes.hpp"
@@ -144,7 +145,7 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
     const anim::TrajectoryShape shape{.degree = animation.degree, .lift = animation.lift, .outward = animation.outward};
     for (const uint32_t v : order) {
       const anim::AnimatedVoxel& voxel = attributes.voxels[v];
-      if (!anim::selected(volume, wanted.select, voxel.grid, volume.rawValueAt(voxel.grid))) continue;
+      if (!anim::inNeighbourhood(volume, wanted.select, voxel, attributes.gradientMax)) continue;
       if (++model.neighbourhood > std::size_t(wanted.maxLines)) continue;
       const glm::dvec3 grid(toWorld * glm::dvec4(glm::dvec3(voxel.grid) + 0.5, 1.0));
       const anim::ControlPolygon polygon =

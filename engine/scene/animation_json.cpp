@@ -50,7 +50,42 @@ void parsePtf(ObjectReader& reader, AnimationSettings& animation) {
   ptf.finish();
 }
 
-void parseSelection(ObjectReader reader, VoxelSelection& selection) {
+// The 2D histogram's normalized coordinates (u, v) in [0, 1]^2 (animation_settings.hpp):
+// bounds beyond it are allowed (they hold what lies on the border), none may be empty.
+HistogramRegion parseHistogramRegion(const json& value, const std::string& path) {
+  ObjectReader reader(value, path);
+  if (reader.has("rectangle") == reader.has("disc"))
+    fail(path, ": the region is one of \"rectangle\" {min, max} or \"disc\" {centre, radius}");
+  HistogramRegion region;
+  if (reader.has("rectangle")) {
+    ObjectReader rectangle(reader.raw("rectangle"), reader.child("rectangle"));
+    if (!rectangle.has("min") || !rectangle.has("max"))
+      fail(rectangle.child(rectangle.has("min") ? "max" : "min"), ": missing");
+    HistogramRectangle r{rectangle.vector<2>("min", {}), rectangle.vector<2>("max", {})};
+    require(glm::all(glm::lessThanEqual(r.min, r.max)), rectangle.child("min"),
+            "must not exceed max on either axis ([intensity, gradient] in the 2D histogram's [0, 1] coordinates)");
+    rectangle.finish();
+    region = r;
+  } else {
+    ObjectReader disc(reader.raw("disc"), reader.child("disc"));
+    if (!disc.has("centre")) fail(disc.child("centre"), ": missing");
+    HistogramDisc d{disc.vector<2>("centre", {}), disc.requireNumber("radius")};
+    require(d.radius > 0.0, disc.child("radius"), "must be > 0 (in the 2D histogram's [0, 1] coordinates)");
+    disc.finish();
+    region = d;
+  }
+  reader.finish();
+  return region;
+}
+
+// `histogram` is a trajectories.select key only: the animated set's own m_max scales the
+// gradient axis, so animation.select cannot be defined by it.
+void parseSelection(ObjectReader reader, VoxelSelection& selection, bool histogramAllowed) {
+  if (reader.has("histogram")) {
+    if (!histogramAllowed)
+      fail(reader.child("histogram"), ": a 2D-histogram region selects trajectories (trajectories.select) only");
+    selection.histogram = parseHistogramRegion(reader.raw("histogram"), reader.child("histogram"));
+  }
   if (reader.has("window")) {
     const glm::dvec2 window = ObjectReader::vectorValue<2>(reader.raw("window"), reader.child("window"));
     require(window.x <= window.y, reader.child("window"), "must be [lo, hi] with lo <= hi");
@@ -125,8 +160,9 @@ void parseRepresentations(ObjectReader reader, AnimationSettings& animation) {
 }
 
 void parseTrajectories(ObjectReader reader, TrajectorySettings& trajectories) {
-  if (!reader.has("select")) fail("trajectories.select: missing (the neighbourhood: a sphere, box or window)");
-  parseSelection(ObjectReader(reader.raw("select"), "trajectories.select"), trajectories.select);
+  if (!reader.has("select"))
+    fail("trajectories.select: missing (the neighbourhood: a sphere, box, window or histogram region)");
+  parseSelection(ObjectReader(reader.raw("select"), "trajectories.select"), trajectories.select, true);
   trajectories.maxLines = reader.integer("max_lines", trajectories.maxLines);
   require(trajectories.maxLines >= 1 && trajectories.maxLines <= 65536, reader.child("max_lines"),
           "must be in [1, 65536]");
@@ -134,6 +170,13 @@ void parseTrajectories(ObjectReader reader, TrajectorySettings& trajectories) {
   require(trajectories.segments >= 1 && trajectories.segments <= 1024, reader.child("segments"),
           "must be in [1, 1024]");
   reader.finish();
+}
+
+json histogramRegionJson(const HistogramRegion& region) {
+  if (const auto* r = std::get_if<HistogramRectangle>(&region))
+    return {{"rectangle", {{"min", {r->min.x, r->min.y}}, {"max", {r->max.x, r->max.y}}}}};
+  const HistogramDisc& d = std::get<HistogramDisc>(region);
+  return {{"disc", {{"centre", {d.centre.x, d.centre.y}}, {"radius", d.radius}}}};
 }
 
 }  // namespace
@@ -166,7 +209,8 @@ void parseAnimation(ObjectReader& root, Scene& scene) {
   animation.easing = reader.choice("easing", animation.easing);
   animation.split = reader.choice("split", animation.split);
   animation.frozen = reader.boolean("frozen", animation.frozen);
-  if (reader.has("select")) parseSelection(ObjectReader(reader.raw("select"), "animation.select"), animation.select);
+  if (reader.has("select"))
+    parseSelection(ObjectReader(reader.raw("select"), "animation.select"), animation.select, false);
   if (reader.has("bins")) parseBins(ObjectReader(reader.raw("bins"), "animation.bins"), animation);
   animation.histogramScale = reader.choice("histogram_scale", animation.histogramScale);
   if (reader.has("representations"))
@@ -239,6 +283,7 @@ void writeAnimation(const Scene& scene, nlohmann::json& out) {
     if (t.select.sphere)
       neighbourhood["sphere"] = {{"centre", vec(t.select.sphere->centre)}, {"diameter", t.select.sphere->diameter}};
     if (t.select.box) neighbourhood["box"] = {{"min", vec(t.select.box->min)}, {"max", vec(t.select.box->max)}};
+    if (t.select.histogram) neighbourhood["histogram"] = histogramRegionJson(*t.select.histogram);
     out["trajectories"] = {{"select", neighbourhood}, {"max_lines", t.maxLines}, {"segments", t.segments}};
   }
 }

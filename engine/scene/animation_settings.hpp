@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <variant>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -17,22 +18,43 @@ namespace voltra {
 // t = k / 2^24 with integer k in [0, 2^24] everywhere (D11): the finest step of t.
 constexpr uint32_t kTransitionSteps = 1u << 24;
 
+// A region of the 2D histogram (intensity x gradient magnitude) in its normalized
+// coordinates: u = windowed intensity in [0, 1] (the intensity axis spans the window),
+// v = m / m_max in [0, 1] (the gradient axis spans [0, m_max] of the animated voxels), so a
+// region drawn over the histogram's image holds the voxels that image places in it.
+struct HistogramRectangle {
+  glm::dvec2 min{0.0};
+  glm::dvec2 max{1.0};
+  bool operator==(const HistogramRectangle&) const = default;
+};
+struct HistogramDisc {
+  glm::dvec2 centre{0.5};
+  double radius = 0.5;
+  bool operator==(const HistogramDisc&) const = default;
+};
+using HistogramRegion = std::variant<HistogramRectangle, HistogramDisc>;
+
 // Restricts the animated voxels (those the transfer function shows) further; every part
 // given must hold. Window in raw values; sphere and box in world coordinates, tested at
-// the voxel's centre.
+// the voxel's centre; histogram (trajectories.select only) in the 2D histogram's
+// normalized coordinates, tested at the voxel's attributes (anim/neighbourhood.hpp).
 struct VoxelSelection {
   std::optional<glm::dvec2> window;
   struct Sphere {
     glm::dvec3 centre{0.0};
     double diameter = 0.0;
+    bool operator==(const Sphere&) const = default;
   };
   std::optional<Sphere> sphere;
   struct Box {
     glm::dvec3 min{0.0};
     glm::dvec3 max{0.0};
+    bool operator==(const Box&) const = default;
   };
   std::optional<Box> box;
-  bool empty() const { return !window && !sphere && !box; }
+  std::optional<HistogramRegion> histogram;
+  bool empty() const { return !window && !sphere && !box && !histogram; }
+  bool operator==(const VoxelSelection&) const = default;
 };
 
 struct DelaySettings {

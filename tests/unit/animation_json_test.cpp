@@ -66,6 +66,59 @@ TEST(AnimationJson, KeysRoundTrip) {
   EXPECT_EQ(parseScene(withAnimation(R"({"t": 1})"), ".").animation->k, 1u << 24);
 }
 
+json withTrajectories(const std::string& select) {
+  json document = withAnimation("{}");
+  document["trajectories"] = {{"select", json::parse(select)}, {"max_lines", 9}};
+  return document;
+}
+
+TEST(AnimationJson, HistogramNeighbourhoodsRoundTrip) {
+  const json rectangle = withTrajectories(R"({"histogram": {"rectangle": {"min": [0.1, 0.2], "max": [0.5, 0.75]}}})");
+  for (const Scene& scene : {parseScene(rectangle, "."), parseScene(sceneToJson(parseScene(rectangle, ".")), ".")}) {
+    const auto& region = scene.animation->trajectories->select.histogram;
+    ASSERT_TRUE(region);
+    const auto* r = std::get_if<HistogramRectangle>(&*region);
+    ASSERT_NE(r, nullptr);
+    EXPECT_EQ(r->min, glm::dvec2(0.1, 0.2));
+    EXPECT_EQ(r->max, glm::dvec2(0.5, 0.75));
+  }
+  const json disc = withTrajectories(R"({"histogram": {"disc": {"centre": [0.3, 0.4], "radius": 0.125}},
+    "window": [0, 1]})");
+  for (const Scene& scene : {parseScene(disc, "."), parseScene(sceneToJson(parseScene(disc, ".")), ".")}) {
+    const VoxelSelection& select = scene.animation->trajectories->select;
+    ASSERT_TRUE(select.histogram);
+    const auto* d = std::get_if<HistogramDisc>(&*select.histogram);
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->centre, glm::dvec2(0.3, 0.4));
+    EXPECT_EQ(d->radius, 0.125);
+    EXPECT_TRUE(select.window);
+  }
+}
+
+TEST(AnimationJson, HistogramNeighbourhoodErrorsNameTheKey) {
+  const auto contains = [](const std::string& select, const std::string& key) {
+    const std::string error = errorOf(withTrajectories(select));
+    EXPECT_NE(error.find(key), std::string::npos) << "error \"" << error << "\" for " << select;
+  };
+  contains(R"({"histogram": {}})", "trajectories.select.histogram");
+  contains(R"({"histogram": {"rectangle": {"min": [0, 0], "max": [1, 1]}, "disc": {"centre": [0, 0], "radius": 1}}})",
+           "trajectories.select.histogram");
+  contains(R"({"histogram": {"rectangle": {"min": [0, 0]}}})", "trajectories.select.histogram.rectangle.max");
+  contains(R"({"histogram": {"rectangle": {"min": [0.5, 0], "max": [0.4, 1]}}})",
+           "trajectories.select.histogram.rectangle.min");
+  contains(R"({"histogram": {"rectangle": {"min": [0, 0, 0], "max": [1, 1]}}})",
+           "trajectories.select.histogram.rectangle.min");
+  contains(R"({"histogram": {"disc": {"centre": [0.5, 0.5], "radius": 0}}})",
+           "trajectories.select.histogram.disc.radius");
+  contains(R"({"histogram": {"disc": {"radius": 0.1}}})", "trajectories.select.histogram.disc.centre");
+  contains(R"({"histogram": {"disc": {"centre": [0.5, 0.5], "radius": 0.1, "r": 1}}})",
+           "trajectories.select.histogram.disc.r: unknown key");
+  contains(R"({"histogram": {"square": {}}})", "trajectories.select.histogram");
+  EXPECT_NE(errorOf(withAnimation(R"({"select": {"histogram": {"disc": {"centre": [0, 0], "radius": 1}}}})"))
+                .find("animation.select.histogram"),
+            std::string::npos);
+}
+
 TEST(AnimationJson, ErrorsNameTheKey) {
   const auto contains = [](const std::string& animation, const std::string& key) {
     const std::string error = errorOf(withAnimation(animation));

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "anim/bezier.hpp"
+#include "anim/voxel_attributes.hpp"
 #include "plan/classification_tables.hpp"
 #include "plan/transition_plan.hpp"
 #include "scene/scene_json.hpp"
@@ -118,6 +119,28 @@ TEST(TransitionPlan, TrajectoriesAreTheCurvesTheSplatsFollow) {
     ++line;
   }
   EXPECT_EQ(line, 7u);
+}
+
+TEST(TransitionPlan, AHistogramNeighbourhoodDrawsOneLinePerVoxelItHolds) {
+  const json rectangle = {{"rectangle", {{"min", {0.2, 0.1}}, {"max", {0.8, 0.5}}}}};
+  const json disc = {{"disc", {{"centre", {0.5, 0.3}}, {"radius", 0.2}}}};
+  for (const json& region : {rectangle, disc}) {
+    const json trajectories = {{"select", {{"histogram", region}}}, {"max_lines", 65536}, {"segments", 4}};
+    const Built b = build({{"delay", {{"attribute", "intensity"}}}}, {{"trajectories", trajectories}});
+    // Brute force over the animated voxels' attributes, where the 2D histogram places them.
+    const anim::VoxelAttributes attributes =
+        anim::computeVoxelAttributes(b.volume, b.tables.window, b.tables.splatLut, {});
+    std::size_t expected = 0;
+    for (const anim::AnimatedVoxel& voxel : attributes.voxels) {
+      const glm::dvec2 p(voxel.intensity, voxel.gradient / attributes.gradientMax);
+      expected += region.contains("disc") ? glm::length(p - glm::dvec2(0.5, 0.3)) <= 0.2
+                                          : p.x >= 0.2 && p.x <= 0.8 && p.y >= 0.1 && p.y <= 0.5;
+    }
+    EXPECT_GT(expected, 5u) << region;
+    EXPECT_LT(expected, attributes.voxels.size()) << region;
+    EXPECT_EQ(b.model.neighbourhood, expected) << region;
+    EXPECT_EQ(b.model.trajectories.size(), expected) << region;
+  }
 }
 
 TEST(TransitionPlan, ASelectionHoldingNothingLeavesTheVolumeInTheGrid) {
