@@ -11,7 +11,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "anim/voxel_attributes.hpp"
+#include "io/volume_source.hpp"
 #include "run_voltra.hpp"
+#include "scene/scene_json.hpp"
 #include "support/gpu_fixture.hpp"
 
 namespace voltra::test {
@@ -347,6 +350,39 @@ TEST_F(Cli, RendersATransitionFrameAtTheTGiven) {
   EXPECT_GT(previous, 100u);
   expectRefused("render " + path.string() + " --set splats.blend=sorted", "splats.blend \"sorted\"");
   expectRefused("render " + path.string() + " --set animation.t=1.5", "animation.t");
+}
+
+// trajectories.select.histogram: the lines drawn are the animated voxels whose attributes
+// lie in the region, counted here by brute force over the attributes (the scene as rendered).
+TEST_F(Cli, AHistogramNeighbourhoodDrawsOneLinePerVoxelItHolds) {
+  const nlohmann::json disc = {{"disc", {{"centre", {0.5, 0.3}}, {"radius", 0.25}}}};
+  const nlohmann::json rectangle = {{"rectangle", {{"min", {0.2, 0.0}}, {"max", {0.6, 0.5}}}}};
+  for (const nlohmann::json& region : {disc, rectangle}) {
+    const nlohmann::json scene = {
+        {"volume", {{"generate", "blobs"}, {"size", {16, 16, 16}}}},
+        {"image", {{"width", 32}, {"height", 32}}},
+        {"animation", {{"to", "histogram2d"}, {"delay", {{"attribute", "intensity"}}}, {"t", 0.5}}},
+        {"trajectories", {{"select", {{"histogram", region}}}, {"max_lines", 65536}, {"segments", 3}}}};
+    const CommandResult run = voltra("render " + writeScene(scene).string() + " -o " + file("frame.png").string() +
+                                     " --report " + file("report.json").string() + " --validation");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const auto report = nlohmann::json::parse(std::ifstream(file("report.json")));
+    Scene rendered = parseScene(report["settings"], ".");
+    const io::LoadedVolume loaded = io::loadVolume(rendered.volume);
+    resolveDefaults(rendered, loaded.volume);
+    const anim::VoxelAttributes attributes = anim::computeVoxelAttributes(
+        loaded.volume, makeWindowMap(loaded.volume, rendered.window->x, rendered.window->y),
+        bakeTransferLut(rendered.transferFunction, rendered.lutSize, 1.0), {});
+    std::size_t inside = 0;
+    for (const anim::AnimatedVoxel& voxel : attributes.voxels) {
+      const double u = voxel.intensity, v = voxel.gradient / attributes.gradientMax;
+      inside += region.contains("disc") ? (u - 0.5) * (u - 0.5) + (v - 0.3) * (v - 0.3) <= 0.25 * 0.25
+                                        : u >= 0.2 && u <= 0.6 && v >= 0.0 && v <= 0.5;
+    }
+    EXPECT_GT(inside, 0u) << region;
+    EXPECT_LT(inside, attributes.voxels.size()) << region;
+    EXPECT_EQ(report["lines_drawn"].get<std::size_t>(), inside * 3) << region;
+  }
 }
 
 }  // namespace
