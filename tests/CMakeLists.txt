@@ -12,6 +12,7 @@ add_executable(voltra_unit_tests
   unit/geometry_json_test.cpp unit/data_statistics_test.cpp unit/data_defaults_test.cpp unit/label_defaults_test.cpp
   unit/framing_test.cpp unit/anim_attributes_test.cpp unit/anim_curves_test.cpp unit/anim_stagger_test.cpp
   unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp unit/anim_frame_steps_test.cpp unit/anim_neighbourhood_test.cpp unit/pick_test.cpp
+  unit/view_neighbourhood_test.cpp
   unit/view_camera_test.cpp unit/view_edits_test.cpp unit/view_refinement_test.cpp unit/view_transition_steps_test.cpp)
 target_link_libraries(voltra_unit_tests PRIVATE voltra_anim voltra_reference voltra_plan voltra_scene voltra_volume
   voltra_view_logic GTest::gtest_main)

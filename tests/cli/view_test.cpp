@@ -14,7 +14,11 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "anim/voxel_attributes.hpp"
+#include "io/volume_source.hpp"
 #include "run_voltra.hpp"
+#include "scene/scene_json.hpp"
+#include "scene/view_frame.hpp"
 #include "support/gpu_fixture.hpp"
 
 namespace voltra::test {
@@ -263,6 +267,80 @@ TEST_F(View, ATransitionStepTakesTheChangePathAndMatchesRender) {
   }
   EXPECT_LE(maxAbs, 2.0 / 255.0);
   EXPECT_GT(sum, 0.0);
+}
+
+// The neighbourhood of the trajectories dragged on the 2D histogram (a scripted rectangle,
+// as the panel sets it) and then picked on the volume (a scripted ctrl-click): each saved
+// scene holds its selection, and the frames drawn hold one line per voxel of it.
+TEST_F(View, AHistogramRectangleAndAPickSelectTheTrajectoriesDrawn) {
+  const nlohmann::json scene = {
+      {"volume", {{"generate", "blobs"}, {"size", {16, 16, 16}}}},
+      {"image", {{"width", 48}, {"height", 48}}},
+      {"animation", {{"to", "histogram2d"}, {"delay", {{"attribute", "intensity"}}}, {"t", 0.5}}},
+      {"trajectories",
+       {{"select", {{"sphere", {{"centre", {8, 8, 8}}, {"diameter", 1}}}}}, {"max_lines", 4096}, {"segments", 4}}}};
+  std::ofstream(file("scene.json")) << scene.dump();
+  // The pixel the volume's centre projects to, with the camera the scene resolves to.
+  const CommandResult start = runVoltra("render " + file("scene.json").string() + " -o " + file("start.png").string() +
+                                        " --report " + file("start.json").string());
+  ASSERT_EQ(start.exitCode, 0) << start.output;
+  Scene resolved = parseScene(readJson(file("start.json"))["settings"], ".");
+  const ViewFrame frame = makeViewFrame(resolved.camera, 48, 48);
+  const glm::dvec3 towards = glm::dvec3(8.0) - frame.eye;
+  const glm::dvec2 q = glm::dvec2(glm::dot(towards, frame.right), glm::dot(towards, frame.up)) /
+                       (glm::dot(towards, frame.forward) * frame.halfExtent / 24.0);
+  const nlohmann::json script = {{"events",
+                                  {{{"histogram_rectangle", {0.3, 0.2, 0.9, 0.7}}},
+                                   {{"still", true}},
+                                   {{"save_scene", file("rectangle.json").string()}},
+                                   {{"pick", {24.0 + q.x, 24.0 - q.y, 5}}},
+                                   {{"still", true}},
+                                   {{"save_scene", file("picked.json").string()}}}}};
+  std::ofstream(file("events.json")) << script.dump();
+  const CommandResult run =
+      viewUnderXvfb(file("scene.json").string() + " --validation --script " + file("events.json").string() +
+                    " --frames-log " + file("frames.json").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+
+  const nlohmann::json rectangle = readJson(file("rectangle.json"));
+  const nlohmann::json& region = rectangle["trajectories"]["select"]["histogram"]["rectangle"];
+  EXPECT_EQ(region["min"], nlohmann::json({0.3, 0.2}));
+  EXPECT_EQ(region["max"], nlohmann::json({0.9, 0.7}));
+  EXPECT_FALSE(rectangle["trajectories"]["select"].contains("sphere"));
+  // The rectangle's voxels by brute force over the animated voxels' attributes.
+  Scene parsed = parseScene(rectangle, ".");
+  const io::LoadedVolume loaded = io::loadVolume(parsed.volume);
+  resolveDefaults(parsed, loaded.volume);
+  const anim::VoxelAttributes attributes =
+      anim::computeVoxelAttributes(loaded.volume, makeWindowMap(loaded.volume, parsed.window->x, parsed.window->y),
+                                   bakeTransferLut(parsed.transferFunction, parsed.lutSize, 1.0), {});
+  std::size_t inside = 0;
+  for (const anim::AnimatedVoxel& voxel : attributes.voxels) {
+    const double u = voxel.intensity, v = voxel.gradient / attributes.gradientMax;
+    inside += u >= 0.3 && u <= 0.9 && v >= 0.2 && v <= 0.7;
+  }
+  ASSERT_GT(inside, 0u);
+  ASSERT_LT(inside, 4096u);
+
+  const nlohmann::json picked = readJson(file("picked.json"));
+  const nlohmann::json& sphere = picked["trajectories"]["select"]["sphere"];
+  EXPECT_EQ(sphere["diameter"], 5.0);
+  EXPECT_FALSE(picked["trajectories"]["select"].contains("histogram"));
+  const CommandResult render = runVoltra("render " + file("picked.json").string() + " -o " +
+                                         file("picked.png").string() + " --report " + file("report.json").string());
+  ASSERT_EQ(render.exitCode, 0) << render.output;
+  const std::size_t pickedLines = readJson(file("report.json"))["lines_drawn"].get<std::size_t>();
+  EXPECT_GT(pickedLines, 0u);
+
+  // Full-quality frames: first the rectangle's lines, then the picked sphere's.
+  std::vector<std::size_t> full;
+  const nlohmann::json log = readJson(file("frames.json"));
+  for (const auto& entry : log["frames"]) {
+    if (entry["stage"] == "full") full.push_back(entry["lines_drawn"].get<std::size_t>());
+  }
+  ASSERT_GE(full.size(), 2u);
+  EXPECT_NE(std::find(full.begin(), full.end(), inside * 4), full.end()) << nlohmann::json(full).dump();
+  EXPECT_EQ(full.back(), pickedLines) << nlohmann::json(full).dump();
 }
 
 // A histogram render mode is a chart `voltra render` writes, not a rendering to show, at

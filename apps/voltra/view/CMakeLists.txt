@@ -4,10 +4,12 @@ pkg_check_modules(ImGui REQUIRED IMPORTED_TARGET imgui)
 
 # The viewer's logic without a window or a device: camera moves, the refinement policy,
 # transfer-function edits, histograms, scripts, display pixels (unit-tested, also under ASan).
-add_library(voltra_view_logic STATIC camera_controller.cpp display_pixels.cpp refinement_policy.cpp script.cpp
-  transfer_edits.cpp transition_steps.cpp value_bins.cpp)
+add_library(voltra_view_logic STATIC camera_controller.cpp display_pixels.cpp histogram_view.cpp
+  neighbourhood_edits.cpp refinement_policy.cpp script.cpp transfer_edits.cpp transition_steps.cpp value_bins.cpp)
 target_include_directories(voltra_view_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(voltra_view_logic PUBLIC voltra_scene voltra_volume nlohmann_json::nlohmann_json)
+# voltra_anim: the 2D histogram and its neighbourhood; voltra_reference: picking on the volume.
+target_link_libraries(voltra_view_logic PUBLIC voltra_anim voltra_reference voltra_scene voltra_volume
+  nlohmann_json::nlohmann_json)
 
 # Debian ships Dear ImGui's platform and renderer backends as sources only: built here from
 # the package's files, as they are (their warnings are not ours).
@@ -18,7 +20,7 @@ target_compile_options(voltra_imgui_backends PRIVATE -w)
 target_include_directories(voltra_imgui_backends PUBLIC /usr/include/imgui/backends)
 target_link_libraries(voltra_imgui_backends PUBLIC PkgConfig::ImGui PkgConfig::GLFW Vulkan::Vulkan)
 
-add_library(voltra_view STATIC input_bindings.cpp presenter.cpp rendering_panel.cpp render_levels.cpp status_panel.cpp transition_panel.cpp
+add_library(voltra_view STATIC histogram_panel.cpp input_bindings.cpp presenter.cpp rendering_panel.cpp render_levels.cpp status_panel.cpp transition_panel.cpp
   transfer_panel.cpp ui_context.cpp view_command.cpp viewer.cpp window.cpp)
 target_include_directories(voltra_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(voltra_view PUBLIC voltra_view_logic voltra_render voltra_io voltra_scene voltra_imgui_backends

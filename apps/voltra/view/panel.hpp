@@ -1,7 +1,7 @@
 // The viewer's panels (Dear ImGui windows). Each draws from and edits a PanelContext: the
 // settings being edited and what the last frame measured. A panel only edits the settings
 // and raises requests; the viewer's loop decides how an edit reaches the renderers
-// (render_levels.hpp). A new panel (transitions, a 2D histogram) is one more Panel.
+// (render_levels.hpp). A new panel is one more Panel.
 #pragma once
 
 #include <memory>
@@ -44,6 +44,7 @@ struct PanelContext {
   const ViewStatus& status;
   std::string& screenshotPath;
   std::string& scenePath;
+  double& pickDiameter;  // world units: the sphere a ctrl-click on the volume selects
   bool edited = false;
   PanelRequests requests;
 };
@@ -59,5 +60,8 @@ std::unique_ptr<Panel> makeTransferPanel();
 std::unique_ptr<Panel> makeStatusPanel();
 // Scenes with `animation`: t = k / 2^24 (a slider, steps of 1, 2^8 and 2^16, play).
 std::unique_ptr<Panel> makeTransitionPanel();
+// The 2D histogram of `volume`'s animated voxels; with `animation`, the trajectories'
+// neighbourhood dragged on it and its bins highlighted.
+std::unique_ptr<Panel> makeHistogramPanel(const Volume& volume);
 
 }  // namespace voltra::view

@@ -10,9 +10,11 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kActions[] = {"orbit", "pan",       "zoom",       "view",         "reset",
-                                    "set",   "add_point", "move_point", "colour_point", "delete_point",
-                                    "idle",  "still",     "screenshot", "save_scene",   "resize"};
+// In the order of ScriptEvent::Kind.
+constexpr const char* kActions[] = {
+    "orbit",          "pan",          "zoom", "view",  "reset",      "set",        "add_point", "move_point",
+    "colour_point",   "delete_point", "idle", "still", "screenshot", "save_scene", "resize",    "histogram_rectangle",
+    "histogram_disc", "pick"};
 
 double number(const json& value, const std::string& where) {
   if (!value.is_number()) fail(where, ": expected a number, got ", value.dump());
@@ -110,6 +112,22 @@ ScriptEvent parseEvent(const json& item, std::size_t index) {
     if (a[0] < 16 || a[1] < 16 || a[0] > 8192 || a[1] > 8192 || a[0] != std::floor(a[0]) || a[1] != std::floor(a[1]))
       fail(at, ": whole pixels from 16 to 8192, got ", v.dump());
     e.amount = {a[0], a[1]};
+  } else if (action == "histogram_rectangle") {
+    e.kind = ScriptEvent::Kind::kHistogramRectangle;
+    const auto a = numbers(v, 4, at);
+    if (a[0] > a[2] || a[1] > a[3]) fail(at, ": [i0, g0, i1, g1] with i0 <= i1 and g0 <= g1, got ", v.dump());
+    e.region = {a[0], a[1], a[2], a[3]};
+  } else if (action == "histogram_disc") {
+    e.kind = ScriptEvent::Kind::kHistogramDisc;
+    const auto a = numbers(v, 3, at);
+    if (!(a[2] > 0.0)) fail(at, ": the radius must be positive, got ", a[2]);
+    e.region = {a[0], a[1], a[2], 0.0};
+  } else if (action == "pick") {
+    e.kind = ScriptEvent::Kind::kPick;
+    const auto a = numbers(v, 3, at);
+    if (!(a[2] > 0.0)) fail(at, ": the diameter must be positive, got ", a[2]);
+    e.amount = {a[0], a[1]};
+    e.factor = a[2];
   }
   return e;
 }
@@ -143,10 +161,7 @@ std::vector<ScriptEvent> loadScript(const std::filesystem::path& file) {
 }
 
 std::string describe(const ScriptEvent& event) {
-  static constexpr const char* kNames[] = {"orbit", "pan",       "zoom",       "view",         "reset",
-                                           "set",   "add_point", "move_point", "colour_point", "delete_point",
-                                           "idle",  "still",     "screenshot", "save_scene",   "resize"};
-  return concat("event ", event.source, " (", kNames[static_cast<int>(event.kind)], ")");
+  return concat("event ", event.source, " (", kActions[static_cast<int>(event.kind)], ")");
 }
 
 }  // namespace voltra::view

@@ -34,11 +34,16 @@ struct ScriptEvent {
     kScreenshot,   // "screenshot": "file.png" (or .exr, .tiff): the full-quality frame
     kSaveScene,    // "save_scene": "file.json"
     kResize,       // "resize": [width, height]
+    // The trajectories' neighbourhood, as the 2D histogram panel and a ctrl-click set it:
+    kHistogramRectangle,  // "histogram_rectangle": [i0, g0, i1, g1], normalized histogram coordinates
+    kHistogramDisc,       // "histogram_disc": [i, g, radius]
+    kPick,                // "pick": [x, y, diameter]: a sphere where the pixel's ray meets the volume
   };
   Kind kind = Kind::kIdle;
   int frames = 1;
-  glm::dvec2 amount{0.0};  // orbit, pan; resize
-  double factor = 1.0;     // zoom
+  glm::dvec2 amount{0.0};  // orbit, pan; resize; pick (image pixels, (0, 0) the top-left corner)
+  double factor = 1.0;     // zoom; pick (the sphere's diameter, world units)
+  glm::dvec4 region{0.0};  // histogram_rectangle (min, max); histogram_disc (centre, radius, -)
   AxisView view = AxisView::kPlusZ;
   nlohmann::json settings;  // set
   std::size_t index = 0;    // point edits

@@ -9,10 +9,12 @@
 #include "core/log.hpp"
 #include "core/stopwatch.hpp"
 #include "io/image_writer.hpp"
+#include "reference/pick.hpp"
 #include "report.hpp"
 #include "scene/output_precision.hpp"
 #include "scene/scene_json.hpp"
 #include "view/input_bindings.hpp"
+#include "view/neighbourhood_edits.hpp"
 #include "view/transfer_edits.hpp"
 
 namespace voltra::view {
@@ -22,6 +24,8 @@ namespace {
 constexpr int kHistogramBins = 4096;
 // A window being resized rebuilds the renderers once its size has held this long.
 constexpr double kResizeSettleMs = 200.0;
+// The classified opacity a picked voxel exceeds: a voxel the eye can see at all.
+constexpr double kPickOpacity = 0.05;
 // Seeds of the jittered frames after the first: the golden-ratio step, as error_estimate.cpp.
 constexpr uint32_t kSeedStep = 0x9E3779B9u;
 
@@ -49,6 +53,8 @@ Viewer::Viewer(gpu::Context& context, Window& window, const Volume& volume, Scen
   panels_.push_back(makeTransferPanel());
   panels_.push_back(makeStatusPanel());
   if (levels_.scene().animation) panels_.push_back(makeTransitionPanel());
+  panels_.push_back(makeHistogramPanel(volume));
+  pickDiameter_ = 0.1 * glm::length(volume.indexToWorld() * glm::dvec3(volume.dims()));
   home_ = levels_.scene().camera;
   camera_ = home_;
   edited_ = levels_.scene();
@@ -94,9 +100,23 @@ void Viewer::frame() {
                       .bins = bins_,
                       .status = status_,
                       .screenshotPath = screenshotPath_,
-                      .scenePath = scenePath_};
+                      .scenePath = scenePath_,
+                      .pickDiameter = pickDiameter_};
   for (const auto& panel : panels_) panel->draw(panels);
+  // Ctrl-click on the volume (not on a panel) picks the trajectories' neighbourhood there.
+  const bool pick =
+      edited_.animation && !ui_.wantsMouse() && ImGui::GetIO().KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  const glm::dvec2 pickPixel =
+      glm::dvec2(ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y) *
+      glm::dvec2(ImGui::GetIO().DisplayFramebufferScale.x, ImGui::GetIO().DisplayFramebufferScale.y);
   ImGui::Render();
+  if (pick) {
+    try {
+      if (!pickNeighbourhood(pickPixel, pickDiameter_)) status_.message = "pick: no visible voxel under the cursor";
+    } catch (const Error& error) {
+      status_.message = error.what();
+    }
+  }
 
   bool changed = false;
   const InputEffect effect = applyInput(input, camera_, home_, std::max(1, window_.framebufferSize().y),
@@ -241,6 +261,7 @@ void Viewer::renderStep() {
   for (const render::PassTime& pass : frame.passes) passes[pass.name] = pass.ms;
   entry["passes_ms"] = passes;
   entry["samples"] = frame.samples;
+  entry["lines_drawn"] = frame.linesDrawn;  // trajectory segments: the neighbourhood on screen
   entry["accumulated"] = status_.accumulated;
   if (step.stage == Stage::kFull) fullFrame_ = std::move(frame);
   log_.push_back(entry);
@@ -291,6 +312,16 @@ Scene Viewer::withSettings(const nlohmann::json& keys) const {
   resolveDefaults(next, volume_);
   resolveEarlyTermination(next, OutputPrecision::kEightBit);
   return next;
+}
+
+bool Viewer::pickNeighbourhood(glm::dvec2 pixel, double diameter) {
+  const std::optional<reference::PickedVoxel> hit =
+      reference::pickVoxel(levels_.scene(), volume_, camera_, pixel, kPickOpacity);
+  if (!hit) return false;
+  selectSphere(edited_, hit->centre, diameter);
+  pending_ = edited_;
+  status_.message = concat("picked voxel (", hit->voxel.x, ", ", hit->voxel.y, ", ", hit->voxel.z, ")");
+  return true;
 }
 
 bool Viewer::stepScript() {
@@ -355,6 +386,19 @@ bool Viewer::stepScript() {
         break;
       case ScriptEvent::Kind::kScreenshot: writeScreenshot(e.path); break;
       case ScriptEvent::Kind::kSaveScene: saveScene(e.path); break;
+      case ScriptEvent::Kind::kHistogramRectangle:
+        selectHistogramRegion(edited_, draggedRegion({e.region.x, e.region.y}, {e.region.z, e.region.w}, false));
+        pending_ = edited_;
+        break;
+      case ScriptEvent::Kind::kHistogramDisc:
+        selectHistogramRegion(edited_, HistogramDisc{{e.region.x, e.region.y}, e.region.z});
+        pending_ = edited_;
+        break;
+      case ScriptEvent::Kind::kPick:
+        if (!pickNeighbourhood(e.amount, e.factor))
+          fail("no voxel with opacity above ", kPickOpacity, " on the ray of pixel (", e.amount.x, ", ", e.amount.y,
+               ")");
+        break;
       case ScriptEvent::Kind::kResize:
         window_.setSize(int(e.amount.x), int(e.amount.y));
         done = window_.framebufferSize() == glm::ivec2(e.amount) && levels_.scene().image.width == int(e.amount.x) &&

@@ -51,6 +51,9 @@ class Viewer {
   void saveScene(const std::filesystem::path& path);
   Scene withSettings(const nlohmann::json& keys) const;
   void writeFramesLog() const;
+  // trajectories.select becomes a sphere of `diameter` about the first voxel the ray of
+  // `pixel` (full image) meets with opacity above kPickOpacity; false where it meets none.
+  bool pickNeighbourhood(glm::dvec2 pixel, double diameter);
   double nowMs() const;
 
   gpu::Context& context_;
@@ -81,6 +84,7 @@ class Viewer {
   Stage lastStage_ = Stage::kIdle;
   std::string screenshotPath_ = "voltra-view.png";
   std::string scenePath_ = "voltra-view.json";
+  double pickDiameter_ = 1.0;  // world units; a tenth of the volume's diagonal at the start
 
   glm::ivec2 lastFramebuffer_{0};
   double framebufferChangedMs_ = 0.0;
