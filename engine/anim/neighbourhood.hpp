@@ -29,7 +29,7 @@ bool inNeighbourhood(const Volume& volume, const VoxelSelection& selection, cons
                      double gradientMax);
 
 // Per bin of `histogram` (computed from `attributes`): how many of its voxels `selection`
-// holds, so a view highlights the bins of the neighbourhood whichever way it was selected.
+// holds, so a view highlights the bins of the neighbourhood whichever way it is selected.
 std::vector<uint64_t> neighbourhoodCounts(const Volume& volume, const VoxelSelection& selection,
                                           const VoxelAttributes& attributes, const Histogram2d& histogram);
 

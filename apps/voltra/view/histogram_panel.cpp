@@ -2,7 +2,7 @@
 // one rectangle per bin on the draw list), axes labelled in raw units. On scenes with
 // `animation`, a drag sets trajectories.select.histogram (a rectangle; with shift a disc
 // about the press), and the bins the neighbourhood's voxels fall in are highlighted
-// however it was selected (brushing). A slider sets the sphere a ctrl-click on the volume
+// however it is selected (brushing). A slider sets the sphere a ctrl-click on the volume
 // picks. The histogram is recomputed when what it depends on changes and no widget is held.
 #include <algorithm>
 #include <cmath>

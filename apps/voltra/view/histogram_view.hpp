@@ -1,7 +1,7 @@
 // What the 2D histogram panel draws: the 2D histogram (intensity x gradient magnitude) of
 // the voxels a transition animates, from the same attributes buildTransition computes (the
 // transfer function's splat table, animation.select), and per bin how many voxels of the
-// trajectories' neighbourhood it holds (brushing), whichever way that was selected.
+// trajectories' neighbourhood it holds (brushing), whichever way it is selected.
 #pragma once
 
 #include <cstdint>
