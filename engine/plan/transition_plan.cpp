@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "anim/histogram.hpp"
+#include "anim/neighbourhood.hpp"
 #include "anim/polygon_weights.hpp"
 #include "anim/representation.hpp"
 #include "anim/voxel_attributes.hpp"
@@ -211,7 +212,7 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
     model.trajectories.segments = wanted.segments;
     for (std::size_t i = 0; i < order.size(); ++i) {
       const anim::AnimatedVoxel& voxel = attributes.voxels[order[i]];
-      if (!anim::selected(volume, wanted.select, voxel.grid, volume.rawValueAt(voxel.grid))) continue;
+      if (!anim::inNeighbourhood(volume, wanted.select, voxel, attributes.gradientMax)) continue;
       if (++model.neighbourhood > std::size_t(wanted.maxLines)) continue;
       shader::TrajectorySource source{};
       std::copy(std::begin(model.records[i].origin), std::end(model.records[i].origin), source.origin);

@@ -37,12 +37,17 @@ struct ScriptEvent {
     kResize,         // "resize": [width, height]
     kBorder,         // "border": "next" or "previous": t to the next level border (transitions)
     kErrorEstimate,  // "error_estimate": true: the full-quality frame's, into the frames log
+    // The trajectories' neighbourhood, as the 2D histogram panel and a ctrl-click set it:
+    kHistogramRectangle,  // "histogram_rectangle": [i0, g0, i1, g1], normalized histogram coordinates
+    kHistogramDisc,       // "histogram_disc": [i, g, radius]
+    kPick,                // "pick": [x, y, diameter]: a sphere where the pixel's ray meets the volume
   };
   Kind kind = Kind::kIdle;
   int frames = 1;
-  glm::dvec2 amount{0.0};  // orbit, pan; resize
-  double factor = 1.0;     // zoom
+  glm::dvec2 amount{0.0};  // orbit, pan; resize; pick (image pixels, (0, 0) the top-left corner)
+  double factor = 1.0;     // zoom; pick (the sphere's diameter, world units)
   int direction = 0;       // border: +1 next, -1 previous
+  glm::dvec4 region{0.0};  // histogram_rectangle (min, max); histogram_disc (centre, radius, -)
   AxisView view = AxisView::kPlusZ;
   std::optional<PatientView> patientView;  // view: a patient view rather than an axis view
   nlohmann::json settings;                 // set
