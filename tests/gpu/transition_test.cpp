@@ -254,6 +254,35 @@ TEST_F(GpuTest, HistogramSeenFaceOnAtTheEndCoversItsNonEmptyBins) {
   EXPECT_EQ(covered, bins);
 }
 
+// Flat 1-pixel splats whose CPU positions are `centres` (pixel coordinates): the pixel under
+// each is covered (positions within 1e-4 of a pixel border may round either way), more than
+// 100 are checked, and no pixel is covered farther than 1.5 pixels from every one.
+void expectSplatsAt(const render::Frame& frame, const std::vector<glm::dvec2>& centres) {
+  const int width = frame.width, height = frame.height;
+  const auto covered = [&](int x, int y) {
+    const std::size_t i = (std::size_t(y) * width + x) * 4;
+    return frame.rgba[i] + frame.rgba[i + 1] + frame.rgba[i + 2] > 0.0f;
+  };
+  int checked = 0;
+  for (const glm::dvec2 p : centres) {
+    const int x = int(std::floor(p.x)), y = int(std::floor(p.y));
+    if (x < 0 || y < 0 || x >= width || y >= height || std::abs(p.x - std::round(p.x)) < 1e-4 ||
+        std::abs(p.y - std::round(p.y)) < 1e-4)
+      continue;
+    EXPECT_TRUE(covered(x, y)) << "splat at pixel (" << p.x << ", " << p.y << ")";
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      if (!covered(x, y)) continue;
+      double nearest = 1e30;
+      for (const glm::dvec2 p : centres) nearest = std::min(nearest, glm::length(glm::dvec2(x + 0.5, y + 0.5) - p));
+      EXPECT_LE(nearest, 1.5) << "pixel (" << x << ", " << y << ") covered far from every splat";
+    }
+  }
+}
+
 TEST_F(GpuTest, SplatsInFlightSitOnTheirCurves) {
   // Degree 3 to the 2D histogram, no delay: at t every voxel is at t on its curve. Seen along
   // -z over the volume and the histogram at two pixels per world unit, flat 2-pixel splats:
@@ -289,26 +318,7 @@ TEST_F(GpuTest, SplatsInFlightSitOnTheirCurves) {
                                                               {.degree = 3, .lift = 1.0, .outward = 1.0}, false);
     centres.push_back(pixelOf(anim::deCasteljau<double>(polygon.points, 3, u).position));
   }
-  const auto covered = [&](int x, int y) {
-    const std::size_t i = (std::size_t(y) * 40 + x) * 4;
-    return frame.rgba[i] + frame.rgba[i + 1] + frame.rgba[i + 2] > 0.0f;
-  };
-  int checked = 0;
-  for (const glm::dvec2 c : centres) {
-    const int x = int(std::floor(c.x)), y = int(std::floor(c.y));
-    if (x < 0 || y < 0 || x >= 40 || y >= 20) continue;
-    EXPECT_TRUE(covered(x, y)) << "splat at pixel (" << c.x << ", " << c.y << ")";
-    ++checked;
-  }
-  EXPECT_GT(checked, 100);
-  for (int y = 0; y < 20; ++y) {
-    for (int x = 0; x < 40; ++x) {
-      if (!covered(x, y)) continue;
-      double nearest = 1e30;
-      for (const glm::dvec2 c : centres) nearest = std::min(nearest, glm::length(glm::dvec2(x + 0.5, y + 0.5) - c));
-      EXPECT_LE(nearest, 1.5) << "pixel (" << x << ", " << y << ") covered far from every splat";
-    }
-  }
+  expectSplatsAt(frame, centres);
 }
 
 // Weight states over three endpoints (D8): each splat on the straight line between its two
@@ -376,29 +386,7 @@ TEST_F(GpuTest, ThreeEndpointWeightStatesDrawSplatsOnTheirBlendedLines) {
       }
       centres.push_back(pixelOf((1.0 - c.t) * a + c.t * b));
     }
-    const auto covered = [&](int x, int y) {
-      const std::size_t i = (std::size_t(y) * 56 + x) * 4;
-      return frame.rgba[i] + frame.rgba[i + 1] + frame.rgba[i + 2] > 0.0f;
-    };
-    int checked = 0;
-    for (const glm::dvec2 p : centres) {
-      const int x = int(std::floor(p.x)), y = int(std::floor(p.y));
-      // A position within a 1e-4 pixel of a pixel border may round to either side.
-      if (x < 0 || y < 0 || x >= 56 || y >= 20 || std::abs(p.x - std::round(p.x)) < 1e-4 ||
-          std::abs(p.y - std::round(p.y)) < 1e-4)
-        continue;
-      EXPECT_TRUE(covered(x, y)) << "splat at pixel (" << p.x << ", " << p.y << ")";
-      ++checked;
-    }
-    EXPECT_GT(checked, 100);
-    for (int y = 0; y < 20; ++y) {
-      for (int x = 0; x < 56; ++x) {
-        if (!covered(x, y)) continue;
-        double nearest = 1e30;
-        for (const glm::dvec2 p : centres) nearest = std::min(nearest, glm::length(glm::dvec2(x + 0.5, y + 0.5) - p));
-        EXPECT_LE(nearest, 1.5) << "pixel (" << x << ", " << y << ") covered far from every splat";
-      }
-    }
+    expectSplatsAt(frame, centres);
   }
 }
 
