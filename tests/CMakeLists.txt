@@ -14,7 +14,7 @@ add_executable(voltra_unit_tests
   unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp unit/anim_frame_steps_test.cpp
   unit/anim_neighbourhood_test.cpp unit/pick_test.cpp unit/view_neighbourhood_test.cpp
   unit/view_camera_test.cpp unit/view_edits_test.cpp unit/view_refinement_test.cpp unit/view_transition_steps_test.cpp
-  unit/view_ui_scale_test.cpp)
+  unit/view_ui_scale_test.cpp unit/view_ptf_edits_test.cpp)
 target_link_libraries(voltra_unit_tests PRIVATE voltra_anim voltra_reference voltra_plan voltra_scene voltra_volume
   voltra_view_logic GTest::gtest_main)
 target_include_directories(voltra_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,7 +6,7 @@ pkg_check_modules(ImGui REQUIRED IMPORTED_TARGET imgui)
 # transfer-function edits, histograms, scripts, display pixels, the UI scale (unit-tested, also
 # under ASan).
 add_library(voltra_view_logic STATIC camera_controller.cpp change_paths.cpp display_pixels.cpp histogram_view.cpp
-  neighbourhood_edits.cpp refinement_policy.cpp script.cpp transfer_edits.cpp transition_steps.cpp ui_scale.cpp
+  neighbourhood_edits.cpp ptf_edits.cpp refinement_policy.cpp script.cpp transfer_edits.cpp transition_steps.cpp ui_scale.cpp
   value_bins.cpp)
 target_include_directories(voltra_view_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # voltra_anim: the 2D histogram, its neighbourhood, level borders; voltra_reference: picking on the volume.

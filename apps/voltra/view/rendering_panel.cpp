@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include "scene/scene_enums.hpp"
+#include "view/enum_combo.hpp"
 #include "view/panel.hpp"
 
 namespace voltra::view {
@@ -17,22 +18,6 @@ bool inputPath(const char* label, std::string& path) {
   if (!ImGui::InputText(label, buffer, sizeof(buffer))) return false;
   path = buffer;
   return true;
-}
-
-// A combo over an enum's name table; true where the choice changed.
-template <typename Enum>
-bool enumCombo(const char* label, Enum& value) {
-  bool changed = false;
-  if (ImGui::BeginCombo(label, std::string(nameOf(value)).c_str())) {
-    for (const auto& entry : EnumNames<Enum>::kTable) {
-      if (ImGui::Selectable(std::string(entry.name).c_str(), entry.value == value) && entry.value != value) {
-        value = entry.value;
-        changed = true;
-      }
-    }
-    ImGui::EndCombo();
-  }
-  return changed;
 }
 
 class RenderingPanel final : public Panel {

@@ -1,12 +1,16 @@
 // The transitions panel (scenes with `animation`): t as a slider and as k of t = k / 2^24,
 // stepped by 1, 2^8 and 2^16 (buttons and the mouse wheel over the slider), jumps to the
-// previous and next level border (buttons, [ and ]), and play/pause at a speed. Each change edits the settings' k,
-// which reaches the renderers through their change path (Renderer::setAnimationStep): nothing is rebuilt.
+// previous and next level border (buttons, [ and ]), and play/pause at a speed. Each change
+// edits the settings' k, which reaches the renderers through their change path
+// (Renderer::setAnimationStep): nothing is rebuilt. Below, the transition's parameters
+// (degree, delay, its attribute and order, easing, the PTF and its points): a rebuild.
 #include <imgui.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include "view/enum_combo.hpp"
 #include "view/panel.hpp"
+#include "view/ptf_edits.hpp"
 #include "view/transition_steps.hpp"
 
 namespace voltra::view {
@@ -44,6 +48,7 @@ class TransitionPanel final : public Panel {
         animation.k = playedK(animation.k, speed_, c.status.loopMs);
         if ((speed_ > 0.0f && animation.k == kTransitionSteps) || (speed_ < 0.0f && animation.k == 0)) playing_ = false;
       }
+      parameters(c, animation);
     }
     ImGui::End();
     c.edited = c.edited || animation.k != before;
@@ -70,6 +75,69 @@ class TransitionPanel final : public Panel {
     const anim::MovedLevels moved = anim::movedLevelsAt(*c.transition, animation.k);
     ImGui::SameLine();
     ImGui::Text("%u departed, %u arrived of %d", moved.departed, moved.arrived, c.transition->levels);
+  }
+
+  // Everything here builds the transition again (the renderers are rebuilt on release).
+  static void parameters(PanelContext& c, AnimationSettings& animation) {
+    if (!ImGui::CollapsingHeader("parameters (rebuild)", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    bool edited = false;
+    if (!animation.endpoints) {
+      edited |= ImGui::SliderInt("degree", &animation.degree, 1, 3);
+    } else {
+      ImGui::TextDisabled("degree 1: weight states move on straight lines");
+    }
+    edited |= enumCombo("delay by", animation.delay.attribute);
+    edited |= enumCombo("order", animation.delay.order);
+    bool optimal = !animation.delay.value;
+    if (ImGui::Checkbox("optimal delay", &optimal)) {
+      animation.delay.value = optimal ? std::nullopt : std::optional<double>(0.0);
+      edited = true;
+    }
+    if (animation.delay.value) {
+      float d = float(*animation.delay.value);
+      if (ImGui::DragFloat("delay d", &d, 0.1f, 0.0f, 1e6f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) {
+        animation.delay.value = double(d);
+        edited = true;
+      }
+    }
+    edited |= enumCombo("easing", animation.easing);
+    if (enumCombo("ptf", animation.ptf)) {
+      if (animation.ptf == PtfKind::kPoints) animation.ptfPoints = ptfPointsOrIdentity(animation.ptfPoints);
+      edited = true;
+    }
+    if (animation.ptf == PtfKind::kCdf) {
+      float share = float(animation.ptfUniformShare);
+      if (ImGui::SliderFloat("uniform share", &share, 0.0f, 1.0f)) {
+        animation.ptfUniformShare = share;
+        edited = true;
+      }
+    }
+    if (animation.ptf == PtfKind::kPoints) edited |= ptfPoints(animation.ptfPoints);
+    c.edited |= edited;
+  }
+
+  // The drawn PTF's inner points as (t, t') pairs; the ends (0, 0) and (1, 1) stay.
+  static bool ptfPoints(std::vector<glm::dvec2>& points) {
+    bool edited = false;
+    for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+      ImGui::PushID(int(i));
+      float p[2] = {float(points[i].x), float(points[i].y)};
+      if (ImGui::SliderFloat2("t, t'", p, 0.0f, 1.0f, "%.3f")) {
+        points = movePtfPoint(points, i, {p[0], p[1]});
+        edited = true;
+      }
+      ImGui::SameLine();
+      if (ImGui::SmallButton("x")) {
+        points = removePtfPoint(points, i);
+        edited = true;
+      }
+      ImGui::PopID();
+    }
+    if (ImGui::Button("add a point")) {
+      points = insertPtfPoint(points);
+      edited = true;
+    }
+    return edited;
   }
 
   bool playing_ = false;
