@@ -29,8 +29,10 @@ struct ViewStatus {
   double buildMs = 0.0;   // the last renderer built (an edit without change path, a new level)
   std::vector<render::PassTime> passes;
   uint64_t samples = 0;
-  std::string message;   // the last refused edit, or the last file written
-  std::string estimate;  // the error estimate of the full-quality frame shown; empty: none asked, or stale
+  std::size_t splats = 0;  // drawn: voxels on the move or in a histogram, or a splat scene's
+  std::size_t lines = 0;   // segments drawn: the scene's lines and a transition's trajectories
+  std::string message;     // the last refused edit, or the last file written
+  std::string estimate;    // the error estimate of the full-quality frame shown; empty: none asked, or stale
 };
 
 struct PanelRequests {

@@ -1,6 +1,6 @@
 // The status line: which refinement stage the frame on screen comes from, its size, frame
-// and pass times, samples, the last renderer built and the last message; the error estimate
-// of the full-quality frame on demand (a button).
+// and pass times, samples, splats and line segments drawn, the last renderer built and the
+// last message; the error estimate of the full-quality frame on demand (a button).
 #include <imgui.h>
 
 #include "view/panel.hpp"
@@ -30,6 +30,7 @@ class StatusPanel final : public Panel {
                          std::string(stageName(s.stage)).c_str(), s.size.x, s.size.y, s.fullSize.x, s.fullSize.y,
                          s.accumulated > 1 ? (" x" + std::to_string(s.accumulated)).c_str() : "", s.renderMs, s.loopMs,
                          s.loopMs > 0.0 ? 1000.0 / s.loopMs : 0.0, passes.c_str(), double(s.samples) * 1e-6);
+      if (s.splats > 0 || s.lines > 0) ImGui::Text("%zu splats, %zu line segments drawn", s.splats, s.lines);
       // On demand only: the estimate renders the full frame several times more (seconds on lavapipe).
       if (ImGui::SmallButton("error estimate")) c.requests.errorEstimate = true;
       ImGui::SameLine();

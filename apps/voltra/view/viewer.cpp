@@ -259,6 +259,8 @@ void Viewer::renderStep() {
   status_.renderMs = renderMs;
   status_.passes = frame.passes;
   status_.samples = frame.samples;
+  status_.splats = frame.splatsDrawn;
+  status_.lines = frame.linesDrawn;
   if (buildMs > 0.0) status_.buildMs = buildMs;
   entry["level"] = step.level;
   entry["width"] = frame.width;
@@ -270,6 +272,7 @@ void Viewer::renderStep() {
   for (const render::PassTime& pass : frame.passes) passes[pass.name] = pass.ms;
   entry["passes_ms"] = passes;
   entry["samples"] = frame.samples;
+  entry["splats_drawn"] = frame.splatsDrawn;
   entry["lines_drawn"] = frame.linesDrawn;  // trajectory segments: the neighbourhood on screen
   entry["accumulated"] = status_.accumulated;
   if (step.stage == Stage::kFull) fullFrame_ = std::move(frame);
