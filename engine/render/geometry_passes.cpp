@@ -29,7 +29,9 @@ GeometryPasses::GeometryPasses(gpu::Context& context, gpu::CommandSubmitter& sub
       splats_->setSplats(splats);
     }
   }
-  if (scene.hasLines() || (transition && !transition->trajectories.sources.empty()))
+  // With trajectories asked for, even where this classification leaves the neighbourhood
+  // empty: a later one may not.
+  if (scene.hasLines() || (transition && scene.animation->trajectories))
     lines_ = std::make_unique<LinePass>(context, submitter, scene, volume, target(!scene.hasSplats()), transition);
   if (raycast_ && inRay_ && oit) {
     resolve_ = std::make_unique<LayerCompositePass>(context, *layer_, frame, true, LayerTarget::kLayer, scene.tile);
@@ -95,7 +97,7 @@ void GeometryPasses::setTransitionFrame(const TransitionFrame& frame) {
 
 void GeometryPasses::reclassify(const Scene& scene, const Volume& volume, const ClassificationTables& tables,
                                 const SplatSet& splats, const TransitionModel* transition) {
-  if (lines_) lines_->reclassify(scene, volume);
+  if (lines_) lines_->reclassify(scene, volume, transition);
   if (!splats_) return;
   splatLut_ = &tables.splatLut;
   splatTable_->update(tables.splatLut);

@@ -101,38 +101,43 @@ LinePass::LinePass(gpu::Context& context, gpu::CommandSubmitter& submitter, cons
       pipeline_(context, interface_, linePipeline(scene, target)),
       descriptors_(context, interface_),
       params_(context, sizeof(shader::GeometryParams), vk::BufferUsageFlagBits::eUniformBuffer,
-              gpu::MemoryUsage::kUpload, "line parameters"),
-      trajectoryVertices_(transition ? trajectoryVertexCount(*transition) : 0),
-      vertices_(
-          context,
-          std::max<vk::DeviceSize>((scene.lines.segmentCount() * 2 + trajectoryVertices_) * sizeof(LineVertex), 4),
-          vk::BufferUsageFlagBits::eVertexBuffer | vk::BufferUsageFlagBits::eTransferDst |
-              (trajectoryVertices_ > 0 ? vk::BufferUsageFlagBits::eStorageBuffer : vk::BufferUsageFlags{}),
-          gpu::MemoryUsage::kDeviceLocal, "line vertices") {
+              gpu::MemoryUsage::kUpload, "line parameters") {
   const gpu::DeviceLimits& limits = context.limits();
   if (width_ != 1.0f && (width_ < limits.lineWidthRange[0] || width_ > limits.lineWidthRange[1])) {
     fail("lines.width ", width_, " is outside the device's line widths [", limits.lineWidthRange[0], ", ",
          limits.lineWidthRange[1], "]");
   }
-  upload(lineVertices(scene, volume));
-  if (trajectoryVertices_ > 0) writeTrajectoryLines(context, submitter, *transition, vertices_, staticVertices_);
+  fill(scene, volume, transition);
   descriptors_.bindUniformBuffer(shader::kGeometryBindingParams, params_.handle());
   if (target_.output == GeometryOutput::kOver) {
     descriptors_.bindStorageImage(shader::kGeometryBindingRayInfo, target_.frame->rayInfo().view());
   }
 }
 
-void LinePass::upload(const std::vector<LineVertex>& vertices) {
-  if (trajectoryVertices_ > 0 && staticVertices_ > 0 && vertices.size() != staticVertices_)
-    fail("lines: ", vertices.size(), " vertices would overwrite the trajectories after ", staticVertices_);
+void LinePass::fill(const Scene& scene, const Volume& volume, const TransitionModel* transition) {
+  const std::vector<LineVertex> vertices = lineVertices(scene, volume);
   staticVertices_ = uint32_t(vertices.size());
-  if (vertices.empty()) return;
-  gpu::uploadBuffer(context_, submitter_, vertices_, std::as_bytes(std::span(vertices)),
-                    {vk::PipelineStageFlagBits2::eVertexAttributeInput, vk::AccessFlagBits2::eVertexAttributeRead});
+  trajectoryVertices_ = transition ? trajectoryVertexCount(*transition) : 0;
+  const vk::DeviceSize bytes = vk::DeviceSize(staticVertices_ + trajectoryVertices_) * sizeof(LineVertex);
+  // Grown, never shrunk: a new classification may hold more of the neighbourhood. Frames
+  // are waited for, so no frame in flight reads the old buffer.
+  if (!vertices_ || vertices_->size() < bytes) {
+    vertices_ = std::make_unique<gpu::Buffer>(
+        context_, std::max<vk::DeviceSize>(bytes, 4),
+        vk::BufferUsageFlagBits::eVertexBuffer | vk::BufferUsageFlagBits::eTransferDst |
+            (transition ? vk::BufferUsageFlagBits::eStorageBuffer : vk::BufferUsageFlags{}),
+        gpu::MemoryUsage::kDeviceLocal, "line vertices");
+  }
+  if (!vertices.empty()) {
+    gpu::uploadBuffer(context_, submitter_, *vertices_, std::as_bytes(std::span(vertices)),
+                      {vk::PipelineStageFlagBits2::eVertexAttributeInput, vk::AccessFlagBits2::eVertexAttributeRead});
+  }
+  if (trajectoryVertices_ > 0) writeTrajectoryLines(context_, submitter_, *transition, *vertices_, staticVertices_);
 }
 
-void LinePass::reclassify(const Scene& scene, const Volume& volume) {
-  if (scene.lines.colorByValue) upload(lineVertices(scene, volume));
+void LinePass::reclassify(const Scene& scene, const Volume& volume, const TransitionModel* transition) {
+  const bool trajectories = transition && scene.animation && scene.animation->trajectories;
+  if (scene.lines.colorByValue || trajectories) fill(scene, volume, transition);
 }
 
 void LinePass::setFrame(const shader::GeometryParams& params) {
@@ -142,7 +147,8 @@ void LinePass::setFrame(const shader::GeometryParams& params) {
 void LinePass::record(const vk::raii::CommandBuffer& cmd) const {
   const std::vector<gpu::RenderTarget> targets = target_.renderTargets();
   const gpu::RenderingScope rendering(cmd, target_.extent(), targets);
-  const vk::Buffer vertices = vertices_.handle();
+  if (staticVertices_ + trajectoryVertices_ == 0) return;  // a neighbourhood the classification empties
+  const vk::Buffer vertices = vertices_->handle();
   gpu::draw(cmd, pipeline_, descriptors_.handle(),
             {.extent = target_.extent(),
              .vertexBuffers = std::span(&vertices, 1),

@@ -4,6 +4,7 @@
 // Zoeckler terms (shaders/lib/line_lighting.glsl).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -38,8 +39,9 @@ class LinePass : public FramePass {
            const GeometryTarget& target, const TransitionModel* transition = nullptr);
 
   void setFrame(const shader::GeometryParams& params);
-  // A new classification: lines coloured by value take the new colours.
-  void reclassify(const Scene& scene, const Volume& volume);
+  // A new classification: lines coloured by value take the new colours, and the trajectories
+  // are the new transition model's (its neighbourhood among the voxels now animated).
+  void reclassify(const Scene& scene, const Volume& volume, const TransitionModel* transition);
   std::size_t segmentCount() const { return (staticVertices_ + trajectoryVertices_) / 2; }
 
   std::string_view name() const override { return "lines"; }
@@ -47,7 +49,8 @@ class LinePass : public FramePass {
   void record(const vk::raii::CommandBuffer& cmd) const override;
 
  private:
-  void upload(const std::vector<LineVertex>& vertices);
+  // Writes the scene's lines and the transition's trajectories after them.
+  void fill(const Scene& scene, const Volume& volume, const TransitionModel* transition);
 
   gpu::Context& context_;
   gpu::CommandSubmitter& submitter_;
@@ -59,7 +62,7 @@ class LinePass : public FramePass {
   gpu::Buffer params_;
   uint32_t staticVertices_ = 0;      // the scene's lines, from vertex 0
   uint32_t trajectoryVertices_ = 0;  // then the transition's trajectories
-  gpu::Buffer vertices_;
+  std::unique_ptr<gpu::Buffer> vertices_;
 };
 
 }  // namespace voltra::render

@@ -170,12 +170,7 @@ void Renderer::setAnimationStep(uint32_t k) {
 
 void Renderer::reclassify() {
   Stopwatch time;
-  if (transition_) {
-    // The trajectories stay the neighbourhood's at construction (the line pass's buffer).
-    TrajectoryCurves trajectories = std::move(transition_->trajectories);
-    *transition_ = buildTransition(scene_, volume_, tables_);
-    transition_->trajectories = std::move(trajectories);
-  }
+  if (transition_) *transition_ = buildTransition(scene_, volume_, tables_);
   if (geometry_)
     geometry_->reclassify(scene_, volume_, tables_, buildSplatSet(scene_, volume_, tables_), transition_.get());
   if (resources_) {

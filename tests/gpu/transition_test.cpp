@@ -481,6 +481,58 @@ nlohmann::json cutBelow(const nlohmann::json& points, double w) {
   return cut;
 }
 
+// A new transfer function animates other voxels, so the neighbourhood's trajectories are
+// rebuilt with the transition model: the lines drawn are the new neighbourhood's (counted
+// here from the voxels the new table shows inside the sphere), the buffer grows when they
+// outnumber the old ones, and the frame equals a renderer built with that function.
+TEST_F(GpuTest, TrajectoriesFollowANewTransferFunction) {
+  const nlohmann::json points = exactSplitScene()["transfer_function"]["points"];
+  nlohmann::json document = exactSplitScene();
+  document["transfer_function"] = {{"points", cutBelow(points, 0.55)}};
+  document["animation"] = {{"degree", 3}, {"t", 0.5}, {"bins", {{"intensity", 8}, {"gradient", 8}}}};
+  document["trajectories"] = {
+      {"select", {{"sphere", {{"centre", {4, 4, 4}}, {"diameter", 5}}}}}, {"max_lines", 20}, {"segments", 12}};
+  document["camera"] = {{"projection", "orthographic"},
+                        {"eye", {10, 4, 40}},
+                        {"target", {10, 4, 4}},
+                        {"up", {0, 1, 0}},
+                        {"ortho_height", 16}};
+  document["image"] = {{"width", 40}, {"height", 32}, {"background", {0, 0, 0, 1}}};
+  TestScene cut = buildScene(document);
+  nlohmann::json full = document;
+  full["transfer_function"] = {{"points", points}};
+  TestScene expected = buildScene(full);
+  const auto linesOf = [&](const TestScene& test) {
+    const ClassificationTables tables = bakeClassificationTables(test.scene, test.volume.volume);
+    const anim::VoxelAttributes attributes =
+        anim::computeVoxelAttributes(test.volume.volume, tables.window, tables.splatLut, {});
+    std::size_t inside = 0;
+    for (const anim::AnimatedVoxel& voxel : attributes.voxels)
+      inside += glm::length(glm::dvec3(voxel.grid) + 0.5 - glm::dvec3(4.0)) <= 2.5;
+    return std::min<std::size_t>(inside, 20) * 12;
+  };
+  const std::size_t fewer = linesOf(cut), more = linesOf(expected);
+  ASSERT_GT(fewer, 0u);
+  ASSERT_LT(fewer, more);
+
+  render::Renderer renderer(context(), cut.scene, cut.volume.volume);
+  EXPECT_EQ(renderer.render().linesDrawn, fewer);
+  renderer.setTransferFunction(expected.scene.transferFunction);
+  const render::Frame changed = renderer.render();
+  EXPECT_EQ(changed.linesDrawn, more);
+  render::Renderer fresh(context(), expected.scene, expected.volume.volume);
+  const render::Frame reference = fresh.render();
+  EXPECT_EQ(reference.linesDrawn, more);
+  EXPECT_LE(maxDifference(changed, reference), 1e-6);
+  nlohmann::json bare = full;
+  bare.erase("trajectories");
+  TestScene withoutLines = buildScene(bare);
+  render::Renderer plain(context(), withoutLines.scene, withoutLines.volume.volume);
+  EXPECT_GT(maxDifference(changed, plain.render()), 0.05);  // the lines are in the image
+  renderer.setTransferFunction(cut.scene.transferFunction);
+  EXPECT_EQ(renderer.render().linesDrawn, fewer);
+}
+
 TEST_F(GpuTest, IntensityDelayKeepsTheLevelsAtAndAboveTheThresholdInTheRaycast) {
   // The histogram far off to the side, so that the frame shows the raycaster's share: at a
   // border between subintervals (d = Q - 1, no overlap) no level is on its way.
