@@ -148,6 +148,10 @@ void validateStep(double step, const Volume& volume) {
 }
 
 void validateScene(const Scene& scene, const Volume& volume) {
+  if (scene.histogramImage()) {
+    fail("render_mode \"", nameOf(scene.renderMode),
+         "\" is a chart of the histogram (voltra render draws it on the host), not a rendering of the volume");
+  }
   if (scene.classification != Classification::kPost && scene.mode != BlendMode::kComposite) {
     fail("classification \"", nameOf(scene.classification), "\" applies to mode composite only (mode is ",
          nameOf(scene.mode), ")");

@@ -30,7 +30,11 @@ inline CommandResult runCommand(const std::string& commandLine) {
 }
 
 inline CommandResult runVoltra(const std::string& arguments) {
-  return runCommand(std::string(VOLTRA_BINARY) + " " + arguments);
+  // Appended rather than chained with +, where g++ 12 warns falsely of -Warray-bounds.
+  std::string command = VOLTRA_BINARY;
+  command += ' ';
+  command += arguments;
+  return runCommand(command);
 }
 
 // A fresh folder per test, named after it, removed afterwards.

@@ -55,9 +55,15 @@ TEST(Neighbourhood, HistogramRegionsHoldTheVoxelsAFilterHolds) {
       held += got;
       expected += inside;
     }
-    if (r == 1) EXPECT_EQ(held, f.attributes.voxels.size());
-    if (r == 0 || r == 3) EXPECT_GT(expected, 10u) << r;
-    if (r == 4) EXPECT_EQ(held, 0u);
+    if (r == 1) {
+      EXPECT_EQ(held, f.attributes.voxels.size());
+    }
+    if (r == 0 || r == 3) {
+      EXPECT_GT(expected, 10u) << r;
+    }
+    if (r == 4) {
+      EXPECT_EQ(held, 0u);
+    }
   }
 }
 

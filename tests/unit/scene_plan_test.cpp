@@ -106,6 +106,8 @@ TEST(ScenePlan, ForcedLayoutsThatCannotServeAreRefusedWithTheReason) {
   EXPECT_NE(refusal({{"value_atlas", "corners"}, {"shading", true}}).find("stored gradients"), std::string::npos);
   EXPECT_NE(refusal({{"classification", "pre"}, {"mode", "mip"}}).find("composite only"), std::string::npos);
   EXPECT_NE(refusal({{"step", 1e-6}}).find("2^24"), std::string::npos);
+  for (const char* chart : {"histogram2d", "histogram_intensity", "histogram_gradient"})
+    EXPECT_NE(refusal({{"render_mode", chart}}).find("chart of the histogram"), std::string::npos) << chart;
 }
 
 TEST(ScenePlan, TransitionsChooseTheRaycastersSplitRule) {
