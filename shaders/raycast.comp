@@ -48,6 +48,7 @@ layout(binding = kBindingCornerAtlas16, rgba32ui) uniform readonly uimage3D corn
 // Splats and lines, drawn before the raycast (compositing "in_ray"; 1x1 placeholders otherwise).
 layout(binding = kBindingLayerColor, rgba32f) uniform readonly image2D layerColor;
 layout(binding = kBindingLayerMoments, rgba32f) uniform readonly image2D layerMoments;
+layout(binding = kBindingHighlightMask) uniform sampler3D highlightMaskImage;
 
 // ---- The reads of lib/raycast_inputs.glsl ----
 
@@ -86,6 +87,11 @@ vec3 atlasGradient(vec4 texel, vec3 coord) {
 }
 
 vec4 transferTable(float windowed) { return textureLod(transferLut, transferCoordinate(params, windowed), 0.0); }
+
+float highlightMask(vec3 p) {
+  return textureLod(highlightMaskImage, highlightCoordinate(p, params.highlightOrigin, params.highlightInverseExtent),
+                    0.0).r;
+}
 
 vec4 slabTable(float front, float back) {
   return textureLod(preintegrationTable, slabCoordinates(params, front, back), 0.0);

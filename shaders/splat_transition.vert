@@ -3,10 +3,12 @@
 #extension GL_EXT_scalar_block_layout : require
 // Splats in a transition (docs/transitions.md): each voxel of the drawn range of the splat
 // list sits on its trajectory from its origin to its destination at its level's t_a, which
-// the host decided once for the frame (0: still at its start, 1: arrived). Otherwise as
+// the host decided once for the frame (0: still at its start, 1: arrived). A voxel of the
+// trajectories' neighbourhood takes the highlight's tint (kHighlight). Otherwise as
 // splat.vert.
 
 #include "shared/geometry_params.h"
+#include "lib/highlight.glsl"
 #include "lib/splat_vertex.glsl"
 #include "lib/trajectory.glsl"
 
@@ -15,11 +17,14 @@ layout(constant_id = kGeometrySpecHeadlight) const bool kHeadlight = true;
 layout(constant_id = kGeometrySpecPerspective) const bool kPerspective = true;
 layout(constant_id = kGeometrySpecShininessPower) const int kShininessPower = 0;
 layout(constant_id = kSplatSpecTrajectoryDegree) const int kDegree = 1;
+layout(constant_id = kSplatSpecHighlight) const bool kHighlight = false;
 
 layout(binding = kGeometryBindingParams, scalar) uniform Params { GeometryParams params; };
 layout(binding = kGeometryBindingTransfer) uniform sampler1D transferTable;
 layout(binding = kGeometryBindingTransition, std430) readonly buffer Parameters { float positionParameter[]; };
+layout(binding = kGeometryBindingHighlight) uniform sampler3D highlightMask;
 
+layout(location = 0) in uint voxel;
 layout(location = 1) in float windowed;
 layout(location = 2) in vec3 gradient;
 layout(location = 3) in vec3 origin;
@@ -31,6 +36,13 @@ layout(location = 1) flat out float splatDepth;
 
 void main() {
   vec4 classified = textureLod(transferTable, windowed * params.transferCoordinates.x + params.transferCoordinates.y, 0.0);
+  if (kHighlight) {
+    // The voxel's own texel: the raycaster's nearest reconstruction of the same mask.
+    ivec3 texel = voxelCoordinates(voxel, params.volumeDims) - params.highlightOrigin;
+    bool inside = all(greaterThanEqual(texel, ivec3(0))) && all(lessThan(texel, params.highlightExtent));
+    float h = inside ? texelFetch(highlightMask, texel, 0).r : 0.0;
+    classified.rgb = highlightedColor(classified.rgb, params.highlightColor, params.highlightStrength, h);
+  }
   vec3 world = trajectoryPoint(origin, destination, params.liftWorld, params.volumeCentre,
                                params.outward, kDegree, params.reverse != 0u, positionParameter[position]);
   SplatVertex v = splatVertex(params, world, gradient, classified, kPerspective, kShading, kHeadlight, kShininessPower);

@@ -11,7 +11,7 @@ add_executable(voltra_unit_tests
   unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp unit/line_lighting_test.cpp unit/splat_set_test.cpp
   unit/geometry_json_test.cpp unit/data_statistics_test.cpp unit/data_defaults_test.cpp unit/label_defaults_test.cpp
   unit/framing_test.cpp unit/anim_attributes_test.cpp unit/anim_curves_test.cpp unit/anim_stagger_test.cpp
-  unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp unit/anim_frame_steps_test.cpp
+  unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp unit/voxel_mask_test.cpp unit/anim_frame_steps_test.cpp
   unit/anim_neighbourhood_test.cpp unit/pick_test.cpp unit/view_neighbourhood_test.cpp
   unit/view_camera_test.cpp unit/view_edits_test.cpp unit/view_refinement_test.cpp unit/view_transition_steps_test.cpp
   unit/view_ui_scale_test.cpp unit/view_ptf_edits_test.cpp)
@@ -34,7 +34,7 @@ target_precompile_headers(voltra_test_support REUSE_FROM voltra_gpu)
 
 add_executable(voltra_gpu_tests gpu/closed_form_test.cpp gpu/raycaster_reference_test.cpp gpu/reclassify_test.cpp gpu/variant_test.cpp
   gpu/error_estimate_test.cpp gpu/error_sources_test.cpp gpu/extreme_cases_test.cpp gpu/screen_tiles_test.cpp
-  gpu/sparse_render_test.cpp gpu/splat_reference_test.cpp gpu/hybrid_test.cpp gpu/transition_test.cpp gpu/splat_blend_test.cpp gpu/line_test.cpp
+  gpu/sparse_render_test.cpp gpu/splat_reference_test.cpp gpu/hybrid_test.cpp gpu/transition_test.cpp gpu/highlight_test.cpp gpu/splat_blend_test.cpp gpu/line_test.cpp
   gpu/geometry_extremes_test.cpp gpu/default_scene_test.cpp)
 target_link_libraries(voltra_gpu_tests PRIVATE voltra_test_support GTest::gtest_main)
 target_precompile_headers(voltra_gpu_tests REUSE_FROM voltra_gpu)

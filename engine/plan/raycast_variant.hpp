@@ -36,6 +36,7 @@ struct RaycastVariant {
   bool geometryLayer = false;   // splats and lines inserted into the march at their depth ("in_ray")
   bool crop = false;            // a hybrid split: rays see the crop box, reconstruction clamped to it
   int keep = shader::kKeepAll;  // a transition's split by value (plan/transition_plan.hpp)
+  bool highlight = false;       // the trajectories' neighbourhood tinted (trajectories.highlight)
   glm::ivec2 tile{8, 8};
 
   bool operator==(const RaycastVariant&) const = default;

@@ -207,19 +207,23 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
     record.position = uint32_t(model.settings.positionOf(int(model.levels.levelOfVoxel[v])));
     model.records.push_back(record);
   }
-  if (animation.trajectories && !animation.frozen) {
+  if (animation.trajectories) {
     const TrajectorySettings& wanted = *animation.trajectories;
     model.trajectories.segments = wanted.segments;
+    std::vector<glm::ivec3> highlighted;
     for (std::size_t i = 0; i < order.size(); ++i) {
       const anim::AnimatedVoxel& voxel = attributes.voxels[order[i]];
       if (!anim::inNeighbourhood(volume, wanted.select, voxel, attributes.gradientMax)) continue;
-      if (++model.neighbourhood > std::size_t(wanted.maxLines)) continue;
+      if (wanted.highlight) highlighted.push_back(voxel.grid);
+      // Frozen voxels do not travel: no lines (the highlight still shows where they are).
+      if (animation.frozen || ++model.neighbourhood > std::size_t(wanted.maxLines)) continue;
       shader::TrajectorySource source{};
       std::copy(std::begin(model.records[i].origin), std::end(model.records[i].origin), source.origin);
       std::copy(std::begin(model.records[i].destination), std::end(model.records[i].destination), source.destination);
       source.color = glm::vec4(glm::vec3(scene.transferFunction.evaluate(voxel.intensity)), 1.0f);
       model.trajectories.sources.push_back(source);
     }
+    model.highlight = voxelMask(highlighted);
     if (model.neighbourhood > model.trajectories.sources.size()) {
       log::warning("trajectories: the neighbourhood holds ", model.neighbourhood,
                    " animated voxels; drawing the first ", model.trajectories.sources.size(),

@@ -22,6 +22,7 @@
 #include "shared/raycast_params.h"
 #include "shared/trajectory_lines.h"
 #include "volume/volume.hpp"
+#include "volume/voxel_mask.hpp"
 
 namespace voltra {
 
@@ -75,6 +76,7 @@ struct TransitionModel {
   int keepRule = shader::kKeepAll;
   TrajectoryCurves trajectories;
   std::size_t neighbourhood = 0;  // animated voxels the selection holds (lines are capped)
+  VoxelMask highlight;            // the neighbourhood's voxels, with trajectories.highlight
 };
 
 // Fails where the scene's animation cannot be drawn (see validateAnimation). A scene whose

@@ -30,7 +30,13 @@ glm::dvec4 classifiedSample(const TraceContext& context, glm::dvec3 p, glm::dvec
   } else {
     const double w = context.windowed(p);
     const glm::dvec4 c = context.ramps ? context.ramps->classify(w) : context.lut.lookup(w);
-    const glm::dvec3 color = scene.shading.enabled ? shadeColor(glm::dvec3(c), terms) : glm::dvec3(c);
+    glm::dvec3 straight(c);
+    if (context.highlight) {
+      const NeighbourhoodHighlight& tint = context.highlight->tint;
+      straight = highlightedColor(straight, tint.color, tint.strength,
+                                  highlightWeight(context.highlight->mask, p, scene.interpolation));
+    }
+    const glm::dvec3 color = scene.shading.enabled ? shadeColor(straight, terms) : straight;
     premultiplied = glm::dvec4(color * c.a, c.a);
   }
   if (scene.gradientOpacity > 0.0) {

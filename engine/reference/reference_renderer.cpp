@@ -80,8 +80,9 @@ glm::dvec4 traceRay(const TraceContext& context, const LayerImage* layerImage, i
 }  // namespace
 
 ReferenceImage renderReference(const Scene& scene, const Volume& volume, const CameraSettings& camera,
-                               const LayerImage* layer) {
-  const TraceContext context(scene, volume, camera);
+                               const LayerImage* layer, const ReferenceHighlight* highlight) {
+  TraceContext context(scene, volume, camera);
+  context.highlight = highlight;
   ReferenceImage image;
   image.width = scene.image.width;
   image.height = scene.image.height;

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "reference/geometry_layer.hpp"
+#include "reference/highlight.hpp"
 #include "scene/scene.hpp"
 #include "volume/volume.hpp"
 
@@ -26,8 +27,9 @@ struct ReferenceImage {
 // `scene` must have its defaults resolved (resolveDefaults); `camera` may be an orbit of it.
 // `layer`: splats and lines (splat_reference.hpp) the rays insert at its depth, as the
 // raycaster does with compositing "in_ray"; a hybrid split's raycast is cropped.
+// `highlight`: a neighbourhood whose samples take its tint (post-classification).
 ReferenceImage renderReference(const Scene& scene, const Volume& volume, const CameraSettings& camera,
-                               const LayerImage* layer = nullptr);
+                               const LayerImage* layer = nullptr, const ReferenceHighlight* highlight = nullptr);
 inline ReferenceImage renderReference(const Scene& scene, const Volume& volume) {
   return renderReference(scene, volume, scene.camera);
 }

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "reference/highlight.hpp"
 #include "reference/sampling.hpp"
 #include "scene/ray_geometry.hpp"
 #include "scene/scene.hpp"
@@ -37,6 +38,7 @@ struct TraceContext {
   glm::dvec3 boxLo{0.0};
   glm::dvec3 boxHi{0.0};
   bool cropped = false;
+  const ReferenceHighlight* highlight = nullptr;  // the neighbourhood to tint, if any
 
   glm::dvec3 reconstructionPoint(glm::dvec3 p) const { return cropped ? glm::clamp(p, boxLo + 0.5, boxHi - 0.5) : p; }
   double windowed(glm::dvec3 p) const { return window.apply(sampler.value(reconstructionPoint(p))); }

@@ -6,11 +6,13 @@ namespace voltra::render {
 
 GeometryPasses::GeometryPasses(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene,
                                const Volume& volume, const FrameTargets& frame, const ClassificationTables& tables,
-                               const SplatSet& splats, const TransitionModel* transition)
+                               const SplatSet& splats, const TransitionModel* transition,
+                               const HighlightMask* highlight)
     : context_(context),
       raycast_(scene.hasRaycast()),
       inRay_(scene.compositing == GeometryCompositing::kInRay || !scene.hasRaycast()),
       transition_(transition),
+      highlight_(highlight),
       tableSampler_(context, vk::Filter::eLinear, "splat table sampler") {
   const bool oit = scene.hasSplats() && scene.splats.blend == SplatBlend::kWeightedOit;
   const GeometryOutput output = !inRay_ ? GeometryOutput::kOver : (oit ? GeometryOutput::kOit : GeometryOutput::kLayer);
@@ -22,7 +24,7 @@ GeometryPasses::GeometryPasses(gpu::Context& context, gpu::CommandSubmitter& sub
     splatLut_ = &tables.splatLut;
     splatTable_ = std::make_unique<TransferTable>(context, submitter, tables.splatLut);
     splats_ = std::make_unique<SplatPass>(context, submitter, scene, *splatTable_, tableSampler_, target(true),
-                                          transition ? transition->degree : 0);
+                                          transition ? transition->degree : 0, highlight);
     if (transition) {
       splats_->setSplats(transition->splats, transition->records, transition->settings.levels);
     } else {
@@ -77,6 +79,13 @@ void GeometryPasses::setFrame(const Scene& scene, const Volume& volume, const Vi
     moving.volumeCentre = glm::vec3(transition_->volumeCentre);
     moving.outward = float(transition_->outward);
     moving.reverse = transition_->reverseCurve ? 1u : 0u;
+    if (highlight_ && scene.animation->trajectories && scene.animation->trajectories->highlight) {
+      const NeighbourhoodHighlight& tint = *scene.animation->trajectories->highlight;
+      moving.highlightOrigin = highlight_->origin();
+      moving.highlightExtent = highlight_->extent();
+      moving.highlightColor = glm::vec3(tint.color);
+      moving.highlightStrength = float(tint.strength);
+    }
     splats_->setFrame(moving);
   } else if (splats_) {
     splats_->setFrame(params);

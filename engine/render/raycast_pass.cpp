@@ -11,11 +11,12 @@
 namespace voltra::render {
 
 RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, const SceneResources& resources,
-                         const FrameTargets& targets, const GeometryLayer* layer)
+                         const FrameTargets& targets, const GeometryLayer* layer, const HighlightMask* highlight)
     : variant_(variant),
       resources_(resources),
       targets_(targets),
       layer_(layer),
+      highlight_(highlight),
       interface_(
           context,
           [&] {
@@ -35,7 +36,8 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                              {shader::kBindingCornerAtlas8, DescriptorType::eStorageImage, 1, stage},
                              {shader::kBindingCornerAtlas16, DescriptorType::eStorageImage, 1, stage},
                              {shader::kBindingLayerColor, DescriptorType::eStorageImage, 1, stage},
-                             {shader::kBindingLayerMoments, DescriptorType::eStorageImage, 1, stage}}};
+                             {shader::kBindingLayerMoments, DescriptorType::eStorageImage, 1, stage},
+                             {shader::kBindingHighlightMask, DescriptorType::eCombinedImageSampler, 1, stage}}};
           }()),
       pipeline_(context, interface_,
                 [&] {
@@ -64,6 +66,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                   c.setBool(shader::kSpecGeometryLayer, variant.geometryLayer);
                   c.setBool(shader::kSpecCrop, variant.crop);
                   c.setInt(shader::kSpecKeep, variant.keep);
+                  c.setBool(shader::kSpecHighlight, variant.highlight);
                   return desc;
                 }()),
       descriptors_(context, interface_),
@@ -82,6 +85,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
   descriptors_.bindStorageImage(shader::kBindingColor, targets.color().view());
   descriptors_.bindStorageImage(shader::kBindingRayInfo, targets.rayInfo().view());
   if (variant.geometryLayer && !layer) fail("raycast: the variant inserts a geometry layer, and none was given");
+  if (variant.highlight && !highlight) fail("raycast: the variant highlights a neighbourhood, and no mask was given");
   const bool readsLayer = variant.geometryLayer;
   descriptors_.bindStorageImage(shader::kBindingLayerColor,
                                 (readsLayer ? layer->color() : targets.placeholder()).view());
@@ -111,6 +115,10 @@ void RaycastPass::bindResources() {
   // Only pre-classified shading reads a second atlas.
   const gpu::Image& gradientAtlas = volume.atlasCount() > 1 ? volume.atlas(1) : sampled;
   descriptors_.bindSampledImage(shader::kBindingGradientAtlas, gradientAtlas.view(), volumeSampler);
+  // Sampled with the volume's filter, so a nearest raycast tints whole voxels.
+  descriptors_.bindSampledImage(shader::kBindingHighlightMask,
+                                (variant_.highlight ? highlight_->image() : *placeholders.sampled).view(),
+                                volumeSampler);
 }
 
 void RaycastPass::setFrame(shader::RaycastParams params, const TileSet& tiles) {

@@ -51,10 +51,13 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
     transition_ = std::make_unique<TransitionModel>(buildTransition(scene_, volume_, tables_));
     log::info("transition: ", transition_->splats.splats.size(), " voxels animated over ", transition_->settings.levels,
               " levels in ", time.elapsedMs(), " ms");
+    // Empty (one zero texel) without trajectories.highlight: the splats' shader binds it.
+    highlight_ = std::make_unique<HighlightMask>(context_, submitter_, transition_->highlight);
   }
   if (scene_.hasGeometry()) {
-    geometry_ = std::make_unique<GeometryPasses>(context_, submitter_, scene_, volume_, targets_, tables_,
-                                                 buildSplatSet(scene_, volume_, tables_), transition_.get());
+    geometry_ =
+        std::make_unique<GeometryPasses>(context_, submitter_, scene_, volume_, targets_, tables_,
+                                         buildSplatSet(scene_, volume_, tables_), transition_.get(), highlight_.get());
   }
   if (scene_.hasRaycast()) {
     const BrickPlan occupancy = planOccupancy();
@@ -109,7 +112,7 @@ void Renderer::useRaycastPass(const RaycastVariant& variant) {
   if (sparePasses_.size() > kSparePasses) sparePasses_.erase(sparePasses_.begin());
   Stopwatch warmUp;
   raycast_ = std::make_unique<RaycastPass>(context_, variant, *resources_, targets_,
-                                           geometry_ ? geometry_->insertedLayer() : nullptr);
+                                           geometry_ ? geometry_->insertedLayer() : nullptr, highlight_.get());
   raycast_->warmUp(submitter_);
   hazards_.forget();  // the warm-up used the targets outside a frame
   stats_.warmUpMs = warmUp.elapsedMs();
@@ -170,7 +173,10 @@ void Renderer::setAnimationStep(uint32_t k) {
 
 void Renderer::reclassify() {
   Stopwatch time;
-  if (transition_) *transition_ = buildTransition(scene_, volume_, tables_);
+  if (transition_) {
+    *transition_ = buildTransition(scene_, volume_, tables_);
+    if (highlight_) highlight_->update(transition_->highlight);
+  }
   if (geometry_)
     geometry_->reclassify(scene_, volume_, tables_, buildSplatSet(scene_, volume_, tables_), transition_.get());
   if (resources_) {
@@ -223,7 +229,8 @@ Frame Renderer::render(const CameraSettings& camera) {
                                               tables_.preintegration ? tables_.preintegration->size : 1),
                                           .ramps = tables_.rampsOrNull(),
                                           .crop = crop,
-                                          .keep = keep}),
+                                          .keep = keep,
+                                          .highlight = raycast_->variant().highlight ? highlight_.get() : nullptr}),
                        tiles);
   }
   // Without a raycast every pixel is the clear's, and the layer's composite covers them.

@@ -19,6 +19,7 @@
 #include "render/frame.hpp"
 #include "render/frame_targets.hpp"
 #include "render/geometry_passes.hpp"
+#include "render/highlight_mask.hpp"
 #include "render/image_hazards.hpp"
 #include "render/raycast_pass.hpp"
 #include "render/readback_pass.hpp"
@@ -107,6 +108,7 @@ class Renderer {
   ScenePlan plan_;
   RendererStats stats_;
   std::unique_ptr<TransitionModel> transition_;  // scenes with `animation`
+  std::unique_ptr<HighlightMask> highlight_;     // a transition's neighbourhood (trajectories.highlight)
   std::unique_ptr<SceneResources> resources_;
   std::vector<IndexBox> contributingBoxes_;  // where rays can take samples (screen_tiles.hpp)
   FrameTargets targets_;

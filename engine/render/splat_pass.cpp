@@ -41,6 +41,8 @@ gpu::ShaderInterfaceDesc splatInterface(const GeometryTarget& target, bool trans
   }
   if (transition) {
     desc.bindings.push_back({shader::kGeometryBindingTransition, DescriptorType::eStorageBuffer, 1, Stage::eVertex});
+    desc.bindings.push_back(
+        {shader::kGeometryBindingHighlight, DescriptorType::eCombinedImageSampler, 1, Stage::eVertex});
   }
   return desc;
 }
@@ -50,7 +52,8 @@ int shininessPower(const Scene& scene) {
   return scene.shading.enabled && n >= 1.0 && n <= 255.0 && n == std::floor(n) ? int(n) : 0;
 }
 
-gpu::GraphicsPipelineDesc splatPipeline(const Scene& scene, const GeometryTarget& target, int trajectoryDegree) {
+gpu::GraphicsPipelineDesc splatPipeline(const Scene& scene, const GeometryTarget& target, int trajectoryDegree,
+                                        bool highlight) {
   gpu::GraphicsPipelineDesc desc{
       .name = trajectoryDegree > 0 ? "transition splats" : "splats",
       .vertexSpirv = trajectoryDegree > 0 ? std::span<const uint32_t>(kSplatTransitionVertSpirv)
@@ -65,8 +68,7 @@ gpu::GraphicsPipelineDesc splatPipeline(const Scene& scene, const GeometryTarget
                            {.location = 2, .binding = 0, .format = vk::Format::eR32G32B32Sfloat, .offset = 8}},
       .colorAttachments = target.attachments()};
   if (trajectoryDegree > 0) {
-    // A moving splat starts at its record's origin, not at its voxel's grid position.
-    desc.vertexAttributes.erase(desc.vertexAttributes.begin());
+    // A moving splat starts at its record's origin; its voxel index finds its highlight.
     desc.vertexBindings.push_back(
         {.binding = 1, .stride = sizeof(shader::TransitionRecord), .inputRate = vk::VertexInputRate::eVertex});
     desc.vertexAttributes.push_back({.location = 3, .binding = 1, .format = vk::Format::eR32G32B32Sfloat, .offset = 0});
@@ -74,6 +76,7 @@ gpu::GraphicsPipelineDesc splatPipeline(const Scene& scene, const GeometryTarget
         {.location = 4, .binding = 1, .format = vk::Format::eR32G32B32Sfloat, .offset = 12});
     desc.vertexAttributes.push_back({.location = 5, .binding = 1, .format = vk::Format::eR32Uint, .offset = 24});
     desc.vertexConstants.setInt(shader::kSplatSpecTrajectoryDegree, trajectoryDegree);
+    desc.vertexConstants.setBool(shader::kSplatSpecHighlight, highlight);
   }
   desc.vertexConstants.setBool(shader::kGeometrySpecShading, scene.shading.enabled);
   desc.vertexConstants.setBool(shader::kGeometrySpecHeadlight, scene.light.type == LightType::kHeadlight);
@@ -106,15 +109,20 @@ std::vector<float> splatDepths(const std::vector<shader::SplatRecord>& splats, c
 
 SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene,
                      const TransferTable& table, const gpu::Sampler& tableSampler, const GeometryTarget& target,
-                     int trajectoryDegree)
+                     int trajectoryDegree, const HighlightMask* highlight)
     : context_(context),
       submitter_(submitter),
       target_(target),
       trajectoryDegree_(trajectoryDegree),
+      tableSampler_(tableSampler),
+      highlight_(highlight),
       sorted_(scene.splats.blend == SplatBlend::kSorted),
       perspective_(scene.camera.projection == Projection::kPerspective),
       interface_(context, splatInterface(target, trajectoryDegree > 0)),
-      pipeline_(context, interface_, splatPipeline(scene, target, trajectoryDegree)),
+      pipeline_(
+          context, interface_,
+          splatPipeline(scene, target, trajectoryDegree,
+                        scene.animation && scene.animation->trajectories && scene.animation->trajectories->highlight)),
       descriptors_(context, interface_),
       params_(context, sizeof(shader::GeometryParams), vk::BufferUsageFlagBits::eUniformBuffer,
               gpu::MemoryUsage::kUpload, "splat parameters") {
@@ -123,6 +131,7 @@ SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, co
   if (target_.output == GeometryOutput::kOver) {
     descriptors_.bindStorageImage(shader::kGeometryBindingRayInfo, target_.frame->rayInfo().view());
   }
+  if (trajectoryDegree > 0 && !highlight) fail("transition splats without a highlight mask to bind");
 }
 
 void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::TransitionRecord>& transition, int levels) {
@@ -152,6 +161,9 @@ void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::Tran
         context_, std::max<vk::DeviceSize>(vk::DeviceSize(levels) * sizeof(float), 4),
         vk::BufferUsageFlagBits::eStorageBuffer, gpu::MemoryUsage::kUpload, "splat position parameters");
     descriptors_.bindStorageBuffer(shader::kGeometryBindingTransition, positionParameters_->handle());
+    // The classification's mask (HighlightMask::update replaced the image).
+    descriptors_.bindSampledImage(shader::kGeometryBindingHighlight, highlight_->image().view(),
+                                  tableSampler_.handle());
   }
   if (sorted_) {
     order_ =

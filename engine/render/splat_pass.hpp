@@ -17,6 +17,7 @@
 #include "plan/splat_set.hpp"
 #include "render/frame_pass.hpp"
 #include "render/geometry_output.hpp"
+#include "render/highlight_mask.hpp"
 #include "render/transfer_table.hpp"
 #include "scene/scene.hpp"
 
@@ -24,9 +25,11 @@ namespace voltra::render {
 
 class SplatPass : public FramePass {
  public:
-  // `trajectoryDegree`: 0 for splats at their voxels, else a transition's Bezier degree.
+  // `trajectoryDegree`: 0 for splats at their voxels, else a transition's Bezier degree;
+  // a transition's splats read `highlight` (its neighbourhood, empty without the key).
   SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene, const TransferTable& table,
-            const gpu::Sampler& tableSampler, const GeometryTarget& target, int trajectoryDegree = 0);
+            const gpu::Sampler& tableSampler, const GeometryTarget& target, int trajectoryDegree = 0,
+            const HighlightMask* highlight = nullptr);
 
   // The splats to draw (after a classification change too); in a transition with their
   // destinations and departure positions (`levels` of them), in the same order.
@@ -46,6 +49,8 @@ class SplatPass : public FramePass {
   gpu::CommandSubmitter& submitter_;
   GeometryTarget target_;
   int trajectoryDegree_;
+  const gpu::Sampler& tableSampler_;
+  const HighlightMask* highlight_;
   bool sorted_;
   bool perspective_;
   gpu::ShaderInterface interface_;

@@ -207,6 +207,26 @@ void parseEndpoints(ObjectReader reader, WeightStates& states) {
   reader.finish();
 }
 
+// true (the default tint), false, or {"color": [r, g, b], "strength": s}.
+void parseHighlight(ObjectReader& reader, TrajectorySettings& trajectories) {
+  const json& value = reader.raw("highlight");
+  const std::string path = reader.child("highlight");
+  if (value.is_boolean()) {
+    trajectories.highlight = value.get<bool>() ? std::optional(NeighbourhoodHighlight{}) : std::nullopt;
+    return;
+  }
+  ObjectReader highlight(value, path);
+  NeighbourhoodHighlight h;
+  h.color = highlight.vector<3>("color", h.color);
+  require(glm::all(glm::greaterThanEqual(h.color, glm::dvec3(0.0))) &&
+              glm::all(glm::lessThanEqual(h.color, glm::dvec3(1.0))),
+          highlight.child("color"), "must lie in [0, 1]");
+  h.strength = highlight.number("strength", h.strength);
+  require(h.strength >= 0.0 && h.strength <= 1.0, highlight.child("strength"), "must be in [0, 1]");
+  highlight.finish();
+  trajectories.highlight = h;
+}
+
 void parseTrajectories(ObjectReader reader, TrajectorySettings& trajectories) {
   if (!reader.has("select"))
     fail("trajectories.select: missing (the neighbourhood: a sphere, box, window or histogram region)");
@@ -217,6 +237,7 @@ void parseTrajectories(ObjectReader reader, TrajectorySettings& trajectories) {
   trajectories.segments = reader.integer("segments", trajectories.segments);
   require(trajectories.segments >= 1 && trajectories.segments <= 1024, reader.child("segments"),
           "must be in [1, 1024]");
+  if (reader.has("highlight")) parseHighlight(reader, trajectories);
   reader.finish();
 }
 
@@ -350,6 +371,9 @@ void writeAnimation(const Scene& scene, nlohmann::json& out) {
     if (t.select.box) neighbourhood["box"] = {{"min", vec(t.select.box->min)}, {"max", vec(t.select.box->max)}};
     if (t.select.histogram) neighbourhood["histogram"] = histogramRegionJson(*t.select.histogram);
     out["trajectories"] = {{"select", neighbourhood}, {"max_lines", t.maxLines}, {"segments", t.segments}};
+    if (t.highlight) {
+      out["trajectories"]["highlight"] = {{"color", vec(t.highlight->color)}, {"strength", t.highlight->strength}};
+    }
   }
 }
 

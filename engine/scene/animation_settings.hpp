@@ -75,10 +75,20 @@ struct RepresentationPlacement {
 // `trajectories`, thesis §6.1.2): the animated voxels `select` keeps, at most `maxLines` of
 // them (the first in splat order), each curve in `segments` pieces. Drawn by the line pass
 // with the `lines` settings (width, opacity, rasterization, lighting).
+// The neighbourhood's voxels tinted towards `color` by `strength` wherever they are drawn:
+// in the raycast volume and as splats on their way and in the histogram (linking, thesis
+// §6.1.2; lib/highlight.glsl). Every voxel of the neighbourhood, not only those with lines.
+struct NeighbourhoodHighlight {
+  glm::dvec3 color{1.0, 0.85, 0.1};
+  double strength = 0.6;
+  bool operator==(const NeighbourhoodHighlight&) const = default;
+};
+
 struct TrajectorySettings {
   VoxelSelection select;
   int maxLines = 256;
   int segments = 32;
+  std::optional<NeighbourhoodHighlight> highlight;
 };
 
 // More than two endpoints (thesis §5.2.2, D7, D8): the representations sit at the vertices

@@ -15,18 +15,19 @@
 #include "lib/layer_insertion.glsl"
 #include "lib/ray_state.glsl"
 
-// The sample at ray distance t (from the box entry) folds into the ray state. `fullStep`
+// The sample at ray distance t (from the box entry), index-space point p, folds into the ray state. `fullStep`
 // is a compile-time true for the regular samples. `constantSlab` (pre-integration only):
 // the head or tail piece of a ray, of this sample's value.
-void accumulate(RaycastParams params, inout RayState state, vec4 atlasValue, vec3 coord, float t, Lighting lighting,
-                float lengthRatio, bool fullStep, bool constantSlab) {
+void accumulate(RaycastParams params, inout RayState state, vec4 atlasValue, vec3 coord, vec3 p, float t,
+                Lighting lighting, float lengthRatio, bool fullStep, bool constantSlab) {
   if (kMode == kModeComposite) {
     // Once terminated, later samples of an unrolled batch change nothing.
     float live = state.done ? 0.0 : 1.0;
     state.samples += constantSlab ? 0.0 : live;
     vec2 terms;
+    float highlight = kHighlight ? highlightMask(p) : 0.0;
     vec4 c = classifiedSample(params, atlasValue, coord, lighting, lengthRatio, fullStep,
-                              Slab(state.front, state.frontTerms, constantSlab), terms);
+                              Slab(state.front, state.frontTerms, constantSlab), highlight, terms);
     if (kPreintegrated) {
       // A slab whose front was skipped lies in empty space (see SkipRule::kPreintegrated).
       c *= constantSlab || state.haveFront ? 1.0 : 0.0;

@@ -108,11 +108,13 @@ void marchBricks(RaycastParams params, inout RayState state, MarchRay ray, RaySa
     vec4 batch[kMaxBatch];
     for (int i = 0; i < kBatch; ++i) batch[i] = atlasSample(cropped(coord0 + float(i) * atlasStep, cropMin, cropMax));
     float t0 = sampleDistance(s, k);
-    accumulate(params, state, batch[0], cropped(coord0, cropMin, cropMax), t0, lighting, 1.0, true, false);
+    accumulate(params, state, batch[0], cropped(coord0, cropMin, cropMax), pointAt(ray, t0), t0, lighting, 1.0, true,
+               false);
     for (int i = 1; i < kBatch; ++i) {
       if (k + i < kEnd) {
-        accumulate(params, state, batch[i], cropped(coord0 + float(i) * atlasStep, cropMin, cropMax),
-                   t0 + float(i) * s.step, lighting, 1.0, true, false);
+        float t = t0 + float(i) * s.step;
+        accumulate(params, state, batch[i], cropped(coord0 + float(i) * atlasStep, cropMin, cropMax), pointAt(ray, t),
+                   t, lighting, 1.0, true, false);
       }
     }
     k = min(k + kBatch, kEnd);

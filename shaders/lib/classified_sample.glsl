@@ -9,6 +9,7 @@
 #include "shared/raycast_params.h"
 #include "lib/classification.glsl"
 #include "lib/gradient.glsl"
+#include "lib/highlight.glsl"
 #include "lib/opacity.glsl"
 #include "lib/raycast_inputs.glsl"
 #include "lib/raycast_variant.glsl"
@@ -24,12 +25,13 @@ struct Slab {
   bool constant;
 };
 
-// `terms` returns this sample's shading terms (the next slab's front). Pre-integrated
+// `highlight`: the neighbourhood's mask at the sample (kHighlight, post-classification: the
+// transitions' classification). `terms` returns this sample's shading terms (the next slab's front). Pre-integrated
 // slabs are shaded with the mean of the terms at their two ends: the trapezoid rule,
 // second order in the step like post-classification's midpoint rule, where the terms of
 // one end alone would be first order.
 vec4 classifiedSample(RaycastParams params, vec4 atlasValue, vec3 coord, Lighting lighting, float lengthRatio,
-                      bool fullStep, Slab slab, out vec2 terms) {
+                      bool fullStep, Slab slab, float highlight, out vec2 terms) {
   vec3 g = kNeedsGradient ? atlasGradient(atlasValue, coord) : vec3(0.0);
   vec3 gWorld = kNeedsGradient ? gradientToWorld(params, g) : vec3(0.0);
   terms = vec2(1.0, 0.0);
@@ -47,6 +49,7 @@ vec4 classifiedSample(RaycastParams params, vec4 atlasValue, vec3 coord, Lightin
     float w = windowValue(params, atlasValue.r);
     vec4 c = kExactTransfer ? classifyExact(params, w, kAlphaRamps, kColorRamps, kStepExponent) : transferTable(w);
     if (kKeep != kKeepAll && !keptInGrid(params, w, length(gWorld) * params.windowScale, kKeep)) c = vec4(0.0);
+    if (kHighlight) c.rgb = highlightedColor(c.rgb, params.highlightColor, params.highlightStrength, highlight);
     vec3 color = kShading ? shadeColor(c.rgb, terms) : c.rgb;
     premultiplied = vec4(color * c.a, c.a);
   }

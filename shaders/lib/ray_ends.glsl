@@ -20,7 +20,8 @@ int accumulateHead(RaycastParams params, inout RayState state, MarchRay ray, Ray
   float tFirst = s.segmentCount > 1 ? s.xi * s.step : s.tLast;
   PointSample first = sampleAtPoint(params, pointAt(ray, tFirst));
   if (first.resident || !kSkipping) {
-    accumulate(params, state, first.value, first.coord, tFirst, lighting, tFirst / s.step, false, true);
+    accumulate(params, state, first.value, first.coord, pointAt(ray, tFirst), tFirst, lighting, tFirst / s.step, false,
+               true);
     state.samples += 1.0;
   }
   return 1;
@@ -32,11 +33,11 @@ void accumulateLast(RaycastParams params, inout RayState state, MarchRay ray, Ra
   if (last.resident || !kSkipping) {
     if (!kPreintegrated || s.segmentCount > 1) {
       float ratio = kPreintegrated ? 1.0 - s.xi + s.xi * s.lastLength / s.step : s.lastLength / s.step;
-      accumulate(params, state, last.value, last.coord, s.tLast, lighting, ratio, false, false);
+      accumulate(params, state, last.value, last.coord, pointAt(ray, s.tLast), s.tLast, lighting, ratio, false, false);
     }
     if (kSlabs) {
-      accumulate(params, state, last.value, last.coord, s.tLast, lighting, (1.0 - s.xi) * s.lastLength / s.step, false,
-                 true);
+      accumulate(params, state, last.value, last.coord, pointAt(ray, s.tLast), s.tLast, lighting,
+                 (1.0 - s.xi) * s.lastLength / s.step, false, true);
     }
   } else if (kMode == kModeIsosurface) {
     crossSkippedBrick(state, last.entry, s.tLast, s.tLast);

@@ -19,5 +19,8 @@ vec3 atlasGradient(vec4 texel, vec3 coord);
 vec4 transferTable(float windowed);
 // The pre-integration table's premultiplied colour and opacity of a slab.
 vec4 slabTable(float front, float back);
+// The neighbourhood's mask at the index-space point p (kHighlight), reconstructed as the
+// volume is: in [0, 1], 0 outside its box.
+float highlightMask(vec3 p);
 
 #endif

@@ -13,6 +13,7 @@ VOLTRA_CONST(uint, kGeometryBindingParams, 0)
 VOLTRA_CONST(uint, kGeometryBindingTransfer, 1)   // 1D table of colour and opacity per voxel unit
 VOLTRA_CONST(uint, kGeometryBindingRayInfo, 2)    // the raycast's termination depth (compositing "over")
 VOLTRA_CONST(uint, kGeometryBindingTransition, 3) // a transition's t_a per departure position (float[])
+VOLTRA_CONST(uint, kGeometryBindingHighlight, 4)  // a transition's neighbourhood mask (render/highlight_mask.hpp)
 
 // Specialization constant ids of splat.vert / splat.frag and line.vert / line.frag.
 VOLTRA_CONST(uint, kSplatSpecKernel, 0)        // 0 Gaussian, 1 flat
@@ -23,6 +24,7 @@ VOLTRA_CONST(uint, kGeometrySpecShininessPower, 4)
 VOLTRA_CONST(uint, kGeometrySpecOutput, 5)        // kGeometryOutput*: what the fragment writes
 VOLTRA_CONST(uint, kGeometrySpecLit, 6)           // lines: illuminated
 VOLTRA_CONST(uint, kSplatSpecTrajectoryDegree, 7) // splats on Bezier trajectories of this degree; 0: at the grid
+VOLTRA_CONST(uint, kSplatSpecHighlight, 8)        // transition splats of the neighbourhood tinted (lib/highlight.glsl)
 
 VOLTRA_CONST(int, kSplatKernelGaussian, 0)
 VOLTRA_CONST(int, kSplatKernelFlat, 1)
@@ -89,6 +91,12 @@ struct GeometryParams {
   vec3 volumeCentre;
   float outward;
   uint reverse;
+  // Linking (kSplatSpecHighlight): the neighbourhood's mask over the voxels [highlightOrigin,
+  // highlightOrigin + highlightExtent), the tint and its strength (as RaycastParams').
+  ivec3 highlightOrigin;
+  ivec3 highlightExtent;
+  vec3 highlightColor;
+  float highlightStrength;
 };
 
 VOLTRA_SHARED_END

@@ -40,6 +40,7 @@ VOLTRA_CONST(uint, kBindingCornerAtlas8, 9)   // the value atlas as cell corners
 VOLTRA_CONST(uint, kBindingCornerAtlas16, 10)  // the same with 16-bit corners (kSpecCornerBits 16), rgba32ui image
 VOLTRA_CONST(uint, kBindingLayerColor, 11)     // the geometry layer's premultiplied colour (kSpecGeometryLayer)
 VOLTRA_CONST(uint, kBindingLayerMoments, 12)   // its depth moments: sum of alpha depth, sum of alpha
+VOLTRA_CONST(uint, kBindingHighlightMask, 13)  // the neighbourhood to highlight, R8 over its box (kSpecHighlight)
 
 // Specialization constant ids (0..2 are the local size).
 VOLTRA_CONST(uint, kSpecMode, 10)
@@ -63,6 +64,7 @@ VOLTRA_CONST(uint, kSpecWholeVolumeAtlas, 27)  // one atlas slot holds the whole
 VOLTRA_CONST(uint, kSpecGeometryLayer, 28)     // splats and lines inserted into the march at their depth
 VOLTRA_CONST(uint, kSpecCrop, 29)              // rays see the crop box only, reconstruction clamped to it
 VOLTRA_CONST(uint, kSpecKeep, 30)              // a transition's split by value (kKeep*)
+VOLTRA_CONST(uint, kSpecHighlight, 31)         // the neighbourhood's samples tinted (lib/highlight.glsl)
 
 // What a transition's raycast keeps in the grid by value (kSpecKeep, lib/transition_keep.glsl):
 // nothing removed, samples by windowed intensity, or by gradient magnitude.
@@ -147,6 +149,13 @@ struct RaycastParams {
   // magnitude in windowed units per voxel unit. Infinite bounds where a side is open.
   vec2 keptValues;
   vec2 selectedValues;
+  // Linking (kSpecHighlight, lib/highlight.glsl): the neighbourhood's mask covers index space
+  // from highlightOrigin, read at (p - highlightOrigin) * highlightInverseExtent; a sample's
+  // colour moves towards highlightColor by highlightStrength times the mask there.
+  vec3 highlightOrigin;
+  vec3 highlightInverseExtent;
+  vec3 highlightColor;
+  float highlightStrength;
 
   // Sampling (lib/ray_samples.glsl).
   float stepWorld;      // world units

@@ -118,6 +118,36 @@ TEST(AnimationJson, HistogramNeighbourhoodsRoundTrip) {
   }
 }
 
+// trajectories.highlight: true gives the default tint, false none, an object its colour and
+// strength; written back as the object.
+TEST(AnimationJson, NeighbourhoodHighlightsRoundTripAndRefuseOutOfRangeValues) {
+  json tinted = withTrajectories(R"({"window": [0, 1]})");
+  tinted["trajectories"]["highlight"] = {{"color", {0.25, 0.5, 1}}, {"strength", 0.3}};
+  for (const Scene& scene : {parseScene(tinted, "."), parseScene(sceneToJson(parseScene(tinted, ".")), ".")}) {
+    const auto& highlight = scene.animation->trajectories->highlight;
+    ASSERT_TRUE(highlight);
+    EXPECT_EQ(highlight->color, glm::dvec3(0.25, 0.5, 1.0));
+    EXPECT_EQ(highlight->strength, 0.3);
+  }
+  json byDefault = withTrajectories(R"({"window": [0, 1]})");
+  byDefault["trajectories"]["highlight"] = true;
+  EXPECT_EQ(parseScene(byDefault, ".").animation->trajectories->highlight, NeighbourhoodHighlight{});
+  byDefault["trajectories"]["highlight"] = false;
+  EXPECT_FALSE(parseScene(byDefault, ".").animation->trajectories->highlight);
+  EXPECT_FALSE(parseScene(withTrajectories(R"({"window": [0, 1]})"), ".").animation->trajectories->highlight);
+  const auto refusal = [](const json& highlight) {
+    json document = withTrajectories(R"({"window": [0, 1]})");
+    document["trajectories"]["highlight"] = highlight;
+    return errorOf(document);
+  };
+  EXPECT_NE(refusal({{"color", {0, 0, 2}}}).find("trajectories.highlight.color: must lie in [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(refusal({{"strength", -0.5}}).find("trajectories.highlight.strength: must be in [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(refusal({{"colour", {0, 0, 1}}}).find("trajectories.highlight.colour"), std::string::npos);
+  EXPECT_NE(refusal("yes").find("trajectories.highlight"), std::string::npos);
+}
+
 TEST(AnimationJson, HistogramNeighbourhoodErrorsNameTheKey) {
   const auto contains = [](const std::string& select, const std::string& key) {
     const std::string error = errorOf(withTrajectories(select));

@@ -122,6 +122,12 @@ TEST(ScenePlan, TransitionsChooseTheRaycastersSplitRule) {
   EXPECT_FALSE(byGradient.plan.variant.crop);
   EXPECT_EQ(byGradient.plan.variant.keep, shader::kKeepByGradient);
   EXPECT_EQ(byGradient.plan.variant.gradientSource, shader::kGradientStored);  // unshaded, yet the split reads it
+  EXPECT_FALSE(byZ.plan.variant.highlight);
+  const json lines = {{"select", {{"window", {0, 1}}}}};
+  EXPECT_FALSE(plan({{"animation", {{"to", "histogram2d"}}}, {"trajectories", lines}}).plan.variant.highlight);
+  json tinted = lines;
+  tinted["highlight"] = true;
+  EXPECT_TRUE(plan({{"animation", {{"to", "histogram2d"}}}, {"trajectories", tinted}}).plan.variant.highlight);
 }
 
 TEST(ScenePlan, TransitionsTheSplitCannotDrawAreRefusedWithTheReason) {

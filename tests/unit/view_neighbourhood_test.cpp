@@ -31,6 +31,24 @@ TEST(ViewNeighbourhood, DragsGiveRectanglesAndDiscs) {
   EXPECT_DOUBLE_EQ(std::get<HistogramDisc>(disc).radius, 0.5);
 }
 
+TEST(ViewNeighbourhood, APickedNeighbourhoodIsHighlightedAndTheHighlightToggles) {
+  Scene scene = parseScene(nlohmann::json{{"volume", {{"generate", "blobs"}, {"size", {12, 10, 8}}}},
+                                          {"animation", {{"to", "histogram2d"}}}},
+                           ".");
+  EXPECT_THROW(setHighlight(scene, true), Error);  // no neighbourhood yet
+  selectSphere(scene, {1, 2, 3}, 4.0);
+  ASSERT_TRUE(scene.animation->trajectories);
+  EXPECT_EQ(scene.animation->trajectories->highlight, NeighbourhoodHighlight{});
+  setHighlight(scene, false);
+  EXPECT_FALSE(scene.animation->trajectories->highlight);
+  scene.animation->trajectories->highlight = NeighbourhoodHighlight{{0, 1, 0}, 0.25};
+  setHighlight(scene, true);  // keeps the scene's tint
+  EXPECT_EQ(scene.animation->trajectories->highlight->strength, 0.25);
+  Scene kept = transitionScene();  // trajectories of its own, without a highlight: a pick keeps it off
+  selectSphere(kept, {1, 2, 3}, 4.0);
+  EXPECT_FALSE(kept.animation->trajectories->highlight);
+}
+
 TEST(ViewNeighbourhood, EditsReplaceTheSelection) {
   Scene scene = transitionScene();
   selectHistogramRegion(scene, HistogramDisc{{0.5, 0.5}, 0.25});

@@ -73,6 +73,13 @@ class HistogramPanel final : public Panel {
         c.pickDiameter = diameter;
       ImGui::TextDisabled("drag: rectangle | shift-drag: disc | ctrl-click the volume: sphere");
       ImGui::Text("neighbourhood: %llu voxels", static_cast<unsigned long long>(view_.neighbourhood));
+      if (c.settings.animation->trajectories) {
+        bool highlight = bool(c.settings.animation->trajectories->highlight);
+        if (ImGui::Checkbox("highlight it in the volume and the splats", &highlight)) {
+          setHighlight(c.settings, highlight);
+          c.edited = true;
+        }
+      }
     } else {
       ImGui::TextDisabled("a scene with animation selects trajectories here");
     }

@@ -7,7 +7,8 @@ namespace {
 
 TrajectorySettings& trajectoriesOf(Scene& scene) {
   if (!scene.animation) fail("trajectories: the neighbourhood's curves are a transition's; the scene has no animation");
-  if (!scene.animation->trajectories) scene.animation->trajectories = TrajectorySettings{};
+  if (!scene.animation->trajectories)
+    scene.animation->trajectories = TrajectorySettings{.highlight = NeighbourhoodHighlight{}};
   return *scene.animation->trajectories;
 }
 
@@ -34,6 +35,17 @@ void selectSphere(Scene& scene, glm::dvec3 centre, double diameter) {
   TrajectorySettings& trajectories = trajectoriesOf(scene);
   trajectories.select = VoxelSelection{};
   trajectories.select.sphere = VoxelSelection::Sphere{centre, diameter};
+}
+
+void setHighlight(Scene& scene, bool on) {
+  if (!scene.animation || !scene.animation->trajectories)
+    fail("trajectories.highlight: the scene selects no neighbourhood (trajectories.select) to highlight");
+  std::optional<NeighbourhoodHighlight>& highlight = scene.animation->trajectories->highlight;
+  if (!on) {
+    highlight.reset();
+  } else if (!highlight) {
+    highlight = NeighbourhoodHighlight{};
+  }
 }
 
 }  // namespace voltra::view

@@ -14,10 +14,15 @@ namespace voltra::view {
 HistogramRegion draggedRegion(glm::dvec2 from, glm::dvec2 to, bool disc);
 
 // trajectories.select becomes `region` alone (trajectories with their defaults where the
-// scene has none). Fails for a disc of radius 0 or an inverted rectangle.
+// scene has none, highlighted: a neighbourhood picked in the viewer is seen in the volume
+// too). Fails for a disc of radius 0 or an inverted rectangle.
 void selectHistogramRegion(Scene& scene, const HistogramRegion& region);
 
 // trajectories.select becomes the sphere alone. Fails for a diameter <= 0.
 void selectSphere(Scene& scene, glm::dvec3 centre, double diameter);
+
+// trajectories.highlight on (the scene's tint, else the default) or off; a scene without
+// trajectories has no neighbourhood to highlight (an error).
+void setHighlight(Scene& scene, bool on);
 
 }  // namespace voltra::view

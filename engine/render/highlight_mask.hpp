@@ -1,0 +1,40 @@
+// The trajectories' neighbourhood on the device (trajectories.highlight): the host's
+// VoxelMask (plan/transition_plan.hpp builds it with the transition model) as an R8_UNORM 3D
+// image, sampled by the raycaster with the volume's filter and fetched per voxel by the
+// transition's splats, so that both tint the same voxels. One object for the renderer's
+// life, its image replaced by a new classification's mask, so the passes that bind it can
+// keep a pointer.
+#pragma once
+
+#include <memory>
+
+#include <glm/glm.hpp>
+
+#include "gpu/commands.hpp"
+#include "gpu/context.hpp"
+#include "gpu/image.hpp"
+#include "volume/voxel_mask.hpp"
+
+namespace voltra::render {
+
+class HighlightMask {
+ public:
+  HighlightMask(gpu::Context& context, gpu::CommandSubmitter& submitter, const VoxelMask& mask);
+
+  // A new image of `mask`; an empty mask gives one zero texel: nothing is tinted. Passes
+  // bound to the old image bind again (RaycastPass::bindResources, SplatPass::setSplats).
+  void update(const VoxelMask& mask);
+
+  const gpu::Image& image() const { return *image_; }
+  glm::ivec3 origin() const { return origin_; }  // index of the image's first texel
+  glm::ivec3 extent() const { return extent_; }
+
+ private:
+  gpu::Context& context_;
+  gpu::CommandSubmitter& submitter_;
+  glm::ivec3 origin_{0};
+  glm::ivec3 extent_{1};
+  std::unique_ptr<gpu::Image> image_;
+};
+
+}  // namespace voltra::render
