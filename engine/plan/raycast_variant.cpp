@@ -29,7 +29,7 @@ RaycastVariant raycastVariant(const Scene& scene, const TransferRamps* ramps) {
   variant.shading = surfaceModes && scene.shading.enabled;
   variant.gradientOpacity = scene.mode == BlendMode::kComposite && scene.gradientOpacity > 0.0;
   variant.keep = raycastKeepRule(scene);
-  variant.highlight = scene.animation && scene.animation->trajectories && scene.animation->trajectories->highlight;
+  variant.highlight = scene.neighbourhoodHighlight() != nullptr;
   if (variant.shading || variant.gradientOpacity || variant.keep == shader::kKeepByGradient)
     variant.gradientSource = gradientSource(scene.gradient);
   const double shininess = scene.shading.shininess;

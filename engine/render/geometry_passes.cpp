@@ -79,12 +79,11 @@ void GeometryPasses::setFrame(const Scene& scene, const Volume& volume, const Vi
     moving.volumeCentre = glm::vec3(transition_->volumeCentre);
     moving.outward = float(transition_->outward);
     moving.reverse = transition_->reverseCurve ? 1u : 0u;
-    if (highlight_ && scene.animation->trajectories && scene.animation->trajectories->highlight) {
-      const NeighbourhoodHighlight& tint = *scene.animation->trajectories->highlight;
+    if (const NeighbourhoodHighlight* tint = scene.neighbourhoodHighlight(); tint && highlight_) {
       moving.highlightOrigin = highlight_->origin();
       moving.highlightExtent = highlight_->extent();
-      moving.highlightColor = glm::vec3(tint.color);
-      moving.highlightStrength = float(tint.strength);
+      moving.highlightColor = glm::vec3(tint->color);
+      moving.highlightStrength = float(tint->strength);
     }
     splats_->setFrame(moving);
   } else if (splats_) {

@@ -36,12 +36,11 @@ shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
   p.cropHi = glm::vec3(in.crop.hi);
   p.keptValues = glm::vec2(in.keep.kept);
   p.selectedValues = glm::vec2(in.keep.selected);
-  if (in.highlight) {
-    const NeighbourhoodHighlight& tint = *scene.animation->trajectories->highlight;
+  if (const NeighbourhoodHighlight* tint = scene.neighbourhoodHighlight(); tint && in.highlight) {
     p.highlightOrigin = glm::vec3(in.highlight->origin());
     p.highlightInverseExtent = glm::vec3(1.0 / glm::dvec3(in.highlight->extent()));
-    p.highlightColor = glm::vec3(tint.color);
-    p.highlightStrength = float(tint.strength);
+    p.highlightColor = glm::vec3(tint->color);
+    p.highlightStrength = float(tint->strength);
   }
 
   p.stepWorld = float(g.stepWorld);

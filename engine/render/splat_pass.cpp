@@ -119,10 +119,8 @@ SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, co
       sorted_(scene.splats.blend == SplatBlend::kSorted),
       perspective_(scene.camera.projection == Projection::kPerspective),
       interface_(context, splatInterface(target, trajectoryDegree > 0)),
-      pipeline_(
-          context, interface_,
-          splatPipeline(scene, target, trajectoryDegree,
-                        scene.animation && scene.animation->trajectories && scene.animation->trajectories->highlight)),
+      pipeline_(context, interface_,
+                splatPipeline(scene, target, trajectoryDegree, scene.neighbourhoodHighlight() != nullptr)),
       descriptors_(context, interface_),
       params_(context, sizeof(shader::GeometryParams), vk::BufferUsageFlagBits::eUniformBuffer,
               gpu::MemoryUsage::kUpload, "splat parameters") {

@@ -176,6 +176,12 @@ struct Scene {
   // The histogram a histogram render mode draws as a chart (no renderer); nullopt otherwise.
   std::optional<Representation> histogramImage() const;
   bool hasLines() const { return lines.segmentCount() > 0; }
+  // The tint of the trajectories' neighbourhood (trajectories.highlight), or null.
+  const NeighbourhoodHighlight* neighbourhoodHighlight() const {
+    return animation && animation->trajectories && animation->trajectories->highlight
+               ? &*animation->trajectories->highlight
+               : nullptr;
+  }
   // Splats or lines: a geometry layer that the raycast meets (GeometryCompositing).
   bool hasGeometry() const { return hasSplats() || hasLines(); }
 
