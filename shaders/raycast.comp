@@ -49,6 +49,7 @@ layout(binding = kBindingCornerAtlas16, rgba32ui) uniform readonly uimage3D corn
 layout(binding = kBindingLayerColor, rgba32f) uniform readonly image2D layerColor;
 layout(binding = kBindingLayerMoments, rgba32f) uniform readonly image2D layerMoments;
 layout(binding = kBindingHighlightMask) uniform sampler3D highlightMaskImage;
+layout(binding = kBindingSelectionMask) uniform sampler3D selectionMaskImage;
 
 // ---- The reads of lib/raycast_inputs.glsl ----
 
@@ -90,6 +91,11 @@ vec4 transferTable(float windowed) { return textureLod(transferLut, transferCoor
 
 float highlightMask(vec3 p) {
   return textureLod(highlightMaskImage, highlightCoordinate(p, params.highlightOrigin, params.highlightInverseExtent),
+                    0.0).r;
+}
+
+float selectionMask(vec3 p) {
+  return textureLod(selectionMaskImage, highlightCoordinate(p, params.selectionOrigin, params.selectionInverseExtent),
                     0.0).r;
 }
 

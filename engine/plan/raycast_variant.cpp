@@ -46,7 +46,9 @@ RaycastVariant raycastVariant(const Scene& scene, const TransferRamps* ramps) {
   variant.geometryLayer = scene.hasGeometry() && scene.compositing == GeometryCompositing::kInRay;
   const bool coordinateDelay = scene.animation && scene.animation->delay.attribute != DelayAttribute::kIntensity &&
                                scene.animation->delay.attribute != DelayAttribute::kGradient;
-  variant.crop = (scene.renderMode == RenderMode::kHybrid && scene.hybrid.index > 0) || coordinateDelay;
+  variant.crop = (scene.renderMode == RenderMode::kHybrid && scene.hybrid.index > 0) ||
+                 (coordinateDelay && variant.keep != shader::kKeepByCoordinate);
+  variant.selectionMask = scene.animation && (scene.animation->select.sphere || scene.animation->select.box);
   if (ramps) {
     variant.exactTransfer = true;
     variant.alphaRamps = rampCapacity(int(ramps->alpha.size()));

@@ -37,6 +37,7 @@ struct RaycastVariant {
   bool crop = false;            // a hybrid split: rays see the crop box, reconstruction clamped to it
   int keep = shader::kKeepAll;  // a transition's split by value (plan/transition_plan.hpp)
   bool highlight = false;       // the trajectories' neighbourhood tinted (trajectories.highlight)
+  bool selectionMask = false;   // the split tests animation.select's sphere or box
   glm::ivec2 tile{8, 8};
 
   bool operator==(const RaycastVariant&) const = default;

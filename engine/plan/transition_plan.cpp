@@ -71,9 +71,18 @@ bool isVolumeState(const WeightStates& states, const std::vector<double>& weight
 
 int raycastKeepRule(const Scene& scene) {
   if (!scene.animation) return shader::kKeepAll;
+  const AnimationSettings& animation = *scene.animation;
+  if (coordinateAxis(animation.delay.attribute) && !animation.select.empty()) return shader::kKeepByCoordinate;
   // Coordinates crop the box; the intensity rule then only keeps nothing once all have left.
-  return scene.animation->delay.attribute == DelayAttribute::kGradient ? shader::kKeepByGradient
-                                                                       : shader::kKeepByIntensity;
+  return animation.delay.attribute == DelayAttribute::kGradient ? shader::kKeepByGradient : shader::kKeepByIntensity;
+}
+
+// The voxels whose centres the selection's sphere and box hold, whatever their values.
+VoxelMask positionalSelection(const Volume& volume, const VoxelSelection& select) {
+  VoxelSelection where = select;
+  where.window.reset();
+  where.histogram.reset();
+  return voxelMask(volume.dims(), [&](glm::ivec3 v) { return anim::selected(volume, where, v, 0.0); });
 }
 
 void validateAnimation(const Scene& scene) {
@@ -95,15 +104,6 @@ void validateAnimation(const Scene& scene) {
   }
   if (animation.split == TransitionSplit::kCells)
     fail("animation.split \"cells\" (a per-voxel level volume) is not drawn; use \"analytic\"");
-  if (animation.select.sphere || animation.select.box) {
-    fail(
-        "animation.select: the raycaster's split tests sample values, so a sphere or box cannot be drawn exactly "
-        "once; select by \"window\"");
-  }
-  if (animation.select.window && coordinateAxis(animation.delay.attribute)) {
-    fail("animation.select.window with delay by \"", nameOf(animation.delay.attribute),
-         "\": the raycaster's crop would take unselected voxels too; delay by intensity or gradient");
-  }
   if (animation.endpoints) {
     if (animation.degree != 1)
       fail("animation.degree: weight states move each voxel on a straight line (D8); the degree is ", animation.degree);
@@ -127,6 +127,8 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
       attributes, attribute, attribute == DelayAttribute::kGradient ? animation.gradientBins : animation.intensityBins);
   model.keepRule = raycastKeepRule(scene);
   model.gradientPerVoxelUnit = volume.voxelUnit();
+  model.positional = animation.select.sphere || animation.select.box;
+  if (model.positional) model.selection = positionalSelection(volume, animation.select);
   if (animation.select.window) {
     model.selectedWindowed = {
         tables.window.apply((animation.select.window->x - volume.storageOffset()) / volume.storageScale()),
@@ -239,6 +241,7 @@ TransitionFrame transitionFrame(const TransitionModel& model, glm::ivec3 volumeD
   frame.crop = {glm::dvec3(0.0), glm::dvec3(volumeDims), false};
   frame.keep.rule = model.keepRule;
   frame.keep.selected = model.selectedWindowed;
+  frame.keep.positional = model.positional;
   if (!model.active) return frame;
   frame.state = anim::transitionState(model.settings, model.offsets, k);
   if (model.gridShare == GridShare::kNever) {
@@ -253,6 +256,17 @@ TransitionFrame transitionFrame(const TransitionModel& model, glm::ivec3 volumeD
 
   const uint32_t first = state.raycastFirstLevel, end = state.raycastEndLevel;
   constexpr double kInf = RaycastKeep::kInf;
+  if (const std::optional<int> axis = coordinateAxis(model.levels.attribute);
+      axis && model.keepRule == shader::kKeepByCoordinate) {
+    // The kept voxel planes' faces, compared with the sample's coordinate: the unselected
+    // voxels of the departed planes stay.
+    const uint32_t levels = uint32_t(model.settings.levels);
+    frame.keep.axis = *axis;
+    frame.keep.kept = first < end ? glm::dvec2(first == 0 ? -kInf : double(model.levels.firstBin + int(first)),
+                                               end == levels ? kInf : double(model.levels.firstBin + int(end)))
+                                  : glm::dvec2(kInf, kInf);
+    return frame;
+  }
   if (const std::optional<int> axis = coordinateAxis(model.levels.attribute)) {
     if (first < end) {
       const uint32_t levels = uint32_t(model.settings.levels);

@@ -26,23 +26,28 @@
 
 namespace voltra {
 
-// The raycaster's split by value (shaders/lib/transition_keep.glsl): a sample stays where
-// its value lies in [kept.x, kept.y) or its windowed intensity outside [selected.x, selected.y].
+// The raycaster's split (shaders/lib/transition_keep.glsl): a sample stays where its value
+// lies in [kept.x, kept.y) or it lies outside the selection: its windowed intensity outside
+// [selected.x, selected.y], or the sphere's and box's mask below 1/2 at its point.
 struct RaycastKeep {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
   int rule = shader::kKeepAll;
-  glm::dvec2 kept{-kInf, kInf};  // windowed intensity, or gradient magnitude per voxel unit
+  glm::dvec2 kept{-kInf, kInf};  // windowed intensity, gradient magnitude per voxel unit, or coordinate
   glm::dvec2 selected{-kInf, kInf};
-  // `w`: windowed intensity; `m`: gradient magnitude in windowed units per voxel unit.
-  bool keeps(double w, double m) const {
+  int axis = 0;             // kKeepByCoordinate: the index-space axis
+  bool positional = false;  // the selection has a sphere or box (its mask decides)
+  // `w`: windowed intensity; `m`: gradient magnitude in windowed units per voxel unit; `p`:
+  // the index-space point; `inSelection`: the selection's mask at p.
+  bool keeps(double w, double m, glm::dvec3 p = glm::dvec3(0.0), double inSelection = 1.0) const {
     if (rule == shader::kKeepAll) return true;
-    const double v = rule == shader::kKeepByGradient ? m : w;
-    return (v >= kept.x && v < kept.y) || !(w >= selected.x && w <= selected.y);
+    const double v = rule == shader::kKeepByGradient ? m : (rule == shader::kKeepByCoordinate ? p[axis] : w);
+    return (v >= kept.x && v < kept.y) || !(w >= selected.x && w <= selected.y && inSelection >= 0.5);
   }
 };
 
 // Which rule a transition's raycast uses: coordinates crop (and by intensity only to keep
-// nothing), intensity and gradient compare. kKeepAll without an animation.
+// nothing) or, with a selection, which the crop would cut through, compare coordinates;
+// intensity and gradient compare. kKeepAll without an animation.
 int raycastKeepRule(const Scene& scene);
 
 // When an animated voxel is drawn by the raycaster: before it departs (a transition from
@@ -77,6 +82,8 @@ struct TransitionModel {
   TrajectoryCurves trajectories;
   std::size_t neighbourhood = 0;  // animated voxels the selection holds (lines are capped)
   VoxelMask highlight;            // the neighbourhood's voxels, with trajectories.highlight
+  bool positional = false;        // animation.select has a sphere or box
+  VoxelMask selection;            // the voxels they hold (any value; empty if none)
 };
 
 // Fails where the scene's animation cannot be drawn (see validateAnimation). A scene whose
@@ -93,9 +100,8 @@ struct TransitionFrame {
 TransitionFrame transitionFrame(const TransitionModel& model, glm::ivec3 volumeDims, uint32_t k);
 
 // What the renderer cannot draw in a transition, named: the raycaster's split needs composite
-// post-classification, splats that are not sorted on the host, and a selection the split
-// can test (a value window with intensity or gradient delays); weight states move on straight
-// lines (D8) over a polygon that has an area.
+// post-classification and splats that are not sorted on the host; weight states move on
+// straight lines (D8) over a polygon that has an area.
 void validateAnimation(const Scene& scene);
 
 }  // namespace voltra

@@ -6,8 +6,7 @@ namespace voltra::render {
 
 GeometryPasses::GeometryPasses(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene,
                                const Volume& volume, const FrameTargets& frame, const ClassificationTables& tables,
-                               const SplatSet& splats, const TransitionModel* transition,
-                               const HighlightMask* highlight)
+                               const SplatSet& splats, const TransitionModel* transition, const MaskImage* highlight)
     : context_(context),
       raycast_(scene.hasRaycast()),
       inRay_(scene.compositing == GeometryCompositing::kInRay || !scene.hasRaycast()),

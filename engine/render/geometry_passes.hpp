@@ -35,7 +35,7 @@ class GeometryPasses {
   // `transition`: the scene's transition (its splat list replaces `splats`), or null.
   GeometryPasses(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene, const Volume& volume,
                  const FrameTargets& frame, const ClassificationTables& tables, const SplatSet& splats,
-                 const TransitionModel* transition = nullptr, const HighlightMask* highlight = nullptr);
+                 const TransitionModel* transition = nullptr, const MaskImage* highlight = nullptr);
 
   // The layer the raycaster inserts into its march (compositing "in_ray"), else null.
   const GeometryLayer* insertedLayer() const;
@@ -59,7 +59,7 @@ class GeometryPasses {
   bool inRay_;
   const TransferLut* splatLut_ = nullptr;
   const TransitionModel* transition_ = nullptr;
-  const HighlightMask* highlight_ = nullptr;  // a transition's neighbourhood (read with trajectories.highlight)
+  const MaskImage* highlight_ = nullptr;  // a transition's neighbourhood (read with trajectories.highlight)
   gpu::Sampler tableSampler_;
   std::unique_ptr<TransferTable> splatTable_;
   std::unique_ptr<GeometryLayer> layer_;

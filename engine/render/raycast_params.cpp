@@ -36,6 +36,11 @@ shader::RaycastParams makeRaycastParams(const ParamsInputs& in) {
   p.cropHi = glm::vec3(in.crop.hi);
   p.keptValues = glm::vec2(in.keep.kept);
   p.selectedValues = glm::vec2(in.keep.selected);
+  p.keepAxis = in.keep.axis;
+  if (in.selection) {
+    p.selectionOrigin = glm::vec3(in.selection->origin());
+    p.selectionInverseExtent = glm::vec3(1.0 / glm::dvec3(in.selection->extent()));
+  }
   if (const NeighbourhoodHighlight* tint = scene.neighbourhoodHighlight(); tint && in.highlight) {
     p.highlightOrigin = glm::vec3(in.highlight->origin());
     p.highlightInverseExtent = glm::vec3(1.0 / glm::dvec3(in.highlight->extent()));

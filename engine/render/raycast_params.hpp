@@ -6,7 +6,7 @@
 
 #include "plan/splat_set.hpp"
 #include "plan/transition_plan.hpp"
-#include "render/highlight_mask.hpp"
+#include "render/mask_image.hpp"
 #include "scene/ray_geometry.hpp"
 #include "scene/scene.hpp"
 #include "shared/raycast_params.h"
@@ -27,7 +27,8 @@ struct ParamsInputs {
   const TransferRamps* ramps = nullptr;            // exact transfer function, if used
   CropBox crop;                                    // the raycaster's box (a hybrid split crops it)
   RaycastKeep keep;                                // a transition's split by value
-  const HighlightMask* highlight = nullptr;        // the neighbourhood to tint (trajectories.highlight)
+  const MaskImage* highlight = nullptr;            // the neighbourhood to tint (trajectories.highlight)
+  const MaskImage* selection = nullptr;            // animation.select's sphere and box (the split)
 };
 
 shader::RaycastParams makeRaycastParams(const ParamsInputs& inputs);

@@ -11,12 +11,14 @@
 namespace voltra::render {
 
 RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, const SceneResources& resources,
-                         const FrameTargets& targets, const GeometryLayer* layer, const HighlightMask* highlight)
+                         const FrameTargets& targets, const GeometryLayer* layer, const MaskImage* highlight,
+                         const MaskImage* selection)
     : variant_(variant),
       resources_(resources),
       targets_(targets),
       layer_(layer),
       highlight_(highlight),
+      selection_(selection),
       interface_(
           context,
           [&] {
@@ -37,7 +39,8 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                              {shader::kBindingCornerAtlas16, DescriptorType::eStorageImage, 1, stage},
                              {shader::kBindingLayerColor, DescriptorType::eStorageImage, 1, stage},
                              {shader::kBindingLayerMoments, DescriptorType::eStorageImage, 1, stage},
-                             {shader::kBindingHighlightMask, DescriptorType::eCombinedImageSampler, 1, stage}}};
+                             {shader::kBindingHighlightMask, DescriptorType::eCombinedImageSampler, 1, stage},
+                             {shader::kBindingSelectionMask, DescriptorType::eCombinedImageSampler, 1, stage}}};
           }()),
       pipeline_(context, interface_,
                 [&] {
@@ -67,6 +70,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
                   c.setBool(shader::kSpecCrop, variant.crop);
                   c.setInt(shader::kSpecKeep, variant.keep);
                   c.setBool(shader::kSpecHighlight, variant.highlight);
+                  c.setBool(shader::kSpecSelectionMask, variant.selectionMask);
                   return desc;
                 }()),
       descriptors_(context, interface_),
@@ -86,6 +90,7 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
   descriptors_.bindStorageImage(shader::kBindingRayInfo, targets.rayInfo().view());
   if (variant.geometryLayer && !layer) fail("raycast: the variant inserts a geometry layer, and none was given");
   if (variant.highlight && !highlight) fail("raycast: the variant highlights a neighbourhood, and no mask was given");
+  if (variant.selectionMask && !selection) fail("raycast: the variant tests a selection's mask, and none was given");
   const bool readsLayer = variant.geometryLayer;
   descriptors_.bindStorageImage(shader::kBindingLayerColor,
                                 (readsLayer ? layer->color() : targets.placeholder()).view());
@@ -118,6 +123,9 @@ void RaycastPass::bindResources() {
   // Sampled with the volume's filter, so a nearest raycast tints whole voxels.
   descriptors_.bindSampledImage(shader::kBindingHighlightMask,
                                 (variant_.highlight ? highlight_->image() : *placeholders.sampled).view(),
+                                volumeSampler);
+  descriptors_.bindSampledImage(shader::kBindingSelectionMask,
+                                (variant_.selectionMask ? selection_->image() : *placeholders.sampled).view(),
                                 volumeSampler);
 }
 

@@ -11,7 +11,7 @@
 #include "render/frame_pass.hpp"
 #include "render/frame_targets.hpp"
 #include "render/geometry_layer.hpp"
-#include "render/highlight_mask.hpp"
+#include "render/mask_image.hpp"
 #include "render/scene_resources.hpp"
 #include "render/screen_tiles.hpp"
 #include "shared/raycast_params.h"
@@ -22,7 +22,8 @@ class RaycastPass : public FramePass {
  public:
   // `layer`: the geometry layer the variant inserts (variant.geometryLayer), else null.
   RaycastPass(gpu::Context& context, const RaycastVariant& variant, const SceneResources& resources,
-              const FrameTargets& targets, const GeometryLayer* layer, const HighlightMask* highlight);
+              const FrameTargets& targets, const GeometryLayer* layer, const MaskImage* highlight,
+              const MaskImage* selection);
 
   const RaycastVariant& variant() const { return variant_; }
   // Points the descriptors at the volume's current atlases and page table and at the
@@ -43,7 +44,8 @@ class RaycastPass : public FramePass {
   const SceneResources& resources_;
   const FrameTargets& targets_;
   const GeometryLayer* layer_;
-  const HighlightMask* highlight_;  // variant.highlight: the neighbourhood's mask
+  const MaskImage* highlight_;  // variant.highlight: the neighbourhood's mask
+  const MaskImage* selection_;  // variant.selectionMask: animation.select's sphere and box
   gpu::ShaderInterface interface_;
   gpu::ComputePipeline pipeline_;
   gpu::DescriptorSet descriptors_;

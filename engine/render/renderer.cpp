@@ -52,7 +52,8 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
     log::info("transition: ", transition_->splats.splats.size(), " voxels animated over ", transition_->settings.levels,
               " levels in ", time.elapsedMs(), " ms");
     // Empty (one zero texel) without trajectories.highlight: the splats' shader binds it.
-    highlight_ = std::make_unique<HighlightMask>(context_, submitter_, transition_->highlight);
+    highlight_ = std::make_unique<MaskImage>(context_, submitter_, transition_->highlight);
+    if (transition_->positional) selection_ = std::make_unique<MaskImage>(context_, submitter_, transition_->selection);
   }
   if (scene_.hasGeometry()) {
     geometry_ =
@@ -112,7 +113,8 @@ void Renderer::useRaycastPass(const RaycastVariant& variant) {
   if (sparePasses_.size() > kSparePasses) sparePasses_.erase(sparePasses_.begin());
   Stopwatch warmUp;
   raycast_ = std::make_unique<RaycastPass>(context_, variant, *resources_, targets_,
-                                           geometry_ ? geometry_->insertedLayer() : nullptr, highlight_.get());
+                                           geometry_ ? geometry_->insertedLayer() : nullptr, highlight_.get(),
+                                           selection_.get());
   raycast_->warmUp(submitter_);
   hazards_.forget();  // the warm-up used the targets outside a frame
   stats_.warmUpMs = warmUp.elapsedMs();
@@ -176,6 +178,7 @@ void Renderer::reclassify() {
   if (transition_) {
     *transition_ = buildTransition(scene_, volume_, tables_);
     if (highlight_) highlight_->update(transition_->highlight);
+    if (selection_) selection_->update(transition_->selection);
   }
   if (geometry_)
     geometry_->reclassify(scene_, volume_, tables_, buildSplatSet(scene_, volume_, tables_), transition_.get());
@@ -210,7 +213,7 @@ Frame Renderer::render(const CameraSettings& camera) {
     crop = moved.crop;
     keep = moved.keep;
     raysSeeNothing = transition_->active && moved.state.raycastFirstLevel == moved.state.raycastEndLevel &&
-                     moved.keep.selected == RaycastKeep{}.selected;
+                     moved.keep.selected == RaycastKeep{}.selected && !moved.keep.positional;
     if (geometry_) geometry_->setTransitionFrame(moved);
     stats_.splatsDrawn = geometry_ ? geometry_->splatsDrawn() : 0;
   }
@@ -230,7 +233,8 @@ Frame Renderer::render(const CameraSettings& camera) {
                                           .ramps = tables_.rampsOrNull(),
                                           .crop = crop,
                                           .keep = keep,
-                                          .highlight = raycast_->variant().highlight ? highlight_.get() : nullptr}),
+                                          .highlight = raycast_->variant().highlight ? highlight_.get() : nullptr,
+                                          .selection = raycast_->variant().selectionMask ? selection_.get() : nullptr}),
                        tiles);
   }
   // Without a raycast every pixel is the clear's, and the layer's composite covers them.

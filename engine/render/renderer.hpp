@@ -19,8 +19,8 @@
 #include "render/frame.hpp"
 #include "render/frame_targets.hpp"
 #include "render/geometry_passes.hpp"
-#include "render/highlight_mask.hpp"
 #include "render/image_hazards.hpp"
+#include "render/mask_image.hpp"
 #include "render/raycast_pass.hpp"
 #include "render/readback_pass.hpp"
 #include "render/scene_resources.hpp"
@@ -108,7 +108,8 @@ class Renderer {
   ScenePlan plan_;
   RendererStats stats_;
   std::unique_ptr<TransitionModel> transition_;  // scenes with `animation`
-  std::unique_ptr<HighlightMask> highlight_;     // a transition's neighbourhood (trajectories.highlight)
+  std::unique_ptr<MaskImage> highlight_;         // a transition's neighbourhood (trajectories.highlight)
+  std::unique_ptr<MaskImage> selection_;         // animation.select's sphere and box
   std::unique_ptr<SceneResources> resources_;
   std::vector<IndexBox> contributingBoxes_;  // where rays can take samples (screen_tiles.hpp)
   FrameTargets targets_;

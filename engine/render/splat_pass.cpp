@@ -109,7 +109,7 @@ std::vector<float> splatDepths(const std::vector<shader::SplatRecord>& splats, c
 
 SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene,
                      const TransferTable& table, const gpu::Sampler& tableSampler, const GeometryTarget& target,
-                     int trajectoryDegree, const HighlightMask* highlight)
+                     int trajectoryDegree, const MaskImage* highlight)
     : context_(context),
       submitter_(submitter),
       target_(target),
@@ -159,7 +159,7 @@ void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::Tran
         context_, std::max<vk::DeviceSize>(vk::DeviceSize(levels) * sizeof(float), 4),
         vk::BufferUsageFlagBits::eStorageBuffer, gpu::MemoryUsage::kUpload, "splat position parameters");
     descriptors_.bindStorageBuffer(shader::kGeometryBindingTransition, positionParameters_->handle());
-    // The classification's mask (HighlightMask::update replaced the image).
+    // The classification's mask (MaskImage::update replaced the image).
     descriptors_.bindSampledImage(shader::kGeometryBindingHighlight, highlight_->image().view(),
                                   tableSampler_.handle());
   }

@@ -17,7 +17,7 @@
 #include "plan/splat_set.hpp"
 #include "render/frame_pass.hpp"
 #include "render/geometry_output.hpp"
-#include "render/highlight_mask.hpp"
+#include "render/mask_image.hpp"
 #include "render/transfer_table.hpp"
 #include "scene/scene.hpp"
 
@@ -29,7 +29,7 @@ class SplatPass : public FramePass {
   // a transition's splats read `highlight` (its neighbourhood, empty without the key).
   SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, const Scene& scene, const TransferTable& table,
             const gpu::Sampler& tableSampler, const GeometryTarget& target, int trajectoryDegree = 0,
-            const HighlightMask* highlight = nullptr);
+            const MaskImage* highlight = nullptr);
 
   // The splats to draw (after a classification change too); in a transition with their
   // destinations and departure positions (`levels` of them), in the same order.
@@ -50,7 +50,7 @@ class SplatPass : public FramePass {
   GeometryTarget target_;
   int trajectoryDegree_;
   const gpu::Sampler& tableSampler_;
-  const HighlightMask* highlight_;
+  const MaskImage* highlight_;
   bool sorted_;
   bool perspective_;
   gpu::ShaderInterface interface_;

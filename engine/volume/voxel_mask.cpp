@@ -29,4 +29,31 @@ VoxelMask voxelMask(std::span<const glm::ivec3> voxels) {
   return mask;
 }
 
+VoxelMask voxelMask(glm::ivec3 dims, const std::function<bool(glm::ivec3)>& holds) {
+  glm::ivec3 lo(std::numeric_limits<int>::max()), hi(std::numeric_limits<int>::min());
+  const auto each = [&](const auto& visit) {
+    for (int z = 0; z < dims.z; ++z)
+      for (int y = 0; y < dims.y; ++y)
+        for (int x = 0; x < dims.x; ++x) visit(glm::ivec3(x, y, z));
+  };
+  each([&](glm::ivec3 v) {
+    if (!holds(v)) return;
+    lo = glm::min(lo, v);
+    hi = glm::max(hi, v);
+  });
+  VoxelMask mask;
+  if (lo.x > hi.x) return mask;
+  mask.origin = lo - 1;
+  mask.extent = hi - lo + 3;
+  mask.values.assign(std::size_t(mask.extent.x) * mask.extent.y * mask.extent.z, 0);
+  for (int z = lo.z; z <= hi.z; ++z)
+    for (int y = lo.y; y <= hi.y; ++y)
+      for (int x = lo.x; x <= hi.x; ++x) {
+        const glm::ivec3 local = glm::ivec3(x, y, z) - mask.origin;
+        if (holds({x, y, z}))
+          mask.values[(std::size_t(local.z) * mask.extent.y + local.y) * mask.extent.x + local.x] = 255;
+      }
+  return mask;
+}
+
 }  // namespace voltra

@@ -1,10 +1,11 @@
 // A set of voxels as an 8-bit volume over their bounding box, with a border of one empty
 // voxel on every side so that trilinear reconstruction falls to zero at the box's faces:
 // 255 for a voxel of the set, 0 elsewhere (a neighbourhood to highlight, uploaded as an
-// R8_UNORM image; render/highlight_mask.hpp).
+// R8_UNORM image; render/mask_image.hpp).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -23,5 +24,9 @@ struct VoxelMask {
 };
 
 VoxelMask voxelMask(std::span<const glm::ivec3> voxels);
+
+// The voxels of a grid of `dims` that `holds`, without a list of them (two passes: the box,
+// then the mask), for sets as large as the volume.
+VoxelMask voxelMask(glm::ivec3 dims, const std::function<bool(glm::ivec3)>& holds);
 
 }  // namespace voltra

@@ -25,9 +25,8 @@ void accumulate(RaycastParams params, inout RayState state, vec4 atlasValue, vec
     float live = state.done ? 0.0 : 1.0;
     state.samples += constantSlab ? 0.0 : live;
     vec2 terms;
-    float highlight = kHighlight ? highlightMask(p) : 0.0;
     vec4 c = classifiedSample(params, atlasValue, coord, lighting, lengthRatio, fullStep,
-                              Slab(state.front, state.frontTerms, constantSlab), highlight, terms);
+                              Slab(state.front, state.frontTerms, constantSlab), p, terms);
     if (kPreintegrated) {
       // A slab whose front was skipped lies in empty space (see SkipRule::kPreintegrated).
       c *= constantSlab || state.haveFront ? 1.0 : 0.0;

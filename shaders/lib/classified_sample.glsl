@@ -25,13 +25,14 @@ struct Slab {
   bool constant;
 };
 
-// `highlight`: the neighbourhood's mask at the sample (kHighlight, post-classification: the
-// transitions' classification). `terms` returns this sample's shading terms (the next slab's front). Pre-integrated
+// `p`: the sample's index-space point, where a transition's split and highlight read their
+// masks (post-classification: the transitions' classification). `terms` returns this
+// sample's shading terms (the next slab's front). Pre-integrated
 // slabs are shaded with the mean of the terms at their two ends: the trapezoid rule,
 // second order in the step like post-classification's midpoint rule, where the terms of
 // one end alone would be first order.
 vec4 classifiedSample(RaycastParams params, vec4 atlasValue, vec3 coord, Lighting lighting, float lengthRatio,
-                      bool fullStep, Slab slab, float highlight, out vec2 terms) {
+                      bool fullStep, Slab slab, vec3 p, out vec2 terms) {
   vec3 g = kNeedsGradient ? atlasGradient(atlasValue, coord) : vec3(0.0);
   vec3 gWorld = kNeedsGradient ? gradientToWorld(params, g) : vec3(0.0);
   terms = vec2(1.0, 0.0);
@@ -48,8 +49,11 @@ vec4 classifiedSample(RaycastParams params, vec4 atlasValue, vec3 coord, Lightin
   } else {
     float w = windowValue(params, atlasValue.r);
     vec4 c = kExactTransfer ? classifyExact(params, w, kAlphaRamps, kColorRamps, kStepExponent) : transferTable(w);
-    if (kKeep != kKeepAll && !keptInGrid(params, w, length(gWorld) * params.windowScale, kKeep)) c = vec4(0.0);
-    if (kHighlight) c.rgb = highlightedColor(c.rgb, params.highlightColor, params.highlightStrength, highlight);
+    if (kKeep != kKeepAll) {
+      float inSelection = kSelectionMask ? selectionMask(p) : 1.0;
+      if (!keptInGrid(params, w, length(gWorld) * params.windowScale, p, inSelection, kKeep)) c = vec4(0.0);
+    }
+    if (kHighlight) c.rgb = highlightedColor(c.rgb, params.highlightColor, params.highlightStrength, highlightMask(p));
     vec3 color = kShading ? shadeColor(c.rgb, terms) : c.rgb;
     premultiplied = vec4(color * c.a, c.a);
   }

@@ -22,5 +22,7 @@ vec4 slabTable(float front, float back);
 // The neighbourhood's mask at the index-space point p (kHighlight), reconstructed as the
 // volume is: in [0, 1], 0 outside its box.
 float highlightMask(vec3 p);
+// animation.select's sphere and box at p (kSelectionMask), reconstructed the same way.
+float selectionMask(vec3 p);
 
 #endif

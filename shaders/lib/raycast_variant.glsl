@@ -29,6 +29,7 @@ layout(constant_id = kSpecGeometryLayer) const bool kGeometryLayer = false;
 layout(constant_id = kSpecCrop) const bool kCrop = false;
 layout(constant_id = kSpecKeep) const int kKeep = kKeepAll;
 layout(constant_id = kSpecHighlight) const bool kHighlight = false;
+layout(constant_id = kSpecSelectionMask) const bool kSelectionMask = false;
 
 const bool kCornerAtlas = kCornerBits != 0;
 const bool kNeedsGradient = kShading || kGradientOpacity || kKeep == kKeepByGradient;

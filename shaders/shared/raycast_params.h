@@ -41,6 +41,7 @@ VOLTRA_CONST(uint, kBindingCornerAtlas16, 10)  // the same with 16-bit corners (
 VOLTRA_CONST(uint, kBindingLayerColor, 11)     // the geometry layer's premultiplied colour (kSpecGeometryLayer)
 VOLTRA_CONST(uint, kBindingLayerMoments, 12)   // its depth moments: sum of alpha depth, sum of alpha
 VOLTRA_CONST(uint, kBindingHighlightMask, 13)  // the neighbourhood to highlight, R8 over its box (kSpecHighlight)
+VOLTRA_CONST(uint, kBindingSelectionMask, 14)  // animation.select's sphere and box, R8 over their box (kSpecSelectionMask)
 
 // Specialization constant ids (0..2 are the local size).
 VOLTRA_CONST(uint, kSpecMode, 10)
@@ -65,12 +66,15 @@ VOLTRA_CONST(uint, kSpecGeometryLayer, 28)     // splats and lines inserted into
 VOLTRA_CONST(uint, kSpecCrop, 29)              // rays see the crop box only, reconstruction clamped to it
 VOLTRA_CONST(uint, kSpecKeep, 30)              // a transition's split by value (kKeep*)
 VOLTRA_CONST(uint, kSpecHighlight, 31)         // the neighbourhood's samples tinted (lib/highlight.glsl)
+VOLTRA_CONST(uint, kSpecSelectionMask, 32)     // a transition's split tests animation.select's sphere or box
 
-// What a transition's raycast keeps in the grid by value (kSpecKeep, lib/transition_keep.glsl):
-// nothing removed, samples by windowed intensity, or by gradient magnitude.
+// What a transition's raycast keeps in the grid (kSpecKeep, lib/transition_keep.glsl):
+// nothing removed, samples by windowed intensity, by gradient magnitude, or by their
+// index-space coordinate (a coordinate delay with a selection, which the crop cannot draw).
 VOLTRA_CONST(int, kKeepAll, 0)
 VOLTRA_CONST(int, kKeepByIntensity, 1)
 VOLTRA_CONST(int, kKeepByGradient, 2)
+VOLTRA_CONST(int, kKeepByCoordinate, 3)
 
 // Ramps of the exact transfer function (engine/volume/transfer_ramps.hpp).
 VOLTRA_CONST(int, kMaxRamps, 8)
@@ -143,12 +147,17 @@ struct RaycastParams {
   // renders, values reconstructed as if the volume ended at its faces.
   vec3 cropLo;
   vec3 cropHi;
-  // A transition's split by value (kSpecKeep): a sample stays where its value v lies in
-  // [keptValues.x, keptValues.y) or its windowed intensity outside the selection's
-  // [selectedValues.x, selectedValues.y]; v is the windowed intensity, or the gradient
-  // magnitude in windowed units per voxel unit. Infinite bounds where a side is open.
+  // A transition's split (kSpecKeep): a sample stays where its value v lies in
+  // [keptValues.x, keptValues.y) or it lies outside the selection: its windowed intensity
+  // outside [selectedValues.x, selectedValues.y], or (kSpecSelectionMask) the selection's
+  // mask below 1/2 at its point, read at (p - selectionOrigin) * selectionInverseExtent. v is
+  // the windowed intensity, the gradient magnitude in windowed units per voxel unit, or the
+  // index-space coordinate p[keepAxis]. Infinite bounds where a side is open.
   vec2 keptValues;
   vec2 selectedValues;
+  int keepAxis;
+  vec3 selectionOrigin;
+  vec3 selectionInverseExtent;
   // Linking (kSpecHighlight, lib/highlight.glsl): the neighbourhood's mask covers index space
   // from highlightOrigin, read at (p - highlightOrigin) * highlightInverseExtent; a sample's
   // colour moves towards highlightColor by highlightStrength times the mask there.

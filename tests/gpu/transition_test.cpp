@@ -179,6 +179,37 @@ TEST_F(GpuTest, FrozenTransitionsDrawEveryVoxelExactlyOnce) {
   EXPECT_GT(splatsSeen, 500u);
 }
 
+TEST_F(GpuTest, FrozenSelectionsDrawEveryVoxelExactlyOnce) {
+  // animation.select's sphere, box and window on the slab: the selected voxels leave, the
+  // others stay in the raycast (the split tests the selection's mask, and with a delay by x
+  // or y the sample's coordinate, not a crop), and every pixel keeps its colour.
+  const nlohmann::json sphere = {{"sphere", {{"centre", {4, 4, 0.5}}, {"diameter", 5}}}};
+  const nlohmann::json box = {{"box", {{"min", {1, 2, 0}}, {"max", {5.5, 6, 1}}}}};
+  const nlohmann::json window = {{"window", {0.25, 0.75}}};
+  struct Case {
+    const char* name;
+    nlohmann::json select;
+    const char* attribute;
+  };
+  std::size_t splatsSeen = 0;
+  for (const Case& c : {Case{"sphere", sphere, "x"}, Case{"sphere", sphere, "intensity"}, Case{"box", box, "y"},
+                        Case{"box", box, "gradient"}, Case{"window", window, "x"},
+                        Case{"sphere and window", {{"sphere", sphere["sphere"]}, {"window", window["window"]}}, "y"}}) {
+    for (const bool reverse : {false, true}) {
+      nlohmann::json document = exactSplitScene();
+      document["volume"]["size"] = {8, 8, 1};
+      document["camera"]["target"] = {4, 4, 0.5};
+      document["animation"] = frozenAnimation(c.attribute, "ascending", reverse);
+      document["animation"]["select"] = c.select;
+      const std::size_t splats = checkFrozenSweep(
+          context(), document, std::string(c.name) + " by " + c.attribute + (reverse ? " reverse" : ""));
+      EXPECT_GT(splats, 0u) << c.name << " by " << c.attribute;
+      splatsSeen += splats;
+    }
+  }
+  EXPECT_GT(splatsSeen, 300u);
+}
+
 TEST_F(GpuTest, FrozenDepthDelaysDrawEveryVoxelExactlyOnce) {
   // A cube seen along z, delayed by z: the splats of a pixel lie behind (or in front of)
   // all its raycast samples, and are drawn back to front when the eye looks against the

@@ -140,14 +140,26 @@ TEST(ScenePlan, TransitionsTheSplitCannotDrawAreRefusedWithTheReason) {
   nlohmann::json cells = animation;
   cells["split"] = "cells";
   EXPECT_NE(refusal({{"animation", cells}}).find("\"cells\""), std::string::npos);
-  nlohmann::json sphere = animation;
+}
+
+TEST(ScenePlan, SelectionsSplitByTheirMaskAndCoordinateDelaysCompareCoordinates) {
+  nlohmann::json sphere = {{"from", "volume"}, {"to", "histogram2d"}};  // delayed by z
   sphere["select"] = {{"sphere", {{"centre", {1, 1, 1}}, {"diameter", 2}}}};
-  EXPECT_NE(refusal({{"animation", sphere}}).find("sphere or box"), std::string::npos);
-  nlohmann::json window = animation;
+  const Planned byZ = plan({{"animation", sphere}});
+  EXPECT_EQ(byZ.plan.variant.keep, shader::kKeepByCoordinate);
+  EXPECT_FALSE(byZ.plan.variant.crop);  // a crop would take the unselected voxels of the departed planes
+  EXPECT_TRUE(byZ.plan.variant.selectionMask);
+  nlohmann::json window = sphere;
   window["select"] = {{"window", {0, 1}}};
-  EXPECT_NE(refusal({{"animation", window}}).find("crop"), std::string::npos);  // the default delay is by z
-  window["delay"] = {{"attribute", "intensity"}};
-  EXPECT_EQ(refusal({{"animation", window}}), "");
+  const Planned windowByZ = plan({{"animation", window}});
+  EXPECT_EQ(windowByZ.plan.variant.keep, shader::kKeepByCoordinate);
+  EXPECT_FALSE(windowByZ.plan.variant.selectionMask);
+  sphere["delay"] = {{"attribute", "intensity"}};
+  const Planned byIntensity = plan({{"animation", sphere}});
+  EXPECT_EQ(byIntensity.plan.variant.keep, shader::kKeepByIntensity);
+  EXPECT_TRUE(byIntensity.plan.variant.selectionMask);
+  EXPECT_FALSE(plan({{"animation", {{"to", "histogram2d"}}}}).plan.variant.selectionMask);
+  EXPECT_TRUE(plan({{"animation", {{"to", "histogram2d"}}}}).plan.variant.crop);  // no selection: the crop
 }
 
 TEST(ScenePlan, DeviceLimitsDecideTheLayout) {

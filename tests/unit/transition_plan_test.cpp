@@ -144,6 +144,39 @@ TEST(TransitionPlan, AHistogramNeighbourhoodDrawsOneLinePerVoxelItHolds) {
   }
 }
 
+// A sphere selected with a delay by z: the mask holds the voxels whose centres the sphere
+// holds (brute force here), and a sample stays where its plane is kept or the mask says it
+// lies outside the sphere; no crop.
+TEST(TransitionPlan, APositionalSelectionKeepsItsOutsideAndComparesCoordinates) {
+  const glm::dvec3 centre(5.0, 4.0, 3.5);
+  const Built b = build({{"delay", {{"attribute", "z"}, {"value", 3}}},
+                         {"select", {{"sphere", {{"centre", {centre.x, centre.y, centre.z}}, {"diameter", 6}}}}}});
+  ASSERT_TRUE(b.model.positional);
+  ASSERT_FALSE(b.model.selection.empty());
+  for (int z = 0; z < 8; ++z)
+    for (int y = 0; y < 10; ++y)
+      for (int x = 0; x < 12; ++x) {
+        const bool inside = glm::length(glm::dvec3(x, y, z) + 0.5 - centre) <= 3.0;
+        EXPECT_EQ(b.model.selection.at({x, y, z}), inside ? 1.0 : 0.0) << x << " " << y << " " << z;
+      }
+  const int levels = b.model.settings.levels, lowest = b.model.levels.firstBin;
+  ASSERT_GE(levels, 3);
+  // Once level 1 has left (but not level 2): planes from lowest + 2 on are kept.
+  const uint32_t k = uint32_t(std::ceil(3.0 * 1.5 / (4.0 * (levels - 1)) * kSteps));
+  const TransitionFrame frame = transitionFrame(b.model, {12, 10, 8}, k);
+  ASSERT_EQ(frame.state.departed, 2u);
+  EXPECT_FALSE(frame.crop.cropped);
+  EXPECT_EQ(frame.keep.rule, shader::kKeepByCoordinate);
+  EXPECT_EQ(frame.keep.axis, 2);
+  EXPECT_EQ(frame.keep.kept.x, double(lowest + 2));
+  const glm::dvec3 left(5.5, 4.5, lowest + 1.5), kept(5.5, 4.5, lowest + 2.5);
+  EXPECT_FALSE(frame.keep.keeps(0.5, 0.0, left, 1.0));  // selected, its plane gone
+  EXPECT_TRUE(frame.keep.keeps(0.5, 0.0, left, 0.0));   // outside the sphere: stays
+  EXPECT_TRUE(frame.keep.keeps(0.5, 0.0, kept, 1.0));
+  EXPECT_TRUE(transitionFrame(b.model, {12, 10, 8}, kSteps).keep.keeps(0.5, 0.0, left, 0.0));
+  EXPECT_FALSE(transitionFrame(b.model, {12, 10, 8}, kSteps).keep.keeps(0.5, 0.0, kept, 1.0));
+}
+
 TEST(TransitionPlan, ASelectionHoldingNothingLeavesTheVolumeInTheGrid) {
   const Built b = build({{"delay", {{"attribute", "intensity"}}}, {"select", {{"window", {5, 6}}}}});
   EXPECT_FALSE(b.model.active);

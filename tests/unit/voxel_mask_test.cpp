@@ -29,7 +29,14 @@ TEST(VoxelMask, HoldsExactlyTheSetInItsBoxWithAnEmptyBorder) {
         held += in;
       }
   EXPECT_EQ(held, set.size());
-  const VoxelMask none = voxelMask({});
+  // The same set from a predicate over a grid.
+  const VoxelMask scanned =
+      voxelMask(glm::ivec3(9, 9, 9), [&](glm::ivec3 v) { return std::find(set.begin(), set.end(), v) != set.end(); });
+  EXPECT_EQ(scanned.origin, mask.origin);
+  EXPECT_EQ(scanned.extent, mask.extent);
+  EXPECT_EQ(scanned.values, mask.values);
+  EXPECT_TRUE(voxelMask(glm::ivec3(4, 4, 4), [](glm::ivec3) { return false; }).empty());
+  const VoxelMask none = voxelMask(std::span<const glm::ivec3>{});
   EXPECT_TRUE(none.empty());
   EXPECT_EQ(none.at({0, 0, 0}), 0.0);
 }

@@ -1,9 +1,9 @@
-// The trajectories' neighbourhood on the device (trajectories.highlight): the host's
-// VoxelMask (plan/transition_plan.hpp builds it with the transition model) as an R8_UNORM 3D
-// image, sampled by the raycaster with the volume's filter and fetched per voxel by the
-// transition's splats, so that both tint the same voxels. One object for the renderer's
-// life, its image replaced by a new classification's mask, so the passes that bind it can
-// keep a pointer.
+// A VoxelMask on the device (volume/voxel_mask.hpp, built by plan/transition_plan.hpp with
+// the transition model) as an R8_UNORM 3D image: the trajectories' neighbourhood to tint
+// (trajectories.highlight), which the raycaster samples with the volume's filter and the
+// transition's splats fetch per voxel, and the voxels animation.select's sphere or box holds,
+// which the raycaster's split tests. One object for the renderer's life, its image replaced
+// by a new classification's mask, so the passes that bind it can keep a pointer.
 #pragma once
 
 #include <memory>
@@ -17,9 +17,9 @@
 
 namespace voltra::render {
 
-class HighlightMask {
+class MaskImage {
  public:
-  HighlightMask(gpu::Context& context, gpu::CommandSubmitter& submitter, const VoxelMask& mask);
+  MaskImage(gpu::Context& context, gpu::CommandSubmitter& submitter, const VoxelMask& mask);
 
   // A new image of `mask`; an empty mask gives one zero texel: nothing is tinted. Passes
   // bound to the old image bind again (RaycastPass::bindResources, SplatPass::setSplats).

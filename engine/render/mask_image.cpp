@@ -1,4 +1,4 @@
-#include "render/highlight_mask.hpp"
+#include "render/mask_image.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -8,12 +8,12 @@
 
 namespace voltra::render {
 
-HighlightMask::HighlightMask(gpu::Context& context, gpu::CommandSubmitter& submitter, const VoxelMask& mask)
+MaskImage::MaskImage(gpu::Context& context, gpu::CommandSubmitter& submitter, const VoxelMask& mask)
     : context_(context), submitter_(submitter) {
   update(mask);
 }
 
-void HighlightMask::update(const VoxelMask& mask) {
+void MaskImage::update(const VoxelMask& mask) {
   origin_ = mask.empty() ? glm::ivec3(0) : mask.origin;
   extent_ = mask.empty() ? glm::ivec3(1) : mask.extent;
   const uint32_t limit = context_.limits().maxImageDimension3D;
