@@ -27,6 +27,7 @@ layout(local_size_x_id = 0, local_size_y_id = 1, local_size_z_id = 2) in;
 #include "lib/ray_state.glsl"
 #include "lib/shading.glsl"
 #include "lib/tiles.glsl"
+#include "lib/voxel_mask.glsl"
 #include "lib/whole_volume_march.glsl"
 
 layout(binding = kBindingParams, scalar) uniform Params { RaycastParams params; };
@@ -90,12 +91,12 @@ vec3 atlasGradient(vec4 texel, vec3 coord) {
 vec4 transferTable(float windowed) { return textureLod(transferLut, transferCoordinate(params, windowed), 0.0); }
 
 float highlightMask(vec3 p) {
-  return textureLod(highlightMaskImage, highlightCoordinate(p, params.highlightOrigin, params.highlightInverseExtent),
+  return textureLod(highlightMaskImage, maskCoordinate(p, params.highlightOrigin, params.highlightInverseExtent),
                     0.0).r;
 }
 
 float selectionMask(vec3 p) {
-  return textureLod(selectionMaskImage, highlightCoordinate(p, params.selectionOrigin, params.selectionInverseExtent),
+  return textureLod(selectionMaskImage, maskCoordinate(p, params.selectionOrigin, params.selectionInverseExtent),
                     0.0).r;
 }
 

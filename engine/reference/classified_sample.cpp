@@ -34,7 +34,7 @@ glm::dvec4 classifiedSample(const TraceContext& context, glm::dvec3 p, glm::dvec
     if (context.highlight) {
       const NeighbourhoodHighlight& tint = context.highlight->tint;
       straight = highlightedColor(straight, tint.color, tint.strength,
-                                  highlightWeight(context.highlight->mask, p, scene.interpolation));
+                                  maskWeight(context.highlight->mask, p, scene.interpolation));
     }
     const glm::dvec3 color = scene.shading.enabled ? shadeColor(straight, terms) : straight;
     premultiplied = glm::dvec4(color * c.a, c.a);

@@ -8,6 +8,7 @@
 
 #include "reference/highlight.hpp"
 #include "reference/sampling.hpp"
+#include "reference/voxel_mask_sampling.hpp"
 #include "scene/ray_geometry.hpp"
 #include "scene/scene.hpp"
 #include "volume/bricking.hpp"

@@ -3,16 +3,12 @@
 // the neighbourhood's mask at its point (reconstructed as the volume is, so nearest gives 0
 // or 1), before shading, so that the tinted shape stays lit. The host decides which voxels
 // belong (anim::inNeighbourhood, as for the trajectories and the 2D histogram's brushing).
-// C++ twin: engine/reference/highlight.cpp (highlightWeight, highlightedColor).
+// C++ twin: engine/reference/highlight.cpp (highlightedColor).
 #ifndef VOLTRA_LIB_HIGHLIGHT_GLSL
 #define VOLTRA_LIB_HIGHLIGHT_GLSL
 
 vec3 highlightedColor(vec3 color, vec3 highlight, float strength, float h) {
   return mix(color, highlight, strength * h);
 }
-
-// The mask's normalized texture coordinate at the index-space point p (voxel centres at
-// i + 1/2 in both).
-vec3 highlightCoordinate(vec3 p, vec3 origin, vec3 inverseExtent) { return (p - origin) * inverseExtent; }
 
 #endif

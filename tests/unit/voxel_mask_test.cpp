@@ -1,13 +1,14 @@
-// The neighbourhood's mask (volume/voxel_mask.hpp) and the reference's read of it
-// (reference/highlight.hpp): its box is the set's bounding box and a border of one empty
-// voxel, it holds exactly the set, and reconstructed it is 1 at a voxel of the set, 0 far
-// from it, and the trilinear blend in between.
+// A VoxelMask (volume/voxel_mask.hpp), the reference's read of it
+// (reference/voxel_mask_sampling.hpp) and the tint (reference/highlight.hpp): the mask's box
+// is the set's bounding box and a border of one empty voxel, it holds exactly the set, and
+// reconstructed it is 1 at a voxel of the set, 0 far from it, and the trilinear blend between.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <vector>
 
 #include "reference/highlight.hpp"
+#include "reference/voxel_mask_sampling.hpp"
 #include "volume/voxel_mask.hpp"
 
 namespace voltra {
@@ -45,18 +46,18 @@ TEST(VoxelMask, ReconstructedAsTheVolumeIs) {
   std::vector<glm::ivec3> block;  // voxels [0, 2)^3
   for (int i = 0; i < 8; ++i) block.push_back({i & 1, (i >> 1) & 1, i >> 2});
   const VoxelMask mask = voxelMask(block);
-  using reference::highlightWeight;
+  using reference::maskWeight;
   for (const Interpolation interpolation : {Interpolation::kNearest, Interpolation::kTrilinear}) {
-    EXPECT_EQ(highlightWeight(mask, {1.0, 1.0, 1.0}, interpolation), 1.0);  // between four centres of the set
-    EXPECT_EQ(highlightWeight(mask, {0.5, 1.5, 0.5}, interpolation), 1.0);  // a centre
-    EXPECT_EQ(highlightWeight(mask, {5.5, 0.5, 0.5}, interpolation), 0.0);  // beyond the box
-    EXPECT_EQ(highlightWeight(mask, {-3.0, 0.5, 0.5}, interpolation), 0.0);
+    EXPECT_EQ(maskWeight(mask, {1.0, 1.0, 1.0}, interpolation), 1.0);  // between four centres of the set
+    EXPECT_EQ(maskWeight(mask, {0.5, 1.5, 0.5}, interpolation), 1.0);  // a centre
+    EXPECT_EQ(maskWeight(mask, {5.5, 0.5, 0.5}, interpolation), 0.0);  // beyond the box
+    EXPECT_EQ(maskWeight(mask, {-3.0, 0.5, 0.5}, interpolation), 0.0);
   }
   // Halfway from the last centre of the set to the first outside it, along x.
-  EXPECT_DOUBLE_EQ(highlightWeight(mask, {2.0, 0.5, 0.5}, Interpolation::kTrilinear), 0.5);
-  EXPECT_DOUBLE_EQ(highlightWeight(mask, {2.0, 2.0, 0.5}, Interpolation::kTrilinear), 0.25);
-  EXPECT_EQ(highlightWeight(mask, {1.99, 0.5, 0.5}, Interpolation::kNearest), 1.0);
-  EXPECT_EQ(highlightWeight(mask, {2.01, 0.5, 0.5}, Interpolation::kNearest), 0.0);
+  EXPECT_DOUBLE_EQ(maskWeight(mask, {2.0, 0.5, 0.5}, Interpolation::kTrilinear), 0.5);
+  EXPECT_DOUBLE_EQ(maskWeight(mask, {2.0, 2.0, 0.5}, Interpolation::kTrilinear), 0.25);
+  EXPECT_EQ(maskWeight(mask, {1.99, 0.5, 0.5}, Interpolation::kNearest), 1.0);
+  EXPECT_EQ(maskWeight(mask, {2.01, 0.5, 0.5}, Interpolation::kNearest), 0.0);
   // The tint: the strength times the weight of the way to the highlight colour.
   EXPECT_LT(
       glm::length(reference::highlightedColor({0.2, 0.4, 0.6}, {1.0, 0.0, 1.0}, 0.5, 1.0) - glm::dvec3(0.6, 0.2, 0.8)),
