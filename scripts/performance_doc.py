@@ -370,15 +370,18 @@ def main():
         sys.exit(f"performance_doc: no runs given and none in {DATA}")
     runs = [load_run(p) for p in paths]
     output_dir = os.path.dirname(os.path.abspath(args.output)) if args.output != "-" else os.getcwd()
-    text = page(runs, output_dir)
-    if args.output == "-":
+    write_page(page(runs, output_dir), args.output, "performance_doc")
+
+
+def write_page(text, output, tool):
+    """`text` to stdout for `-`, else to `output` through a temporary file (never half written)."""
+    if output == "-":
         sys.stdout.write(text)
         return
-    temporary = args.output + ".partial"
-    with open(temporary, "w") as f:
+    with open(output + ".partial", "w") as f:
         f.write(text)
-    os.replace(temporary, args.output)
-    print(f"performance_doc: wrote {args.output}", file=sys.stderr)
+    os.replace(output + ".partial", output)
+    print(f"{tool}: wrote {output}", file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -17,6 +17,10 @@ import os
 import statistics
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.dont_write_bytecode = True  # no __pycache__ in scripts/ from the import below
+import performance_doc  # noqa: E402  (write_page)
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, "docs", "viewer")
 DEFAULT_OUTPUT = os.path.join(ROOT, "docs", "viewer-performance.md")
@@ -151,14 +155,7 @@ def main():
         sys.exit(f"viewer_doc: no runs given and none in {DATA}")
     runs = [load_run(p) for p in paths]
     output_dir = os.path.dirname(os.path.abspath(args.output)) if args.output != "-" else os.getcwd()
-    text = page(runs, output_dir)
-    if args.output == "-":
-        sys.stdout.write(text)
-        return
-    with open(args.output + ".partial", "w") as f:
-        f.write(text)
-    os.replace(args.output + ".partial", args.output)
-    print(f"viewer_doc: wrote {args.output}", file=sys.stderr)
+    performance_doc.write_page(page(runs, output_dir), args.output, "viewer_doc")
 
 
 if __name__ == "__main__":
