@@ -145,6 +145,8 @@ def graphics_table(group):
     order, rows = [], {}
     for run in group:
         for result in run["bench"].get("graphics", []):
+            if "sequence" in result:
+                continue
             if result["configuration"] not in rows:
                 order.append(result["configuration"])
                 rows[result["configuration"]] = []
@@ -181,6 +183,24 @@ def graphics_table(group):
         targets.append(f"- the 128³ transition, every t: at most {fmt_ms(transition[worst])} ms ({worst}) against "
                        f"{TRANSITION_TARGET_MS:.0f} ms ({'met' if not over else 'not met in ' + str(len(over)) + ' of ' + str(len(transition)) + ' rows'}).")
     return "\n".join(lines) + ("\n\nAgainst the graphics targets:\n\n" + "\n".join(targets) if targets else "")
+
+
+def sequence_table(group):
+    """The fixed-camera sequences: mean and largest frame, arrived splats reused or all drawn."""
+    rows = {}
+    for run in group:
+        for result in run["bench"].get("graphics", []):
+            if "sequence" in result:
+                rows.setdefault(result["configuration"], []).append(result["sequence"])
+    if not rows:
+        return ""
+    lines = ["| sequence | mean ms per frame | largest frame ms | splats drawn | of them reused |",
+             "|---|---:|---:|---:|---:|"]
+    for name, results in rows.items():
+        lines.append(f"| {name} | {span([r['mean_gpu_ms'] for r in results])} "
+                     f"| {span([r['max_gpu_ms'] for r in results])} | {results[0]['splats_drawn']} "
+                     f"| {results[0]['splats_reused']} |")
+    return "\n".join(lines)
 
 
 def default_rows(group, configuration):
@@ -323,6 +343,13 @@ gradients). Each configuration is a fresh `Renderer` on the loaded volume.
             out.append("The graphics rows (`voltra bench`'s second table): splats, lines and the hybrid, GPU time "
                        "per pass (median over frames but the first, fixed camera):\n")
             out.append(graphics + "\n")
+        sequences = sequence_table(group)
+        if sequences:
+            out.append("The transition as `voltra animate` renders it: frames from t = 0 to 1 with a fixed camera, "
+                       "the arrived splats kept between frames (the default) or every splat drawn each frame "
+                       "(`splats.reuse_arrived` false, as in the rows above); both give the same images "
+                       "([transitions.md](transitions.md#drawing-a-transition), \"Arrived splats reused\"):\n")
+            out.append(sequences + "\n")
         targets = against_targets(group)
         if targets:
             out.append("Against voltra's targets on this workload (twice as fast as VTK's CPU raycaster as quoted "

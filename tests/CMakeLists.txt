@@ -35,7 +35,7 @@ target_precompile_headers(voltra_test_support REUSE_FROM voltra_gpu)
 add_executable(voltra_gpu_tests gpu/closed_form_test.cpp gpu/raycaster_reference_test.cpp gpu/reclassify_test.cpp gpu/variant_test.cpp
   gpu/error_estimate_test.cpp gpu/error_sources_test.cpp gpu/extreme_cases_test.cpp gpu/screen_tiles_test.cpp
   gpu/sparse_render_test.cpp gpu/splat_reference_test.cpp gpu/hybrid_test.cpp gpu/transition_test.cpp gpu/highlight_test.cpp gpu/splat_blend_test.cpp gpu/line_test.cpp
-  gpu/geometry_extremes_test.cpp gpu/default_scene_test.cpp)
+  gpu/geometry_extremes_test.cpp gpu/default_scene_test.cpp gpu/arrived_splats_test.cpp)
 target_link_libraries(voltra_gpu_tests PRIVATE voltra_test_support GTest::gtest_main)
 target_precompile_headers(voltra_gpu_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

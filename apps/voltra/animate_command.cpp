@@ -107,7 +107,8 @@ int runAnimate(const AnimateOptions& options, const GpuOptions& gpu) {
                       {"t", double(steps[i]) / double(kTransitionSteps)},
                       {"gpu_ms", frame.gpuMs},
                       {"passes", passes},
-                      {"splats_drawn", renderer.stats().splatsDrawn}});
+                      {"splats_drawn", renderer.stats().splatsDrawn},
+                      {"splats_reused", frame.splatsReused}});
     gpuMs.push_back(frame.gpuMs);
     frameMs.push_back(frameTime.elapsedMs());
     progress.frameDone(int(i + 1), rendering.elapsedMs());
@@ -127,6 +128,7 @@ int runAnimate(const AnimateOptions& options, const GpuOptions& gpu) {
         {"frames", frames},
         {"median_gpu_ms", median(gpuMs)},
         {"median_frame_ms", median(frameMs)},
+        {"mean_gpu_ms", mean(gpuMs)},
         {"upload_ms", stats.uploadMs},
         {"warm_up_ms", stats.warmUpMs},
         {"load_ms", prepared.loadMs},

@@ -1,5 +1,6 @@
 #include "bench_graphics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -78,14 +79,57 @@ nlohmann::json transition(const nlohmann::json& workload, const nlohmann::json& 
   return document;
 }
 
+// A fixed-camera sequence of `count` frames from t = 0 to 1, as `voltra animate` renders it:
+// the mean and the largest frame, with the arrived splats reused between frames or not.
+nlohmann::json runSequence(gpu::Context& context, const nlohmann::json& workload, const nlohmann::json& delay,
+                           int count, bool reuse) {
+  nlohmann::json document = transition(workload, delay);
+  document["splats"] = {{"reuse_arrived", reuse}};
+  Scene scene = parseScene(document, ".");
+  const io::LoadedVolume own = io::loadVolume(scene.volume);
+  resolveDefaults(scene, own.volume);
+  render::Renderer renderer(context, scene, own.volume);
+  std::vector<double> gpuMs;
+  std::size_t drawn = 0, reused = 0;
+  for (int i = 0; i < count; ++i) {
+    renderer.setAnimationStep(uint32_t(std::llround(double(i) / double(count - 1) * double(kTransitionSteps))));
+    const render::Frame frame = renderer.render();
+    gpuMs.push_back(frame.gpuMs);
+    drawn += frame.splatsDrawn;
+    reused += frame.splatsReused;
+  }
+  const std::string delayName = delay.is_string() ? "d_opt" : "d=" + delay.dump();
+  char name[80];
+  std::snprintf(name, sizeof name, "128^3 animate %s, %d frames, %s", delayName.c_str(), count,
+                reuse ? "arrived reused" : "all drawn");
+  const double meanMs = mean(gpuMs);
+  const double maxMs = *std::max_element(gpuMs.begin(), gpuMs.end());
+  std::printf("%-44s %10.1f mean %10.1f max %12zu splats %12zu reused\n", name, meanMs, maxMs, drawn, reused);
+  std::fflush(stdout);
+  return {{"configuration", name},
+          {"render_mode", nameOf(scene.renderMode)},
+          {"sequence",
+           {{"frames", count},
+            {"delay", delay},
+            {"reuse_arrived", reuse},
+            {"mean_gpu_ms", meanMs},
+            {"max_gpu_ms", maxMs},
+            {"splats_drawn", drawn},
+            {"splats_reused", reused}}},
+          {"image", {scene.image.width, scene.image.height}}};
+}
+
 // Frames of one transition at t in {0, 1/4, 1/2, 1}: the rows of the transition target
-// (one renderer per delay; only the step changes between rows).
+// (one renderer per delay; only the step changes between rows; each frame drawn whole, as
+// after a camera move), then a fixed-camera sequence with and without reusing arrived splats.
 void runTransitionRows(gpu::Context& context, const nlohmann::json& workload, int frames, bool quick,
                        nlohmann::json& results) {
   const std::vector<nlohmann::json> delays =
       quick ? std::vector<nlohmann::json>{"optimal"} : std::vector<nlohmann::json>{0, "optimal"};
   for (const nlohmann::json& delay : delays) {
-    Scene scene = parseScene(transition(workload, delay), ".");
+    nlohmann::json document = transition(workload, delay);
+    document["splats"] = {{"reuse_arrived", false}};
+    Scene scene = parseScene(document, ".");
     const io::LoadedVolume own = io::loadVolume(scene.volume);
     resolveDefaults(scene, own.volume);
     render::Renderer renderer(context, scene, own.volume);
@@ -122,6 +166,10 @@ void runTransitionRows(gpu::Context& context, const nlohmann::json& workload, in
                          {"lines_drawn", frame.linesDrawn},
                          {"image", {scene.image.width, scene.image.height}}});
     }
+  }
+  for (const nlohmann::json& delay : delays) {
+    for (const bool reuse : {true, false})
+      results.push_back(runSequence(context, workload, delay, quick ? 6 : 16, reuse));
   }
 }
 

@@ -176,6 +176,7 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
         {"first_frame_ms", stats.uploadMs + stats.warmUpMs + firstFrameMs},
         {"passes", passes},
         {"splats_drawn", first.splatsDrawn},
+        {"splats_reused", first.splatsReused},
         {"lines_drawn", first.linesDrawn},
         {"samples", first.samples},
         {"bricks_total", stats.bricksTotal},

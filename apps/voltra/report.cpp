@@ -34,4 +34,11 @@ double median(std::vector<double> values, std::size_t first) {
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+double mean(const std::vector<double>& values) {
+  if (values.empty()) return 0.0;
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  return sum / double(values.size());
+}
+
 }  // namespace voltra::app

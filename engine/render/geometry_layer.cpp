@@ -7,7 +7,9 @@ gpu::ImageDesc layerDesc(glm::ivec2 size, const char* name) {
   return {.type = vk::ImageType::e2D,
           .format = vk::Format::eR32G32B32A32Sfloat,
           .extent = {uint32_t(size.x), uint32_t(size.y), 1},
-          .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eColorAttachment,
+          // Transfers: a transition's arrived splats are copied in (render/arrived_splats.hpp).
+          .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eColorAttachment |
+                   vk::ImageUsageFlagBits::eTransferSrc | vk::ImageUsageFlagBits::eTransferDst,
           .name = name};
 }
 

@@ -123,7 +123,9 @@ SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, co
                 splatPipeline(scene, target, trajectoryDegree, scene.neighbourhoodHighlight() != nullptr)),
       descriptors_(context, interface_),
       params_(context, sizeof(shader::GeometryParams), vk::BufferUsageFlagBits::eUniformBuffer,
-              gpu::MemoryUsage::kUpload, "splat parameters") {
+              gpu::MemoryUsage::kUpload, "splat parameters"),
+      reuseArrived_(trajectoryDegree > 0 && scene.splats.reuseArrived && !sorted_ &&
+                    target.output != GeometryOutput::kOver) {
   descriptors_.bindUniformBuffer(shader::kGeometryBindingParams, params_.handle());
   descriptors_.bindSampledImage(shader::kGeometryBindingTransfer, table.image().view(), tableSampler.handle());
   if (target_.output == GeometryOutput::kOver) {
@@ -134,7 +136,9 @@ SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, co
 
 void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::TransitionRecord>& transition, int levels) {
   splats_ = splats.splats;
+  arrived_.invalidate();
   drawFirst_ = 0;
+  drawArrived_ = 0;
   drawCount_ = trajectoryDegree_ > 0 ? 0 : splats_.size();
   const vk::DeviceSize bytes = std::max<vk::DeviceSize>(splats_.size() * sizeof(shader::SplatRecord), 4);
   vertices_ = std::make_unique<gpu::Buffer>(
@@ -170,14 +174,18 @@ void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::Tran
   }
 }
 
-void SplatPass::setTransitionFrame(uint64_t first, uint64_t count, const std::vector<float>& positionParameters) {
+void SplatPass::setTransitionFrame(uint64_t first, uint64_t count, uint64_t arrived,
+                                   const std::vector<float>& positionParameters) {
   if (trajectoryDegree_ == 0) fail("a transition frame for splats that do not move");
   if (first + count > splats_.size())
     fail("transition splats [", first, ", ", first + count, ") beyond the list of ", splats_.size());
   if (positionParameters.size() * sizeof(float) > positionParameters_->size())
     fail(positionParameters.size(), " position parameters for a buffer of ", positionParameters_->size(), " bytes");
+  if (arrived < first || arrived > first + count)
+    fail("arrived transition splats [", first, ", ", arrived, ") outside the drawn [", first, ", ", first + count, ")");
   drawFirst_ = first;
   drawCount_ = count;
+  drawArrived_ = arrived;
   if (!positionParameters.empty()) positionParameters_->write(std::span<const float>(positionParameters));
 }
 
@@ -187,10 +195,25 @@ void SplatPass::setFrame(const shader::GeometryParams& params) {
     const std::vector<uint32_t> order = backToFrontOrder(splatDepths(splats_, params, perspective_));
     order_->write(std::span<const uint32_t>(order));
   }
+  // Forward transitions draw from the list's start, so the arrived records are a prefix.
+  arrivedPlan_ = reuseArrived_ && drawFirst_ == 0 ? arrived_.plan(params, drawArrived_) : ArrivedPlan{};
+  if (arrivedPlan_.use && !arrivedLayer_)
+    arrivedLayer_ = std::make_unique<GeometryLayer>(context_, target_.layer->size(), target_.layer->oit());
 }
 
-void SplatPass::record(const vk::raii::CommandBuffer& cmd) const {
-  const std::vector<gpu::RenderTarget> targets = target_.renderTargets();
+std::vector<ImageUse> SplatPass::uses() const {
+  if (!arrivedPlan_.use) return target_.uses();
+  // The frame's layer is copied into, then drawn into.
+  const gpu::Access copyThenDraw{vk::PipelineStageFlagBits2::eCopy | vk::PipelineStageFlagBits2::eColorAttachmentOutput,
+                                 vk::AccessFlagBits2::eTransferWrite | vk::AccessFlagBits2::eColorAttachmentRead |
+                                     vk::AccessFlagBits2::eColorAttachmentWrite};
+  std::vector<ImageUse> uses;
+  for (const gpu::Image* image : target_.layer->images()) uses.push_back({image, copyThenDraw, true, true});
+  return uses;
+}
+
+void SplatPass::drawRange(const vk::raii::CommandBuffer& cmd, std::span<const gpu::RenderTarget> targets,
+                          uint64_t first, uint64_t count) const {
   const gpu::RenderingScope rendering(cmd, target_.extent(), targets);
   const std::array<vk::Buffer, 2> vertices = {vertices_->handle(),
                                               transition_ ? transition_->handle() : vk::Buffer(nullptr)};
@@ -198,8 +221,61 @@ void SplatPass::record(const vk::raii::CommandBuffer& cmd) const {
             {.extent = target_.extent(),
              .vertexBuffers = std::span(vertices.data(), trajectoryDegree_ > 0 ? 2 : 1),
              .indexBuffer = sorted_ ? order_->handle() : vk::Buffer(nullptr),
-             .count = uint32_t(drawCount_),
-             .first = uint32_t(drawFirst_)});
+             .count = uint32_t(count),
+             .first = uint32_t(first)});
+}
+
+void SplatPass::record(const vk::raii::CommandBuffer& cmd) const {
+  if (arrivedPlan_.use) {
+    recordWithArrived(cmd);
+    return;
+  }
+  const std::vector<gpu::RenderTarget> targets = target_.renderTargets();
+  drawRange(cmd, targets, drawFirst_, drawCount_);
+}
+
+void SplatPass::recordWithArrived(const vk::raii::CommandBuffer& cmd) const {
+  const gpu::Access attachment{vk::PipelineStageFlagBits2::eColorAttachmentOutput,
+                               vk::AccessFlagBits2::eColorAttachmentRead | vk::AccessFlagBits2::eColorAttachmentWrite};
+  const gpu::Access copyRead{vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferRead};
+  const gpu::Access copyWrite{vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite};
+  const std::vector<const gpu::Image*> kept = arrivedLayer_->images();
+  const std::vector<const gpu::Image*> layer = target_.layer->images();
+  // The newly arrived into the kept image, after the last frame's copy out of it (which left
+  // it a copy source).
+  std::vector<gpu::RenderTarget> keptTargets;
+  for (const gpu::Image* image : kept) {
+    gpu::imageBarrier(cmd, image->handle(),
+                      arrivedPlan_.clear ? vk::ImageLayout::eUndefined : vk::ImageLayout::eTransferSrcOptimal,
+                      vk::ImageLayout::eGeneral, copyRead, attachment);
+  }
+  // As GeometryTarget::renderTargets clears the frame's layer (the revealage starts at 1).
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    keptTargets.push_back({.view = kept[i]->view(),
+                           .clear = arrivedPlan_.clear,
+                           .clearValue = i == 2 ? std::array<float, 4>{1, 1, 1, 1} : std::array<float, 4>{}});
+  }
+  if (arrivedPlan_.arrived > arrivedPlan_.drawFrom || arrivedPlan_.clear)
+    drawRange(cmd, keptTargets, arrivedPlan_.drawFrom, arrivedPlan_.arrived - arrivedPlan_.drawFrom);
+  // Copied into the frame's layer, the splats in flight over it.
+  const glm::ivec2 size = target_.layer->size();
+  const vk::ImageCopy region{.srcSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                             .dstSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                             .extent = {uint32_t(size.x), uint32_t(size.y), 1}};
+  // The frame's layer is in GENERAL between passes (render/image_hazards.hpp): it returns there.
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    gpu::imageBarrier(cmd, kept[i]->handle(), vk::ImageLayout::eGeneral, vk::ImageLayout::eTransferSrcOptimal,
+                      attachment, copyRead);
+    gpu::imageBarrier(cmd, layer[i]->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
+                      copyWrite, copyWrite);
+    cmd.copyImage(kept[i]->handle(), vk::ImageLayout::eTransferSrcOptimal, layer[i]->handle(),
+                  vk::ImageLayout::eTransferDstOptimal, region);
+    gpu::imageBarrier(cmd, layer[i]->handle(), vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eGeneral,
+                      copyWrite, attachment);
+  }
+  std::vector<gpu::RenderTarget> targets = target_.renderTargets();
+  for (gpu::RenderTarget& target : targets) target.clear = false;
+  drawRange(cmd, targets, arrivedPlan_.arrived, drawFirst_ + drawCount_ - arrivedPlan_.arrived);
 }
 
 }  // namespace voltra::render

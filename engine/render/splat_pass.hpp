@@ -2,7 +2,8 @@
 // graphics pipeline of shaders/splat.vert and a fragment stage for its target (the geometry
 // layer, an OIT layer, or over the raycast), in index order or back to front. In a
 // transition (trajectory degree > 0) shaders/splat_transition.vert places each splat on
-// its trajectory, and a frame draws the range of the splat list in motion or arrived.
+// its trajectory, and a frame draws the range of the splat list in motion or arrived,
+// reusing the arrived splats of the frames before where it can (render/arrived_splats.hpp).
 #pragma once
 
 #include <memory>
@@ -15,6 +16,7 @@
 #include "gpu/sampler.hpp"
 #include "gpu/shader_interface.hpp"
 #include "plan/splat_set.hpp"
+#include "render/arrived_splats.hpp"
 #include "render/frame_pass.hpp"
 #include "render/geometry_output.hpp"
 #include "render/mask_image.hpp"
@@ -34,17 +36,26 @@ class SplatPass : public FramePass {
   // The splats to draw (after a classification change too); in a transition with their
   // destinations and departure positions (`levels` of them), in the same order.
   void setSplats(const SplatSet& splats, const std::vector<shader::TransitionRecord>& transition = {}, int levels = 0);
-  // A transition's frame: the records [first, first + count) and t_a per departure position.
-  void setTransitionFrame(uint64_t first, uint64_t count, const std::vector<float>& positionParameters);
+  // A transition's frame: the records [first, first + count), of which [first, arrived) are
+  // at their destinations (forward transitions; else arrived = first), and t_a per
+  // departure position.
+  void setTransitionFrame(uint64_t first, uint64_t count, uint64_t arrived,
+                          const std::vector<float>& positionParameters);
   // The frame's parameters; with `blend: sorted` the splats' back-to-front order for its camera.
   void setFrame(const shader::GeometryParams& params);
   std::size_t splatCount() const { return drawCount_; }
+  // Of those, the arrived splats the frame takes from the frames before instead of drawing.
+  std::size_t splatsReused() const { return arrivedPlan_.use ? arrivedPlan_.drawFrom : 0; }
 
   std::string_view name() const override { return "splats"; }
-  std::vector<ImageUse> uses() const override { return target_.uses(); }
+  std::vector<ImageUse> uses() const override;
   void record(const vk::raii::CommandBuffer& cmd) const override;
 
  private:
+  void drawRange(const vk::raii::CommandBuffer& cmd, std::span<const gpu::RenderTarget> targets, uint64_t first,
+                 uint64_t count) const;
+  void recordWithArrived(const vk::raii::CommandBuffer& cmd) const;
+
   gpu::Context& context_;
   gpu::CommandSubmitter& submitter_;
   GeometryTarget target_;
@@ -64,6 +75,11 @@ class SplatPass : public FramePass {
   std::unique_ptr<gpu::Buffer> positionParameters_;  // t_a per departure position (transition only)
   uint64_t drawFirst_ = 0;
   uint64_t drawCount_ = 0;
+  uint64_t drawArrived_ = 0;  // records [drawFirst_, drawArrived_) are at their destinations
+  bool reuseArrived_;         // a forward transition into a layer, blended in list order
+  ArrivedSplats arrived_;
+  ArrivedPlan arrivedPlan_;
+  std::unique_ptr<GeometryLayer> arrivedLayer_;  // the arrived splats' layer, made at the first use
 };
 
 }  // namespace voltra::render

@@ -94,6 +94,7 @@ void parseGeometry(ObjectReader& root, Scene& scene, const std::filesystem::path
     scene.splats.kernel = splats.choice("kernel", scene.splats.kernel);
     scene.splats.blend = splats.choice("blend", scene.splats.blend);
     scene.splats.size = splats.number("size", scene.splats.size);
+    scene.splats.reuseArrived = splats.boolean("reuse_arrived", scene.splats.reuseArrived);
     require(scene.splats.size > 0.0 && scene.splats.size <= 64.0, "splats.size", "must be in (0, 64]");
     splats.finish();
   }
@@ -118,8 +119,10 @@ void writeGeometry(const Scene& scene, nlohmann::json& out) {
     out["hybrid"] = {{"axis", nameOf(scene.hybrid.axis)}, {"index", scene.hybrid.index}};
   }
   if (scene.hasSplats()) {
-    out["splats"] = {
-        {"kernel", nameOf(scene.splats.kernel)}, {"blend", nameOf(scene.splats.blend)}, {"size", scene.splats.size}};
+    out["splats"] = {{"kernel", nameOf(scene.splats.kernel)},
+                     {"blend", nameOf(scene.splats.blend)},
+                     {"size", scene.splats.size},
+                     {"reuse_arrived", scene.splats.reuseArrived}};
   }
   if (scene.hasLines() || scene.lines.file) {
     json lines = {{"color", scene.lines.colorByValue ? json("by_value") : vec(scene.lines.color)},

@@ -101,6 +101,9 @@ struct SplatSettings {
   SplatBlend blend = SplatBlend::kUnsorted;
   // Point size = size x kernel's factor (2.5 Gaussian, 1 flat) x the projected voxel unit.
   double size = 1.0;
+  // A transition's arrived splats kept in an image between frames of one camera, and only
+  // the newly arrived drawn over it (render/arrived_splats.hpp); costs the layer's size again.
+  bool reuseArrived = true;
 };
 
 // A polyline in world coordinates; its colour (straight RGBA) or the lines' default.

@@ -109,6 +109,9 @@ TEST_F(AnimateRenders, WritesNumberedImagesAtEvenlySpacedStepsWithAReport) {
   // Nothing has left at t = 0; at t = 1 every animated voxel is a splat in the histogram.
   EXPECT_EQ(report["frames"][0]["splats_drawn"], 0);
   EXPECT_GT(report["frames"][3]["splats_drawn"].get<std::size_t>(), report["frames"][1]["splats_drawn"]);
+  for (const auto& frame : report["frames"])
+    EXPECT_LE(frame["splats_reused"].get<std::size_t>(), frame["splats_drawn"].get<std::size_t>()) << frame;
+  EXPECT_GT(report["mean_gpu_ms"].get<double>(), 0.0);
 }
 
 TEST_F(AnimateRenders, WritesAnMp4WhoseFramesSizeAndRateReadBack) {

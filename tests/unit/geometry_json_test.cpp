@@ -28,7 +28,7 @@ std::string errorOf(json document, const std::filesystem::path& base = ".") {
 TEST(GeometryJson, KeysRoundTrip) {
   json document = base();
   document.merge_patch(json::parse(R"({"render_mode": "hybrid", "hybrid": {"axis": "y", "index": 3},
-    "splats": {"kernel": "flat", "blend": "sorted", "size": 1.5}, "compositing": "over",
+    "splats": {"kernel": "flat", "blend": "sorted", "size": 1.5, "reuse_arrived": false}, "compositing": "over",
     "lines": {"polylines": [{"points": [[0, 0, 0], [1, 2, 3]], "color": [1, 0, 0, 0.5]}, {"points": [[4, 4, 4]]}],
               "width": 2, "rasterization": "bresenham", "lit": false, "diffuse_exponent": 2}})"));
   const Scene scene = parseScene(document, ".");
@@ -37,6 +37,8 @@ TEST(GeometryJson, KeysRoundTrip) {
   EXPECT_EQ(scene.hybrid.index, 3);
   EXPECT_EQ(scene.splats.kernel, SplatKernel::kFlat);
   EXPECT_EQ(scene.splats.blend, SplatBlend::kSorted);
+  EXPECT_FALSE(scene.splats.reuseArrived);
+  EXPECT_TRUE(parseScene(base(), ".").splats.reuseArrived);
   EXPECT_EQ(scene.compositing, GeometryCompositing::kOver);
   ASSERT_EQ(scene.lines.polylines.size(), 2u);
   EXPECT_EQ(scene.lines.segmentCount(), 1u);
@@ -44,6 +46,7 @@ TEST(GeometryJson, KeysRoundTrip) {
   const Scene again = parseScene(sceneToJson(scene), ".");
   EXPECT_EQ(again.hybrid.index, 3);
   EXPECT_EQ(again.splats.size, 1.5);
+  EXPECT_FALSE(again.splats.reuseArrived);
   EXPECT_EQ(again.lines.polylines[0].points[1], glm::dvec3(1, 2, 3));
   EXPECT_EQ(*again.lines.polylines[0].color, glm::dvec4(1, 0, 0, 0.5));
   EXPECT_FALSE(again.lines.lit);
@@ -95,6 +98,10 @@ TEST(GeometryJson, KeysThatDoNotApplyAreRefusedNamingBoth) {
   EXPECT_NE(errorOf(oit).find("splats.blend \"weighted_oit\" does not apply with compositing \"over\""),
             std::string::npos)
       << errorOf(oit);
+  json reuse = base();
+  reuse["render_mode"] = "splats";
+  reuse["splats"] = {{"reuse_arrived", "yes"}};
+  EXPECT_NE(errorOf(reuse).find("splats.reuse_arrived: expected true or false"), std::string::npos) << errorOf(reuse);
   json width = base();
   width["lines"] = {{"polylines", json::array()}, {"width", 0}};
   EXPECT_NE(errorOf(width).find("lines.width"), std::string::npos);
