@@ -2,14 +2,15 @@
 
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 #include "core/error.hpp"
 #include "gpu/staging.hpp"
 
 namespace voltra::render {
 
-MaskImage::MaskImage(gpu::Context& context, gpu::CommandSubmitter& submitter, const VoxelMask& mask)
-    : context_(context), submitter_(submitter) {
+MaskImage::MaskImage(gpu::Context& context, gpu::CommandSubmitter& submitter, const VoxelMask& mask, std::string key)
+    : context_(context), submitter_(submitter), key_(std::move(key)) {
   update(mask);
 }
 
@@ -18,7 +19,7 @@ void MaskImage::update(const VoxelMask& mask) {
   extent_ = mask.empty() ? glm::ivec3(1) : mask.extent;
   const uint32_t limit = context_.limits().maxImageDimension3D;
   if (glm::any(glm::greaterThan(glm::uvec3(extent_), glm::uvec3(limit)))) {
-    fail("trajectories.highlight: the neighbourhood's box of ", extent_.x, "x", extent_.y, "x", extent_.z,
+    fail(key_, ": the box of its ", extent_.x, "x", extent_.y, "x", extent_.z,
          " voxels exceeds the device's 3D images (", limit, " per side)");
   }
   const vk::Extent3D extent{uint32_t(extent_.x), uint32_t(extent_.y), uint32_t(extent_.z)};
@@ -27,7 +28,7 @@ void MaskImage::update(const VoxelMask& mask) {
                                .format = vk::Format::eR8Unorm,
                                .extent = extent,
                                .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
-                               .name = "highlight mask"});
+                               .name = key_ + " mask"});
   const gpu::ImageRegionUpload region{.offset = {0, 0, 0}, .extent = extent, .fill = [&](std::span<std::byte> out) {
                                         if (mask.empty()) {
                                           std::fill(out.begin(), out.end(), std::byte{0});

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include <glm/glm.hpp>
 
@@ -19,7 +20,9 @@ namespace voltra::render {
 
 class MaskImage {
  public:
-  MaskImage(gpu::Context& context, gpu::CommandSubmitter& submitter, const VoxelMask& mask);
+  // `key`: the scene key the mask comes from, named by an error (trajectories.highlight,
+  // animation.select).
+  MaskImage(gpu::Context& context, gpu::CommandSubmitter& submitter, const VoxelMask& mask, std::string key);
 
   // A new image of `mask`; an empty mask gives one zero texel: nothing is tinted. Passes
   // bound to the old image bind again (RaycastPass::bindResources, SplatPass::setSplats).
@@ -32,6 +35,7 @@ class MaskImage {
  private:
   gpu::Context& context_;
   gpu::CommandSubmitter& submitter_;
+  std::string key_;
   glm::ivec3 origin_{0};
   glm::ivec3 extent_{1};
   std::unique_ptr<gpu::Image> image_;

@@ -52,8 +52,9 @@ Renderer::Renderer(gpu::Context& context, const Scene& scene, const Volume& volu
     log::info("transition: ", transition_->splats.splats.size(), " voxels animated over ", transition_->settings.levels,
               " levels in ", time.elapsedMs(), " ms");
     // Empty (one zero texel) without trajectories.highlight: the splats' shader binds it.
-    highlight_ = std::make_unique<MaskImage>(context_, submitter_, transition_->highlight);
-    if (transition_->positional) selection_ = std::make_unique<MaskImage>(context_, submitter_, transition_->selection);
+    highlight_ = std::make_unique<MaskImage>(context_, submitter_, transition_->highlight, "trajectories.highlight");
+    if (transition_->positional)
+      selection_ = std::make_unique<MaskImage>(context_, submitter_, transition_->selection, "animation.select");
   }
   if (scene_.hasGeometry()) {
     geometry_ =
