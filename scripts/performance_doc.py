@@ -387,17 +387,22 @@ NVIDIA GPU: `scripts/bench.sh --report --device NVIDIA`) adds its own file to
     return "\n".join(out)
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("runs", nargs="*", help="run files (default: docs/performance/*.json)")
-    parser.add_argument("-o", "--output", default=DEFAULT_OUTPUT, help="the page to write, or - for stdout")
+def page_tool(tool, description, data, default_output, load, render):
+    """A generated page's command line: run files (default: every JSON file in `data`) -> the page."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("runs", nargs="*", help=f"run files (default: {os.path.relpath(data)}/*.json)")
+    parser.add_argument("-o", "--output", default=default_output, help="the page to write, or - for stdout")
     args = parser.parse_args()
-    paths = args.runs or sorted(glob.glob(os.path.join(DATA, "*.json")))
+    paths = args.runs or sorted(glob.glob(os.path.join(data, "*.json")))
     if not paths:
-        sys.exit(f"performance_doc: no runs given and none in {DATA}")
-    runs = [load_run(p) for p in paths]
+        sys.exit(f"{tool}: no runs given and none in {data}")
+    runs = [load(p) for p in paths]
     output_dir = os.path.dirname(os.path.abspath(args.output)) if args.output != "-" else os.getcwd()
-    write_page(page(runs, output_dir), args.output, "performance_doc")
+    write_page(render(runs, output_dir), args.output, tool)
+
+
+def main():
+    page_tool("performance_doc", __doc__.split("\n")[0], DATA, DEFAULT_OUTPUT, load_run, page)
 
 
 def write_page(text, output, tool):

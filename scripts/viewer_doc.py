@@ -10,8 +10,6 @@ run. `-o -` prints the page to stdout.
 
 Debian's /usr/bin/python3 only; no third-party modules.
 """
-import argparse
-import glob
 import json
 import os
 import statistics
@@ -19,7 +17,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.dont_write_bytecode = True  # no __pycache__ in scripts/ from the import below
-import performance_doc  # noqa: E402  (write_page)
+import performance_doc  # noqa: E402  (page_tool, write_page)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, "docs", "viewer")
@@ -146,16 +144,7 @@ def load_run(path):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("runs", nargs="*", help="run files (default: docs/viewer/*.json)")
-    parser.add_argument("-o", "--output", default=DEFAULT_OUTPUT, help="the page to write, or - for stdout")
-    args = parser.parse_args()
-    paths = args.runs or sorted(glob.glob(os.path.join(DATA, "*.json")))
-    if not paths:
-        sys.exit(f"viewer_doc: no runs given and none in {DATA}")
-    runs = [load_run(p) for p in paths]
-    output_dir = os.path.dirname(os.path.abspath(args.output)) if args.output != "-" else os.getcwd()
-    performance_doc.write_page(page(runs, output_dir), args.output, "viewer_doc")
+    performance_doc.page_tool("viewer_doc", __doc__.split("\n")[0], DATA, DEFAULT_OUTPUT, load_run, page)
 
 
 if __name__ == "__main__":

@@ -79,16 +79,36 @@ nlohmann::json transition(const nlohmann::json& workload, const nlohmann::json& 
   return document;
 }
 
+Scene withDefaults(Scene scene, const Volume& volume) {
+  resolveDefaults(scene, volume);
+  return scene;
+}
+
+nlohmann::json transitionDocument(const nlohmann::json& workload, const nlohmann::json& delay, bool reuse) {
+  nlohmann::json document = transition(workload, delay);
+  document["splats"] = {{"reuse_arrived", reuse}};
+  return document;
+}
+
+// The transition of `delay`, its generated volume and a renderer, arrived splats reused or not.
+struct TransitionRun {
+  TransitionRun(gpu::Context& context, const nlohmann::json& workload, const nlohmann::json& delay, bool reuse)
+      : document(transitionDocument(workload, delay, reuse)),
+        own(io::loadVolume(parseScene(document, ".").volume)),
+        scene(withDefaults(parseScene(document, "."), own.volume)),
+        renderer(context, scene, own.volume) {}
+  nlohmann::json document;
+  io::LoadedVolume own;
+  Scene scene;
+  render::Renderer renderer;
+};
+
 // A fixed-camera sequence of `count` frames from t = 0 to 1, as `voltra animate` renders it:
 // the mean and the largest frame, with the arrived splats reused between frames or not.
 nlohmann::json runSequence(gpu::Context& context, const nlohmann::json& workload, const nlohmann::json& delay,
                            int count, bool reuse) {
-  nlohmann::json document = transition(workload, delay);
-  document["splats"] = {{"reuse_arrived", reuse}};
-  Scene scene = parseScene(document, ".");
-  const io::LoadedVolume own = io::loadVolume(scene.volume);
-  resolveDefaults(scene, own.volume);
-  render::Renderer renderer(context, scene, own.volume);
+  TransitionRun run(context, workload, delay, reuse);
+  render::Renderer& renderer = run.renderer;
   std::vector<double> gpuMs;
   std::size_t drawn = 0, reused = 0;
   for (int i = 0; i < count; ++i) {
@@ -107,7 +127,7 @@ nlohmann::json runSequence(gpu::Context& context, const nlohmann::json& workload
   std::printf("%-44s %10.1f mean %10.1f max %12zu splats %12zu reused\n", name, meanMs, maxMs, drawn, reused);
   std::fflush(stdout);
   return {{"configuration", name},
-          {"render_mode", nameOf(scene.renderMode)},
+          {"render_mode", nameOf(run.scene.renderMode)},
           {"sequence",
            {{"frames", count},
             {"delay", delay},
@@ -116,7 +136,7 @@ nlohmann::json runSequence(gpu::Context& context, const nlohmann::json& workload
             {"max_gpu_ms", maxMs},
             {"splats_drawn", drawn},
             {"splats_reused", reused}}},
-          {"image", {scene.image.width, scene.image.height}}};
+          {"image", {run.scene.image.width, run.scene.image.height}}};
 }
 
 // Frames of one transition at t in {0, 1/4, 1/2, 1}: the rows of the transition target
@@ -127,12 +147,9 @@ void runTransitionRows(gpu::Context& context, const nlohmann::json& workload, in
   const std::vector<nlohmann::json> delays =
       quick ? std::vector<nlohmann::json>{"optimal"} : std::vector<nlohmann::json>{0, "optimal"};
   for (const nlohmann::json& delay : delays) {
-    nlohmann::json document = transition(workload, delay);
-    document["splats"] = {{"reuse_arrived", false}};
-    Scene scene = parseScene(document, ".");
-    const io::LoadedVolume own = io::loadVolume(scene.volume);
-    resolveDefaults(scene, own.volume);
-    render::Renderer renderer(context, scene, own.volume);
+    TransitionRun run(context, workload, delay, false);
+    render::Renderer& renderer = run.renderer;
+    const Scene& scene = run.scene;
     for (const double t : quick ? std::vector<double>{0.5} : std::vector<double>{0.0, 0.25, 0.5, 1.0}) {
       renderer.setAnimationStep(uint32_t(std::llround(t * double(kTransitionSteps))));
       std::vector<double> gpuMs;
