@@ -5,7 +5,7 @@
 // layer they leave in an image of its own, draws only the voxels arrived since into it,
 // copies it into the frame's layer and draws the voxels in flight over it: the blend runs
 // the same operations in the same order as one draw of the whole range, so the frame is the
-// same to the bit (GpuTest.ReusedArrivedSplatsGiveTheFrameOfOneDraw). Sorted blending (an
+// same to the bit (ReusedArrivedSplats.GiveTheFrameOfOneDraw). Sorted blending (an
 // order by depth) and compositing "over" (splats blended into the raycast's colour) do not.
 #pragma once
 
