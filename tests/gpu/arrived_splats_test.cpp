@@ -68,12 +68,6 @@ nlohmann::json sequenceScene(const char* blend) {
   return document;
 }
 
-double maxDifference(const std::vector<float>& a, const std::vector<float>& b) {
-  double worst = a.size() == b.size() ? 0.0 : 1e30;
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) worst = std::max(worst, double(std::abs(a[i] - b[i])));
-  return worst;
-}
-
 class ReusedArrivedSplats : public GpuTest, public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(ReusedArrivedSplats, GiveTheFrameOfOneDraw) {
@@ -90,21 +84,21 @@ TEST_P(ReusedArrivedSplats, GiveTheFrameOfOneDraw) {
   const TransferFunction narrower({{0.0, {0, 0, 0, 0}}, {0.3, {0.1, 0.3, 0.9, 0.05}}, {1, {1, 0.9, 0.5, 0.7}}});
   struct Step {
     double t;
+    bool reuses;  // the frame before left arrived splats this one can take
     bool moveCamera = false;
     bool newTransfer = false;
   };
   // Arrivals grow, repeat, the camera moves, t steps back, the classification changes, all arrive.
-  const std::vector<Step> steps = {{0.2},
-                                   {0.45},
-                                   {0.7},
-                                   {0.7},
-                                   {0.85, true},
-                                   {0.9, true},
-                                   {0.5, true},
-                                   {0.75, true, true},
-                                   {0.95, true, true},
-                                   {1.0, true, true}};
-  std::size_t reusedFrames = 0;
+  const std::vector<Step> steps = {{0.2, false},
+                                   {0.45, true},
+                                   {0.7, true},
+                                   {0.7, true},
+                                   {0.85, false, true},
+                                   {0.9, true, true},
+                                   {0.5, false, true},
+                                   {0.75, false, true, true},
+                                   {0.95, true, true, true},
+                                   {1.0, true, true, true}};
   bool narrowed = false;
   for (const Step& step : steps) {
     const uint32_t k = uint32_t(std::llround(step.t * kSteps));
@@ -121,13 +115,12 @@ TEST_P(ReusedArrivedSplats, GiveTheFrameOfOneDraw) {
     SCOPED_TRACE(testing::Message() << "t = " << step.t);
     EXPECT_EQ(a.splatsDrawn, b.splatsDrawn);
     EXPECT_EQ(b.splatsReused, 0u);
-    EXPECT_LT(a.splatsReused, a.splatsDrawn + 1);
-    EXPECT_EQ(maxDifference(a.rgba, b.rgba), 0.0);
-    if (a.splatsReused > 0) ++reusedFrames;
+    EXPECT_EQ(a.splatsReused > 0, step.reuses) << a.splatsReused;
+    EXPECT_LE(a.splatsReused, a.splatsDrawn);
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    EXPECT_EQ(maxDifference(a, b), 0.0);
     EXPECT_GT(a.linesDrawn, 0u);
   }
-  // Reused at 0.45, 0.7 (twice), 0.9, and 0.95 and 1 after the classification's first frame.
-  EXPECT_GE(reusedFrames, 5u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Blends, ReusedArrivedSplats, ::testing::Values("unsorted", "weighted_oit"),
