@@ -256,22 +256,18 @@ TransitionFrame transitionFrame(const TransitionModel& model, glm::ivec3 volumeD
 
   const uint32_t first = state.raycastFirstLevel, end = state.raycastEndLevel;
   constexpr double kInf = RaycastKeep::kInf;
-  if (const std::optional<int> axis = coordinateAxis(model.levels.attribute);
-      axis && model.keepRule == shader::kKeepByCoordinate) {
-    // The kept voxel planes' faces, compared with the sample's coordinate: the unselected
-    // voxels of the departed planes stay.
-    const uint32_t levels = uint32_t(model.settings.levels);
-    frame.keep.axis = *axis;
-    frame.keep.kept = first < end ? glm::dvec2(first == 0 ? -kInf : double(model.levels.firstBin + int(first)),
-                                               end == levels ? kInf : double(model.levels.firstBin + int(end)))
-                                  : glm::dvec2(kInf, kInf);
-    return frame;
-  }
   if (const std::optional<int> axis = coordinateAxis(model.levels.attribute)) {
-    if (first < end) {
-      const uint32_t levels = uint32_t(model.settings.levels);
-      frame.crop.lo[*axis] = first == 0 ? 0.0 : double(model.levels.firstBin + int(first));
-      frame.crop.hi[*axis] = end == levels ? double(volumeDims[*axis]) : double(model.levels.firstBin + int(end));
+    // The kept voxel planes [lo, hi) along the axis, open where they reach the volume's end.
+    const uint32_t levels = uint32_t(model.settings.levels);
+    const double lo = first == 0 ? -kInf : double(model.levels.firstBin + int(first));
+    const double hi = end == levels ? kInf : double(model.levels.firstBin + int(end));
+    if (model.keepRule == shader::kKeepByCoordinate) {
+      // Compared with the sample's coordinate: the unselected voxels of the departed planes stay.
+      frame.keep.axis = *axis;
+      frame.keep.kept = first < end ? glm::dvec2(lo, hi) : glm::dvec2(kInf, kInf);
+    } else if (first < end) {
+      frame.crop.lo[*axis] = std::max(lo, 0.0);
+      frame.crop.hi[*axis] = std::min(hi, double(volumeDims[*axis]));
       frame.crop.cropped = frame.crop.lo[*axis] > 0.0 || frame.crop.hi[*axis] < volumeDims[*axis];
     } else {
       frame.keep.kept = {kInf, kInf};  // every animated voxel has left the grid
