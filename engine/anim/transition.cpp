@@ -81,6 +81,7 @@ TransitionState transitionState(const TransitionSettings& transition, const std:
   const uint64_t total = offsets.back();
   if (!transition.reverse) {
     state.splats = {0, offsets[moved.departed]};
+    state.splatsAtDestination = offsets[moved.arrived];
   } else {
     state.splats = {offsets[moved.arrived], total - offsets[moved.arrived]};
   }

@@ -60,6 +60,9 @@ struct TransitionState {
   std::vector<MovingLevel> moving;  // positions [arrived, departed), ascending position
   // Forward: the departed prefix; reverse: the not yet arrived suffix (still in the histogram or on their way).
   RecordRange splats;
+  // Records [splats.first, splats.first + splatsAtDestination) have arrived (t_a = 1): forward,
+  // the prefix [0, offsets[arrived]); reverse, none (the arrived are back in the grid).
+  uint64_t splatsAtDestination = 0;
   // The levels q in [first, end) that the raycaster keeps in the grid: forward, those not
   // departed; reverse, those arrived. Empty when first == end.
   uint32_t raycastFirstLevel = 0;

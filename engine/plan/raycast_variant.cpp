@@ -48,7 +48,7 @@ RaycastVariant raycastVariant(const Scene& scene, const TransferRamps* ramps) {
                                scene.animation->delay.attribute != DelayAttribute::kGradient;
   variant.crop = (scene.renderMode == RenderMode::kHybrid && scene.hybrid.index > 0) ||
                  (coordinateDelay && variant.keep != shader::kKeepByCoordinate);
-  variant.selectionMask = scene.animation && (scene.animation->select.sphere || scene.animation->select.box);
+  variant.selectionMask = scene.animation && scene.animation->select.positional();
   if (ramps) {
     variant.exactTransfer = true;
     variant.alphaRamps = rampCapacity(int(ramps->alpha.size()));

@@ -127,7 +127,7 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
       attributes, attribute, attribute == DelayAttribute::kGradient ? animation.gradientBins : animation.intensityBins);
   model.keepRule = raycastKeepRule(scene);
   model.gradientPerVoxelUnit = volume.voxelUnit();
-  model.positional = animation.select.sphere || animation.select.box;
+  model.positional = animation.select.positional();
   if (model.positional) model.selection = positionalSelection(volume, animation.select);
   if (animation.select.window) {
     model.selectedWindowed = {
@@ -247,6 +247,7 @@ TransitionFrame transitionFrame(const TransitionModel& model, glm::ivec3 volumeD
   if (model.gridShare == GridShare::kNever) {
     // Between two blended states no animated voxel is in the grid: all are splats, always.
     frame.state.splats = {0, model.offsets.back()};
+    frame.state.splatsAtDestination = model.offsets[frame.state.arrived];
     frame.state.raycastFirstLevel = frame.state.raycastEndLevel = 0;
   }
   const anim::TransitionState& state = frame.state;

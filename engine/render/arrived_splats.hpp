@@ -16,25 +16,28 @@
 
 namespace voltra::render {
 
-// What one frame does with the image of arrived splats.
+// What one frame does with the image of arrived splats, in records of the splat list.
 struct ArrivedPlan {
   bool use = false;       // the frame's layer starts as the image (else the splats draw alone)
   bool clear = false;     // the image starts anew (the camera or the splats changed)
-  uint64_t drawFrom = 0;  // records [drawFrom, arrived) are drawn into the image this frame
-  uint64_t arrived = 0;   // records [0, arrived) are in the image after it
+  uint64_t first = 0;     // the image holds records [first, end) after the frame,
+  uint64_t drawFrom = 0;  // of which [drawFrom, end) are drawn into it this frame
+  uint64_t end = 0;
+  uint64_t reused() const { return use ? drawFrom - first : 0; }
 };
 
 class ArrivedSplats {
  public:
-  // The frame's plan for `arrived` records at their destinations seen with `params`; what
-  // the image holds afterwards is remembered for the next frame.
-  ArrivedPlan plan(const shader::GeometryParams& params, uint64_t arrived);
+  // The frame's plan for the records [first, first + count) at their destinations, seen
+  // with `params`; what the image holds afterwards is remembered for the next frame.
+  ArrivedPlan plan(const shader::GeometryParams& params, uint64_t first, uint64_t count);
   // New splats, destinations or colours: the image holds nothing that can be reused.
   void invalidate() { params_.reset(); }
 
  private:
   std::optional<shader::GeometryParams> params_;  // the frame the image was drawn for
-  uint64_t arrived_ = 0;
+  uint64_t first_ = 0;
+  uint64_t end_ = 0;
 };
 
 }  // namespace voltra::render

@@ -98,17 +98,8 @@ void GeometryPasses::setFrame(const Scene& scene, const Volume& volume, const Vi
 }
 
 void GeometryPasses::setTransitionFrame(const TransitionFrame& frame) {
-  if (!splats_) return;
-  const anim::RecordRange range = frame.state.splats;
-  // Forward, positions [0, arrived) sit at their destinations: records [0, offsets[arrived]).
-  uint64_t arrived = range.first;
-  if (transition_ && range.first == 0 && frame.state.arrived < transition_->offsets.size()) {
-    const auto& t = frame.positionParameters;
-    bool atDestinations = frame.state.arrived <= t.size();
-    for (uint32_t p = 0; atDestinations && p < frame.state.arrived; ++p) atDestinations = t[p] == 1.0f;
-    if (atDestinations) arrived = std::min<uint64_t>(transition_->offsets[frame.state.arrived], range.count);
-  }
-  splats_->setTransitionFrame(range.first, range.count, arrived, frame.positionParameters);
+  if (splats_)
+    splats_->setTransitionFrame(frame.state.splats, frame.state.splatsAtDestination, frame.positionParameters);
 }
 
 void GeometryPasses::reclassify(const Scene& scene, const Volume& volume, const ClassificationTables& tables,

@@ -138,7 +138,7 @@ void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::Tran
   splats_ = splats.splats;
   arrived_.invalidate();
   drawFirst_ = 0;
-  drawArrived_ = 0;
+  atDestination_ = 0;
   drawCount_ = trajectoryDegree_ > 0 ? 0 : splats_.size();
   const vk::DeviceSize bytes = std::max<vk::DeviceSize>(splats_.size() * sizeof(shader::SplatRecord), 4);
   vertices_ = std::make_unique<gpu::Buffer>(
@@ -174,18 +174,18 @@ void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::Tran
   }
 }
 
-void SplatPass::setTransitionFrame(uint64_t first, uint64_t count, uint64_t arrived,
+void SplatPass::setTransitionFrame(anim::RecordRange drawn, uint64_t atDestination,
                                    const std::vector<float>& positionParameters) {
   if (trajectoryDegree_ == 0) fail("a transition frame for splats that do not move");
-  if (first + count > splats_.size())
-    fail("transition splats [", first, ", ", first + count, ") beyond the list of ", splats_.size());
+  if (drawn.first + drawn.count > splats_.size())
+    fail("transition splats [", drawn.first, ", ", drawn.first + drawn.count, ") beyond the list of ", splats_.size());
+  if (atDestination > drawn.count)
+    fail(atDestination, " transition splats at their destinations of ", drawn.count, " drawn");
   if (positionParameters.size() * sizeof(float) > positionParameters_->size())
     fail(positionParameters.size(), " position parameters for a buffer of ", positionParameters_->size(), " bytes");
-  if (arrived < first || arrived > first + count)
-    fail("arrived transition splats [", first, ", ", arrived, ") outside the drawn [", first, ", ", first + count, ")");
-  drawFirst_ = first;
-  drawCount_ = count;
-  drawArrived_ = arrived;
+  drawFirst_ = drawn.first;
+  drawCount_ = drawn.count;
+  atDestination_ = atDestination;
   if (!positionParameters.empty()) positionParameters_->write(std::span<const float>(positionParameters));
 }
 
@@ -195,8 +195,7 @@ void SplatPass::setFrame(const shader::GeometryParams& params) {
     const std::vector<uint32_t> order = backToFrontOrder(splatDepths(splats_, params, perspective_));
     order_->write(std::span<const uint32_t>(order));
   }
-  // Forward transitions draw from the list's start, so the arrived records are a prefix.
-  arrivedPlan_ = reuseArrived_ && drawFirst_ == 0 ? arrived_.plan(params, drawArrived_) : ArrivedPlan{};
+  arrivedPlan_ = reuseArrived_ ? arrived_.plan(params, drawFirst_, atDestination_) : ArrivedPlan{};
   if (arrivedPlan_.use && !arrivedLayer_)
     arrivedLayer_ = std::make_unique<GeometryLayer>(context_, target_.layer->size(), target_.layer->oit());
 }
@@ -255,8 +254,8 @@ void SplatPass::recordWithArrived(const vk::raii::CommandBuffer& cmd) const {
                            .clear = arrivedPlan_.clear,
                            .clearValue = i == 2 ? std::array<float, 4>{1, 1, 1, 1} : std::array<float, 4>{}});
   }
-  if (arrivedPlan_.arrived > arrivedPlan_.drawFrom || arrivedPlan_.clear)
-    drawRange(cmd, keptTargets, arrivedPlan_.drawFrom, arrivedPlan_.arrived - arrivedPlan_.drawFrom);
+  if (arrivedPlan_.end > arrivedPlan_.drawFrom || arrivedPlan_.clear)
+    drawRange(cmd, keptTargets, arrivedPlan_.drawFrom, arrivedPlan_.end - arrivedPlan_.drawFrom);
   // Copied into the frame's layer, the splats in flight over it.
   const glm::ivec2 size = target_.layer->size();
   const vk::ImageCopy region{.srcSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
@@ -275,7 +274,7 @@ void SplatPass::recordWithArrived(const vk::raii::CommandBuffer& cmd) const {
   }
   std::vector<gpu::RenderTarget> targets = target_.renderTargets();
   for (gpu::RenderTarget& target : targets) target.clear = false;
-  drawRange(cmd, targets, arrivedPlan_.arrived, drawFirst_ + drawCount_ - arrivedPlan_.arrived);
+  drawRange(cmd, targets, arrivedPlan_.end, drawFirst_ + drawCount_ - arrivedPlan_.end);
 }
 
 }  // namespace voltra::render

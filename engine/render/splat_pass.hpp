@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "anim/transition.hpp"
 #include "gpu/buffer.hpp"
 #include "gpu/commands.hpp"
 #include "gpu/context.hpp"
@@ -36,16 +37,15 @@ class SplatPass : public FramePass {
   // The splats to draw (after a classification change too); in a transition with their
   // destinations and departure positions (`levels` of them), in the same order.
   void setSplats(const SplatSet& splats, const std::vector<shader::TransitionRecord>& transition = {}, int levels = 0);
-  // A transition's frame: the records [first, first + count), of which [first, arrived) are
-  // at their destinations (forward transitions; else arrived = first), and t_a per
-  // departure position.
-  void setTransitionFrame(uint64_t first, uint64_t count, uint64_t arrived,
+  // A transition's frame: the records `drawn`, of which the first `atDestination` have
+  // arrived (anim::TransitionState), and t_a per departure position.
+  void setTransitionFrame(anim::RecordRange drawn, uint64_t atDestination,
                           const std::vector<float>& positionParameters);
   // The frame's parameters; with `blend: sorted` the splats' back-to-front order for its camera.
   void setFrame(const shader::GeometryParams& params);
   std::size_t splatCount() const { return drawCount_; }
   // Of those, the arrived splats the frame takes from the frames before instead of drawing.
-  std::size_t splatsReused() const { return arrivedPlan_.use ? arrivedPlan_.drawFrom : 0; }
+  std::size_t splatsReused() const { return arrivedPlan_.reused(); }
 
   std::string_view name() const override { return "splats"; }
   std::vector<ImageUse> uses() const override;
@@ -75,8 +75,8 @@ class SplatPass : public FramePass {
   std::unique_ptr<gpu::Buffer> positionParameters_;  // t_a per departure position (transition only)
   uint64_t drawFirst_ = 0;
   uint64_t drawCount_ = 0;
-  uint64_t drawArrived_ = 0;  // records [drawFirst_, drawArrived_) are at their destinations
-  bool reuseArrived_;         // a forward transition into a layer, blended in list order
+  uint64_t atDestination_ = 0;  // of them, the first this many have arrived
+  bool reuseArrived_;           // splats drawn into a layer, blended in list order
   ArrivedSplats arrived_;
   ArrivedPlan arrivedPlan_;
   std::unique_ptr<GeometryLayer> arrivedLayer_;  // the arrived splats' layer, made at the first use

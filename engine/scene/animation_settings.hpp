@@ -54,6 +54,8 @@ struct VoxelSelection {
   std::optional<Box> box;
   std::optional<HistogramRegion> histogram;
   bool empty() const { return !window && !sphere && !box && !histogram; }
+  // A sphere or box: decided by the voxel's position, through a mask of the volume.
+  bool positional() const { return sphere || box; }
   bool operator==(const VoxelSelection&) const = default;
 };
 

@@ -28,25 +28,29 @@ TEST(ArrivedSplatsPlan, AppendsNewArrivalsAndStartsAnewWhenTheFrameChanges) {
   render::ArrivedSplats arrived;
   const shader::GeometryParams a = someParams(1.0f), b = someParams(2.0f);
   // Nothing arrived: nothing to keep, and nothing is remembered.
-  EXPECT_FALSE(arrived.plan(a, 0).use);
-  render::ArrivedPlan plan = arrived.plan(a, 100);
+  EXPECT_FALSE(arrived.plan(a, 0, 0).use);
+  render::ArrivedPlan plan = arrived.plan(a, 0, 100);
   EXPECT_TRUE(plan.use && plan.clear);
   EXPECT_EQ(plan.drawFrom, 0u);
-  plan = arrived.plan(a, 250);
+  plan = arrived.plan(a, 0, 250);
   EXPECT_TRUE(plan.use && !plan.clear);
   EXPECT_EQ(plan.drawFrom, 100u);
-  EXPECT_EQ(plan.arrived, 250u);
-  plan = arrived.plan(a, 250);  // the same frame again: nothing new to draw
+  EXPECT_EQ(plan.end, 250u);
+  EXPECT_EQ(plan.reused(), 100u);
+  plan = arrived.plan(a, 0, 250);  // the same frame again: nothing new to draw
   EXPECT_TRUE(!plan.clear && plan.drawFrom == 250u);
-  plan = arrived.plan(b, 250);  // another camera
+  plan = arrived.plan(b, 0, 250);  // another camera
   EXPECT_TRUE(plan.clear && plan.drawFrom == 0u);
-  plan = arrived.plan(b, 120);  // a step back: the image holds voxels that have not arrived
+  plan = arrived.plan(b, 0, 120);  // a step back: the image holds voxels that have not arrived
   EXPECT_TRUE(plan.clear && plan.drawFrom == 0u);
-  EXPECT_FALSE(arrived.plan(b, 0).use);
-  plan = arrived.plan(b, 130);  // a frame without arrivals in between leaves the image as it was
+  EXPECT_FALSE(arrived.plan(b, 0, 0).use);
+  plan = arrived.plan(b, 0, 130);  // a frame without arrivals in between leaves the image as it was
   EXPECT_TRUE(!plan.clear && plan.drawFrom == 120u);
+  // The same count from another start of the drawn range holds other records.
+  plan = arrived.plan(b, 10, 120);
+  EXPECT_TRUE(plan.clear && plan.first == 10u && plan.drawFrom == 10u && plan.end == 130u && plan.reused() == 0u);
   arrived.invalidate();  // new splats
-  EXPECT_TRUE(arrived.plan(b, 130).clear);
+  EXPECT_TRUE(arrived.plan(b, 0, 130).clear);
 }
 
 // Gaussian splats that overlap (the blend order shows), trajectory lines drawn after them

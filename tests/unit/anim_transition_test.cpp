@@ -61,9 +61,11 @@ TEST(AnimTransition, DrawnSplatsAreTheVoxelsThatMovedForEveryBorder) {
       }
       for (const uint32_t k : ks) {
         const TransitionState state = transitionState(transition, offsets, k);
-        std::set<uint32_t> drawn;
+        std::set<uint32_t> drawn, atDestination;
         for (uint64_t r = state.splats.first; r < state.splats.first + state.splats.count; ++r) drawn.insert(list[r]);
-        std::set<uint32_t> expected;
+        ASSERT_LE(state.splatsAtDestination, state.splats.count) << k;
+        for (uint64_t r = 0; r < state.splatsAtDestination; ++r) atDestination.insert(list[state.splats.first + r]);
+        std::set<uint32_t> expected, expectedAtDestination;
         for (uint32_t v = 0; v < table.levelOfVoxel.size(); ++v) {
           const int q = int(table.levelOfVoxel[v]);
           const int p = order == DelayOrder::kAscending ? q : levels - 1 - q;
@@ -72,10 +74,13 @@ TEST(AnimTransition, DrawnSplatsAreTheVoxelsThatMovedForEveryBorder) {
           const bool departed = scaled > border, arrived = scaled >= border + Wide(15) * (1 << 24);
           const bool inGrid = reverse ? arrived : !departed;
           if (!inGrid) expected.insert(v);
+          // Reverse, the arrived are back in the grid: none drawn sits at its destination.
+          if (!reverse && arrived) expectedAtDestination.insert(v);
           const bool kept = uint32_t(q) >= state.raycastFirstLevel && uint32_t(q) < state.raycastEndLevel;
           EXPECT_EQ(kept, inGrid) << "k " << k << " voxel " << v;
         }
         EXPECT_EQ(drawn, expected) << "k " << k << (reverse ? " reverse" : "") << " order " << nameOf(order);
+        EXPECT_EQ(atDestination, expectedAtDestination) << "k " << k << (reverse ? " reverse" : "");
       }
     }
   }

@@ -236,6 +236,11 @@ TEST(TransitionPlan, WeightStatesShareTheGridByWhichStateIsTheVolume) {
       const TransitionFrame frame = transitionFrame(b.model, {12, 10, 8}, k);
       EXPECT_EQ(frame.state.splats.first, 0u) << k;
       EXPECT_EQ(frame.state.splats.count, total) << k;
+      // Arrived splats stay drawn, at the start of the list.
+      EXPECT_EQ(frame.state.splatsAtDestination, k == 0        ? 0u
+                                                 : k == kSteps ? total
+                                                               : b.model.offsets[frame.state.arrived])
+          << k;
       EXPECT_EQ(frame.state.raycastFirstLevel, frame.state.raycastEndLevel) << k;
       for (const double value : {0.0, 0.3, 0.7, 1.0}) EXPECT_FALSE(frame.keep.keeps(value, 0.0)) << k << " " << value;
     }
@@ -251,6 +256,7 @@ TEST(TransitionPlan, WeightStatesShareTheGridByWhichStateIsTheVolume) {
     EXPECT_EQ(start.state.splats.count, total);
     const TransitionFrame end = transitionFrame(b.model, {12, 10, 8}, kSteps);
     EXPECT_EQ(end.state.splats.count, 0u);
+    EXPECT_EQ(start.state.splatsAtDestination + end.state.splatsAtDestination, 0u);
     EXPECT_TRUE(end.keep.keeps(0.5, 0.0));
   }
   // Both the volume's vertex: nothing moves, the volume stays.
