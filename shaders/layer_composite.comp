@@ -17,7 +17,7 @@ layout(constant_id = kLayerSpecTarget) const int kTarget = kLayerTargetOverBackg
 
 layout(push_constant, scalar) uniform Constants { LayerCompositeConstants constants; };
 layout(binding = kLayerBindingColor, rgba32f) uniform image2D layerColor;
-layout(binding = kLayerBindingRevealage, rgba32f) uniform readonly image2D layerRevealage;
+layout(binding = kLayerBindingRevealage, r32f) uniform readonly image2D layerRevealage;
 layout(binding = kLayerBindingFrame, rgba32f) uniform image2D frameColor;
 layout(binding = kLayerBindingTiles, std430) readonly buffer Tiles { uint tiles[]; };
 

@@ -15,7 +15,7 @@ layout(location = 2) in vec3 worldPosition;
 layout(location = 3) in float lineDepth;
 
 layout(location = 0) out vec4 layerColor;
-layout(location = 1) out vec4 layerMoments;
+layout(location = 1) out vec2 layerMoments;
 
 void main() {
   vec4 color = lineFragment(params, lineColor, lineTangent, worldPosition);

@@ -15,12 +15,12 @@ layout(location = 2) in vec3 worldPosition;
 layout(location = 3) in float lineDepth;
 
 layout(location = 0) out vec4 accumulation;
-layout(location = 1) out vec4 layerMoments;
-layout(location = 2) out vec4 revealage;
+layout(location = 1) out vec2 layerMoments;
+layout(location = 2) out float revealage;
 
 void main() {
   vec4 color = lineFragment(params, lineColor, lineTangent, worldPosition);
   accumulation = color * oitWeight(lineDepth, params.depthScale, color.a);
   layerMoments = depthMoments(color, lineDepth);
-  revealage = vec4(color.a);
+  revealage = color.a;
 }

@@ -48,7 +48,7 @@ layout(binding = kBindingCornerAtlas8, rgba16ui) uniform readonly uimage3D corne
 layout(binding = kBindingCornerAtlas16, rgba32ui) uniform readonly uimage3D cornerAtlas16;
 // Splats and lines, drawn before the raycast (compositing "in_ray"; 1x1 placeholders otherwise).
 layout(binding = kBindingLayerColor, rgba32f) uniform readonly image2D layerColor;
-layout(binding = kBindingLayerMoments, rgba32f) uniform readonly image2D layerMoments;
+layout(binding = kBindingLayerMoments, rg32f) uniform readonly image2D layerMoments;
 layout(binding = kBindingHighlightMask) uniform sampler3D highlightMaskImage;
 layout(binding = kBindingSelectionMask) uniform sampler3D selectionMaskImage;
 

@@ -10,7 +10,7 @@ layout(location = 0) flat in vec4 splatColor;
 layout(location = 1) flat in float splatDepth;
 
 layout(location = 0) out vec4 layerColor;
-layout(location = 1) out vec4 layerMoments;
+layout(location = 1) out vec2 layerMoments;
 
 void main() {
   vec4 color;

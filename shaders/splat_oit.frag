@@ -14,13 +14,13 @@ layout(location = 0) flat in vec4 splatColor;
 layout(location = 1) flat in float splatDepth;
 
 layout(location = 0) out vec4 accumulation;
-layout(location = 1) out vec4 layerMoments;
-layout(location = 2) out vec4 revealage;
+layout(location = 1) out vec2 layerMoments;
+layout(location = 2) out float revealage;
 
 void main() {
   vec4 color;
   if (!splatFragment(splatColor, gl_PointCoord, color)) discard;
   accumulation = color * oitWeight(splatDepth, params.depthScale, color.a);
   layerMoments = depthMoments(color, splatDepth);
-  revealage = vec4(color.a);
+  revealage = color.a;
 }

@@ -19,7 +19,8 @@ uint32_t texelSize(vk::Format format) {
     case vk::Format::eR16G16B16A16Unorm:
     case vk::Format::eR16G16B16A16Snorm:
     case vk::Format::eR16G16B16A16Sfloat:
-    case vk::Format::eR16G16B16A16Uint: return 8;
+    case vk::Format::eR16G16B16A16Uint:
+    case vk::Format::eR32G32Sfloat: return 8;
     case vk::Format::eR32G32B32A32Sfloat:
     case vk::Format::eR32G32B32A32Uint: return 16;
     default: fail("texelSize: format ", vk::to_string(format), " is not used by voltra");

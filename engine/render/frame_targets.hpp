@@ -4,6 +4,9 @@
 // a colour attachment for splats and lines drawn over the raycast.
 #pragma once
 
+#include <array>
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "gpu/context.hpp"
@@ -18,8 +21,10 @@ class FrameTargets {
   glm::ivec2 size() const { return size_; }
   const gpu::Image& color() const { return color_; }
   const gpu::Image& rayInfo() const { return rayInfo_; }
-  // A 1x1 RGBA32F storage image for bindings a variant declares but never reads.
-  const gpu::Image& placeholder() const { return placeholder_; }
+  // A 1x1 storage image of `format` (RGBA32F, RG32F or R32F) for bindings a variant
+  // declares but never reads: the shader's format qualifier must match the view's.
+  const gpu::Image& placeholder(vk::Format format = vk::Format::eR32G32B32A32Sfloat) const;
+  std::vector<const gpu::Image*> placeholders() const;
   // Bytes of one target's pixels.
   vk::DeviceSize bytes() const;
 
@@ -27,7 +32,7 @@ class FrameTargets {
   glm::ivec2 size_;
   gpu::Image color_;
   gpu::Image rayInfo_;
-  gpu::Image placeholder_;
+  std::array<gpu::Image, 3> placeholders_;
 };
 
 }  // namespace voltra::render

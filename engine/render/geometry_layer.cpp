@@ -3,9 +3,9 @@
 namespace voltra::render {
 namespace {
 
-gpu::ImageDesc layerDesc(glm::ivec2 size, const char* name) {
+gpu::ImageDesc layerDesc(glm::ivec2 size, vk::Format format, const char* name) {
   return {.type = vk::ImageType::e2D,
-          .format = vk::Format::eR32G32B32A32Sfloat,
+          .format = format,
           .extent = {uint32_t(size.x), uint32_t(size.y), 1},
           // Transfers: a transition's arrived splats are copied in (render/arrived_splats.hpp).
           .usage = vk::ImageUsageFlagBits::eStorage | vk::ImageUsageFlagBits::eColorAttachment |
@@ -17,9 +17,11 @@ gpu::ImageDesc layerDesc(glm::ivec2 size, const char* name) {
 
 GeometryLayer::GeometryLayer(gpu::Context& context, glm::ivec2 size, bool oit)
     : size_(size),
-      color_(context, layerDesc(size, oit ? "geometry layer accumulation" : "geometry layer colour")),
-      moments_(context, layerDesc(size, "geometry layer depth moments")),
-      revealage_(oit ? std::make_unique<gpu::Image>(context, layerDesc(size, "geometry layer revealage")) : nullptr) {}
+      color_(context, layerDesc(size, kColorFormat, oit ? "geometry layer accumulation" : "geometry layer colour")),
+      moments_(context, layerDesc(size, kMomentsFormat, "geometry layer depth moments")),
+      revealage_(
+          oit ? std::make_unique<gpu::Image>(context, layerDesc(size, kRevealageFormat, "geometry layer revealage"))
+              : nullptr) {}
 
 std::vector<const gpu::Image*> GeometryLayer::images() const {
   std::vector<const gpu::Image*> images = {&color_, &moments_};

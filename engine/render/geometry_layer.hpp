@@ -1,7 +1,8 @@
 // The geometry layer: what splats and lines draw before the raycast meets them (compositing
 // "in_ray"), or what weighted blended OIT accumulates: premultiplied colour (or OIT's
 // weighted sum), depth moments (sum of alpha depth, sum of alpha) and, for OIT, the
-// revealage. RGBA32F colour attachments, read by compute passes as storage images.
+// revealage. Float colour attachments of as many channels as they hold (RGBA, RG, R: each
+// channel is blended per fragment), read by compute passes as storage images.
 #pragma once
 
 #include <memory>
@@ -17,6 +18,10 @@ namespace voltra::render {
 
 class GeometryLayer {
  public:
+  static constexpr vk::Format kColorFormat = vk::Format::eR32G32B32A32Sfloat;
+  static constexpr vk::Format kMomentsFormat = vk::Format::eR32G32Sfloat;
+  static constexpr vk::Format kRevealageFormat = vk::Format::eR32Sfloat;
+
   GeometryLayer(gpu::Context& context, glm::ivec2 size, bool oit);
 
   const gpu::Image& color() const { return color_; }  // or OIT's accumulation

@@ -7,7 +7,6 @@ const gpu::Access kAttachmentReadWrite{
     vk::PipelineStageFlagBits2::eColorAttachmentOutput,
     vk::AccessFlagBits2::eColorAttachmentRead | vk::AccessFlagBits2::eColorAttachmentWrite};
 const gpu::Access kFragmentRead{vk::PipelineStageFlagBits2::eFragmentShader, vk::AccessFlagBits2::eShaderStorageRead};
-constexpr vk::Format kFormat = vk::Format::eR32G32B32A32Sfloat;
 
 }  // namespace
 
@@ -23,10 +22,14 @@ int GeometryTarget::shaderOutput() const {
 std::vector<gpu::ColorAttachment> GeometryTarget::attachments() const {
   using gpu::Blend;
   switch (output) {
-    case GeometryOutput::kLayer: return {{kFormat, Blend::kPremultipliedOver}, {kFormat, Blend::kAdditive}};
+    case GeometryOutput::kLayer:
+      return {{GeometryLayer::kColorFormat, Blend::kPremultipliedOver},
+              {GeometryLayer::kMomentsFormat, Blend::kAdditive}};
     case GeometryOutput::kOit:
-      return {{kFormat, Blend::kAdditive}, {kFormat, Blend::kAdditive}, {kFormat, Blend::kTransmittance}};
-    case GeometryOutput::kOver: return {{kFormat, Blend::kPremultipliedOver}};
+      return {{GeometryLayer::kColorFormat, Blend::kAdditive},
+              {GeometryLayer::kMomentsFormat, Blend::kAdditive},
+              {GeometryLayer::kRevealageFormat, Blend::kTransmittance}};
+    case GeometryOutput::kOver: return {{vk::Format::eR32G32B32A32Sfloat, Blend::kPremultipliedOver}};
   }
   return {};
 }

@@ -59,8 +59,9 @@ LayerCompositePass::LayerCompositePass(gpu::Context& context, const GeometryLaye
           vk::BufferUsageFlagBits::eStorageBuffer, gpu::MemoryUsage::kUpload, "layer composite tiles") {
   if (resolve && !layer.oit()) fail("layer composite: a resolve needs an OIT layer");
   descriptors_.bindStorageImage(shader::kLayerBindingColor, layer.color().view());
-  descriptors_.bindStorageImage(shader::kLayerBindingRevealage,
-                                layer.oit() ? layer.revealage()->view() : frame.placeholder().view());
+  descriptors_.bindStorageImage(
+      shader::kLayerBindingRevealage,
+      layer.oit() ? layer.revealage()->view() : frame.placeholder(GeometryLayer::kRevealageFormat).view());
   descriptors_.bindStorageImage(shader::kLayerBindingFrame, frame.color().view());
   descriptors_.bindStorageBuffer(shader::kLayerBindingTiles, tiles_.handle());
 }
@@ -104,7 +105,7 @@ void LayerCompositePass::warmUp(gpu::CommandSubmitter& submitter) {
   submitter.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
     std::vector<const gpu::Image*> images = layer_.images();
     images.push_back(&frame_.color());
-    if (!layer_.oit()) images.push_back(&frame_.placeholder());
+    if (!layer_.oit()) images.push_back(&frame_.placeholder(GeometryLayer::kRevealageFormat));
     for (const gpu::Image* image : images) {
       gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral,
                         gpu::access::kNone, gpu::access::kComputeReadWrite);

@@ -94,8 +94,9 @@ RaycastPass::RaycastPass(gpu::Context& context, const RaycastVariant& variant, c
   const bool readsLayer = variant.geometryLayer;
   descriptors_.bindStorageImage(shader::kBindingLayerColor,
                                 (readsLayer ? layer->color() : targets.placeholder()).view());
-  descriptors_.bindStorageImage(shader::kBindingLayerMoments,
-                                (readsLayer ? layer->moments() : targets.placeholder()).view());
+  descriptors_.bindStorageImage(
+      shader::kBindingLayerMoments,
+      (readsLayer ? layer->moments() : targets.placeholder(GeometryLayer::kMomentsFormat)).view());
   bindResources();
 }
 
@@ -164,7 +165,8 @@ void RaycastPass::warmUp(gpu::CommandSubmitter& submitter) {
   TileSet one{.tileSize = variant_.tile, .grid = {1, 1}, .tiles = {packTile({0, 0})}};
   setFrame(empty, one);
   submitter.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
-    std::vector<const gpu::Image*> images = {&targets_.color(), &targets_.rayInfo(), &targets_.placeholder()};
+    std::vector<const gpu::Image*> images = targets_.placeholders();
+    images.insert(images.end(), {&targets_.color(), &targets_.rayInfo()});
     if (layer_) images.insert(images.end(), {&layer_->color(), &layer_->moments()});
     for (const gpu::Image* image : images) {
       gpu::imageBarrier(cmd, image->handle(), vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral,

@@ -8,7 +8,7 @@
 #ifndef VOLTRA_LIB_GEOMETRY_LAYER_GLSL
 #define VOLTRA_LIB_GEOMETRY_LAYER_GLSL
 
-vec4 depthMoments(vec4 premultiplied, float depth) { return vec4(premultiplied.a * depth, premultiplied.a, 0.0, 0.0); }
+vec2 depthMoments(vec4 premultiplied, float depth) { return vec2(premultiplied.a * depth, premultiplied.a); }
 
 float oitWeight(float depth, float depthScale, float alpha) {
   float z = depth / depthScale;

@@ -8,33 +8,20 @@
 
 vec3 blend(vec3 a, vec3 b, float u) { return (1.0 - u) * a + u * b; }
 
+// The control points as named values, not an array: a local array indexed in loops costs
+// lavapipe's vertex stage about as much as the rest of the splat (docs/rendering.md).
 vec3 trajectoryPoint(vec3 grid, vec3 destination, vec3 lift, vec3 centre, float outward, int degree, bool reverse,
                      float u) {
-  vec3 b[4];
-  if (degree == 1) {
-    b[0] = grid;
-    b[1] = destination;
-  } else if (degree == 2) {
-    b[0] = grid;
-    b[1] = destination + lift;
-    b[2] = destination;
-  } else {
-    b[0] = grid;
-    b[1] = grid + outward * (grid - centre);
-    b[2] = destination + lift;
-    b[3] = destination;
-  }
-  if (reverse) {
-    for (int i = 0; i < (degree + 1) / 2; ++i) {
-      vec3 swapped = b[i];
-      b[i] = b[degree - i];
-      b[degree - i] = swapped;
-    }
-  }
-  for (int r = 1; r <= degree; ++r) {
-    for (int i = 0; i + r <= degree; ++i) b[i] = blend(b[i], b[i + 1], u);
-  }
-  return b[0];
+  vec3 start = reverse ? destination : grid;
+  vec3 end = reverse ? grid : destination;
+  if (degree == 1) return blend(start, end, u);
+  vec3 lifted = destination + lift;
+  if (degree == 2) return blend(blend(start, lifted, u), blend(lifted, end, u), u);
+  vec3 away = grid + outward * (grid - centre);
+  vec3 b1 = reverse ? lifted : away;
+  vec3 b2 = reverse ? away : lifted;
+  vec3 c0 = blend(start, b1, u), c1 = blend(b1, b2, u), c2 = blend(b2, end, u);
+  return blend(blend(c0, c1, u), blend(c1, c2, u), u);
 }
 
 #endif
