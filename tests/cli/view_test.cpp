@@ -69,6 +69,13 @@ class View : public GpuTest {
     return runCommand("xvfb-run -a -s '-screen 0 320x240x24 -noreset' " + std::string(VOLTRA_BINARY) + " view " +
                       arguments);
   }
+  // `script` played by the viewer on `source` (a scene or dataset, and options), with
+  // validation on and the frames logged to frames.json.
+  CommandResult viewScript(const std::string& source, const nlohmann::json& script) {
+    std::ofstream(file("events.json")) << script.dump();
+    return viewUnderXvfb(source + " --validation --script " + file("events.json").string() + " --frames-log " +
+                         file("frames.json").string());
+  }
   fs::path directory_;
 };
 
@@ -90,10 +97,8 @@ TEST_F(View, ScriptedEditsAndScreenshotMatchRenderOfTheSavedScene) {
                                    {{"screenshot", file("view.png").string()}},
                                    {{"screenshot", file("view.exr").string()}},
                                    {{"save_scene", file("saved.json").string()}}}}};
-  std::ofstream(file("events.json")) << script.dump();
   const CommandResult run =
-      viewUnderXvfb(kNucleon + " --set image.width=64 --set image.height=64 --budget-ms 0.01 --validation --script " +
-                    file("events.json").string() + " --frames-log " + file("frames.json").string());
+      viewScript(kNucleon + " --set image.width=64 --set image.height=64 --budget-ms 0.01", script);
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_NE(run.output.find("frames "), std::string::npos) << run.output;
 
@@ -242,10 +247,7 @@ TEST_F(View, ATransitionStepTakesTheChangePathAndMatchesRender) {
                                    {{"still", true}},
                                    {{"screenshot", file("view.png").string()}},
                                    {{"save_scene", file("saved.json").string()}}}}};
-  std::ofstream(file("events.json")) << script.dump();
-  const CommandResult run =
-      viewUnderXvfb(file("scene.json").string() + " --validation --script " + file("events.json").string() +
-                    " --frames-log " + file("frames.json").string());
+  const CommandResult run = viewScript(file("scene.json").string(), script);
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const nlohmann::json saved = readJson(file("saved.json"));
   EXPECT_DOUBLE_EQ(saved["animation"]["t"].get<double>(), std::round(0.4 * 16777216.0) / 16777216.0);
@@ -289,10 +291,7 @@ TEST_F(View, BorderJumpsLandOnLevelBordersThroughTheChangePath) {
                                    {{"save_scene", file("second.json").string()}},
                                    {{"border", "previous"}},
                                    {{"save_scene", file("back.json").string()}}}}};
-  std::ofstream(file("events.json")) << script.dump();
-  const CommandResult run =
-      viewUnderXvfb(file("scene.json").string() + " --validation --script " + file("events.json").string() +
-                    " --frames-log " + file("frames.json").string());
+  const CommandResult run = viewScript(file("scene.json").string(), script);
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto kOf = [&](const char* name) {
     return std::llround(readJson(file(name))["animation"]["t"].get<double>() * 16777216.0);
@@ -318,12 +317,8 @@ TEST_F(View, PatientViewsAndTheErrorEstimateOfTheFullFrame) {
                                    {{"still", true}},
                                    {{"error_estimate", true}},
                                    {{"save_scene", file("superior.json").string()}}}}};
-  std::ofstream(file("events.json")) << script.dump();
   const CommandResult run =
-      viewUnderXvfb(kNucleon +
-                    " --set image.width=32 --set image.height=32 --set volume.patient_frame=true"
-                    " --validation --script " +
-                    file("events.json").string() + " --frames-log " + file("frames.json").string());
+      viewScript(kNucleon + " --set image.width=32 --set image.height=32 --set volume.patient_frame=true", script);
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto sideOf = [](const nlohmann::json& camera) {
     return glm::normalize(vec3(camera["eye"]) - vec3(camera["target"]));
@@ -384,10 +379,7 @@ TEST_F(View, AHistogramRectangleAndAPickSelectTheTrajectoriesDrawn) {
                                    {{"pick", {24.0 + q.x, 24.0 - q.y, 5}}},
                                    {{"still", true}},
                                    {{"save_scene", file("picked.json").string()}}}}};
-  std::ofstream(file("events.json")) << script.dump();
-  const CommandResult run =
-      viewUnderXvfb(file("scene.json").string() + " --validation --script " + file("events.json").string() +
-                    " --frames-log " + file("frames.json").string());
+  const CommandResult run = viewScript(file("scene.json").string(), script);
   ASSERT_EQ(run.exitCode, 0) << run.output;
 
   const nlohmann::json rectangle = readJson(file("rectangle.json"));
