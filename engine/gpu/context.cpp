@@ -253,8 +253,11 @@ bool Context::supportsLinearFilter(vk::Format format) const {
 }
 
 bool Context::supportsStorageImage(vk::Format format) const {
-  return static_cast<bool>(physicalDevice_.getFormatProperties(format).optimalTilingFeatures &
-                           vk::FormatFeatureFlagBits::eStorageImage);
+  return supportsFormatFeatures(format, vk::FormatFeatureFlagBits::eStorageImage);
+}
+
+bool Context::supportsFormatFeatures(vk::Format format, vk::FormatFeatureFlags features) const {
+  return (physicalDevice_.getFormatProperties(format).optimalTilingFeatures & features) == features;
 }
 
 void Context::setObjectName(vk::ObjectType type, uint64_t handle, const std::string& name) const {

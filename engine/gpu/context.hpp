@@ -77,6 +77,8 @@ class Context {
   // True where the format can be sampled with linear filtering in optimal tiling.
   bool supportsLinearFilter(vk::Format format) const;
   bool supportsStorageImage(vk::Format format) const;
+  // True where the format has every one of `features` in optimal tiling.
+  bool supportsFormatFeatures(vk::Format format, vk::FormatFeatureFlags features) const;
 
   // Debug name for a handle; a no-op without validation (the extension is not loaded).
   template <typename Handle>

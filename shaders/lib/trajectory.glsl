@@ -8,8 +8,8 @@
 
 vec3 blend(vec3 a, vec3 b, float u) { return (1.0 - u) * a + u * b; }
 
-// The control points as named values, not an array: a local array indexed in loops costs
-// lavapipe's vertex stage about as much as the rest of the splat (docs/rendering.md).
+// The control points as named values, not an array: indexed in loops, a local array made
+// lavapipe's vertex stage take nearly four times the instructions (docs/rendering.md).
 vec3 trajectoryPoint(vec3 grid, vec3 destination, vec3 lift, vec3 centre, float outward, int degree, bool reverse,
                      float u) {
   vec3 start = reverse ? destination : grid;
