@@ -248,8 +248,7 @@ std::string Context::driverDescription() const {
 }
 
 bool Context::supportsLinearFilter(vk::Format format) const {
-  return static_cast<bool>(physicalDevice_.getFormatProperties(format).optimalTilingFeatures &
-                           vk::FormatFeatureFlagBits::eSampledImageFilterLinear);
+  return supportsFormatFeatures(format, vk::FormatFeatureFlagBits::eSampledImageFilterLinear);
 }
 
 bool Context::supportsStorageImage(vk::Format format) const {
