@@ -140,6 +140,12 @@ def first_frame(results):
 TRANSITION_TARGET_MS = 300.0
 
 
+def stacks(result):
+    """The points drawn for stacks of splats at rest in the histogram, empty where none were."""
+    count = result.get("splat_stacks", 0)
+    return str(count) if count else ""
+
+
 def graphics_table(group):
     """The graphics rows (splats, lines, hybrid), smallest over the runs."""
     order, rows = [], {}
@@ -153,8 +159,8 @@ def graphics_table(group):
             rows[result["configuration"]].append(result)
     if not order:
         return ""
-    lines = ["| configuration | render mode | median ms | splats ms | lines ms | raycast ms | splats | lines | "
-             "first frame ms |", "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = ["| configuration | render mode | median ms | splats ms | lines ms | raycast ms | splats | stack "
+             "points | lines | first frame ms |", "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for name in order:
         results = rows[name]
         def passes(key):
@@ -162,7 +168,7 @@ def graphics_table(group):
             return span(values) if values else ""
         lines.append(f"| {name} | {results[0]['render_mode']} | {span([r['median_gpu_ms'] for r in results])} "
                      f"| {passes('splats_ms')} | {passes('lines_ms')} | {passes('raycast_ms')} "
-                     f"| {results[0]['splats_drawn']} | {results[0]['lines_drawn']} "
+                     f"| {results[0]['splats_drawn']} | {stacks(results[0])} | {results[0]['lines_drawn']} "
                      f"| {first_frame(results)} |")
     targets = []
     for name, (key, target) in GRAPHICS_TARGETS.items():
@@ -194,12 +200,12 @@ def sequence_table(group):
                 rows.setdefault(result["configuration"], []).append(result["sequence"])
     if not rows:
         return ""
-    lines = ["| sequence | mean ms per frame | largest frame ms | splats drawn | of them reused |",
-             "|---|---:|---:|---:|---:|"]
+    lines = ["| sequence | mean ms per frame | largest frame ms | splats drawn | of them reused | stack points |",
+             "|---|---:|---:|---:|---:|---:|"]
     for name, results in rows.items():
         lines.append(f"| {name} | {span([r['mean_gpu_ms'] for r in results])} "
                      f"| {span([r['max_gpu_ms'] for r in results])} | {results[0]['splats_drawn']} "
-                     f"| {results[0]['splats_reused']} |")
+                     f"| {results[0]['splats_reused']} | {results[0].get('splat_stacks', 0)} |")
     return "\n".join(lines)
 
 
@@ -346,9 +352,10 @@ gradients). Each configuration is a fresh `Renderer` on the loaded volume.
         sequences = sequence_table(group)
         if sequences:
             out.append("The transition as `voltra animate` renders it: frames from t = 0 to 1 with a fixed camera, "
-                       "the arrived splats kept between frames (the default) or every splat drawn each frame "
-                       "(`splats.reuse_arrived` false, as in the rows above); both give the same images "
-                       "([transitions.md](transitions.md#drawing-a-transition), \"Arrived splats reused\"):\n")
+                       "the arrived splats drawn as stacks (the default, as in the rows above), one by one into an "
+                       "image kept between frames (`splats.stacks` false) or one by one every frame (both keys "
+                       "false) ([transitions.md](transitions.md#drawing-a-transition), \"Stacks of splats at rest "
+                       "in the histogram\" and \"Arrived splats reused\"):\n")
             out.append(sequences + "\n")
         targets = against_targets(group)
         if targets:

@@ -2,6 +2,7 @@
 voltra_add_shaders(TARGET voltra_shaders SOURCES
   raycast.comp layer_composite.comp
   splat.vert splat_transition.vert splat_layer.frag splat_oit.frag splat_over.frag
+  splat_stack.vert splat_stack_layer.frag splat_stack_oit.frag splat_stack_over.frag
   line.vert line_layer.frag line_oit.frag line_over.frag trajectory_lines.comp)
 file(GLOB_RECURSE shader_includes CONFIGURE_DEPENDS lib/*.glsl shared/*.h)
 target_include_directories(voltra_shaders INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -37,10 +37,8 @@ layout(location = 1) flat out float splatDepth;
 void main() {
   vec4 classified = textureLod(transferTable, windowed * params.transferCoordinates.x + params.transferCoordinates.y, 0.0);
   if (kHighlight) {
-    // The voxel's own texel: the raycaster's nearest reconstruction of the same mask.
-    ivec3 texel = voxelCoordinates(voxel, params.volumeDims) - params.highlightOrigin;
-    bool inside = all(greaterThanEqual(texel, ivec3(0))) && all(lessThan(texel, params.highlightExtent));
-    float h = inside ? texelFetch(highlightMask, texel, 0).r : 0.0;
+    float h = voxelHighlight(highlightMask, voxelCoordinates(voxel, params.volumeDims), params.highlightOrigin,
+                             params.highlightExtent);
     classified.rgb = highlightedColor(classified.rgb, params.highlightColor, params.highlightStrength, h);
   }
   vec3 world = trajectoryPoint(origin, destination, params.liftWorld, params.volumeCentre,

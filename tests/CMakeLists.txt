@@ -8,7 +8,7 @@ add_executable(voltra_unit_tests
   unit/brick_size_test.cpp unit/bricking_test.cpp unit/reconstruction_test.cpp unit/scene_json_test.cpp unit/transfer_function_test.cpp
   unit/volume_test.cpp unit/preintegration_order_test.cpp unit/sparse_volume_test.cpp
   unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp unit/scene_plan_test.cpp unit/transition_plan_test.cpp unit/scene_enums_test.cpp
-  unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp unit/line_lighting_test.cpp unit/splat_set_test.cpp
+  unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp unit/line_lighting_test.cpp unit/splat_set_test.cpp unit/splat_stack_test.cpp
   unit/geometry_json_test.cpp unit/data_statistics_test.cpp unit/data_defaults_test.cpp unit/label_defaults_test.cpp
   unit/framing_test.cpp unit/anim_attributes_test.cpp unit/anim_curves_test.cpp unit/anim_stagger_test.cpp
   unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp unit/voxel_mask_test.cpp unit/anim_frame_steps_test.cpp
@@ -35,7 +35,7 @@ target_precompile_headers(voltra_test_support REUSE_FROM voltra_gpu)
 add_executable(voltra_gpu_tests gpu/closed_form_test.cpp gpu/raycaster_reference_test.cpp gpu/reclassify_test.cpp gpu/variant_test.cpp
   gpu/error_estimate_test.cpp gpu/error_sources_test.cpp gpu/extreme_cases_test.cpp gpu/screen_tiles_test.cpp
   gpu/sparse_render_test.cpp gpu/splat_reference_test.cpp gpu/hybrid_test.cpp gpu/transition_test.cpp gpu/highlight_test.cpp gpu/splat_blend_test.cpp gpu/line_test.cpp
-  gpu/geometry_extremes_test.cpp gpu/default_scene_test.cpp gpu/arrived_splats_test.cpp)
+  gpu/geometry_extremes_test.cpp gpu/default_scene_test.cpp gpu/arrived_splats_test.cpp gpu/splat_stacks_test.cpp)
 target_link_libraries(voltra_gpu_tests PRIVATE voltra_test_support GTest::gtest_main)
 target_precompile_headers(voltra_gpu_tests REUSE_FROM voltra_gpu)
 gtest_discover_tests(voltra_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

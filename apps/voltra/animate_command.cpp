@@ -108,7 +108,8 @@ int runAnimate(const AnimateOptions& options, const GpuOptions& gpu) {
                       {"gpu_ms", frame.gpuMs},
                       {"passes", passes},
                       {"splats_drawn", renderer.stats().splatsDrawn},
-                      {"splats_reused", frame.splatsReused}});
+                      {"splats_reused", frame.splatsReused},
+                      {"splat_stacks", frame.splatStacks}});
     gpuMs.push_back(frame.gpuMs);
     frameMs.push_back(frameTime.elapsedMs());
     progress.frameDone(int(i + 1), rendering.elapsedMs());

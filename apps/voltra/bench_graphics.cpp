@@ -84,16 +84,29 @@ Scene withDefaults(Scene scene, const Volume& volume) {
   return scene;
 }
 
-nlohmann::json transitionDocument(const nlohmann::json& workload, const nlohmann::json& delay, bool reuse) {
+// How a transition draws its arrived splats: as stacks (the default), one by one into an
+// image kept between frames, or one by one every frame (splats.stacks, splats.reuse_arrived).
+enum class Arrived { kStacked, kReused, kDrawn };
+
+const char* nameOf(Arrived arrived) {
+  switch (arrived) {
+    case Arrived::kStacked: return "arrived stacked";
+    case Arrived::kReused: return "arrived reused";
+    case Arrived::kDrawn: return "all drawn";
+  }
+  return "?";
+}
+
+nlohmann::json transitionDocument(const nlohmann::json& workload, const nlohmann::json& delay, Arrived arrived) {
   nlohmann::json document = transition(workload, delay);
-  document["splats"] = {{"reuse_arrived", reuse}};
+  document["splats"] = {{"stacks", arrived == Arrived::kStacked}, {"reuse_arrived", arrived == Arrived::kReused}};
   return document;
 }
 
-// The transition of `delay`, its generated volume and a renderer, arrived splats reused or not.
+// The transition of `delay`, its generated volume and a renderer drawing the arrived as `arrived` says.
 struct TransitionRun {
-  TransitionRun(gpu::Context& context, const nlohmann::json& workload, const nlohmann::json& delay, bool reuse)
-      : document(transitionDocument(workload, delay, reuse)),
+  TransitionRun(gpu::Context& context, const nlohmann::json& workload, const nlohmann::json& delay, Arrived arrived)
+      : document(transitionDocument(workload, delay, arrived)),
         own(io::loadVolume(parseScene(document, ".").volume)),
         scene(withDefaults(parseScene(document, "."), own.volume)),
         renderer(context, scene, own.volume) {}
@@ -104,50 +117,52 @@ struct TransitionRun {
 };
 
 // A fixed-camera sequence of `count` frames from t = 0 to 1, as `voltra animate` renders it:
-// the mean and the largest frame, with the arrived splats reused between frames or not.
+// the mean and the largest frame, with the arrived splats drawn as `arrived` says.
 nlohmann::json runSequence(gpu::Context& context, const nlohmann::json& workload, const nlohmann::json& delay,
-                           int count, bool reuse) {
-  TransitionRun run(context, workload, delay, reuse);
+                           int count, Arrived arrived) {
+  TransitionRun run(context, workload, delay, arrived);
   render::Renderer& renderer = run.renderer;
   std::vector<double> gpuMs;
-  std::size_t drawn = 0, reused = 0;
+  std::size_t drawn = 0, reused = 0, stacks = 0;
   for (int i = 0; i < count; ++i) {
     renderer.setAnimationStep(uint32_t(std::llround(double(i) / double(count - 1) * double(kTransitionSteps))));
     const render::Frame frame = renderer.render();
     gpuMs.push_back(frame.gpuMs);
     drawn += frame.splatsDrawn;
     reused += frame.splatsReused;
+    stacks += frame.splatStacks;
   }
   const std::string delayName = delay.is_string() ? "d_opt" : "d=" + delay.dump();
   char name[80];
-  std::snprintf(name, sizeof name, "128^3 animate %s, %d frames, %s", delayName.c_str(), count,
-                reuse ? "arrived reused" : "all drawn");
+  std::snprintf(name, sizeof name, "128^3 animate %s, %d frames, %s", delayName.c_str(), count, nameOf(arrived));
   const double meanMs = mean(gpuMs);
   const double maxMs = *std::max_element(gpuMs.begin(), gpuMs.end());
-  std::printf("%-44s %10.1f mean %10.1f max %12zu splats %12zu reused\n", name, meanMs, maxMs, drawn, reused);
+  std::printf("%-46s %10.1f mean %10.1f max %12zu splats %12zu reused %10zu stacks\n", name, meanMs, maxMs, drawn,
+              reused, stacks);
   std::fflush(stdout);
   return {{"configuration", name},
           {"render_mode", nameOf(run.scene.renderMode)},
           {"sequence",
            {{"frames", count},
             {"delay", delay},
-            {"reuse_arrived", reuse},
+            {"arrived", nameOf(arrived)},
             {"mean_gpu_ms", meanMs},
             {"max_gpu_ms", maxMs},
             {"splats_drawn", drawn},
-            {"splats_reused", reused}}},
+            {"splats_reused", reused},
+            {"splat_stacks", stacks}}},
           {"image", {run.scene.image.width, run.scene.image.height}}};
 }
 
 // Frames of one transition at t in {0, 1/4, 1/2, 1}: the rows of the transition target
 // (one renderer per delay; only the step changes between rows; each frame drawn whole, as
-// after a camera move), then a fixed-camera sequence with and without reusing arrived splats.
+// after a camera move, the arrived as stacks), then a fixed-camera sequence with and without reusing arrived splats.
 void runTransitionRows(gpu::Context& context, const nlohmann::json& workload, int frames, bool quick,
                        nlohmann::json& results) {
   const std::vector<nlohmann::json> delays =
       quick ? std::vector<nlohmann::json>{"optimal"} : std::vector<nlohmann::json>{0, "optimal"};
   for (const nlohmann::json& delay : delays) {
-    TransitionRun run(context, workload, delay, false);
+    TransitionRun run(context, workload, delay, Arrived::kStacked);
     render::Renderer& renderer = run.renderer;
     const Scene& scene = run.scene;
     for (const double t : quick ? std::vector<double>{0.5} : std::vector<double>{0.0, 0.25, 0.5, 1.0}) {
@@ -167,8 +182,8 @@ void runTransitionRows(gpu::Context& context, const nlohmann::json& workload, in
       char name[64];
       std::snprintf(name, sizeof name, "128^3 transition %s t=%.2f", delayName.c_str(), t);
       const double medianMs = median(gpuMs, 1);
-      std::printf("%-26s %10.1f %10.1f %10.1f %10.1f %12zu %8zu\n", name, medianMs, pass("splats"), pass("lines"),
-                  pass("raycast"), frame.splatsDrawn, frame.linesDrawn);
+      std::printf("%-26s %10.1f %10.1f %10.1f %10.1f %12zu %8zu %8zu stacks\n", name, medianMs, pass("splats"),
+                  pass("lines"), pass("raycast"), frame.splatsDrawn, frame.linesDrawn, frame.splatStacks);
       std::fflush(stdout);
       results.push_back({{"configuration", name},
                          {"render_mode", nameOf(scene.renderMode)},
@@ -180,13 +195,14 @@ void runTransitionRows(gpu::Context& context, const nlohmann::json& workload, in
                          {"median_gpu_ms", medianMs},
                          {"median_passes", passes},
                          {"splats_drawn", frame.splatsDrawn},
+                         {"splat_stacks", frame.splatStacks},
                          {"lines_drawn", frame.linesDrawn},
                          {"image", {scene.image.width, scene.image.height}}});
     }
   }
   for (const nlohmann::json& delay : delays) {
-    for (const bool reuse : {true, false})
-      results.push_back(runSequence(context, workload, delay, quick ? 6 : 16, reuse));
+    for (const Arrived arrived : {Arrived::kStacked, Arrived::kReused, Arrived::kDrawn})
+      results.push_back(runSequence(context, workload, delay, quick ? 6 : 16, arrived));
   }
 }
 

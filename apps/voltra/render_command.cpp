@@ -177,6 +177,7 @@ int runRender(const RenderOptions& options, const GpuOptions& gpu) {
         {"passes", passes},
         {"splats_drawn", first.splatsDrawn},
         {"splats_reused", first.splatsReused},
+        {"splat_stacks", first.splatStacks},
         {"lines_drawn", first.linesDrawn},
         {"samples", first.samples},
         {"bricks_total", stats.bricksTotal},

@@ -232,6 +232,10 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
                    " (trajectories.max_lines)");
     }
   }
+  if (stacksSplats(scene)) {
+    model.stacks =
+        splatStacks(model.splats.splats, model.records, model.highlight, volume.dims(), model.settings.reverse);
+  }
   return model;
 }
 
@@ -254,6 +258,12 @@ TransitionFrame transitionFrame(const TransitionModel& model, glm::ivec3 volumeD
   frame.positionParameters.assign(std::size_t(model.settings.levels), 0.0f);
   for (uint32_t p = 0; p < state.arrived; ++p) frame.positionParameters[p] = 1.0f;
   for (const anim::MovingLevel& moving : state.moving) frame.positionParameters[moving.position] = float(moving.ta);
+  if (!model.stacks.empty()) {
+    // At rest in the histogram: forward the arrived prefix, reverse the suffix not yet departed.
+    const uint64_t total = model.offsets.back(), notDeparted = model.offsets[state.departed];
+    frame.stacks = stackFrame(model.stacks, model.settings.reverse ? anim::RecordRange{notDeparted, total - notDeparted}
+                                                                   : anim::RecordRange{0, state.splatsAtDestination});
+  }
 
   const uint32_t first = state.raycastFirstLevel, end = state.raycastEndLevel;
   constexpr double kInf = RaycastKeep::kInf;

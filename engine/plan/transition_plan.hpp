@@ -17,6 +17,7 @@
 #include "anim/transition.hpp"
 #include "plan/classification_tables.hpp"
 #include "plan/splat_set.hpp"
+#include "plan/splat_stacks.hpp"
 #include "scene/scene.hpp"
 #include "shared/geometry_params.h"
 #include "shared/raycast_params.h"
@@ -84,6 +85,7 @@ struct TransitionModel {
   VoxelMask highlight;            // the neighbourhood's voxels, with trajectories.highlight
   bool positional = false;        // animation.select has a sphere or box
   VoxelMask selection;            // the voxels they hold (any value; empty if none)
+  SplatStacks stacks;             // of the splats at rest in the histogram, where they apply (else empty)
 };
 
 // Fails where the scene's animation cannot be drawn (see validateAnimation). A scene whose
@@ -93,6 +95,7 @@ TransitionModel buildTransition(const Scene& scene, const Volume& volume, const 
 struct TransitionFrame {
   anim::TransitionState state;
   std::vector<float> positionParameters;  // t_a per departure position (0: at its start, 1: arrived)
+  StackFrame stacks;                      // with the model's stacks: those of the drawn range at rest
   CropBox crop;                           // the raycaster's box
   RaycastKeep keep;
 };

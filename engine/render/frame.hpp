@@ -26,7 +26,9 @@ struct Frame {
   std::size_t tilesTotal = 0;  // tiles of the image
   std::size_t splatsDrawn = 0;
   std::size_t splatsReused = 0;  // of those, arrived splats kept from the frames before, not drawn again
-  std::size_t linesDrawn = 0;    // segments
+  std::size_t splatStacks =
+      0;  // points drawn for stacks of splats at rest in the histogram (standing for some of those)
+  std::size_t linesDrawn = 0;  // segments
 
   double passMs(const std::string& name) const {
     for (const PassTime& pass : passes) {

@@ -25,7 +25,7 @@ GeometryPasses::GeometryPasses(gpu::Context& context, gpu::CommandSubmitter& sub
     splats_ = std::make_unique<SplatPass>(context, submitter, scene, *splatTable_, tableSampler_, target(true),
                                           transition ? transition->degree : 0, highlight);
     if (transition) {
-      splats_->setSplats(transition->splats, transition->records, transition->settings.levels);
+      splats_->setSplats(transition->splats, transition->records, transition->settings.levels, transition->stacks);
     } else {
       splats_->setSplats(splats);
     }
@@ -99,7 +99,8 @@ void GeometryPasses::setFrame(const Scene& scene, const Volume& volume, const Vi
 
 void GeometryPasses::setTransitionFrame(const TransitionFrame& frame) {
   if (splats_)
-    splats_->setTransitionFrame(frame.state.splats, frame.state.splatsAtDestination, frame.positionParameters);
+    splats_->setTransitionFrame(frame.state.splats, frame.state.splatsAtDestination, frame.positionParameters,
+                                frame.stacks);
 }
 
 void GeometryPasses::reclassify(const Scene& scene, const Volume& volume, const ClassificationTables& tables,

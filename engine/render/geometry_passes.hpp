@@ -52,6 +52,7 @@ class GeometryPasses {
 
   std::size_t splatsDrawn() const { return splats_ ? splats_->splatCount() : 0; }
   std::size_t splatsReused() const { return splats_ ? splats_->splatsReused() : 0; }
+  std::size_t splatStacks() const { return splats_ ? splats_->stacksDrawn() : 0; }
   std::size_t linesDrawn() const { return lines_ ? lines_->segmentCount() : 0; }
 
  private:

@@ -273,6 +273,7 @@ Frame Renderer::render(const CameraSettings& camera) {
   frame.tilesTotal = tiles.total();
   frame.splatsDrawn = stats_.splatsDrawn;
   frame.splatsReused = geometry_ ? geometry_->splatsReused() : 0;
+  frame.splatStacks = geometry_ ? geometry_->splatStacks() : 0;
   frame.linesDrawn = stats_.linesDrawn;
   double samples = 0.0;
   for (std::size_t i = 1; i < frame.rayInfo.size(); i += 4) samples += frame.rayInfo[i];

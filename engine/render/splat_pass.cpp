@@ -10,6 +10,10 @@
 #include "shaders/splat_layer_frag.spv.h"
 #include "shaders/splat_oit_frag.spv.h"
 #include "shaders/splat_over_frag.spv.h"
+#include "shaders/splat_stack_layer_frag.spv.h"
+#include "shaders/splat_stack_oit_frag.spv.h"
+#include "shaders/splat_stack_over_frag.spv.h"
+#include "shaders/splat_stack_vert.spv.h"
 #include "shaders/splat_transition_vert.spv.h"
 #include "shaders/splat_vert.spv.h"
 
@@ -18,12 +22,15 @@ namespace {
 
 static_assert(sizeof(shader::SplatRecord) == 20, "the vertex layout below");
 static_assert(sizeof(shader::TransitionRecord) == 28, "the vertex layout below");
+static_assert(sizeof(shader::StackRecord) == 20, "the vertex layout below");
 
-std::span<const uint32_t> fragmentStage(GeometryOutput output) {
+// A splat's fragment stage for its target; a stack's (lib/splat_stack.glsl) with `stack`.
+std::span<const uint32_t> fragmentStage(GeometryOutput output, bool stack) {
+  using Stage = std::span<const uint32_t>;
   switch (output) {
-    case GeometryOutput::kLayer: return kSplatLayerFragSpirv;
-    case GeometryOutput::kOit: return kSplatOitFragSpirv;
-    case GeometryOutput::kOver: return kSplatOverFragSpirv;
+    case GeometryOutput::kLayer: return stack ? Stage(kSplatStackLayerFragSpirv) : Stage(kSplatLayerFragSpirv);
+    case GeometryOutput::kOit: return stack ? Stage(kSplatStackOitFragSpirv) : Stage(kSplatOitFragSpirv);
+    case GeometryOutput::kOver: return stack ? Stage(kSplatStackOverFragSpirv) : Stage(kSplatOverFragSpirv);
   }
   return kSplatLayerFragSpirv;
 }
@@ -47,6 +54,10 @@ gpu::ShaderInterfaceDesc splatInterface(const GeometryTarget& target, bool trans
   return desc;
 }
 
+uint32_t splatKernel(const Scene& scene) {
+  return scene.splats.kernel == SplatKernel::kGaussian ? shader::kSplatKernelGaussian : shader::kSplatKernelFlat;
+}
+
 int shininessPower(const Scene& scene) {
   const double n = scene.shading.shininess;
   return scene.shading.enabled && n >= 1.0 && n <= 255.0 && n == std::floor(n) ? int(n) : 0;
@@ -58,7 +69,7 @@ gpu::GraphicsPipelineDesc splatPipeline(const Scene& scene, const GeometryTarget
       .name = trajectoryDegree > 0 ? "transition splats" : "splats",
       .vertexSpirv = trajectoryDegree > 0 ? std::span<const uint32_t>(kSplatTransitionVertSpirv)
                                           : std::span<const uint32_t>(kSplatVertSpirv),
-      .fragmentSpirv = fragmentStage(target.output),
+      .fragmentSpirv = fragmentStage(target.output, false),
       .topology = gpu::Topology::kPoints,
       .vertexBindings = {{.binding = 0,
                           .stride = sizeof(shader::SplatRecord),
@@ -82,9 +93,29 @@ gpu::GraphicsPipelineDesc splatPipeline(const Scene& scene, const GeometryTarget
   desc.vertexConstants.setBool(shader::kGeometrySpecHeadlight, scene.light.type == LightType::kHeadlight);
   desc.vertexConstants.setBool(shader::kGeometrySpecPerspective, scene.camera.projection == Projection::kPerspective);
   desc.vertexConstants.setInt(shader::kGeometrySpecShininessPower, shininessPower(scene));
-  desc.fragmentConstants.setInt(shader::kSplatSpecKernel, scene.splats.kernel == SplatKernel::kGaussian
-                                                              ? shader::kSplatKernelGaussian
-                                                              : shader::kSplatKernelFlat);
+  desc.fragmentConstants.setInt(shader::kSplatSpecKernel, splatKernel(scene));
+  return desc;
+}
+
+// Stacks of splats at rest: a record per stack and its members at rest, a second binding.
+gpu::GraphicsPipelineDesc stackPipeline(const Scene& scene, const GeometryTarget& target, bool highlight) {
+  gpu::GraphicsPipelineDesc desc{
+      .name = "splat stacks",
+      .vertexSpirv = kSplatStackVertSpirv,
+      .fragmentSpirv = fragmentStage(target.output, true),
+      .topology = gpu::Topology::kPoints,
+      .vertexBindings = {{.binding = 0,
+                          .stride = sizeof(shader::StackRecord),
+                          .inputRate = vk::VertexInputRate::eVertex},
+                         {.binding = 1, .stride = sizeof(uint32_t), .inputRate = vk::VertexInputRate::eVertex}},
+      .vertexAttributes = {{.location = 0, .binding = 0, .format = vk::Format::eR32G32B32Sfloat, .offset = 0},
+                           {.location = 1, .binding = 0, .format = vk::Format::eR32Sfloat, .offset = 12},
+                           {.location = 2, .binding = 0, .format = vk::Format::eR32Uint, .offset = 16},
+                           {.location = 3, .binding = 1, .format = vk::Format::eR32Uint, .offset = 0}},
+      .colorAttachments = target.attachments()};
+  desc.vertexConstants.setBool(shader::kGeometrySpecPerspective, scene.camera.projection == Projection::kPerspective);
+  desc.vertexConstants.setBool(shader::kSplatSpecHighlight, highlight);
+  desc.fragmentConstants.setInt(shader::kSplatSpecKernel, splatKernel(scene));
   return desc;
 }
 
@@ -121,11 +152,14 @@ SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, co
       interface_(context, splatInterface(target, trajectoryDegree > 0)),
       pipeline_(context, interface_,
                 splatPipeline(scene, target, trajectoryDegree, scene.neighbourhoodHighlight() != nullptr)),
+      stacked_(trajectoryDegree > 0 && stacksSplats(scene)),
       descriptors_(context, interface_),
       params_(context, sizeof(shader::GeometryParams), vk::BufferUsageFlagBits::eUniformBuffer,
               gpu::MemoryUsage::kUpload, "splat parameters"),
       reuseArrived_(trajectoryDegree > 0 && scene.splats.reuseArrived && !sorted_ &&
-                    target.output != GeometryOutput::kOver) {
+                    target.output != GeometryOutput::kOver && !stacked_) {
+  if (stacked_)
+    stackPipeline_.emplace(context, interface_, stackPipeline(scene, target, scene.neighbourhoodHighlight()));
   descriptors_.bindUniformBuffer(shader::kGeometryBindingParams, params_.handle());
   descriptors_.bindSampledImage(shader::kGeometryBindingTransfer, table.image().view(), tableSampler.handle());
   if (target_.output == GeometryOutput::kOver) {
@@ -134,11 +168,14 @@ SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, co
   if (trajectoryDegree > 0 && !highlight) fail("transition splats without a highlight mask to bind");
 }
 
-void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::TransitionRecord>& transition, int levels) {
+void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::TransitionRecord>& transition, int levels,
+                          const SplatStacks& stacks) {
   splats_ = splats.splats;
   arrived_.invalidate();
   drawFirst_ = 0;
   atDestination_ = 0;
+  stacksDrawn_ = 0;
+  stackedRecords_ = {};
   drawCount_ = trajectoryDegree_ > 0 ? 0 : splats_.size();
   const vk::DeviceSize bytes = std::max<vk::DeviceSize>(splats_.size() * sizeof(shader::SplatRecord), 4);
   vertices_ = std::make_unique<gpu::Buffer>(
@@ -167,6 +204,20 @@ void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::Tran
     descriptors_.bindSampledImage(shader::kGeometryBindingHighlight, highlight_->image().view(),
                                   tableSampler_.handle());
   }
+  if (stacked_) {
+    stackCount_ = stacks.records.size();
+    stackRecords_ =
+        std::make_unique<gpu::Buffer>(context_, std::max<vk::DeviceSize>(stackCount_ * sizeof(shader::StackRecord), 4),
+                                      vk::BufferUsageFlagBits::eVertexBuffer | vk::BufferUsageFlagBits::eTransferDst,
+                                      gpu::MemoryUsage::kDeviceLocal, "splat stacks");
+    if (stackCount_ > 0) {
+      gpu::uploadBuffer(context_, submitter_, *stackRecords_, std::as_bytes(std::span(stacks.records)),
+                        {vk::PipelineStageFlagBits2::eVertexAttributeInput, vk::AccessFlagBits2::eVertexAttributeRead});
+    }
+    stackMembers_ = std::make_unique<gpu::Buffer>(context_, std::max<vk::DeviceSize>(stackCount_ * sizeof(uint32_t), 4),
+                                                  vk::BufferUsageFlagBits::eVertexBuffer, gpu::MemoryUsage::kUpload,
+                                                  "splat stack members");
+  }
   if (sorted_) {
     order_ =
         std::make_unique<gpu::Buffer>(context_, std::max<vk::DeviceSize>(splats_.size() * sizeof(uint32_t), 4),
@@ -175,7 +226,7 @@ void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::Tran
 }
 
 void SplatPass::setTransitionFrame(anim::RecordRange drawn, uint64_t atDestination,
-                                   const std::vector<float>& positionParameters) {
+                                   const std::vector<float>& positionParameters, const StackFrame& stacks) {
   if (trajectoryDegree_ == 0) fail("a transition frame for splats that do not move");
   if (drawn.first + drawn.count > splats_.size())
     fail("transition splats [", drawn.first, ", ", drawn.first + drawn.count, ") beyond the list of ", splats_.size());
@@ -183,9 +234,21 @@ void SplatPass::setTransitionFrame(anim::RecordRange drawn, uint64_t atDestinati
     fail(atDestination, " transition splats at their destinations of ", drawn.count, " drawn");
   if (positionParameters.size() * sizeof(float) > positionParameters_->size())
     fail(positionParameters.size(), " position parameters for a buffer of ", positionParameters_->size(), " bytes");
+  const uint64_t stackedEnd = stacks.stacked.first + stacks.stacked.count;
+  if (stacked_ &&
+      (stacks.stacks > stackCount_ || stacks.members.size() != stacks.stacks ||
+       (stacks.stacked.count > 0 && (stacks.stacked.first < drawn.first || stackedEnd > drawn.first + drawn.count)))) {
+    fail(stacks.stacks, " stacks of ", stackCount_, " for records [", stacks.stacked.first, ", ", stackedEnd,
+         ") of the drawn [", drawn.first, ", ", drawn.first + drawn.count, ")");
+  }
   drawFirst_ = drawn.first;
   drawCount_ = drawn.count;
   atDestination_ = atDestination;
+  if (stacked_) {
+    stacksDrawn_ = stacks.stacks;
+    stackedRecords_ = stacks.stacked.count > 0 ? stacks.stacked : anim::RecordRange{drawn.first, 0};
+    if (!stacks.members.empty()) stackMembers_->write(std::span<const uint32_t>(stacks.members));
+  }
   if (!positionParameters.empty()) positionParameters_->write(std::span<const float>(positionParameters));
 }
 
@@ -211,9 +274,7 @@ std::vector<ImageUse> SplatPass::uses() const {
   return uses;
 }
 
-void SplatPass::drawRange(const vk::raii::CommandBuffer& cmd, std::span<const gpu::RenderTarget> targets,
-                          uint64_t first, uint64_t count) const {
-  const gpu::RenderingScope rendering(cmd, target_.extent(), targets);
+void SplatPass::drawRecords(const vk::raii::CommandBuffer& cmd, uint64_t first, uint64_t count) const {
   const std::array<vk::Buffer, 2> vertices = {vertices_->handle(),
                                               transition_ ? transition_->handle() : vk::Buffer(nullptr)};
   gpu::draw(cmd, pipeline_, descriptors_.handle(),
@@ -224,13 +285,29 @@ void SplatPass::drawRange(const vk::raii::CommandBuffer& cmd, std::span<const gp
              .first = uint32_t(first)});
 }
 
+void SplatPass::drawStacks(const vk::raii::CommandBuffer& cmd) const {
+  const std::array<vk::Buffer, 2> vertices = {stackRecords_->handle(), stackMembers_->handle()};
+  gpu::draw(cmd, *stackPipeline_, descriptors_.handle(),
+            {.extent = target_.extent(), .vertexBuffers = vertices, .count = uint32_t(stacksDrawn_)});
+}
+
 void SplatPass::record(const vk::raii::CommandBuffer& cmd) const {
   if (arrivedPlan_.use) {
     recordWithArrived(cmd);
     return;
   }
   const std::vector<gpu::RenderTarget> targets = target_.renderTargets();
-  drawRange(cmd, targets, drawFirst_, drawCount_);
+  const gpu::RenderingScope rendering(cmd, target_.extent(), targets);
+  if (!stacked_) {
+    drawRecords(cmd, drawFirst_, drawCount_);
+    return;
+  }
+  // The stacks in the list's order, in place of the records they stand for (the drawn
+  // range's start forward, its end in reverse).
+  const uint64_t stackedEnd = stackedRecords_.first + stackedRecords_.count;
+  drawRecords(cmd, drawFirst_, stackedRecords_.first - drawFirst_);
+  if (stacksDrawn_ > 0) drawStacks(cmd);
+  drawRecords(cmd, stackedEnd, drawFirst_ + drawCount_ - stackedEnd);
 }
 
 void SplatPass::recordWithArrived(const vk::raii::CommandBuffer& cmd) const {
@@ -254,8 +331,10 @@ void SplatPass::recordWithArrived(const vk::raii::CommandBuffer& cmd) const {
                            .clear = arrivedPlan_.clear,
                            .clearValue = i == 2 ? std::array<float, 4>{1, 1, 1, 1} : std::array<float, 4>{}});
   }
-  if (arrivedPlan_.end > arrivedPlan_.drawFrom || arrivedPlan_.clear)
-    drawRange(cmd, keptTargets, arrivedPlan_.drawFrom, arrivedPlan_.end - arrivedPlan_.drawFrom);
+  if (arrivedPlan_.end > arrivedPlan_.drawFrom || arrivedPlan_.clear) {
+    const gpu::RenderingScope rendering(cmd, target_.extent(), keptTargets);
+    drawRecords(cmd, arrivedPlan_.drawFrom, arrivedPlan_.end - arrivedPlan_.drawFrom);
+  }
   // Copied into the frame's layer, the splats in flight over it.
   const glm::ivec2 size = target_.layer->size();
   const vk::ImageCopy region{.srcSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
@@ -274,7 +353,8 @@ void SplatPass::recordWithArrived(const vk::raii::CommandBuffer& cmd) const {
   }
   std::vector<gpu::RenderTarget> targets = target_.renderTargets();
   for (gpu::RenderTarget& target : targets) target.clear = false;
-  drawRange(cmd, targets, arrivedPlan_.end, drawFirst_ + drawCount_ - arrivedPlan_.end);
+  const gpu::RenderingScope rendering(cmd, target_.extent(), targets);
+  drawRecords(cmd, arrivedPlan_.end, drawFirst_ + drawCount_ - arrivedPlan_.end);
 }
 
 }  // namespace voltra::render

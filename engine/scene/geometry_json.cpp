@@ -95,6 +95,7 @@ void parseGeometry(ObjectReader& root, Scene& scene, const std::filesystem::path
     scene.splats.blend = splats.choice("blend", scene.splats.blend);
     scene.splats.size = splats.number("size", scene.splats.size);
     scene.splats.reuseArrived = splats.boolean("reuse_arrived", scene.splats.reuseArrived);
+    scene.splats.stacks = splats.boolean("stacks", scene.splats.stacks);
     require(scene.splats.size > 0.0 && scene.splats.size <= 64.0, "splats.size", "must be in (0, 64]");
     splats.finish();
   }
@@ -122,7 +123,8 @@ void writeGeometry(const Scene& scene, nlohmann::json& out) {
     out["splats"] = {{"kernel", nameOf(scene.splats.kernel)},
                      {"blend", nameOf(scene.splats.blend)},
                      {"size", scene.splats.size},
-                     {"reuse_arrived", scene.splats.reuseArrived}};
+                     {"reuse_arrived", scene.splats.reuseArrived},
+                     {"stacks", scene.splats.stacks}};
   }
   if (scene.hasLines() || scene.lines.file) {
     json lines = {{"color", scene.lines.colorByValue ? json("by_value") : vec(scene.lines.color)},

@@ -104,6 +104,9 @@ struct SplatSettings {
   // A transition's arrived splats kept in an image between frames of one camera, and only
   // the newly arrived drawn over it (render/arrived_splats.hpp); costs the layer's size again.
   bool reuseArrived = true;
+  // A transition's splats at rest in the 2D histogram, of one bin and value, drawn as one
+  // point each (plan/splat_stacks.hpp), in place of the reuse above where it applies.
+  bool stacks = true;
 };
 
 // A polyline in world coordinates; its colour (straight RGBA) or the lines' default.

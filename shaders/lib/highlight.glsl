@@ -11,4 +11,12 @@ vec3 highlightedColor(vec3 color, vec3 highlight, float strength, float h) {
   return mix(color, highlight, strength * h);
 }
 
+// A splat's own voxel's texel of the mask over [origin, origin + extent) (0 outside): the
+// raycaster's nearest reconstruction of the same mask.
+float voxelHighlight(sampler3D mask, ivec3 voxel, ivec3 origin, ivec3 extent) {
+  ivec3 texel = voxel - origin;
+  bool inside = all(greaterThanEqual(texel, ivec3(0))) && all(lessThan(texel, extent));
+  return inside ? texelFetch(mask, texel, 0).r : 0.0;
+}
+
 #endif

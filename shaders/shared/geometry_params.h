@@ -53,6 +53,15 @@ struct TransitionRecord {
   uint position;
 };
 
+// A stack of arrived splats (20 bytes, plan/splat_stacks.hpp): its members' shared
+// destination (world), windowed value and the voxel of its first member (its highlight);
+// how many members have arrived comes per frame in a buffer of its own.
+struct StackRecord {
+  float destination[3];
+  float windowed;
+  uint voxel;
+};
+
 struct GeometryParams {
   // Index space -> world: origin + indexToWorld * p (columns); the volume's dimensions.
   vec3 volumeOrigin;

@@ -28,7 +28,8 @@ std::string errorOf(json document, const std::filesystem::path& base = ".") {
 TEST(GeometryJson, KeysRoundTrip) {
   json document = base();
   document.merge_patch(json::parse(R"({"render_mode": "hybrid", "hybrid": {"axis": "y", "index": 3},
-    "splats": {"kernel": "flat", "blend": "sorted", "size": 1.5, "reuse_arrived": false}, "compositing": "over",
+    "splats": {"kernel": "flat", "blend": "sorted", "size": 1.5, "reuse_arrived": false,
+               "stacks": false}, "compositing": "over",
     "lines": {"polylines": [{"points": [[0, 0, 0], [1, 2, 3]], "color": [1, 0, 0, 0.5]}, {"points": [[4, 4, 4]]}],
               "width": 2, "rasterization": "bresenham", "lit": false, "diffuse_exponent": 2}})"));
   const Scene scene = parseScene(document, ".");
@@ -39,6 +40,8 @@ TEST(GeometryJson, KeysRoundTrip) {
   EXPECT_EQ(scene.splats.blend, SplatBlend::kSorted);
   EXPECT_FALSE(scene.splats.reuseArrived);
   EXPECT_TRUE(parseScene(base(), ".").splats.reuseArrived);
+  EXPECT_FALSE(scene.splats.stacks);
+  EXPECT_TRUE(parseScene(base(), ".").splats.stacks);
   EXPECT_EQ(scene.compositing, GeometryCompositing::kOver);
   ASSERT_EQ(scene.lines.polylines.size(), 2u);
   EXPECT_EQ(scene.lines.segmentCount(), 1u);
@@ -47,6 +50,7 @@ TEST(GeometryJson, KeysRoundTrip) {
   EXPECT_EQ(again.hybrid.index, 3);
   EXPECT_EQ(again.splats.size, 1.5);
   EXPECT_FALSE(again.splats.reuseArrived);
+  EXPECT_FALSE(again.splats.stacks);
   EXPECT_EQ(again.lines.polylines[0].points[1], glm::dvec3(1, 2, 3));
   EXPECT_EQ(*again.lines.polylines[0].color, glm::dvec4(1, 0, 0, 0.5));
   EXPECT_FALSE(again.lines.lit);

@@ -281,5 +281,168 @@ TEST(TransitionPlan, WeightStatesRefuseCurvesAndFlatPolygons) {
   EXPECT_NE(error.find("degenerate triangle"), std::string::npos) << error;
 }
 
+namespace stacks {
+
+// What makes two splats at rest the same splat (plan/splat_stacks.hpp), by brute force.
+bool sameSplat(const Built& b, std::size_t i, std::size_t j) {
+  const auto highlighted = [&](std::size_t r) {
+    const uint32_t v = b.model.splats.splats[r].voxel;
+    return b.model.highlight.at({int(v % 12), int(v / 12 % 10), int(v / 120)}) > 0.0;
+  };
+  return toDouble(b.model.records[i].destination) == toDouble(b.model.records[j].destination) &&
+         b.model.splats.splats[i].windowed == b.model.splats.splats[j].windowed && highlighted(i) == highlighted(j);
+}
+
+// A transition between the volume and the 2D histogram, forward or reverse: 8-bit values and
+// four gradient bins, so that voxels share bins and values.
+json between(bool reverse, const json& delay) {
+  json animation = {{"degree", 3}, {"delay", delay}, {"bins", {{"gradient", 4}}}};
+  if (reverse) animation.update({{"from", "histogram2d"}, {"to", "volume"}});
+  return animation;
+}
+
+const json kUnshaded8Bit = {{"shading", false}, {"volume", {{"type", "uint8"}}}};
+
+}  // namespace stacks
+
+TEST(TransitionPlan, SplatsAtRestStackByDestinationValueAndHighlight) {
+  const json trajectories = {{"select", {{"sphere", {{"centre", {6, 5, 4}}, {"diameter", 6}}}}}, {"highlight", true}};
+  for (const bool reverse : {false, true}) {
+    json extra = stacks::kUnshaded8Bit;
+    extra["trajectories"] = trajectories;
+    const Built b = build(stacks::between(reverse, {{"attribute", "z"}, {"value", 2}}), extra);
+    const SplatStacks& s = b.model.stacks;
+    const std::size_t n = b.model.records.size();
+    SCOPED_TRACE(reverse ? "reverse" : "forward");
+    ASSERT_FALSE(s.empty());
+    ASSERT_EQ(s.fromEnd, reverse);
+    ASSERT_FALSE(b.model.highlight.empty());
+    ASSERT_LT(s.records.size(), n / 2);
+    ASSERT_EQ(s.memberOffsets.size(), s.records.size() + 1);
+    ASSERT_EQ(s.members.size(), n);
+    std::vector<int> seen(n, 0);
+    for (std::size_t k = 0; k < s.records.size(); ++k) {
+      const uint64_t first = s.memberOffsets[k], end = s.memberOffsets[k + 1];
+      ASSERT_LT(first, end) << k;
+      // The lead member is the one nearest the end at rest, and the leads run away from it.
+      EXPECT_EQ(s.lead[k], reverse ? s.members[end - 1] : s.members[first]) << k;
+      if (k > 0) {
+        EXPECT_TRUE(reverse ? s.lead[k - 1] > s.lead[k] : s.lead[k - 1] < s.lead[k]) << k;
+      }
+      const std::size_t lead = s.lead[k];
+      EXPECT_EQ(s.records[k].voxel, b.model.splats.splats[lead].voxel);
+      EXPECT_EQ(s.records[k].windowed, b.model.splats.splats[lead].windowed);
+      EXPECT_EQ(toDouble(s.records[k].destination), toDouble(b.model.records[lead].destination));
+      for (uint64_t m = first; m < end; ++m) {
+        if (m > first) {
+          EXPECT_LT(s.members[m - 1], s.members[m]);
+        }
+        EXPECT_TRUE(stacks::sameSplat(b, lead, s.members[m])) << k;
+        ++seen[s.members[m]];
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(seen[i], 1) << i;
+    // No two stacks hold the same splat; one place and value highlighted and not are two.
+    bool highlightSplitsAStack = false;
+    for (std::size_t k = 0; k < s.records.size(); ++k) {
+      for (std::size_t j = k + 1; j < s.records.size(); ++j) {
+        EXPECT_FALSE(stacks::sameSplat(b, s.lead[k], s.lead[j])) << k << " " << j;
+        highlightSplitsAStack |= s.records[k].windowed == s.records[j].windowed &&
+                                 toDouble(s.records[k].destination) == toDouble(s.records[j].destination);
+      }
+    }
+    EXPECT_TRUE(highlightSplitsAStack);
+  }
+}
+
+TEST(TransitionPlan, EachFrameStacksExactlyTheSplatsAtRest) {
+  for (const bool reverse : {false, true}) {
+    // Delayed by z, so that a stack's members (one bin, one value) depart at different times.
+    const Built b = build(stacks::between(reverse, {{"attribute", "z"}, {"value", "optimal"}}), stacks::kUnshaded8Bit);
+    const SplatStacks& s = b.model.stacks;
+    const uint64_t n = b.model.records.size();
+    SCOPED_TRACE(reverse ? "reverse" : "forward");
+    ASSERT_FALSE(s.empty());
+    // Every subinterval border (k at s_p and e_p, both roundings) and a sweep.
+    std::vector<uint32_t> steps = {0, 1, kSteps - 1, kSteps};
+    for (uint32_t i = 0; i <= 64; ++i) steps.push_back(uint32_t(uint64_t(i) * kSteps / 64));
+    const int levels = b.model.settings.levels;
+    const double d = b.model.settings.delay;
+    for (int p = 0; p < levels; ++p) {
+      const double start = d * p / ((d + 1) * (levels - 1)), end = start + 1.0 / (d + 1);
+      for (const double border : {start, end}) {
+        steps.push_back(uint32_t(std::min(std::floor(border * kSteps), double(kSteps))));
+        steps.push_back(uint32_t(std::min(std::ceil(border * kSteps), double(kSteps))));
+      }
+    }
+    bool someStackPartial = false;
+    for (const uint32_t k : steps) {
+      const TransitionFrame frame = transitionFrame(b.model, {12, 10, 8}, k);
+      // At rest in the histogram, record by record: arrived forward, not departed in reverse.
+      std::vector<bool> atRest(n);
+      uint64_t restFirst = n, restEnd = 0;
+      for (uint64_t r = 0; r < n; ++r) {
+        const uint32_t position = b.model.records[r].position;
+        atRest[r] = reverse ? position >= frame.state.departed : position < frame.state.arrived;
+        if (atRest[r]) {
+          restFirst = std::min(restFirst, r);
+          restEnd = r + 1;
+        }
+      }
+      const uint64_t restCount = restEnd > restFirst ? restEnd - restFirst : 0;
+      if (restCount > 0) {
+        EXPECT_EQ(frame.stacks.stacked.first, restFirst) << k;
+        EXPECT_EQ(reverse ? restEnd : restFirst, reverse ? n : 0u) << k;
+      }
+      EXPECT_EQ(frame.stacks.stacked.count, restCount) << k;
+      ASSERT_EQ(frame.stacks.members.size(), frame.stacks.stacks) << k;
+      // Inside the drawn range.
+      const anim::RecordRange drawn = frame.state.splats;
+      EXPECT_TRUE(restCount == 0 || (restFirst >= drawn.first && restEnd <= drawn.first + drawn.count)) << k;
+      uint64_t expectedStacks = 0, sum = 0;
+      for (std::size_t j = 0; j < s.records.size(); ++j) {
+        uint32_t members = 0;
+        for (uint64_t m = s.memberOffsets[j]; m < s.memberOffsets[j + 1]; ++m) members += atRest[s.members[m]];
+        if (members == 0) continue;
+        ASSERT_EQ(j, expectedStacks) << k;  // the stacks drawn are a prefix
+        ++expectedStacks;
+        EXPECT_EQ(frame.stacks.members[j], members) << k << " " << j;
+        someStackPartial |= members < s.memberOffsets[j + 1] - s.memberOffsets[j];
+        sum += members;
+      }
+      EXPECT_EQ(frame.stacks.stacks, expectedStacks) << k;
+      EXPECT_EQ(sum, restCount) << k;
+    }
+    EXPECT_TRUE(someStackPartial);
+    EXPECT_EQ(transitionFrame(b.model, {12, 10, 8}, reverse ? 0 : kSteps).stacks.stacks, s.records.size());
+    EXPECT_EQ(transitionFrame(b.model, {12, 10, 8}, reverse ? kSteps : 0).stacks.stacks, 0u);
+  }
+}
+
+TEST(TransitionPlan, StacksOnlyWhereTheirMembersAreOneSplat) {
+  const auto stacked = [](const json& animation, const json& extra) {
+    json document = {
+        {"volume", {{"generate", "blobs"}, {"size", {12, 10, 8}}}}, {"shading", false}, {"animation", animation}};
+    document.merge_patch(extra);
+    return stacksSplats(parseScene(document, "."));
+  };
+  const json none = json::object();
+  EXPECT_TRUE(stacked({{"to", "histogram2d"}}, none));
+  EXPECT_FALSE(stacked({{"to", "histogram2d"}}, {{"shading", true}}));  // members differ in their gradients
+  EXPECT_FALSE(stacked({{"to", "histogram2d"}}, {{"splats", {{"stacks", false}}}}));
+  EXPECT_FALSE(stacked({{"to", "histogram_intensity"}}, none));  // 1D bars: each voxel its own place
+  EXPECT_TRUE(stacked({{"from", "histogram2d"}, {"to", "volume"}}, none));
+  EXPECT_FALSE(stacked({{"from", "histogram_gradient"}, {"to", "volume"}}, none));
+  EXPECT_FALSE(stacked({{"to", "histogram2d"}, {"frozen", true}}, none));
+  EXPECT_FALSE(stacked(
+      {{"endpoints",
+        {{"representations", {"volume", "histogram2d", "histogram_intensity"}}, {"from", {0, 0}}, {"to", {1, 0}}}}},
+      none));
+  const Built shaded = build({{"delay", {{"attribute", "z"}}}}, {{"shading", true}});
+  EXPECT_TRUE(shaded.model.active);
+  EXPECT_TRUE(shaded.model.stacks.empty());
+  EXPECT_EQ(transitionFrame(shaded.model, {12, 10, 8}, kSteps).stacks.stacks, 0u);
+}
+
 }  // namespace
 }  // namespace voltra

@@ -1,0 +1,118 @@
+// Stacks of splats at rest in the histogram (plan/splat_stacks.hpp, shaders/splat_stack.vert):
+// a transition between the volume and the 2D histogram, either way, drawn with those voxels as
+// stacks gives the frames of the same splats drawn one by one, for the unsorted blend,
+// weighted OIT and compositing over.
+// The unsorted blend and over are exact where stacks of different colours do not overlap
+// (here: three values far apart on the intensity axis), OIT everywhere. (Where splats in
+// flight cross a stack of another colour the order of the two matters too; no view here
+// shows that, so the draw order of stacks among the records is not under test.)
+#include <gtest/gtest.h>
+
+#include "render/renderer.hpp"
+#include "support/exact_split_scene.hpp"
+#include "support/gpu_fixture.hpp"
+#include "support/scene_builder.hpp"
+
+namespace voltra::test {
+namespace {
+
+constexpr uint32_t kSteps = 1u << 24;
+
+struct Case {
+  const char* name;
+  const char* blend;
+  const char* compositing;
+  bool highlight;  // a tinted neighbourhood: stacks of two colours at one place (OIT only)
+  bool reverse;    // from the histogram into the volume
+  bool straight;   // degree 1, seen face-on
+};
+
+nlohmann::json stackScene(const Case& c, bool stacked) {
+  nlohmann::json document = exactSplitScene();
+  document["volume"] = {{"generate", "blobs"}, {"size", {12, 12, 12}}, {"type", "uint8"}};
+  document["window"] = {0, 255};
+  document["interpolation"] = "trilinear";
+  document["step"] = 0.5;
+  document["shading"] = false;
+  document["splats"] = {{"kernel", "gaussian"}, {"blend", c.blend}, {"stacks", stacked}, {"reuse_arrived", false}};
+  document["compositing"] = c.compositing;
+  document["animation"] = {{"from", c.reverse ? "histogram2d" : "volume"},
+                           {"to", c.reverse ? "volume" : "histogram2d"},
+                           {"degree", c.straight ? 1 : 3},
+                           {"delay", {{"attribute", "z"}, {"value", "optimal"}}}};
+  if (c.highlight) {
+    document["trajectories"] = {{"select", {{"sphere", {{"centre", {6, 6, 6}}, {"diameter", 7}}}}},
+                                {"highlight", true}};
+  }
+  document["camera"] = {{"eye", c.straight ? nlohmann::json{13, 6, 45} : nlohmann::json{40, 25, 45}},
+                        {"target", c.straight ? nlohmann::json{13, 6, 0} : nlohmann::json{10, 6, 6}},
+                        {"up", {0, 1, 0}},
+                        {"fov_deg", 45}};
+  document["image"] = {{"width", 96}, {"height", 64}, {"background", {0, 0, 0, 1}}};
+  return document;
+}
+
+// Three nested shells of 100, 180 and 250 on 0: their bins lie 80 of 256 apart on the
+// histogram's intensity axis (3.7 voxels on its 12-voxel plane), wider than a splat (2.5).
+void makeThreeValues(Volume& volume) {
+  const glm::ivec3 dims = volume.dims();
+  for (int z = 0; z < dims.z; ++z)
+    for (int y = 0; y < dims.y; ++y)
+      for (int x = 0; x < dims.x; ++x) {
+        const double r = glm::length(glm::dvec3(x, y, z) + 0.5 - glm::dvec3(dims) / 2.0);
+        volume.setRawValue(volume.index(x, y, z), r < 2.5 ? 250.0 : r < 4.0 ? 180.0 : r < 5.5 ? 100.0 : 0.0);
+      }
+}
+
+class SplatStacks : public GpuTest, public ::testing::WithParamInterface<Case> {};
+
+TEST_P(SplatStacks, GiveTheFramesOfTheirSplatsDrawnOneByOne) {
+  TestScene test = buildScene(stackScene(GetParam(), true));
+  const TestScene plain = buildScene(stackScene(GetParam(), false));
+  ASSERT_TRUE(test.scene.splats.stacks);
+  ASSERT_FALSE(plain.scene.splats.stacks);
+  makeThreeValues(test.volume.volume);
+  render::Renderer stacking(context(), test.scene, test.volume.volume);
+  render::Renderer drawing(context(), plain.scene, test.volume.volume);
+  for (const double t : {0.0, 0.3, 0.6, 0.85, 1.0}) {
+    const uint32_t k = uint32_t(std::llround(t * kSteps));
+    stacking.setAnimationStep(k);
+    drawing.setAnimationStep(k);
+    const render::Frame a = stacking.render();
+    const render::Frame b = drawing.render();
+    SCOPED_TRACE(testing::Message() << "t = " << t);
+    EXPECT_EQ(a.splatsDrawn, b.splatsDrawn);
+    EXPECT_EQ(b.splatStacks, 0u);
+    // At rest in the histogram: the arrived (forward), those not yet departed (reverse).
+    const double rest = GetParam().reverse ? 1.0 - t : t;
+    if (rest == 0.0) {
+      EXPECT_EQ(a.splatStacks, 0u);
+    }
+    if (rest == 1.0) {  // every voxel, in far fewer places and values
+      EXPECT_LT(4 * a.splatStacks, a.splatsDrawn) << a.splatStacks;
+    }
+    if (rest > 0.5) {
+      EXPECT_GT(a.splatStacks, 0u);
+    }
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    // A float blend errs by ~1e-7 per splat, the closed form of a stack of n by ~1e-7 n (n <= ~100 here).
+    EXPECT_LT(maxDifference(a, b), 2e-5);
+    if (GetParam().highlight) {
+      EXPECT_GT(a.linesDrawn, 0u);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Blends, SplatStacks,
+                         ::testing::Values(Case{"unsorted", "unsorted", "in_ray", false, false, false},
+                                           Case{"weighted_oit", "weighted_oit", "in_ray", false, false, false},
+                                           Case{"weighted_oit_highlight", "weighted_oit", "in_ray", true, false, false},
+                                           Case{"over", "unsorted", "over", false, false, false},
+                                           Case{"reverse_unsorted", "unsorted", "in_ray", false, true, false},
+                                           Case{"reverse_over", "unsorted", "over", false, true, false},
+                                           Case{"straight", "unsorted", "in_ray", false, false, true},
+                                           Case{"reverse_straight", "unsorted", "in_ray", false, true, true}),
+                         [](const auto& instance) { return std::string(instance.param.name); });
+
+}  // namespace
+}  // namespace voltra::test
