@@ -13,6 +13,7 @@ namespace {
 // What makes two splats at rest equal: the destination's and the value's bits, the highlight.
 using StackKey = std::array<uint32_t, 5>;
 
+// FNV-1a over the key's words.
 struct StackKeyHash {
   std::size_t operator()(const StackKey& key) const {
     uint64_t h = 1469598103934665603ull;
