@@ -267,6 +267,8 @@ def machine_table(group):
     if "logical_cores" in machine:
         cpu += f", {machine['logical_cores']} logical cores"
     lines.append(f"| CPU | {cpu} |")
+    if machine.get("cpu_vector_flags"):
+        lines.append(f"| CPU vector extensions | {' '.join(machine['cpu_vector_flags'])} |")
     if "kernel" in machine:
         lines.append(f"| kernel | {machine['kernel']} |")
     lines.append(f"| Vulkan device | {first['bench']['device']} |")

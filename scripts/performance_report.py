@@ -47,15 +47,21 @@ def load_average():
         return float(f.read().split()[0])
 
 
+# The CPU's vector extensions that decide lavapipe's code (and so its speed): Mesa builds
+# 256-bit code where AVX2 is present, whatever AVX-512 the CPU also reports.
+VECTOR_FLAGS = ("sse4_2", "avx", "avx2", "fma", "f16c", "avx512f", "avx512vl", "avx512bw")
+
+
 def describe_machine():
-    cpu = "unknown"
+    cpu, flags = "unknown", set()
     with open("/proc/cpuinfo") as f:
         for line in f:
-            if line.startswith("model name"):
+            if line.startswith("model name") and cpu == "unknown":
                 cpu = line.split(":", 1)[1].strip()
-                break
-    return {"cpu": cpu, "logical_cores": os.cpu_count(), "kernel": f"{platform.system()} {platform.release()} "
-            f"{platform.machine()}"}
+            elif line.startswith("flags") and not flags:
+                flags = set(line.split(":", 1)[1].split())
+    return {"cpu": cpu, "logical_cores": os.cpu_count(), "cpu_vector_flags": [f for f in VECTOR_FLAGS if f in flags],
+            "kernel": f"{platform.system()} {platform.release()} {platform.machine()}"}
 
 
 def build_type(voltra):

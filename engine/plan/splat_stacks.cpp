@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "core/error.hpp"
+#include "volume/volume.hpp"
 
 namespace voltra {
 namespace {
@@ -47,9 +48,7 @@ SplatStacks splatStacks(const std::vector<shader::SplatRecord>& splats,
   for (std::size_t j = 0; j < n; ++j) {
     const std::size_t i = fromEnd ? n - 1 - j : j;
     const uint32_t v = splats[i].voxel;
-    const glm::ivec3 grid(int(v % uint32_t(dims.x)), int((v / uint32_t(dims.x)) % uint32_t(dims.y)),
-                          int(v / uint32_t(dims.x) / uint32_t(dims.y)));
-    const bool highlighted = !highlight.empty() && highlight.at(grid) > 0.0;
+    const bool highlighted = !highlight.empty() && highlight.at(Volume::gridOf(v, dims)) > 0.0;
     const float* d = records[i].destination;
     const StackKey key = {std::bit_cast<uint32_t>(d[0]), std::bit_cast<uint32_t>(d[1]), std::bit_cast<uint32_t>(d[2]),
                           std::bit_cast<uint32_t>(splats[i].windowed), highlighted ? 1u : 0u};

@@ -8,7 +8,7 @@ namespace {
 constexpr std::array<vk::Format, 3> kPlaceholderFormats = {vk::Format::eR32G32B32A32Sfloat, vk::Format::eR32G32Sfloat,
                                                            vk::Format::eR32Sfloat};
 
-gpu::ImageDesc targetDesc(glm::ivec2 size, const char* name, vk::Format format = vk::Format::eR32G32B32A32Sfloat) {
+gpu::ImageDesc targetDesc(glm::ivec2 size, const char* name, vk::Format format = FrameTargets::kFormat) {
   return {.type = vk::ImageType::e2D,
           .format = format,
           .extent = {uint32_t(size.x), uint32_t(size.y), 1},

@@ -16,6 +16,9 @@ namespace voltra::render {
 
 class FrameTargets {
  public:
+  // Of the colour and the ray info; splats and lines composited "over" blend into it.
+  static constexpr vk::Format kFormat = vk::Format::eR32G32B32A32Sfloat;
+
   FrameTargets(gpu::Context& context, glm::ivec2 size);
 
   glm::ivec2 size() const { return size_; }

@@ -29,7 +29,7 @@ std::vector<gpu::ColorAttachment> GeometryTarget::attachments() const {
       return {{GeometryLayer::kColorFormat, Blend::kAdditive},
               {GeometryLayer::kMomentsFormat, Blend::kAdditive},
               {GeometryLayer::kRevealageFormat, Blend::kTransmittance}};
-    case GeometryOutput::kOver: return {{vk::Format::eR32G32B32A32Sfloat, Blend::kPremultipliedOver}};
+    case GeometryOutput::kOver: return {{FrameTargets::kFormat, Blend::kPremultipliedOver}};
   }
   return {};
 }

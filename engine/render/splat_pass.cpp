@@ -16,6 +16,7 @@
 #include "shaders/splat_stack_vert.spv.h"
 #include "shaders/splat_transition_vert.spv.h"
 #include "shaders/splat_vert.spv.h"
+#include "volume/volume.hpp"
 
 namespace voltra::render {
 namespace {
@@ -127,10 +128,7 @@ std::vector<float> splatDepths(const std::vector<shader::SplatRecord>& splats, c
   const glm::dmat3 a(glm::dvec3(p.indexToWorld[0]), glm::dvec3(p.indexToWorld[1]), glm::dvec3(p.indexToWorld[2]));
   const glm::ivec3 dims = p.volumeDims;
   for (std::size_t i = 0; i < splats.size(); ++i) {
-    const uint32_t v = splats[i].voxel;
-    const glm::dvec3 index(v % uint32_t(dims.x), (v / uint32_t(dims.x)) % uint32_t(dims.y),
-                           v / uint32_t(dims.x * dims.y));
-    const glm::dvec3 d = origin + a * (index + 0.5) - eye;
+    const glm::dvec3 d = origin + a * (glm::dvec3(Volume::gridOf(splats[i].voxel, dims)) + 0.5) - eye;
     depths[i] = float(perspective ? glm::length(d) : glm::dot(d, forward));
   }
   return depths;

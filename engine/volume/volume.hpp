@@ -45,6 +45,13 @@ class Volume {
            static_cast<std::size_t>(dims_.x) *
                (static_cast<std::size_t>(y) + static_cast<std::size_t>(dims_.y) * static_cast<std::size_t>(z));
   }
+  // The grid coordinates of the voxel at `index` of a grid of `dims` (index()'s inverse).
+  static glm::ivec3 gridOf(std::size_t index, glm::ivec3 dims) {
+    const std::size_t row = index / static_cast<std::size_t>(dims.x);
+    return {static_cast<int>(index % static_cast<std::size_t>(dims.x)),
+            static_cast<int>(row % static_cast<std::size_t>(dims.y)),
+            static_cast<int>(row / static_cast<std::size_t>(dims.y))};
+  }
 
   glm::dvec3 spacing{1.0};
   glm::dvec3 origin{0.0};

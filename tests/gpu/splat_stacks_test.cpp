@@ -3,9 +3,10 @@
 // stacks gives the frames of the same splats drawn one by one, for the unsorted blend,
 // weighted OIT and compositing over.
 // The unsorted blend and over are exact where stacks of different colours do not overlap
-// (here: three values far apart on the intensity axis), OIT everywhere. (Where splats in
-// flight cross a stack of another colour the order of the two matters too; no view here
-// shows that, so the draw order of stacks among the records is not under test.)
+// (here: three values far apart on the intensity axis), OIT everywhere. Seen from behind the
+// histogram, splats in flight cross stacks of other values, where the order of the two
+// matters: stacks drawn after the splats in flight (forward) or before them (reverse) fail
+// there by 0.05 to 0.17.
 #include <gtest/gtest.h>
 
 #include "render/renderer.hpp"
@@ -18,14 +19,32 @@ namespace {
 
 constexpr uint32_t kSteps = 1u << 24;
 
+enum class View {
+  kOblique,
+  kFaceOn,  // degree 1, the histogram seen face-on
+  kBehind,  // from behind the histogram plane, through its stacks towards the volume
+};
+
 struct Case {
   const char* name;
   const char* blend;
   const char* compositing;
   bool highlight;  // a tinted neighbourhood: stacks of two colours at one place (OIT only)
   bool reverse;    // from the histogram into the volume
-  bool straight;   // degree 1, seen face-on
+  View view;
 };
+
+nlohmann::json camera(View view) {
+  const auto look = [](nlohmann::json eye, nlohmann::json target) {
+    return nlohmann::json{{"eye", eye}, {"target", target}, {"up", {0, 1, 0}}, {"fov_deg", 45}};
+  };
+  switch (view) {
+    case View::kOblique: return look({40, 25, 45}, {10, 6, 6});
+    case View::kFaceOn: return look({13, 6, 45}, {13, 6, 0});
+    case View::kBehind: return look({45, 20, -30}, {12, 6, 3});
+  }
+  return {};
+}
 
 nlohmann::json stackScene(const Case& c, bool stacked) {
   nlohmann::json document = exactSplitScene();
@@ -38,16 +57,13 @@ nlohmann::json stackScene(const Case& c, bool stacked) {
   document["compositing"] = c.compositing;
   document["animation"] = {{"from", c.reverse ? "histogram2d" : "volume"},
                            {"to", c.reverse ? "volume" : "histogram2d"},
-                           {"degree", c.straight ? 1 : 3},
+                           {"degree", c.view == View::kFaceOn ? 1 : 3},
                            {"delay", {{"attribute", "z"}, {"value", "optimal"}}}};
   if (c.highlight) {
     document["trajectories"] = {{"select", {{"sphere", {{"centre", {6, 6, 6}}, {"diameter", 7}}}}},
                                 {"highlight", true}};
   }
-  document["camera"] = {{"eye", c.straight ? nlohmann::json{13, 6, 45} : nlohmann::json{40, 25, 45}},
-                        {"target", c.straight ? nlohmann::json{13, 6, 0} : nlohmann::json{10, 6, 6}},
-                        {"up", {0, 1, 0}},
-                        {"fov_deg", 45}};
+  document["camera"] = camera(c.view);
   document["image"] = {{"width", 96}, {"height", 64}, {"background", {0, 0, 0, 1}}};
   return document;
 }
@@ -104,14 +120,18 @@ TEST_P(SplatStacks, GiveTheFramesOfTheirSplatsDrawnOneByOne) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Blends, SplatStacks,
-                         ::testing::Values(Case{"unsorted", "unsorted", "in_ray", false, false, false},
-                                           Case{"weighted_oit", "weighted_oit", "in_ray", false, false, false},
-                                           Case{"weighted_oit_highlight", "weighted_oit", "in_ray", true, false, false},
-                                           Case{"over", "unsorted", "over", false, false, false},
-                                           Case{"reverse_unsorted", "unsorted", "in_ray", false, true, false},
-                                           Case{"reverse_over", "unsorted", "over", false, true, false},
-                                           Case{"straight", "unsorted", "in_ray", false, false, true},
-                                           Case{"reverse_straight", "unsorted", "in_ray", false, true, true}),
+                         ::testing::Values(Case{"unsorted", "unsorted", "in_ray", false, false, View::kOblique},
+                                           Case{"weighted_oit", "weighted_oit", "in_ray", false, false, View::kOblique},
+                                           Case{"weighted_oit_highlight", "weighted_oit", "in_ray", true, false,
+                                                View::kOblique},
+                                           Case{"over", "unsorted", "over", false, false, View::kOblique},
+                                           Case{"reverse_unsorted", "unsorted", "in_ray", false, true, View::kOblique},
+                                           Case{"reverse_over", "unsorted", "over", false, true, View::kOblique},
+                                           Case{"straight", "unsorted", "in_ray", false, false, View::kFaceOn},
+                                           Case{"reverse_straight", "unsorted", "in_ray", false, true, View::kFaceOn},
+                                           Case{"behind", "unsorted", "in_ray", false, false, View::kBehind},
+                                           Case{"reverse_behind", "unsorted", "in_ray", false, true, View::kBehind},
+                                           Case{"behind_over", "unsorted", "over", false, false, View::kBehind}),
                          [](const auto& instance) { return std::string(instance.param.name); });
 
 }  // namespace

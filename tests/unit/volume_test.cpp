@@ -1,4 +1,4 @@
-// Volumes: storage mapping, ranges, non-finite voxels, geometry, generators.
+// Volumes: storage mapping, ranges, non-finite voxels, indices, geometry, generators.
 #include <cmath>
 #include <limits>
 
@@ -48,6 +48,21 @@ TEST(Volume, RejectsDegenerateAndOverflowingDimensions) {
   EXPECT_THROW(Volume({0, 4, 4}, VoxelType::kUint8), Error);
   EXPECT_THROW(Volume({4, -1, 4}, VoxelType::kUint8), Error);
   EXPECT_THROW(Volume({2000000000, 2000000000, 2000000000}, VoxelType::kFloat32), Error);
+}
+
+TEST(Volume, GridOfInvertsTheIndex) {
+  const Volume volume({5, 3, 4}, VoxelType::kUint8);
+  std::size_t visited = 0;
+  for (int z = 0; z < 4; ++z)
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 5; ++x, ++visited) {
+        EXPECT_EQ(volume.index(x, y, z), visited);
+        EXPECT_EQ(Volume::gridOf(volume.index(x, y, z), volume.dims()), glm::ivec3(x, y, z));
+      }
+  // Past 2^32 voxels (the index as 64 bits, not the voxel records' 32).
+  const glm::ivec3 big(3000, 2000, 1000);
+  EXPECT_EQ(Volume::gridOf(std::size_t(2999) + 3000 * (std::size_t(1999) + 2000 * std::size_t(999)), big),
+            glm::ivec3(2999, 1999, 999));
 }
 
 TEST(Volume, GeometryHonoursSpacingAndDirection) {
