@@ -156,7 +156,8 @@ nlohmann::json runSequence(gpu::Context& context, const nlohmann::json& workload
 
 // Frames of one transition at t in {0, 1/4, 1/2, 1}: the rows of the transition target
 // (one renderer per delay; only the step changes between rows; each frame drawn whole, as
-// after a camera move, the arrived as stacks), then a fixed-camera sequence with and without reusing arrived splats.
+// after a camera move, the arrived as stacks), then fixed-camera sequences with the arrived
+// stacked, reused between frames and all drawn.
 void runTransitionRows(gpu::Context& context, const nlohmann::json& workload, int frames, bool quick,
                        nlohmann::json& results) {
   const std::vector<nlohmann::json> delays =

@@ -1,5 +1,5 @@
 // Stacks of a transition's splats at rest in its 2D histogram (docs/transitions.md, "Stacks
-// of splats in the histogram"): there every voxel of a bin sits at the bin's centre, and
+// of splats at rest in the histogram"): there every voxel of a bin sits at the bin's centre, and
 // unshaded voxels of one value (and one highlight) have one colour, so those at rest (the
 // arrived, or in a reverse transition those not yet departed) are n equal splats at one
 // place, which one point drawn with the closed form of n blends replaces

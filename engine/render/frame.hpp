@@ -26,8 +26,8 @@ struct Frame {
   std::size_t tilesTotal = 0;  // tiles of the image
   std::size_t splatsDrawn = 0;
   std::size_t splatsReused = 0;  // of those, arrived splats kept from the frames before, not drawn again
-  std::size_t splatStacks =
-      0;  // points drawn for stacks of splats at rest in the histogram (standing for some of those)
+  // Points drawn for stacks of splats at rest in the histogram (each standing for some of those).
+  std::size_t splatStacks = 0;
   std::size_t linesDrawn = 0;  // segments
 
   double passMs(const std::string& name) const {

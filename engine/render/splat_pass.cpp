@@ -157,7 +157,8 @@ SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, co
       reuseArrived_(trajectoryDegree > 0 && scene.splats.reuseArrived && !sorted_ &&
                     target.output != GeometryOutput::kOver && !stacked_) {
   if (stacked_)
-    stackPipeline_.emplace(context, interface_, stackPipeline(scene, target, scene.neighbourhoodHighlight()));
+    stackPipeline_.emplace(context, interface_,
+                           stackPipeline(scene, target, scene.neighbourhoodHighlight() != nullptr));
   descriptors_.bindUniformBuffer(shader::kGeometryBindingParams, params_.handle());
   descriptors_.bindSampledImage(shader::kGeometryBindingTransfer, table.image().view(), tableSampler.handle());
   if (target_.output == GeometryOutput::kOver) {
