@@ -10,12 +10,14 @@
 #include "shared/geometry_params.h"
 #include "lib/highlight.glsl"
 #include "lib/splat_vertex.glsl"
+#include "lib/splat_subset.glsl"
 #include "lib/trajectory.glsl"
 
 layout(constant_id = kGeometrySpecShading) const bool kShading = false;
 layout(constant_id = kGeometrySpecHeadlight) const bool kHeadlight = true;
 layout(constant_id = kGeometrySpecPerspective) const bool kPerspective = true;
 layout(constant_id = kGeometrySpecShininessPower) const int kShininessPower = 0;
+layout(constant_id = kSplatSpecSubset) const bool kSubset = false;
 layout(constant_id = kSplatSpecTrajectoryDegree) const int kDegree = 1;
 layout(constant_id = kSplatSpecHighlight) const bool kHighlight = false;
 
@@ -36,6 +38,7 @@ layout(location = 1) flat out float splatDepth;
 
 void main() {
   vec4 classified = textureLod(transferTable, windowed * params.transferCoordinates.x + params.transferCoordinates.y, 0.0);
+  if (kSubset) classified.a = subsetOpacity(classified.a, params.subsetExponent);
   if (kHighlight) {
     float h = voxelHighlight(highlightMask, voxelCoordinates(voxel, params.volumeDims), params.highlightOrigin,
                              params.highlightExtent);

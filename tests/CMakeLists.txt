@@ -8,7 +8,7 @@ add_executable(voltra_unit_tests
   unit/brick_size_test.cpp unit/bricking_test.cpp unit/reconstruction_test.cpp unit/scene_json_test.cpp unit/transfer_function_test.cpp
   unit/volume_test.cpp unit/preintegration_order_test.cpp unit/sparse_volume_test.cpp
   unit/occupancy_box_test.cpp unit/transfer_ramps_test.cpp unit/scene_plan_test.cpp unit/transition_plan_test.cpp unit/scene_enums_test.cpp
-  unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp unit/line_lighting_test.cpp unit/splat_set_test.cpp unit/splat_stack_test.cpp
+  unit/raycast_params_layout_test.cpp unit/shader_twins_test.cpp unit/line_lighting_test.cpp unit/splat_set_test.cpp unit/splat_stack_test.cpp unit/splat_subset_test.cpp
   unit/geometry_json_test.cpp unit/data_statistics_test.cpp unit/data_defaults_test.cpp unit/label_defaults_test.cpp
   unit/framing_test.cpp unit/anim_attributes_test.cpp unit/anim_curves_test.cpp unit/anim_stagger_test.cpp
   unit/anim_ptf_test.cpp unit/anim_transition_test.cpp unit/animation_json_test.cpp unit/voxel_mask_test.cpp unit/anim_frame_steps_test.cpp

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 
+#include "reference/hash.hpp"
 #include "reference/projection.hpp"
 #include "reference/sampling.hpp"
 #include "reference/shading.hpp"
@@ -19,6 +20,21 @@ namespace {
 constexpr double kSigma = 1.0 / 6.0;
 // Mirrors kZeroGradient in shaders/lib/gradient.glsl.
 constexpr double kZeroGradient = 1e-7;
+
+// splats.budget: of N > B splatted voxels, those whose index hashes (top 24 bits) below
+// round(B / N * 2^24) are drawn, each with the opacity of 2^24 / threshold voxels together.
+struct BudgetSubset {
+  double threshold = 16777216.0;
+  double exponent = 1.0;
+  bool keeps(std::size_t voxel) const { return double(pcgHash(uint32_t(voxel)) >> 8u) < threshold; }
+  double opacity(double a) const { return 1.0 - std::pow(1.0 - a, exponent); }
+};
+
+BudgetSubset budgetSubset(std::optional<int> budget, std::size_t splatted) {
+  if (!budget || splatted <= std::size_t(*budget)) return {};
+  const double threshold = std::clamp(std::round(double(*budget) / double(splatted) * 16777216.0), 1.0, 16777215.0);
+  return {.threshold = threshold, .exponent = 16777216.0 / threshold};
+}
 
 double sizeFactor(SplatKernel kernel) { return kernel == SplatKernel::kGaussian ? 2.5 : 1.0; }
 
@@ -83,32 +99,43 @@ std::vector<ReferenceSplat> referenceSplats(const Scene& scene, const Volume& vo
   glm::ivec3 end = dims;
   if (scene.renderMode == RenderMode::kHybrid) end[int(scene.hybrid.axis)] = scene.hybrid.index;
   const double scale = sizeFactor(scene.splats.kernel) * scene.splats.size;
+  struct Splatted {
+    glm::ivec3 index;
+    glm::dvec4 classified;
+  };
+  std::vector<Splatted> splatted;
   for (int z = 0; z < end.z; ++z) {
     for (int y = 0; y < end.y; ++y) {
       for (int x = 0; x < end.x; ++x) {
-        const glm::ivec3 i(x, y, z);
-        const glm::dvec4 classified = lut.lookup(window.apply(sampler.voxel(i)));
-        if (!(classified.a > 0.0)) continue;
-        const glm::dvec3 world = volume.origin + a * (glm::dvec3(i) + 0.5);
-        const ProjectedPoint projected = projectPoint(world, frame, image);
-        if (!projected.inside) continue;
-        glm::dvec3 color(classified);
-        if (scene.shading.enabled) {
-          const glm::dvec3 view = frame.perspective ? glm::normalize(frame.eye - world) : -frame.forward;
-          const glm::dvec3 light = scene.light.type == LightType::kHeadlight ? view : scene.light.direction;
-          const glm::dvec3 g = sampler.voxelGradient(i);
-          color = shadeColor(color, blinnPhongTerms(geometry.gradientToWorld * g, glm::length(g) > kZeroGradient, view,
-                                                    light, scene.shading));
-        }
-        const double unrounded = scale * projected.pixelsPerWorldUnit * volume.voxelUnit();
-        splats.push_back({.voxel = std::size_t(x) + std::size_t(dims.x) * (std::size_t(y) + std::size_t(dims.y) * z),
-                          .pixel = projected.pixel,
-                          .size = splatPointSize(projected.pixelsPerWorldUnit * volume.voxelUnit(), scale, rules),
-                          .unroundedSize = unrounded,
-                          .depth = projected.depth,
-                          .color = glm::dvec4(color * classified.a, classified.a)});
+        const glm::dvec4 classified = lut.lookup(window.apply(sampler.voxel({x, y, z})));
+        if (classified.a > 0.0) splatted.push_back({{x, y, z}, classified});
       }
     }
+  }
+  const BudgetSubset subset = budgetSubset(scene.splats.budget, splatted.size());
+  for (const auto& [i, lookedUp] : splatted) {
+    const std::size_t voxel = std::size_t(i.x) + std::size_t(dims.x) * (std::size_t(i.y) + std::size_t(dims.y) * i.z);
+    if (!subset.keeps(voxel)) continue;
+    glm::dvec4 classified = lookedUp;
+    classified.a = subset.opacity(classified.a);
+    const glm::dvec3 world = volume.origin + a * (glm::dvec3(i) + 0.5);
+    const ProjectedPoint projected = projectPoint(world, frame, image);
+    if (!projected.inside) continue;
+    glm::dvec3 color(classified);
+    if (scene.shading.enabled) {
+      const glm::dvec3 view = frame.perspective ? glm::normalize(frame.eye - world) : -frame.forward;
+      const glm::dvec3 light = scene.light.type == LightType::kHeadlight ? view : scene.light.direction;
+      const glm::dvec3 g = sampler.voxelGradient(i);
+      color = shadeColor(color, blinnPhongTerms(geometry.gradientToWorld * g, glm::length(g) > kZeroGradient, view,
+                                                light, scene.shading));
+    }
+    const double unrounded = scale * projected.pixelsPerWorldUnit * volume.voxelUnit();
+    splats.push_back({.voxel = voxel,
+                      .pixel = projected.pixel,
+                      .size = splatPointSize(projected.pixelsPerWorldUnit * volume.voxelUnit(), scale, rules),
+                      .unroundedSize = unrounded,
+                      .depth = projected.depth,
+                      .color = glm::dvec4(color * classified.a, classified.a)});
   }
   return splats;
 }

@@ -1,5 +1,6 @@
 // The CPU reference of the splat pass, in double: which voxels are splatted (as
-// plan/splat_set decides, recomputed here from the volume), each projected as the raycaster
+// plan/splat_set decides, recomputed here from the volume; under splats.budget the hashed
+// subset of plan/splat_subset.hpp, recomputed too), each projected as the raycaster
 // projects, sized and rounded as the device rounds, shaded as a raycast sample, and drawn by
 // Vulkan's point rules (the fragments whose pixel centres lie inside the point's square,
 // gl_PointCoord from the centre, a point clipped by its centre) into a layer image, blended

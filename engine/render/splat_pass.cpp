@@ -94,6 +94,7 @@ gpu::GraphicsPipelineDesc splatPipeline(const Scene& scene, const GeometryTarget
   desc.vertexConstants.setBool(shader::kGeometrySpecHeadlight, scene.light.type == LightType::kHeadlight);
   desc.vertexConstants.setBool(shader::kGeometrySpecPerspective, scene.camera.projection == Projection::kPerspective);
   desc.vertexConstants.setInt(shader::kGeometrySpecShininessPower, shininessPower(scene));
+  desc.vertexConstants.setBool(shader::kSplatSpecSubset, scene.splats.budget.has_value());
   desc.fragmentConstants.setInt(shader::kSplatSpecKernel, splatKernel(scene));
   return desc;
 }
@@ -154,6 +155,7 @@ SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, co
       descriptors_(context, interface_),
       params_(context, sizeof(shader::GeometryParams), vk::BufferUsageFlagBits::eUniformBuffer,
               gpu::MemoryUsage::kUpload, "splat parameters"),
+      budget_(scene.splats.budget),
       reuseArrived_(trajectoryDegree > 0 && scene.splats.reuseArrived && !sorted_ &&
                     target.output != GeometryOutput::kOver && !stacked_) {
   if (stacked_)
@@ -170,6 +172,8 @@ SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, co
 void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::TransitionRecord>& transition, int levels,
                           const SplatStacks& stacks) {
   splats_ = splats.splats;
+  subset_ = splatSubset(budget_, splats_.size());
+  subsetRecords_ = subset_.all() ? SubsetRecords{} : subsetRecords(splats_, subset_);
   arrived_.invalidate();
   drawFirst_ = 0;
   atDestination_ = 0;
@@ -217,10 +221,21 @@ void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::Tran
                                                   vk::BufferUsageFlagBits::eVertexBuffer, gpu::MemoryUsage::kUpload,
                                                   "splat stack members");
   }
+  subsetIndices_.reset();
   if (sorted_) {
     order_ =
         std::make_unique<gpu::Buffer>(context_, std::max<vk::DeviceSize>(splats_.size() * sizeof(uint32_t), 4),
                                       vk::BufferUsageFlagBits::eIndexBuffer, gpu::MemoryUsage::kUpload, "splat order");
+  } else if (!subset_.all()) {
+    const std::vector<uint32_t>& indices = subsetRecords_.indices;
+    subsetIndices_ =
+        std::make_unique<gpu::Buffer>(context_, std::max<vk::DeviceSize>(indices.size() * sizeof(uint32_t), 4),
+                                      vk::BufferUsageFlagBits::eIndexBuffer | vk::BufferUsageFlagBits::eTransferDst,
+                                      gpu::MemoryUsage::kDeviceLocal, "splat subset");
+    if (!indices.empty()) {
+      gpu::uploadBuffer(context_, submitter_, *subsetIndices_, std::as_bytes(std::span(indices)),
+                        {vk::PipelineStageFlagBits2::eIndexInput, vk::AccessFlagBits2::eIndexRead});
+    }
   }
 }
 
@@ -251,11 +266,27 @@ void SplatPass::setTransitionFrame(anim::RecordRange drawn, uint64_t atDestinati
   if (!positionParameters.empty()) positionParameters_->write(std::span<const float>(positionParameters));
 }
 
-void SplatPass::setFrame(const shader::GeometryParams& params) {
+std::size_t SplatPass::splatCount() const {
+  if (subset_.all()) return drawCount_;
+  const std::vector<uint32_t>& before = subsetRecords_.keptBefore;
+  const auto kept = [&](uint64_t first, uint64_t count) { return before[first + count] - before[first]; };
+  return kept(drawFirst_, drawCount_) - kept(stackedRecords_.first, stackedRecords_.count) + stackedRecords_.count;
+}
+
+void SplatPass::setFrame(const shader::GeometryParams& frameParams) {
+  shader::GeometryParams params = frameParams;
+  params.subsetExponent = float(subset_.exponent);
   params_.write(std::span<const shader::GeometryParams>(&params, 1));
   if (sorted_ && !splats_.empty()) {
-    const std::vector<uint32_t> order = backToFrontOrder(splatDepths(splats_, params, perspective_));
-    order_->write(std::span<const uint32_t>(order));
+    if (subset_.all()) {
+      order_->write(std::span<const uint32_t>(backToFrontOrder(splatDepths(splats_, params, perspective_))));
+    } else {
+      std::vector<shader::SplatRecord> kept;
+      for (uint32_t i : subsetRecords_.indices) kept.push_back(splats_[i]);
+      std::vector<uint32_t> order = backToFrontOrder(splatDepths(kept, params, perspective_));
+      for (uint32_t& i : order) i = subsetRecords_.indices[i];
+      order_->write(std::span<const uint32_t>(order));
+    }
   }
   arrivedPlan_ = reuseArrived_ ? arrived_.plan(params, drawFirst_, atDestination_) : ArrivedPlan{};
   if (arrivedPlan_.use && !arrivedLayer_)
@@ -276,10 +307,20 @@ std::vector<ImageUse> SplatPass::uses() const {
 void SplatPass::drawRecords(const vk::raii::CommandBuffer& cmd, uint64_t first, uint64_t count) const {
   const std::array<vk::Buffer, 2> vertices = {vertices_->handle(),
                                               transition_ ? transition_->handle() : vk::Buffer(nullptr)};
+  // A subset draws its own records of [first, first + count): a range of its index list
+  // (sorted: the whole list, whose order holds only the subset's records).
+  if (!subset_.all()) {
+    const std::vector<uint32_t>& before = subsetRecords_.keptBefore;
+    const uint64_t end = before[first + count];
+    first = before[first];
+    count = end - first;
+  }
+  const vk::Buffer indices =
+      sorted_ ? order_->handle() : (subsetIndices_ ? subsetIndices_->handle() : vk::Buffer(nullptr));
   gpu::draw(cmd, pipeline_, descriptors_.handle(),
             {.extent = target_.extent(),
              .vertexBuffers = std::span(vertices.data(), trajectoryDegree_ > 0 ? 2 : 1),
-             .indexBuffer = sorted_ ? order_->handle() : vk::Buffer(nullptr),
+             .indexBuffer = indices,
              .count = uint32_t(count),
              .first = uint32_t(first)});
 }

@@ -21,6 +21,7 @@
 #include "gpu/shader_interface.hpp"
 #include "plan/splat_set.hpp"
 #include "plan/splat_stacks.hpp"
+#include "plan/splat_subset.hpp"
 #include "render/arrived_splats.hpp"
 #include "render/frame_pass.hpp"
 #include "render/geometry_output.hpp"
@@ -50,7 +51,9 @@ class SplatPass : public FramePass {
                           const StackFrame& stacks = {});
   // The frame's parameters; with `blend: sorted` the splats' back-to-front order for its camera.
   void setFrame(const shader::GeometryParams& params);
-  std::size_t splatCount() const { return drawCount_; }
+  // The splats of the frame's drawn range; under a budget, those of its subset (and the
+  // records stacks stand for, which stacks draw whole).
+  std::size_t splatCount() const;
   // Of those, the arrived splats the frame takes from the frames before instead of drawing.
   std::size_t splatsReused() const { return arrivedPlan_.reused(); }
   // The points drawn for stacks (each standing for its members at rest).
@@ -81,8 +84,12 @@ class SplatPass : public FramePass {
   gpu::DescriptorSet descriptors_;
   gpu::Buffer params_;
   std::vector<shader::SplatRecord> splats_;  // for the per-frame sort
+  std::optional<int> budget_;                // splats.budget
+  SplatSubset subset_;                       // of the list: all where it fits the budget
+  SubsetRecords subsetRecords_;              // the subset's records (a subset only)
   std::unique_ptr<gpu::Buffer> vertices_;
   std::unique_ptr<gpu::Buffer> order_;               // back-to-front indices (sorted only)
+  std::unique_ptr<gpu::Buffer> subsetIndices_;       // the subset's records (a subset, unsorted)
   std::unique_ptr<gpu::Buffer> transition_;          // TransitionRecords (transition only)
   std::unique_ptr<gpu::Buffer> positionParameters_;  // t_a per departure position (transition only)
   std::unique_ptr<gpu::Buffer> stackRecords_;        // StackRecords (stacked only)

@@ -96,6 +96,10 @@ void parseGeometry(ObjectReader& root, Scene& scene, const std::filesystem::path
     scene.splats.size = splats.number("size", scene.splats.size);
     scene.splats.reuseArrived = splats.boolean("reuse_arrived", scene.splats.reuseArrived);
     scene.splats.stacks = splats.boolean("stacks", scene.splats.stacks);
+    if (splats.has("budget")) {
+      scene.splats.budget = splats.integer("budget", 1);
+      require(*scene.splats.budget >= 1, "splats.budget", "must be >= 1 (splats drawn per frame)");
+    }
     require(scene.splats.size > 0.0 && scene.splats.size <= 64.0, "splats.size", "must be in (0, 64]");
     splats.finish();
   }
@@ -125,6 +129,7 @@ void writeGeometry(const Scene& scene, nlohmann::json& out) {
                      {"size", scene.splats.size},
                      {"reuse_arrived", scene.splats.reuseArrived},
                      {"stacks", scene.splats.stacks}};
+    if (scene.splats.budget) out["splats"]["budget"] = *scene.splats.budget;
   }
   if (scene.hasLines() || scene.lines.file) {
     json lines = {{"color", scene.lines.colorByValue ? json("by_value") : vec(scene.lines.color)},

@@ -107,6 +107,9 @@ struct SplatSettings {
   // A transition's splats at rest in the 2D histogram, of one bin and value, drawn as one
   // point each (plan/splat_stacks.hpp), in place of the reuse above where it applies.
   bool stacks = true;
+  // At most this many splats drawn per frame: of a longer splat list, a stable hashed subset
+  // of budget / N of them, each standing for N / budget voxels (plan/splat_subset.hpp).
+  std::optional<int> budget;
 };
 
 // A polyline in world coordinates; its colour (straight RGBA) or the lines' default.

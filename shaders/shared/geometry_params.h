@@ -25,6 +25,7 @@ VOLTRA_CONST(uint, kGeometrySpecOutput, 5)        // kGeometryOutput*: what the 
 VOLTRA_CONST(uint, kGeometrySpecLit, 6)           // lines: illuminated
 VOLTRA_CONST(uint, kSplatSpecTrajectoryDegree, 7) // splats on Bezier trajectories of this degree; 0: at the grid
 VOLTRA_CONST(uint, kSplatSpecHighlight, 8)        // transition splats of the neighbourhood tinted (lib/highlight.glsl)
+VOLTRA_CONST(uint, kSplatSpecSubset, 9)           // splats.budget: a subset drawn (lib/splat_subset.glsl)
 
 VOLTRA_CONST(int, kSplatKernelGaussian, 0)
 VOLTRA_CONST(int, kSplatKernelFlat, 1)
@@ -106,6 +107,8 @@ struct GeometryParams {
   ivec3 highlightExtent;
   vec3 highlightColor;
   float highlightStrength;
+  // A splat budget (kSplatSpecSubset): each splat drawn stands for this many voxels.
+  float subsetExponent;
 };
 
 VOLTRA_SHARED_END

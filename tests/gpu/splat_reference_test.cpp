@@ -1,7 +1,8 @@
 // The splat pass against its CPU reference (reference/splat_reference.hpp): render_mode
 // "splats" and "hybrid" (the layer inserted into the cropped raycast), both projections,
-// Gaussian and flat footprints, the three blends, shading, the camera inside the volume;
-// within the raycaster's tolerances. And the splats drawn equal the voxels the scene shows.
+// Gaussian and flat footprints, the three blends, shading, the camera inside the volume, a
+// splat budget's subset; within the raycaster's tolerances. And the splats drawn equal the
+// voxels the scene shows.
 #include <gtest/gtest.h>
 
 #include "render/renderer.hpp"
@@ -42,8 +43,16 @@ TEST_P(SplatReference, MatchesCpuReference) {
   const reference::ReferenceImage expected = geometryReference(test.scene, test.volume.volume, rules);
   const std::string failure = checkImages(GetParam().name, frame, expected, kMaxAbs, kRmse);
   EXPECT_TRUE(failure.empty()) << failure;
-  // Every voxel of the splat region the transfer function shows is drawn (the device clips).
-  EXPECT_EQ(frame.splatsDrawn, splattedVoxelCount(test.scene, test.volume.volume));
+  // Every voxel of the splat region the transfer function shows is drawn (the device clips);
+  // under a budget, the subset's (every case of one sees the whole volume: the reference's).
+  const std::size_t splatted = splattedVoxelCount(test.scene, test.volume.volume);
+  if (const auto budget = test.scene.splats.budget) {
+    ASSERT_GT(splatted, std::size_t(*budget)) << "the case must exceed its budget";
+    EXPECT_EQ(frame.splatsDrawn, splats.size());
+    EXPECT_NEAR(double(splats.size()), double(*budget), 0.25 * *budget);
+  } else {
+    EXPECT_EQ(frame.splatsDrawn, splatted);
+  }
   EXPECT_GT(splats.size(), 10u) << "the case must draw splats in view";
   EXPECT_GT(frame.passMs("splats"), 0.0);
 }
@@ -71,6 +80,12 @@ const std::vector<SplatCase> kCases = {
     {"hybrid_oit_mip_like_window", R"({"render_mode": "hybrid", "hybrid": {"axis": "y", "index": 4},
         "splats": {"blend": "weighted_oit"}, "window": [0.1, 0.9],
         "camera": {"eye": [30, 35, 20], "target": [6, 6, 6], "fov_deg": 35}})"},
+    {"budget_gaussian_shaded", R"({"render_mode": "splats", "splats": {"budget": 150}, "shading": true,
+        "camera": {"eye": [30, 25, 40], "target": [6, 6, 6], "fov_deg": 35}})"},
+    {"budget_sorted", R"({"render_mode": "splats", "splats": {"blend": "sorted", "budget": 100, "size": 1.6},
+        "camera": {"projection": "orthographic", "eye": [-30, 20, 35], "target": [6, 6, 6]}})"},
+    {"budget_hybrid_in_ray", R"({"render_mode": "hybrid", "hybrid": {"axis": "x", "index": 7},
+        "splats": {"budget": 60}, "camera": {"eye": [30, 25, 40], "target": [6, 6, 6], "fov_deg": 35}})"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SplatReference, ::testing::ValuesIn(kCases),

@@ -24,6 +24,7 @@
 #include "gpu/staging.hpp"
 #include "plan/classification_tables.hpp"
 #include "plan/transition_plan.hpp"
+#include "reference/hash.hpp"
 #include "reference/reference_renderer.hpp"
 #include "render/line_pass.hpp"
 #include "render/renderer.hpp"
@@ -177,6 +178,59 @@ TEST_F(GpuTest, FrozenTransitionsDrawEveryVoxelExactlyOnce) {
     }
   }
   EXPECT_GT(splatsSeen, 500u);
+}
+
+// A splat budget in flight: frozen on the slab above, one splat per pixel over a clear
+// background, every voxel departed. The subset's voxels show their own pixel with the
+// opacity of 1/f voxels, 1 - (1 - a)^(1/f), derived from the full frame's pixel (c a, a);
+// the others' pixels are empty; the splats drawn are the subset's, counted by brute force.
+TEST_F(GpuTest, ASplatBudgetInFlightDrawsItsSubsetStandingForTheRest) {
+  nlohmann::json document = exactSplitScene();
+  document["volume"]["size"] = {8, 8, 1};
+  document["camera"]["target"] = {4, 4, 0.5};
+  document["image"]["background"] = {0, 0, 0, 0};
+  document["animation"] = frozenAnimation("x", "ascending", false);
+  document["animation"]["delay"]["value"] = 0;
+  TestScene full = buildScene(document);
+  const ClassificationTables tables = bakeClassificationTables(full.scene, full.volume.volume);
+  const anim::VoxelAttributes attributes =
+      anim::computeVoxelAttributes(full.volume.volume, tables.window, tables.splatLut, full.scene.animation->select);
+  const std::size_t voxels = attributes.voxels.size();
+  ASSERT_GT(voxels, 40u);
+  const int budget = int(voxels / 3);
+  document["splats"]["budget"] = budget;
+  TestScene subset = buildScene(document);
+  const double threshold = std::clamp(std::round(double(budget) / double(voxels) * kSteps), 1.0, kSteps - 1.0);
+  const double exponent = kSteps / threshold;
+  std::size_t kept = 0;
+  for (const anim::AnimatedVoxel& voxel : attributes.voxels) {
+    const glm::ivec3 g = voxel.grid;
+    kept += (reference::pcgHash(uint32_t(g.x + 8 * (g.y + 8 * g.z))) >> 8u) < threshold;
+  }
+  render::Renderer fullRenderer(context(), full.scene, full.volume.volume);
+  render::Renderer subsetRenderer(context(), subset.scene, subset.volume.volume);
+  fullRenderer.setAnimationStep(kSteps / 2);
+  subsetRenderer.setAnimationStep(kSteps / 2);
+  const render::Frame all = fullRenderer.render();
+  const render::Frame some = subsetRenderer.render();
+  ASSERT_EQ(all.splatsDrawn, voxels);
+  EXPECT_EQ(some.splatsDrawn, kept);
+  std::size_t shown = 0, emptied = 0;
+  for (std::size_t p = 0; p < all.rgba.size() / 4; ++p) {
+    const glm::dvec4 a(all.rgba[4 * p], all.rgba[4 * p + 1], all.rgba[4 * p + 2], all.rgba[4 * p + 3]);
+    const glm::dvec4 s(some.rgba[4 * p], some.rgba[4 * p + 1], some.rgba[4 * p + 2], some.rgba[4 * p + 3]);
+    if (!(a.a > 0.0)) continue;
+    if (s == glm::dvec4(0.0)) {
+      ++emptied;
+      continue;
+    }
+    const double alpha = 1.0 - std::pow(1.0 - a.a, exponent);
+    const glm::dvec4 expected(glm::dvec3(a) / a.a * alpha, alpha);
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(s[c], expected[c], 2e-6) << "pixel " << p << " channel " << c;
+    ++shown;
+  }
+  EXPECT_EQ(shown, kept);
+  EXPECT_EQ(shown + emptied, voxels);
 }
 
 TEST_F(GpuTest, FrozenSelectionsDrawEveryVoxelExactlyOnce) {

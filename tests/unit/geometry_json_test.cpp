@@ -29,7 +29,7 @@ TEST(GeometryJson, KeysRoundTrip) {
   json document = base();
   document.merge_patch(json::parse(R"({"render_mode": "hybrid", "hybrid": {"axis": "y", "index": 3},
     "splats": {"kernel": "flat", "blend": "sorted", "size": 1.5, "reuse_arrived": false,
-               "stacks": false}, "compositing": "over",
+               "stacks": false, "budget": 65536}, "compositing": "over",
     "lines": {"polylines": [{"points": [[0, 0, 0], [1, 2, 3]], "color": [1, 0, 0, 0.5]}, {"points": [[4, 4, 4]]}],
               "width": 2, "rasterization": "bresenham", "lit": false, "diffuse_exponent": 2}})"));
   const Scene scene = parseScene(document, ".");
@@ -42,6 +42,8 @@ TEST(GeometryJson, KeysRoundTrip) {
   EXPECT_TRUE(parseScene(base(), ".").splats.reuseArrived);
   EXPECT_FALSE(scene.splats.stacks);
   EXPECT_TRUE(parseScene(base(), ".").splats.stacks);
+  EXPECT_EQ(scene.splats.budget, 65536);
+  EXPECT_FALSE(parseScene(base(), ".").splats.budget);
   EXPECT_EQ(scene.compositing, GeometryCompositing::kOver);
   ASSERT_EQ(scene.lines.polylines.size(), 2u);
   EXPECT_EQ(scene.lines.segmentCount(), 1u);
@@ -51,6 +53,7 @@ TEST(GeometryJson, KeysRoundTrip) {
   EXPECT_EQ(again.splats.size, 1.5);
   EXPECT_FALSE(again.splats.reuseArrived);
   EXPECT_FALSE(again.splats.stacks);
+  EXPECT_EQ(again.splats.budget, 65536);
   EXPECT_EQ(again.lines.polylines[0].points[1], glm::dvec3(1, 2, 3));
   EXPECT_EQ(*again.lines.polylines[0].color, glm::dvec4(1, 0, 0, 0.5));
   EXPECT_FALSE(again.lines.lit);
@@ -106,6 +109,12 @@ TEST(GeometryJson, KeysThatDoNotApplyAreRefusedNamingBoth) {
   reuse["render_mode"] = "splats";
   reuse["splats"] = {{"reuse_arrived", "yes"}};
   EXPECT_NE(errorOf(reuse).find("splats.reuse_arrived: expected true or false"), std::string::npos) << errorOf(reuse);
+  for (const json& budget : {json(0), json(-5), json(1.5), json("many"), json(3e9)}) {
+    json document = base();
+    document["render_mode"] = "splats";
+    document["splats"] = {{"budget", budget}};
+    EXPECT_NE(errorOf(document).find("splats.budget"), std::string::npos) << budget << ": " << errorOf(document);
+  }
   json width = base();
   width["lines"] = {{"polylines", json::array()}, {"width", 0}};
   EXPECT_NE(errorOf(width).find("lines.width"), std::string::npos);

@@ -1,5 +1,7 @@
 // The viewer's refinement policy (apps/voltra/view/refinement_policy.hpp): stages from the
 // time since input, levels from measured times and the budget.
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "view/refinement_policy.hpp"
@@ -55,6 +57,15 @@ TEST(ViewRefinement, RunningTimesMoveTowardsMeasurements) {
   EXPECT_DOUBLE_EQ(smoothedMs(-1.0, 30.0, 0.5), 30.0);
   EXPECT_DOUBLE_EQ(smoothedMs(30.0, 50.0, 0.5), 40.0);
   EXPECT_DOUBLE_EQ(smoothedMs(30.0, 50.0, 1.0), 50.0);
+}
+
+TEST(ViewRefinement, CoarserLevelsDrawAtMostFourSplatsPerPixel) {
+  EXPECT_EQ(levelSplatBudget(std::nullopt, {768, 768}, 1), std::nullopt);  // the full frame: all
+  EXPECT_EQ(levelSplatBudget(5000, {768, 768}, 1), 5000);
+  EXPECT_EQ(levelSplatBudget(std::nullopt, {384, 300}, 2), 4 * 384 * 300);
+  EXPECT_EQ(levelSplatBudget(5000, {384, 300}, 2), 5000);  // the scene's smaller budget holds
+  EXPECT_EQ(levelSplatBudget(1 << 30, {96, 96}, 8), 4 * 96 * 96);
+  EXPECT_EQ(levelSplatBudget(std::nullopt, {1 << 16, 1 << 16}, 2), std::numeric_limits<int>::max());
 }
 
 }  // namespace

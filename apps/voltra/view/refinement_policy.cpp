@@ -1,6 +1,8 @@
 #include "view/refinement_policy.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+#include <limits>
 
 namespace voltra::view {
 
@@ -47,6 +49,13 @@ std::string_view stageName(Stage stage) {
     case Stage::kIdle: return "converged";
   }
   return "?";
+}
+
+std::optional<int> levelSplatBudget(std::optional<int> sceneBudget, glm::ivec2 pixels, int divisor) {
+  if (divisor == 1) return sceneBudget;
+  const double perPixel = double(kInteractiveSplatsPerPixel) * pixels.x * pixels.y;
+  const int budget = int(std::min(perPixel, double(std::numeric_limits<int>::max())));
+  return sceneBudget ? std::min(*sceneBudget, budget) : budget;
 }
 
 }  // namespace voltra::view

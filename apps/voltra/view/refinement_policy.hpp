@@ -5,8 +5,11 @@
 // where the scene jitters, more jittered frames averaged in until the image converges.
 #pragma once
 
+#include <optional>
 #include <string_view>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 namespace voltra::view {
 
@@ -51,5 +54,12 @@ RefinementStep nextStep(const RefinementInputs& inputs, const RefinementPolicy& 
 double smoothedMs(double previous, double measured, double smoothing);
 
 std::string_view stageName(Stage stage);
+
+// Splats a coarser level draws at most per pixel of its image (splats.budget): its frames
+// are shown only while the user moves, and on a CPU a frame's splats cost per point.
+inline constexpr int kInteractiveSplatsPerPixel = 4;
+
+// The splat budget of a level of `pixels` (`divisor` 1: the full level, the scene's own).
+std::optional<int> levelSplatBudget(std::optional<int> sceneBudget, glm::ivec2 pixels, int divisor);
 
 }  // namespace voltra::view

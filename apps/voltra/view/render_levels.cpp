@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
+#include "view/refinement_policy.hpp"
 
 namespace voltra::view {
 namespace {
@@ -102,6 +103,7 @@ std::unique_ptr<render::Renderer> RenderLevels::makeRenderer(int level) const {
   const glm::ivec2 pixels = size(level);
   scaled.image.width = pixels.x;
   scaled.image.height = pixels.y;
+  if (scaled.hasSplats()) scaled.splats.budget = levelSplatBudget(scene_.splats.budget, pixels, levels_[level].divisor);
   return std::make_unique<render::Renderer>(context_, scaled, volume_);
 }
 

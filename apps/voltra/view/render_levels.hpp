@@ -1,6 +1,6 @@
 // The renderers the viewer draws with: one per resolution level (the window's size divided
 // by 1, 2, 3, 4, 6, 8), each built on first use, or ahead while the viewer is idle, from
-// the same volume. A Renderer's image size has no
+// the same volume; the coarser ones under a splat budget (refinement_policy.hpp). A Renderer's image size has no
 // change path, so each level is its own Renderer; the edits that have one (transfer
 // function, window, step, early termination) reach every level through it, and any other
 // edit (mode, shading, jitter, interpolation, light, the window's size, ...) drops the
