@@ -151,7 +151,7 @@ def graphics_table(group):
     order, rows = [], {}
     for run in group:
         for result in run["bench"].get("graphics", []):
-            if "sequence" in result:
+            if "sequence" in result or "budget" in result:
                 continue
             if result["configuration"] not in rows:
                 order.append(result["configuration"])
@@ -219,6 +219,24 @@ def sequence_table(group):
         lines.append(f"| {name} | {span([r['mean_gpu_ms'] for r in results])} "
                      f"| {span([r['max_gpu_ms'] for r in results])} | {results[0]['splats_drawn']} "
                      f"| {results[0]['splats_reused']} | {results[0].get('splat_stacks', 0)} |")
+    return "\n".join(lines)
+
+
+def budget_table(group):
+    """The transition's frame in flight under splat budgets: time against error, per run."""
+    rows = {}
+    for run in group:
+        for result in run["bench"].get("graphics", []):
+            if "budget" in result:
+                rows.setdefault(result["budget"]["budget"], []).append(result["budget"])
+    if not rows:
+        return ""
+    lines = ["| splats.budget | splats drawn | of | median ms | RMSE (1/255) | max (1/255) |",
+             "|---:|---:|---:|---:|---:|---:|"]
+    for budget, results in sorted(rows.items(), reverse=True):
+        lines.append(f"| {budget} | {results[0]['splats_drawn']} | {results[0]['all_splats']} "
+                     f"| {span([r['median_gpu_ms'] for r in results])} "
+                     f"| {span([255.0 * r['rmse'] for r in results])} | {span([255.0 * r['max_abs'] for r in results])} |")
     return "\n".join(lines)
 
 
@@ -372,6 +390,12 @@ gradients). Each configuration is a fresh `Renderer` on the loaded volume.
                        "false) ([transitions.md](transitions.md#drawing-a-transition), \"Stacks of splats at rest "
                        "in the histogram\" and \"Arrived splats reused\"):\n")
             out.append(sequences + "\n")
+        budgets = budget_table(group)
+        if budgets:
+            out.append("The frame without delay at t = ½ (every animated voxel in flight) under a splat budget, an "
+                       "approximation ([transitions.md](transitions.md#drawing-a-transition), \"A splat budget\"): "
+                       "its time, and the error of its RGB against the same frame with every splat:\n")
+            out.append(budgets + "\n")
         targets = against_targets(group)
         if targets:
             out.append("Against voltra's targets on this workload (twice as fast as VTK's CPU raycaster as quoted "

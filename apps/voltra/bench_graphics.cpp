@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <optional>
 
 #include "core/stopwatch.hpp"
 #include "io/volume_source.hpp"
@@ -97,16 +98,20 @@ const char* nameOf(Arrived arrived) {
   return "?";
 }
 
-nlohmann::json transitionDocument(const nlohmann::json& workload, const nlohmann::json& delay, Arrived arrived) {
+nlohmann::json transitionDocument(const nlohmann::json& workload, const nlohmann::json& delay, Arrived arrived,
+                                  std::optional<int> budget) {
   nlohmann::json document = transition(workload, delay);
   document["splats"] = {{"stacks", arrived == Arrived::kStacked}, {"reuse_arrived", arrived == Arrived::kReused}};
+  if (budget) document["splats"]["budget"] = *budget;
   return document;
 }
 
-// The transition of `delay`, its generated volume and a renderer drawing the arrived as `arrived` says.
+// The transition of `delay`, its generated volume and a renderer drawing the arrived as
+// `arrived` says, under a splat budget where one is given.
 struct TransitionRun {
-  TransitionRun(gpu::Context& context, const nlohmann::json& workload, const nlohmann::json& delay, Arrived arrived)
-      : document(transitionDocument(workload, delay, arrived)),
+  TransitionRun(gpu::Context& context, const nlohmann::json& workload, const nlohmann::json& delay, Arrived arrived,
+                std::optional<int> budget = std::nullopt)
+      : document(transitionDocument(workload, delay, arrived, budget)),
         own(io::loadVolume(parseScene(document, ".").volume)),
         scene(withDefaults(parseScene(document, "."), own.volume)),
         renderer(context, scene, own.volume) {}
@@ -154,10 +159,57 @@ nlohmann::json runSequence(gpu::Context& context, const nlohmann::json& workload
           {"image", {run.scene.image.width, run.scene.image.height}}};
 }
 
+// The frame without delay at t = 1/2 (every voxel in flight) under splat budgets: its time
+// against the error of its RGB to the frame with every splat, in [0, 1] (docs/transitions.md,
+// "A splat budget").
+void runBudgetRows(gpu::Context& context, const nlohmann::json& workload, int frames, nlohmann::json& results) {
+  const uint32_t k = kTransitionSteps / 2;
+  TransitionRun full(context, workload, 0, Arrived::kStacked);
+  full.renderer.setAnimationStep(k);
+  const render::Frame all = full.renderer.render();
+  for (const int budget : {262144, 65536, 16384}) {
+    TransitionRun run(context, workload, 0, Arrived::kStacked, budget);
+    run.renderer.setAnimationStep(k);
+    std::vector<double> gpuMs;
+    render::Frame frame;
+    for (int i = 0; i < frames; ++i) {
+      frame = run.renderer.render();
+      gpuMs.push_back(frame.gpuMs);
+    }
+    double squares = 0.0, largest = 0.0;
+    for (std::size_t i = 0; i < frame.rgba.size(); i += 4) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double d = double(frame.rgba[i + c]) - double(all.rgba[i + c]);
+        squares += d * d;
+        largest = std::max(largest, std::abs(d));
+      }
+    }
+    const double rmse = std::sqrt(squares / (0.75 * double(frame.rgba.size())));
+    char name[80];
+    std::snprintf(name, sizeof name, "128^3 transition d=0 t=0.50, budget %d", budget);
+    const double medianMs = median(gpuMs, 1);
+    std::printf("%-46s %10.1f ms %12zu splats %8.2f/255 RMSE %8.1f/255 max\n", name, medianMs, frame.splatsDrawn,
+                255.0 * rmse, 255.0 * largest);
+    std::fflush(stdout);
+    results.push_back({{"configuration", name},
+                       {"render_mode", nameOf(run.scene.renderMode)},
+                       {"budget",
+                        {{"budget", budget},
+                         {"t", 0.5},
+                         {"delay", 0},
+                         {"median_gpu_ms", medianMs},
+                         {"splats_drawn", frame.splatsDrawn},
+                         {"all_splats", all.splatsDrawn},
+                         {"rmse", rmse},
+                         {"max_abs", largest}}},
+                       {"image", {run.scene.image.width, run.scene.image.height}}});
+  }
+}
+
 // Frames of one transition at t in {0, 1/4, 1/2, 1}: the rows of the transition target
 // (one renderer per delay; only the step changes between rows; each frame drawn whole, as
 // after a camera move, the arrived as stacks), then fixed-camera sequences with the arrived
-// stacked, reused between frames and all drawn.
+// stacked, reused between frames and all drawn, and the frame in flight under splat budgets.
 void runTransitionRows(gpu::Context& context, const nlohmann::json& workload, int frames, bool quick,
                        nlohmann::json& results) {
   const std::vector<nlohmann::json> delays =
@@ -205,6 +257,7 @@ void runTransitionRows(gpu::Context& context, const nlohmann::json& workload, in
     for (const Arrived arrived : {Arrived::kStacked, Arrived::kReused, Arrived::kDrawn})
       results.push_back(runSequence(context, workload, delay, quick ? 6 : 16, arrived));
   }
+  if (!quick) runBudgetRows(context, workload, frames, results);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ class RestoreSettings {
     if (now.step != scene_.step) renderer_.setStep(scene_.step);
     renderer_.setJitterSeed(scene_.jitterSeed);
     if (now.earlyTermination != scene_.earlyTermination) renderer_.setEarlyTermination(scene_.earlyTermination);
+    if (now.splats.budget != scene_.splats.budget) renderer_.setSplatBudget(scene_.splats.budget);
   }
   const Scene& scene() const { return scene_; }
 
@@ -93,6 +94,17 @@ ErrorEstimate estimateError(Renderer& renderer, const Frame& frame, const Camera
         source.how = "no ray reached the threshold";
       }
       add(std::move(source), scaledDifference(frame.rgba, continued, 1.0));
+    }
+
+    // The splats a budget leaves out, exactly: the frame with all of them, rays continued.
+    if (scene.hasSplats() && scene.splats.budget) {
+      SourceEstimate source{.name = "splat_budget"};
+      renderer.setSplatBudget(std::nullopt);
+      const Frame all = render(source);
+      renderer.setSplatBudget(scene.splats.budget);
+      source.how = concat("exact: the frame minus the same frame with every splat drawn (budget ", *scene.splats.budget,
+                          " off), rays continued");
+      add(std::move(source), scaledDifference(continued, all.rgba, 1.0));
     }
 
     // Jitter's noise, from another seed at this step; the step's term needs it below.

@@ -3,7 +3,8 @@
 // early termination (the same rays continued past the threshold: the light it dropped),
 // the step (against half the step), the transfer table and the pre-integration
 // table where they are read (Richardson against tables of twice the entries) and jitter's
-// noise (another seed at the same step); and the rounding of an 8- or 16-bit output, exactly.
+// noise (another seed at the same step); a splat budget's subset (every splat drawn) and the
+// rounding of an 8- or 16-bit output, exactly.
 // Signed terms add per pixel; noise in quadrature.
 #pragma once
 
@@ -30,7 +31,8 @@ inline constexpr double kTableOrder = 2.0;
 double stepErrorFactor();
 
 struct SourceEstimate {
-  // "early_termination", "step", "table", "preintegration_table", "jitter", "output_rounding"
+  // "early_termination", "splat_budget", "step", "table", "preintegration_table", "jitter",
+  // "output_rounding"
   std::string name;
   ErrorSize size;   // estimated error of the frame's RGB in [0, 1] from this source alone
   std::string how;  // what was rendered and how it was turned into the estimate

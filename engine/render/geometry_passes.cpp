@@ -103,6 +103,10 @@ void GeometryPasses::setTransitionFrame(const TransitionFrame& frame) {
                                 frame.stacks);
 }
 
+void GeometryPasses::setSplatBudget(std::optional<int> budget) {
+  if (splats_) splats_->setBudget(budget);
+}
+
 void GeometryPasses::reclassify(const Scene& scene, const Volume& volume, const ClassificationTables& tables,
                                 const SplatSet& splats, const TransitionModel* transition) {
   if (lines_) lines_->reclassify(scene, volume, transition);
@@ -111,7 +115,7 @@ void GeometryPasses::reclassify(const Scene& scene, const Volume& volume, const 
   splatTable_->update(tables.splatLut);
   transition_ = transition;
   if (transition) {
-    splats_->setSplats(transition->splats, transition->records, transition->settings.levels);
+    splats_->setSplats(transition->splats, transition->records, transition->settings.levels, transition->stacks);
   } else {
     splats_->setSplats(splats);
   }

@@ -50,6 +50,9 @@ class GeometryPasses {
   void reclassify(const Scene& scene, const Volume& volume, const ClassificationTables& tables, const SplatSet& splats,
                   const TransitionModel* transition = nullptr);
 
+  // A new splats.budget (SplatPass::setBudget).
+  void setSplatBudget(std::optional<int> budget);
+
   std::size_t splatsDrawn() const { return splats_ ? splats_->splatCount() : 0; }
   std::size_t splatsReused() const { return splats_ ? splats_->splatsReused() : 0; }
   std::size_t splatStacks() const { return splats_ ? splats_->stacksDrawn() : 0; }

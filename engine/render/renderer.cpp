@@ -150,6 +150,12 @@ void Renderer::setEarlyTermination(std::optional<double> threshold) {
   if (resources_) useRaycastPass(plannedVariant(scene_, tables_.rampsOrNull(), plan_));
 }
 
+void Renderer::setSplatBudget(std::optional<int> budget) {
+  if (budget && *budget < 1) fail("splats.budget ", *budget, " must be >= 1");
+  if (geometry_) geometry_->setSplatBudget(budget);
+  scene_.splats.budget = budget;
+}
+
 void Renderer::setTableSizes(int lutSize, int preintegrationSize) {
   if (lutSize < 2 || lutSize > kMaxLutSize) fail("lut_size ", lutSize, " must be in [2, ", kMaxLutSize, "]");
   if (preintegrationSize < kMinPreintegrationSize || preintegrationSize > kMaxPreintegrationSize) {

@@ -72,6 +72,9 @@ class Renderer {
   // New table resolutions (lut_size, preintegration_size) re-bake the tables and replace
   // the device tables whose size changed; the bricks stay.
   void setTableSizes(int lutSize, int preintegrationSize);
+  // A new splats.budget (none: every splat): the subset changes, nothing else. A renderer
+  // built without a budget takes only one its splats fit (its pipeline has no subset stage).
+  void setSplatBudget(std::optional<int> budget);
   // A transition's frame t = k / 2^24, k in [0, 2^24] (the scene's `animation`; throws
   // without one). Per frame only: the host decides the levels that moved, the splats draw
   // that range of their list and the raycaster keeps the rest; nothing is rebuilt.

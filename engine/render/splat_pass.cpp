@@ -155,6 +155,7 @@ SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, co
       descriptors_(context, interface_),
       params_(context, sizeof(shader::GeometryParams), vk::BufferUsageFlagBits::eUniformBuffer,
               gpu::MemoryUsage::kUpload, "splat parameters"),
+      subsetStage_(scene.splats.budget.has_value()),
       budget_(scene.splats.budget),
       reuseArrived_(trajectoryDegree > 0 && scene.splats.reuseArrived && !sorted_ &&
                     target.output != GeometryOutput::kOver && !stacked_) {
@@ -172,8 +173,6 @@ SplatPass::SplatPass(gpu::Context& context, gpu::CommandSubmitter& submitter, co
 void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::TransitionRecord>& transition, int levels,
                           const SplatStacks& stacks) {
   splats_ = splats.splats;
-  subset_ = splatSubset(budget_, splats_.size());
-  subsetRecords_ = subset_.all() ? SubsetRecords{} : subsetRecords(splats_, subset_);
   arrived_.invalidate();
   drawFirst_ = 0;
   atDestination_ = 0;
@@ -221,22 +220,12 @@ void SplatPass::setSplats(const SplatSet& splats, const std::vector<shader::Tran
                                                   vk::BufferUsageFlagBits::eVertexBuffer, gpu::MemoryUsage::kUpload,
                                                   "splat stack members");
   }
-  subsetIndices_.reset();
   if (sorted_) {
     order_ =
         std::make_unique<gpu::Buffer>(context_, std::max<vk::DeviceSize>(splats_.size() * sizeof(uint32_t), 4),
                                       vk::BufferUsageFlagBits::eIndexBuffer, gpu::MemoryUsage::kUpload, "splat order");
-  } else if (!subset_.all()) {
-    const std::vector<uint32_t>& indices = subsetRecords_.indices;
-    subsetIndices_ =
-        std::make_unique<gpu::Buffer>(context_, std::max<vk::DeviceSize>(indices.size() * sizeof(uint32_t), 4),
-                                      vk::BufferUsageFlagBits::eIndexBuffer | vk::BufferUsageFlagBits::eTransferDst,
-                                      gpu::MemoryUsage::kDeviceLocal, "splat subset");
-    if (!indices.empty()) {
-      gpu::uploadBuffer(context_, submitter_, *subsetIndices_, std::as_bytes(std::span(indices)),
-                        {vk::PipelineStageFlagBits2::eIndexInput, vk::AccessFlagBits2::eIndexRead});
-    }
   }
+  buildSubset();
 }
 
 void SplatPass::setTransitionFrame(anim::RecordRange drawn, uint64_t atDestination,
@@ -264,6 +253,30 @@ void SplatPass::setTransitionFrame(anim::RecordRange drawn, uint64_t atDestinati
     if (!stacks.members.empty()) stackMembers_->write(std::span<const uint32_t>(stacks.members));
   }
   if (!positionParameters.empty()) positionParameters_->write(std::span<const float>(positionParameters));
+}
+
+void SplatPass::setBudget(std::optional<int> budget) {
+  if (!subsetStage_ && !splatSubset(budget, splats_.size()).all())
+    fail("splats.budget ", *budget, " of ", splats_.size(), " splats for a pass built without a budget");
+  budget_ = budget;
+  arrived_.invalidate();
+  buildSubset();
+}
+
+void SplatPass::buildSubset() {
+  subset_ = splatSubset(budget_, splats_.size());
+  subsetRecords_ = subset_.all() ? SubsetRecords{} : subsetRecords(splats_, subset_);
+  subsetIndices_.reset();
+  const std::vector<uint32_t>& indices = subsetRecords_.indices;
+  if (sorted_ || subset_.all()) return;
+  subsetIndices_ =
+      std::make_unique<gpu::Buffer>(context_, std::max<vk::DeviceSize>(indices.size() * sizeof(uint32_t), 4),
+                                    vk::BufferUsageFlagBits::eIndexBuffer | vk::BufferUsageFlagBits::eTransferDst,
+                                    gpu::MemoryUsage::kDeviceLocal, "splat subset");
+  if (!indices.empty()) {
+    gpu::uploadBuffer(context_, submitter_, *subsetIndices_, std::as_bytes(std::span(indices)),
+                      {vk::PipelineStageFlagBits2::eIndexInput, vk::AccessFlagBits2::eIndexRead});
+  }
 }
 
 std::size_t SplatPass::splatCount() const {

@@ -49,6 +49,9 @@ class SplatPass : public FramePass {
   // records of the drawn range they stand for and their members among them.
   void setTransitionFrame(anim::RecordRange drawn, uint64_t atDestination, const std::vector<float>& positionParameters,
                           const StackFrame& stacks = {});
+  // A new splats.budget (none: every splat). A pass built without one takes only a budget
+  // its list fits (its pipeline has no subset stage).
+  void setBudget(std::optional<int> budget);
   // The frame's parameters; with `blend: sorted` the splats' back-to-front order for its camera.
   void setFrame(const shader::GeometryParams& params);
   // The splats of the frame's drawn range; under a budget, those of its subset (and the
@@ -68,6 +71,8 @@ class SplatPass : public FramePass {
   void drawRecords(const vk::raii::CommandBuffer& cmd, uint64_t first, uint64_t count) const;
   void drawStacks(const vk::raii::CommandBuffer& cmd) const;
   void recordWithArrived(const vk::raii::CommandBuffer& cmd) const;
+  // The budget's subset of the list, and its index buffer (unsorted).
+  void buildSubset();
 
   gpu::Context& context_;
   gpu::CommandSubmitter& submitter_;
@@ -84,6 +89,7 @@ class SplatPass : public FramePass {
   gpu::DescriptorSet descriptors_;
   gpu::Buffer params_;
   std::vector<shader::SplatRecord> splats_;  // for the per-frame sort
+  bool subsetStage_;                         // the pipeline compensates opacity (a budget at build)
   std::optional<int> budget_;                // splats.budget
   SplatSubset subset_;                       // of the list: all where it fits the budget
   SubsetRecords subsetRecords_;              // the subset's records (a subset only)

@@ -206,6 +206,35 @@ TEST_F(ErrorSources, RendererIsPutBackAsItWas) {
   EXPECT_EQ(renderer.render().rgba, frame.rgba);
 }
 
+// A splat budget's term is exact: the frame against a renderer built without the budget.
+TEST_F(ErrorSources, SplatBudgetTermIsTheFrameAgainstEverySplat) {
+  json document = json::parse(R"({
+    "volume": {"generate": "blobs", "size": [16, 16, 16]}, "render_mode": "hybrid",
+    "hybrid": {"axis": "x", "index": 8}, "early_termination": false,
+    "transfer_function": {"points": [[0, 0, 0, 0, 0], [0.3, 0.2, 0.4, 1, 0.1], [1, 1, 0.8, 0.3, 0.7]]},
+    "camera": {"eye": [40, 30, 50], "target": [8, 8, 8], "fov_deg": 30},
+    "image": {"width": 64, "height": 64}})");
+  const TestScene all = buildScene(document);
+  document["splats"] = {{"budget", 150}};
+  TestScene test = buildScene(document);
+  render::Renderer renderer(context(), test.scene, test.volume.volume);
+  const render::Frame frame = renderer.render();
+  const render::ErrorEstimate estimate = render::estimateError(renderer, frame, test.scene.camera);
+  render::Renderer everySplat(context(), all.scene, test.volume.volume);
+  const render::Frame truthFrame = everySplat.render();
+  ASSERT_GT(truthFrame.splatsDrawn, 2 * frame.splatsDrawn);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < frame.rgba.size(); i += 4)
+    for (int c = 0; c < 3; ++c) sum += std::pow(double(frame.rgba[i + c]) - double(truthFrame.rgba[i + c]), 2);
+  const double truth = std::sqrt(sum / (0.75 * double(frame.rgba.size())));
+  EXPECT_GT(truth, 1e-3);
+  EXPECT_NEAR(termOf(estimate, "splat_budget"), truth, 1e-9);
+  EXPECT_EQ(renderer.scene().splats.budget, 150);
+  EXPECT_EQ(renderer.render().rgba, frame.rgba);
+  const render::ErrorEstimate without = render::estimateError(everySplat, truthFrame, all.scene.camera);
+  EXPECT_EQ(without.source("splat_budget"), nullptr);
+}
+
 // The estimate adds signed terms per value and noise in quadrature; checked on numbers
 // whose sums are known.
 TEST(ErrorTerms, AddSignedTermsPerValueAndNoiseInQuadrature) {

@@ -6,7 +6,7 @@
 // (here: three values far apart on the intensity axis), OIT everywhere. Seen from behind the
 // histogram, splats in flight cross stacks of other values, where the order of the two
 // matters: stacks drawn after the splats in flight (forward) or before them (reverse) fail
-// there by 0.05 to 0.17.
+// there by 0.05 to 0.17. A new classification brings its own stacks.
 #include <gtest/gtest.h>
 
 #include "render/renderer.hpp"
@@ -116,6 +116,38 @@ TEST_P(SplatStacks, GiveTheFramesOfTheirSplatsDrawnOneByOne) {
     if (GetParam().highlight) {
       EXPECT_GT(a.linesDrawn, 0u);
     }
+  }
+}
+
+// A new transfer function (a viewer's edit) or step (an error estimate's half step)
+// re-classifies: the stacks are those of the new classification, the frame a renderer's
+// built with it.
+TEST_F(GpuTest, SplatStacksFollowANewClassification) {
+  const Case unsorted{"unsorted", "unsorted", "in_ray", false, false, View::kOblique};
+  TestScene before = buildScene(stackScene(unsorted, true));
+  nlohmann::json edited = stackScene(unsorted, true);
+  edited["transfer_function"] = {{"points", {{0, 0, 0, 0, 0}, {0.3, 1, 0.2, 0.1, 0.1}, {1, 0.2, 1, 0.4, 0.9}}}};
+  edited["step"] = 0.25;
+  const TestScene after = buildScene(edited);
+  render::Renderer changed(context(), before.scene, before.volume.volume);
+  render::Renderer built(context(), after.scene, before.volume.volume);
+  for (const double t : {1.0, 0.6}) {
+    const uint32_t k = uint32_t(std::llround(t * kSteps));
+    changed.setAnimationStep(k);
+    const std::size_t stacksBefore = changed.render().splatStacks;
+    changed.setTransferFunction(after.scene.transferFunction);
+    changed.setStep(0.25);
+    built.setAnimationStep(k);
+    const render::Frame a = changed.render();
+    const render::Frame b = built.render();
+    SCOPED_TRACE(testing::Message() << "t = " << t);
+    EXPECT_GT(stacksBefore, 0u);
+    EXPECT_GT(a.splatStacks, 0u);
+    EXPECT_EQ(a.splatStacks, b.splatStacks);
+    EXPECT_EQ(a.splatsDrawn, b.splatsDrawn);
+    EXPECT_LT(maxDifference(a, b), 1e-6);
+    changed.setTransferFunction(before.scene.transferFunction);
+    changed.setStep(0.5);
   }
 }
 
