@@ -1,10 +1,10 @@
 // The renderers the viewer draws with: one per resolution level (the window's size divided
 // by 1, 2, 3, 4, 6, 8), each built on first use, or ahead while the viewer is idle, from
-// the same volume; the coarser ones under a splat budget (refinement_policy.hpp). A Renderer's image size has no
-// change path, so each level is its own Renderer; the edits that have one (transfer
-// function, window, step, early termination) reach every level through it, and any other
-// edit (mode, shading, jitter, interpolation, light, the window's size, ...) drops the
-// renderers, which the next frame of each level builds again.
+// the same volume, the coarser ones under a splat budget (levelSplatBudget). A Renderer's
+// image size has no change path, so each level is its own Renderer; the edits that have
+// one (transfer function, window, step, early termination) reach every level through it,
+// and any other edit (mode, shading, jitter, interpolation, light, the window's size, ...)
+// drops the renderers, which the next frame of each level builds again.
 #pragma once
 
 #include <memory>
