@@ -1,6 +1,7 @@
 // Splats and lines where the rules get hard: splats across the image border (a point is
-// clipped by its centre), behind the eye, at the device's largest point size; splats and
-// lines in one layer with the raycast; the outputs finite and as the reference says.
+// clipped by its centre), behind the eye, at the device's largest point size, under a budget
+// of one; splats and lines in one layer with the raycast; the outputs finite and as the
+// reference says.
 #include <gtest/gtest.h>
 
 #include "render/renderer.hpp"
@@ -58,6 +59,18 @@ TEST_F(GpuTest, HugeSplatsClampToTheDevicesLargestPoint) {
                           {"splats", {{"size", 64}}},
                           {"transfer_function", kTransfer},
                           {"camera", {{"eye", {3, 3, 9}}, {"target", {3, 3, 3}}, {"fov_deg", 60}}},
+                          {"image", {{"width", 48}, {"height", 48}}}});
+}
+
+TEST_F(GpuTest, ABudgetOfOneSplatStaysFiniteAndAsTheReference) {
+  // About one splat of a thousand drawn, standing for all with an exponent near 1000:
+  // opacities saturate to 1, nothing overflows.
+  expectMatchesReference(context(), "budget_of_one",
+                         {{"volume", {{"generate", "sphere"}, {"size", {12, 12, 12}}}},
+                          {"render_mode", "splats"},
+                          {"splats", {{"budget", 1}}},
+                          {"transfer_function", kTransfer},
+                          {"camera", {{"eye", {30, 25, 40}}, {"target", {6, 6, 6}}, {"fov_deg", 35}}},
                           {"image", {{"width", 48}, {"height", 48}}}});
 }
 
